@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.16)
+# ParaView's CMake config compiles C (its HDF5 and MPI find modules), so C is enabled too.
+project(SplitVoxel VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+
+option(SVX_ENABLE_VTK "Build the VTK modules, their Python wrapping and the svx tool" ON)
+option(SVX_ENABLE_PARAVIEW "Build the ParaView plugin (needs ParaView)" ON)
+option(SVX_ENABLE_CUDA "Build the CUDA sources when nvcc is found" ON)
+option(SVX_ENABLE_TESTING "Build the tests" ON)
+
+include(cmake/SvxCuda.cmake)
+include(cmake/SvxDependencies.cmake)
+
+if (SVX_ENABLE_TESTING)
+  enable_testing()
+endif ()
+
+add_subdirectory(Module)
+if (SVX_HAVE_VTK)
+  include(cmake/SvxVTKModules.cmake)
+  add_subdirectory(Tools/svx)
+endif ()
+if (SVX_HAVE_PARAVIEW)
+  add_subdirectory(Plugin)
+endif ()
+if (SVX_ENABLE_TESTING)
+  add_subdirectory(Testing)
+endif ()
+
+configure_file(cmake/env.sh.in "${CMAKE_BINARY_DIR}/env.sh" @ONLY)

@@ -1,0 +1,74 @@
+/**
+ * @file BlockFit.h
+ * @brief Fitting one split voxel to a block's window (DESIGN section 2).
+ *
+ * Labels: the two most frequent labels of the window among those present in the block itself
+ * (so that a block never takes values it does not hold), their barycentres and counts give
+ * the plane. Intensities: a 1-D 2-means from the window's min and max, the cluster medians
+ * as values, and the plane from the clusters' barycentres as for labels.
+ */
+#pragma once
+
+#include "FitParameters.h"
+#include "FitWindow.h"
+#include "PlaneCode.h"
+#include "SplitVoxel.h"
+#include "ValueCodec.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace svx
+{
+
+/// Count and position sum of one class of window voxels.
+struct ClassMoments
+{
+  glm::vec3 sum{ 0.0f };
+  int count = 0;
+
+  void add(const glm::vec3& p)
+  {
+    sum += p;
+    ++count;
+  }
+  glm::vec3 barycentre() const { return sum / static_cast<float>(count); }
+};
+
+/// The plane between two classes: normal from the back barycentre to the front one, placed
+/// so that each side's share follows the class counts. Returns false when the barycentres
+/// are closer than minSeparation (in the block's local units).
+bool planeFromMoments(const ClassMoments& front, const ClassMoments& back, float minSeparation, Plane& plane);
+
+/// Fits split voxels; holds scratch buffers, so use one per thread.
+class BlockFitter
+{
+public:
+  /// intensityThresholdCodes: the mean-difference threshold already in code units.
+  BlockFitter(VolumeKind kind, const FitParameters& params, double intensityThresholdCodes);
+
+  SplitVoxel fit(const FitWindow& window);
+  SplitVoxel fitLabels(const FitWindow& window);
+  SplitVoxel fitIntensity(const FitWindow& window);
+
+private:
+  struct LabelTally
+  {
+    uint16_t code;
+    int inBlock;
+    ClassMoments moments;
+  };
+
+  uint16_t blockMedian(const FitWindow& window);
+
+  VolumeKind Kind;
+  FitParameters Params;
+  double ThresholdCodes;
+  std::vector<LabelTally> Tallies;
+  std::vector<uint16_t> Sorted;
+  std::vector<uint16_t> BlockCodes;
+};
+
+} // namespace svx

@@ -1,0 +1,82 @@
+#include "BrickCoding.h"
+
+#include <zstd.h>
+
+#include <stdexcept>
+
+namespace svx
+{
+
+namespace
+{
+void putLittleEndian(uint8_t* out, uint32_t value, int bytes)
+{
+  for (int b = 0; b < bytes; ++b)
+  {
+    out[b] = static_cast<uint8_t>(value >> (8 * b));
+  }
+}
+
+uint32_t getLittleEndian(const uint8_t* in, int bytes)
+{
+  uint32_t value = 0;
+  for (int b = 0; b < bytes; ++b)
+  {
+    value |= static_cast<uint32_t>(in[b]) << (8 * b);
+  }
+  return value;
+}
+} // namespace
+
+std::vector<uint8_t> encodeBrick(const std::vector<SplitVoxel>& voxels, int valueBytes)
+{
+  const size_t n = voxels.size();
+  std::vector<uint8_t> raw(n * static_cast<size_t>(4 + 2 * valueBytes));
+  uint8_t* planes = raw.data();
+  uint8_t* fronts = planes + 4 * n;
+  uint8_t* backs = fronts + static_cast<size_t>(valueBytes) * n;
+  for (size_t i = 0; i < n; ++i)
+  {
+    putLittleEndian(planes + 4 * i, voxels[i].plane, 4);
+    putLittleEndian(fronts + valueBytes * i, voxels[i].front, valueBytes);
+    putLittleEndian(backs + valueBytes * i, voxels[i].back, valueBytes);
+  }
+  std::vector<uint8_t> packed(ZSTD_compressBound(raw.size()));
+  const size_t size = ZSTD_compress(packed.data(), packed.size(), raw.data(), raw.size(), 3);
+  if (ZSTD_isError(size))
+  {
+    throw std::runtime_error(std::string("zstd compression failed: ") + ZSTD_getErrorName(size));
+  }
+  packed.resize(size);
+  return packed;
+}
+
+std::vector<SplitVoxel> decodeBrick(const std::vector<uint8_t>& bytes, size_t count, int valueBytes)
+{
+  const size_t rawSize = count * static_cast<size_t>(4 + 2 * valueBytes);
+  const unsigned long long declared = ZSTD_getFrameContentSize(bytes.data(), bytes.size());
+  if (declared != rawSize)
+  {
+    throw std::runtime_error("brick data is corrupted (not a zstd frame of the expected size)");
+  }
+  std::vector<uint8_t> raw(rawSize);
+  const size_t size = ZSTD_decompress(raw.data(), raw.size(), bytes.data(), bytes.size());
+  if (ZSTD_isError(size) || size != rawSize)
+  {
+    throw std::runtime_error(std::string("brick data is corrupted (") +
+      (ZSTD_isError(size) ? ZSTD_getErrorName(size) : "wrong size") + ")");
+  }
+  std::vector<SplitVoxel> voxels(count);
+  const uint8_t* planes = raw.data();
+  const uint8_t* fronts = planes + 4 * count;
+  const uint8_t* backs = fronts + static_cast<size_t>(valueBytes) * count;
+  for (size_t i = 0; i < count; ++i)
+  {
+    voxels[i].plane = getLittleEndian(planes + 4 * i, 4);
+    voxels[i].front = static_cast<uint16_t>(getLittleEndian(fronts + valueBytes * i, valueBytes));
+    voxels[i].back = static_cast<uint16_t>(getLittleEndian(backs + valueBytes * i, valueBytes));
+  }
+  return voxels;
+}
+
+} // namespace svx

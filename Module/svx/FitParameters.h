@@ -1,0 +1,30 @@
+/**
+ * @file FitParameters.h
+ * @brief The parameters of split-voxel fitting (DESIGN section 2), with the paper's defaults.
+ */
+#pragma once
+
+#include <string>
+
+namespace svx
+{
+
+struct FitParameters
+{
+  /// N: edge of the block that one split voxel replaces, in input voxels.
+  int blockSize = 2;
+  /// M: layers of neighbouring voxels added around the block for the fit.
+  int overlap = 2;
+  /// Two classes whose barycentres are closer than this (in input voxels) make a uniform voxel.
+  double separationThreshold = 0.25;
+  /// Intensities: two 2-means clusters whose means are closer than this (in data units) make
+  /// a uniform voxel.
+  double intensityThreshold = 10.0;
+  /// Intensities: the cap on 2-means iterations.
+  int maxIterations = 16;
+
+  /// An empty string when the parameters are usable, otherwise what is wrong with them.
+  std::string validate() const;
+};
+
+} // namespace svx

@@ -1,0 +1,152 @@
+#include "Phantoms.h"
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <random>
+
+namespace svx
+{
+
+namespace
+{
+/// Calls f(x, y, z, p) for every voxel, p the voxel centre mapped to [-1, 1]^3.
+void forEachVoxel(const Dims& dims, const std::function<void(size_t, const glm::dvec3&)>& f)
+{
+  for (int z = 0; z < dims.z; ++z)
+  {
+    for (int y = 0; y < dims.y; ++y)
+    {
+      for (int x = 0; x < dims.x; ++x)
+      {
+        const glm::dvec3 p = (glm::dvec3(x, y, z) + 0.5) / glm::dvec3(dims) * 2.0 - 1.0;
+        f(linearIndex(dims, x, y, z), p);
+      }
+    }
+  }
+}
+
+glm::dmat3 rotationZYX(double az, double ay, double ax)
+{
+  const double cz = std::cos(az), sz = std::sin(az);
+  const double cy = std::cos(ay), sy = std::sin(ay);
+  const double cx = std::cos(ax), sx = std::sin(ax);
+  const glm::dmat3 rz(cz, sz, 0, -sz, cz, 0, 0, 0, 1);
+  const glm::dmat3 ry(cy, 0, -sy, 0, 1, 0, sy, 0, cy);
+  const glm::dmat3 rx(1, 0, 0, 0, cx, sx, 0, -sx, cx);
+  return rz * ry * rx;
+}
+} // namespace
+
+std::vector<uint8_t> makeShapesScene(const Dims& dims)
+{
+  std::vector<uint8_t> labels(voxelCount(dims), 0);
+  const glm::dmat3 boxFrame = glm::transpose(rotationZYX(0.5, 0.3, 0.2));
+  const glm::dmat3 plateFrame = glm::transpose(rotationZYX(-0.4, 0.6, 0.0));
+  forEachVoxel(dims, [&](size_t i, const glm::dvec3& p) {
+    uint8_t label = 0;
+    if (glm::length(p - glm::dvec3(-0.45, -0.4, -0.35)) < 0.32)
+    {
+      label = 1;
+    }
+    const glm::dvec3 b = boxFrame * (p - glm::dvec3(0.45, -0.4, -0.3));
+    if (std::abs(b.x) < 0.25 && std::abs(b.y) < 0.18 && std::abs(b.z) < 0.22)
+    {
+      label = 2;
+    }
+    const glm::dvec3 c = p - glm::dvec3(-0.45, 0.45, 0.0);
+    if (std::hypot(c.x, c.z) < 0.18 && std::abs(c.y) < 0.4)
+    {
+      label = 3;
+    }
+    const glm::dvec3 t = p - glm::dvec3(0.4, 0.4, 0.35);
+    const double ring = std::hypot(t.x, t.y) - 0.3;
+    if (std::hypot(ring, t.z) < 0.1)
+    {
+      label = 4;
+    }
+    // A plate about 2.5 % of the volume thick: thin structures are the hard case.
+    const glm::dvec3 q = plateFrame * (p - glm::dvec3(0.0, 0.0, 0.45));
+    if (std::abs(q.z) < 0.025 && std::abs(q.x) < 0.35 && std::abs(q.y) < 0.3)
+    {
+      label = 5;
+    }
+    const glm::dvec3 k = p - glm::dvec3(0.0, -0.1, -0.75);
+    const double height = 0.5;
+    if (k.z > 0.0 && k.z < height && std::hypot(k.x, k.y) < 0.25 * (1.0 - k.z / height))
+    {
+      label = 6;
+    }
+    labels[i] = label;
+  });
+  return labels;
+}
+
+std::vector<uint8_t> makeSheppLogan(const Dims& dims, double noiseSigma)
+{
+  struct Ellipsoid
+  {
+    double density;
+    glm::dvec3 semiAxes;
+    glm::dvec3 centre;
+    double phi, theta, psi; // Euler angles in degrees
+  };
+  // The modified 3-D Shepp-Logan phantom (Toft's contrast, Kak and Slaney's 3-D layout).
+  const Ellipsoid ellipsoids[] = {
+    { 1.0, { 0.6900, 0.920, 0.810 }, { 0.0, 0.0, 0.0 }, 0, 0, 0 },
+    { -0.8, { 0.6624, 0.874, 0.780 }, { 0.0, -0.0184, 0.0 }, 0, 0, 0 },
+    { -0.2, { 0.1100, 0.310, 0.220 }, { 0.22, 0.0, 0.0 }, -18, 0, 10 },
+    { -0.2, { 0.1600, 0.410, 0.280 }, { -0.22, 0.0, 0.0 }, 18, 0, 10 },
+    { 0.1, { 0.2100, 0.250, 0.410 }, { 0.0, 0.35, -0.15 }, 0, 0, 0 },
+    { 0.1, { 0.0460, 0.046, 0.050 }, { 0.0, 0.1, 0.25 }, 0, 0, 0 },
+    { 0.1, { 0.0460, 0.046, 0.050 }, { 0.0, -0.1, 0.25 }, 0, 0, 0 },
+    { 0.1, { 0.0460, 0.023, 0.050 }, { -0.08, -0.605, 0.0 }, 0, 0, 0 },
+    { 0.1, { 0.0230, 0.023, 0.020 }, { 0.0, -0.606, 0.0 }, 0, 0, 0 },
+    { 0.1, { 0.0230, 0.046, 0.020 }, { 0.06, -0.605, 0.0 }, 0, 0, 0 },
+  };
+  struct Placed
+  {
+    double density;
+    glm::dvec3 inverseAxes;
+    glm::dvec3 centre;
+    glm::dmat3 rotation;
+  };
+  std::vector<Placed> placed;
+  for (const Ellipsoid& e : ellipsoids)
+  {
+    const double d2r = 3.14159265358979323846 / 180.0;
+    const double phi = e.phi * d2r, theta = e.theta * d2r, psi = e.psi * d2r;
+    const double cph = std::cos(phi), sph = std::sin(phi);
+    const double cth = std::cos(theta), sth = std::sin(theta);
+    const double cps = std::cos(psi), sps = std::sin(psi);
+    // z-x-z Euler rotation, rows written out (glm is column-major, hence the transpose).
+    const glm::dmat3 rows(cps * cph - cth * sph * sps, cps * sph + cth * cph * sps, sps * sth,
+      -sps * cph - cth * sph * cps, -sps * sph + cth * cph * cps, cps * sth, sth * sph, -sth * cph, cth);
+    placed.push_back({ e.density, 1.0 / e.semiAxes, e.centre, glm::transpose(rows) });
+  }
+  std::mt19937 random(20101103u);
+  std::normal_distribution<double> noise(0.0, noiseSigma > 0.0 ? noiseSigma : 1.0);
+  std::vector<uint8_t> values(voxelCount(dims), 0);
+  forEachVoxel(dims, [&](size_t i, const glm::dvec3& p) {
+    double density = 0.0;
+    for (const Placed& e : placed)
+    {
+      const glm::dvec3 q = e.rotation * (p - e.centre) * e.inverseAxes;
+      if (glm::dot(q, q) <= 1.0)
+      {
+        density += e.density;
+      }
+    }
+    double v = density * 255.0;
+    if (noiseSigma > 0.0)
+    {
+      v += noise(random);
+    }
+    values[i] = static_cast<uint8_t>(std::clamp(std::round(v), 0.0, 255.0));
+  });
+  return values;
+}
+
+} // namespace svx

@@ -1,0 +1,28 @@
+/**
+ * @file Resample.h
+ * @brief Sampling a level of split voxels back onto a regular grid of sharp value codes.
+ */
+#pragma once
+
+#include "Parallel.h"
+#include "SplitVoxelLevel.h"
+#include "Volume.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace svx
+{
+
+/// Output grid of resampling a volume of `volumeDims` voxels at `rate` samples per voxel edge.
+inline Dims resampledDims(const Dims& volumeDims, int rate)
+{
+  return volumeDims * rate;
+}
+
+/// Sample (i, j, k) of the output lies at ((i, j, k) + 0.5) / rate in input-voxel units, so
+/// rate 1 samples every input voxel centre. `out` holds resampledDims(volumeDims, rate) codes.
+void resampleLevel(const SplitVoxelLevel& level, const Dims& volumeDims, int rate, uint16_t* out,
+  const TaskOptions& options = {});
+
+} // namespace svx

@@ -1,0 +1,29 @@
+// The CUDA resampler gives exactly the CPU result; skipped where no CUDA device is usable.
+#include "svx/Conversion.h"
+#include "svx/Phantoms.h"
+#include "svx/Resample.h"
+#include "svx/cuda/CudaDevice.h"
+#include "svx/cuda/ResampleCuda.h"
+
+#include <gtest/gtest.h>
+
+TEST(ResampleCuda, MatchesTheCpuPath)
+{
+  std::string why;
+  if (!svx::cuda::deviceAvailable(&why))
+  {
+    GTEST_SKIP() << "no usable CUDA device: " << why;
+  }
+  std::cout << "[ device   ] " << svx::cuda::deviceName() << "\n";
+  const svx::Dims dims(70, 61, 53);
+  const std::vector<uint8_t> phantom = svx::makeSheppLogan(dims);
+  const svx::SplitVoxelVolume volume = svx::convertVolume(phantom.data(), dims, svx::VolumeKind::Intensity, {});
+  for (int rate : { 1, 2, 3 })
+  {
+    const size_t n = svx::voxelCount(svx::resampledDims(dims, rate));
+    std::vector<uint16_t> cpu(n), gpu(n, 0xFFFF);
+    svx::resampleLevel(volume.levels[0], dims, rate, cpu.data());
+    svx::cuda::resampleLevel(volume.levels[0], dims, rate, gpu.data());
+    EXPECT_EQ(cpu, gpu) << "rate " << rate;
+  }
+}

@@ -1,0 +1,21 @@
+# CUDA is optional: the CUDA sources build when nvcc is found, and everything else builds without it.
+set(SVX_HAVE_CUDA OFF)
+if (SVX_ENABLE_CUDA)
+  include(CheckLanguage)
+  check_language(CUDA)
+  if (CMAKE_CUDA_COMPILER)
+    if (NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
+      # Explicit list: Turing to Hopper; 90 is the H100/H200.
+      set(CMAKE_CUDA_ARCHITECTURES 75 80 86 89 90)
+    endif ()
+    enable_language(CUDA)
+    set(CMAKE_CUDA_STANDARD 17)
+    set(CMAKE_CUDA_STANDARD_REQUIRED ON)
+    # GLM marks defaulted members __host__ __device__, which nvcc warns about (20012); it is harmless.
+    string(APPEND CMAKE_CUDA_FLAGS " -diag-suppress 20012 --expt-relaxed-constexpr")
+    find_package(CUDAToolkit REQUIRED)
+    set(SVX_HAVE_CUDA ON)
+  else ()
+    message(STATUS "SplitVoxel: nvcc not found, building without CUDA")
+  endif ()
+endif ()

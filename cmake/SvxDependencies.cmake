@@ -1,0 +1,37 @@
+# Libraries of the VTK-free core.
+find_package(glm REQUIRED)
+find_package(TBB REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(zstd REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+if (SVX_ENABLE_TESTING)
+  find_package(GTest REQUIRED)
+endif ()
+
+# One VTK per build: ParaView's when ParaView is wanted and found, else a plain VTK >= 9.1.
+set(SVX_HAVE_VTK OFF)
+set(SVX_HAVE_PARAVIEW OFF)
+if (SVX_ENABLE_VTK)
+  if (SVX_ENABLE_PARAVIEW)
+    find_package(ParaView QUIET)
+    if (ParaView_FOUND)
+      set(SVX_HAVE_PARAVIEW ON)
+    else ()
+      message(STATUS "SplitVoxel: ParaView not found, building without the plugin")
+    endif ()
+  endif ()
+  if (NOT SVX_HAVE_PARAVIEW AND NOT VTK_DIR)
+    # Debian's ParaView ships its own VTK; prefer it so that one VTK serves every part.
+    file(GLOB _svx_pv_vtk "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-*/vtk")
+    if (_svx_pv_vtk)
+      list(GET _svx_pv_vtk 0 VTK_DIR)
+    endif ()
+  endif ()
+  find_package(VTK 9.1 REQUIRED COMPONENTS
+    CommonCore CommonDataModel CommonExecutionModel IOImage IOXML IOLegacy
+    RenderingCore RenderingVolume ImagingCore FiltersCore
+    OPTIONAL_COMPONENTS WrappingPythonCore Python)
+  set(SVX_HAVE_VTK ON)
+  find_package(Python3 COMPONENTS Interpreter)
+endif ()
