@@ -13,10 +13,12 @@ set(svx_sources
   svx/Sqlite.cpp
   svx/SplitVoxelLevel.cpp
   svx/Store.cpp
+  svx/TransferFunctionTable.cpp
   svx/ValueCodec.cpp
   svx/VolumeInfoJson.cpp)
 
-add_library(svxcore ${svx_sources})
+# Shared: the VTK modules, the tool and the tests all use one copy.
+add_library(svxcore SHARED ${svx_sources})
 add_library(SplitVoxel::core ALIAS svxcore)
 target_include_directories(svxcore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")

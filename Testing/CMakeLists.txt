@@ -1,5 +1,28 @@
+set(SVX_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "The shared real volumes (tests skip what is absent)")
+
 add_subdirectory(Core)
+
 if (SVX_HAVE_VTK)
+  # Debian's /usr/bin/python3 sees python3-paraview's VTK; the first python3 on PATH may not.
+  find_program(SVX_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if (NOT SVX_PYTHON)
+    set(SVX_PYTHON "${Python3_EXECUTABLE}")
+  endif ()
+
+  # svx_add_python_test(NAME FILE LABELS ... [SCRIPT]): a pytest file, or with SCRIPT a plain
+  # script that exits 125 to be reported as skipped.
+  function (svx_add_python_test name file)
+    cmake_parse_arguments(arg "SCRIPT" "" "LABELS" ${ARGN})
+    if (arg_SCRIPT)
+      add_test(NAME "${name}" COMMAND "${SVX_PYTHON}" "${file}")
+      set_tests_properties("${name}" PROPERTIES SKIP_RETURN_CODE 125)
+    else ()
+      add_test(NAME "${name}" COMMAND "${SVX_PYTHON}" -m pytest -q -p no:cacheprovider "${file}")
+    endif ()
+    set_tests_properties("${name}" PROPERTIES LABELS "${arg_LABELS}" TIMEOUT 900
+      ENVIRONMENT "PYTHONPATH=${SVX_PYTHON_BUILD_DIR};LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib;SVX_BIN=$<TARGET_FILE:svx>;SVX_DATA_DIR=${SVX_DATA_DIR}")
+  endfunction ()
+
   add_subdirectory(Filters)
   add_subdirectory(Python)
   add_subdirectory(Tools)

@@ -14,7 +14,10 @@ set(SVX_HAVE_VTK OFF)
 set(SVX_HAVE_PARAVIEW OFF)
 if (SVX_ENABLE_VTK)
   if (SVX_ENABLE_PARAVIEW)
-    find_package(ParaView QUIET)
+    # Only the components a plugin needs: asking for all of ParaView pulls in every optional
+    # dependency of its VTK (HDF5, NetCDF, GDAL, FFmpeg, ...).
+    find_package(ParaView QUIET COMPONENTS RemotingCore RemotingClientServerStream RemotingServerManager
+      RemotingViews)
     if (ParaView_FOUND)
       set(SVX_HAVE_PARAVIEW ON)
     else ()

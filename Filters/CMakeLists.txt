@@ -1,0 +1,8 @@
+vtk_module_add_module(SplitVoxel::Filters
+  CLASSES
+    vtkSplitVoxelConverter
+    vtkSplitVoxelImageData
+    vtkSplitVoxelResampler
+  HEADERS
+    vtkSplitVoxelScalarTypes.h)
+vtk_module_link(SplitVoxel::Filters PUBLIC svxcore)

@@ -1,0 +1,136 @@
+#include "vtkSplitVoxelResampler.h"
+
+#include "vtkSplitVoxelImageData.h"
+#include "vtkSplitVoxelScalarTypes.h"
+
+#include "svx/Resample.h"
+#include "svx/SplitVoxelVolume.h"
+#include "svx/VolumeEncoding.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <vector>
+
+vtkStandardNewMacro(vtkSplitVoxelResampler);
+
+int vtkSplitVoxelResampler::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkSplitVoxelImageData");
+  return 1;
+}
+
+int vtkSplitVoxelResampler::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  int extent[6];
+  double spacing[3] = { 1, 1, 1 };
+  double origin[3] = { 0, 0, 0 };
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  inInfo->Get(vtkDataObject::SPACING(), spacing);
+  inInfo->Get(vtkDataObject::ORIGIN(), origin);
+  const int rate = this->SamplingRate;
+  int outExtent[6];
+  double outSpacing[3];
+  double outOrigin[3];
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const int voxels = extent[2 * axis + 1] - extent[2 * axis] + 1;
+    outExtent[2 * axis] = 0;
+    outExtent[2 * axis + 1] = voxels * rate - 1;
+    outSpacing[axis] = spacing[axis] / rate;
+    // Sample j lies at (j + 0.5) / rate voxels from the first voxel's lower face.
+    const double firstVoxel = origin[axis] + extent[2 * axis] * spacing[axis];
+    outOrigin[axis] = firstVoxel + (0.5 / rate - 0.5) * spacing[axis];
+  }
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), outExtent, 6);
+  outInfo->Set(vtkDataObject::SPACING(), outSpacing, 3);
+  outInfo->Set(vtkDataObject::ORIGIN(), outOrigin, 3);
+  return 1;
+}
+
+int vtkSplitVoxelResampler::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  int extent[6];
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+  return 1;
+}
+
+int vtkSplitVoxelResampler::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkSplitVoxelImageData* input = vtkSplitVoxelImageData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  if (!input || !input->HasSplitVoxels())
+  {
+    vtkErrorMacro("the input holds no split voxels (connect a vtkSplitVoxelConverter or a split-voxel reader)");
+    return 0;
+  }
+  const svx::SplitVoxelVolume& volume = *input->GetSplitVoxelVolume();
+  if (this->Level >= static_cast<int>(volume.levels.size()))
+  {
+    vtkErrorMacro("level " << this->Level << " does not exist; the volume has " << volume.levels.size()
+                           << " level(s)");
+    return 0;
+  }
+  const int rate = this->SamplingRate;
+  const svx::Dims outDims = svx::resampledDims(volume.info.dims, rate);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  int extent[6];
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  output->SetExtent(extent);
+  output->SetSpacing(outInfo->Get(vtkDataObject::SPACING()));
+  output->SetOrigin(outInfo->Get(vtkDataObject::ORIGIN()));
+
+  std::vector<uint16_t> codes(svx::voxelCount(outDims));
+  svx::TaskOptions options;
+  options.threads = this->NumberOfThreads;
+  options.progress = [this](double fraction) {
+    this->UpdateProgress(0.9 * fraction);
+    return !this->GetAbortExecute();
+  };
+  try
+  {
+    svx::resampleLevel(volume.levels[this->Level], volume.info.dims, rate, codes.data(), options);
+  }
+  catch (const svx::Cancelled&)
+  {
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("resampling failed: " << e.what());
+    return 0;
+  }
+  vtkSmartPointer<vtkDataArray> scalars =
+    vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(vtkSplitVoxelScalarTypes::ToVTK(volume.info.scalarType)));
+  scalars->SetName(input->GetScalarsName());
+  scalars->SetNumberOfTuples(static_cast<vtkIdType>(codes.size()));
+  vtkSplitVoxelScalarTypes::Dispatch(scalars->GetDataType(), [&](auto zero) {
+    using T = decltype(zero);
+    svx::decodeCodes(codes.data(), codes.size(), volume.info.codec, static_cast<T*>(scalars->GetVoidPointer(0)));
+  });
+  output->GetPointData()->SetScalars(scalars);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkSplitVoxelResampler::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SamplingRate: " << this->SamplingRate << "\n";
+  os << indent << "Level: " << this->Level << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+}

@@ -1,0 +1,103 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="SplitVoxelConverter" class="vtkSplitVoxelConverter" label="Split Voxel Converter">
+      <Documentation
+        short_help="Convert an image into split voxels."
+        long_help="Replaces each block of N x N x N voxels by a split voxel: two values and a plane.">
+        Each block of the input image is fitted with one split voxel (Agus et al. 2010): the two
+        dominant labels, or the two 2-means clusters of intensities, and the plane between them.
+        The output keeps the image geometry; connect a Split Voxel Resampler to see the values.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" />
+      </InputProperty>
+      <StringVectorProperty name="SelectInputScalars" label="Scalars" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point array to convert (one component).</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Kind" command="SetKind" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Labels" />
+          <Entry value="1" text="Intensity" />
+        </EnumerationDomain>
+        <Documentation>Labels for a segmentation (values are ids), Intensity for a scan.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="BlockSize" command="SetBlockSize" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="1" max="64" />
+        <Documentation>N: input voxels per split-voxel edge.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Overlap" command="SetOverlap" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="0" max="8" />
+        <Documentation>M: layers of neighbouring voxels used around each block by the fit.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SeparationThreshold" command="SetSeparationThreshold" number_of_elements="1"
+        default_values="0.25">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Classes whose barycentres are closer than this (in voxels) give a uniform voxel.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="IntensityThreshold" command="SetIntensityThreshold" number_of_elements="1"
+        default_values="10">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Intensity: clusters whose means differ by less than this give a uniform voxel.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="16">
+        <IntRangeDomain name="range" min="1" max="1000" />
+        <Documentation>Intensity: the cap on 2-means iterations.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"
+        default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>Worker threads; 0 uses every core.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Split Voxel" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="SplitVoxelResampler" class="vtkSplitVoxelResampler" label="Split Voxel Resampler">
+      <Documentation
+        short_help="Sample split voxels back into an image."
+        long_help="Samples a level of a split-voxel volume onto a regular grid with the sharp values.">
+        Sampling rate 1 gives back the input grid, with each voxel taking the split voxel's sharp
+        value at its centre; higher rates show the planes inside each split voxel.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+      </InputProperty>
+      <IntVectorProperty name="SamplingRate" command="SetSamplingRate" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1" max="16" />
+        <Documentation>Samples per input voxel along each axis.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Level" command="SetLevel" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="64" />
+        <Documentation>The level to sample, 0 being the finest.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"
+        default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>Worker threads; 0 uses every core.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Split Voxel" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

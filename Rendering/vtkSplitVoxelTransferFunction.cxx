@@ -1,0 +1,99 @@
+#include "vtkSplitVoxelTransferFunction.h"
+
+#include "vtkSplitVoxelImageData.h"
+
+#include "svx/SplitVoxelVolume.h"
+#include "svx/TransferFunctionTable.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkVolumeProperty.h"
+
+#include <vector>
+
+vtkStandardNewMacro(vtkSplitVoxelTransferFunction);
+
+vtkSplitVoxelTransferFunction::vtkSplitVoxelTransferFunction()
+  : Table(new svx::TransferFunctionTable)
+{
+}
+
+vtkSplitVoxelTransferFunction::~vtkSplitVoxelTransferFunction() = default;
+
+bool vtkSplitVoxelTransferFunction::Sample(vtkVolumeProperty* property, vtkSplitVoxelImageData* volume)
+{
+  if (!property)
+  {
+    vtkErrorMacro("no volume property to sample");
+    return false;
+  }
+  if (!volume || !volume->HasSplitVoxels())
+  {
+    vtkErrorMacro("the volume holds no split voxels");
+    return false;
+  }
+  const svx::ValueCodec& codec = volume->GetSplitVoxelVolume()->info.codec;
+  const int count = codec.codeCount();
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
+  const bool colour = property->GetColorChannels(0) == 3;
+  vtkColorTransferFunction* rgb = colour ? property->GetRGBTransferFunction(0) : nullptr;
+  vtkPiecewiseFunction* grey = colour ? nullptr : property->GetGrayTransferFunction(0);
+  const float unitDistance = static_cast<float>(property->GetScalarOpacityUnitDistance(0));
+
+  this->Table->resize(count);
+  this->Values.resize(static_cast<size_t>(count));
+  for (int code = 0; code < count; ++code)
+  {
+    const double value = codec.decode(static_cast<uint16_t>(code));
+    this->Values[static_cast<size_t>(code)] = value;
+    double c[3] = { 1, 1, 1 };
+    if (rgb)
+    {
+      rgb->GetColor(value, c);
+    }
+    else if (grey)
+    {
+      c[0] = c[1] = c[2] = grey->GetValue(value);
+    }
+    const float alpha = opacity ? static_cast<float>(opacity->GetValue(value)) : 1.0f;
+    this->Table->set(static_cast<uint16_t>(code), glm::vec3(c[0], c[1], c[2]),
+      svx::TransferFunctionTable::extinctionFromOpacity(alpha, unitDistance));
+  }
+  this->Modified();
+  return true;
+}
+
+int vtkSplitVoxelTransferFunction::GetNumberOfCodes() const
+{
+  return this->Table->size();
+}
+
+bool vtkSplitVoxelTransferFunction::IsCode(int code) const
+{
+  return code >= 0 && code < this->Table->size();
+}
+
+double vtkSplitVoxelTransferFunction::GetValue(int code) const
+{
+  return this->IsCode(code) ? this->Values[static_cast<size_t>(code)] : 0.0;
+}
+
+void vtkSplitVoxelTransferFunction::GetColor(int code, double rgb[3]) const
+{
+  const glm::vec4 entry = this->IsCode(code) ? (*this->Table)[static_cast<uint16_t>(code)] : glm::vec4(0.0f);
+  rgb[0] = entry.r;
+  rgb[1] = entry.g;
+  rgb[2] = entry.b;
+}
+
+double vtkSplitVoxelTransferFunction::GetExtinction(int code) const
+{
+  return this->IsCode(code) ? (*this->Table)[static_cast<uint16_t>(code)].a : 0.0;
+}
+
+void vtkSplitVoxelTransferFunction::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfCodes: " << this->GetNumberOfCodes() << "\n";
+}

@@ -1,0 +1,54 @@
+"""pvbatch: load the SplitVoxel plugin, convert a labelled volume, resample it, render it.
+
+Arguments: the plugin library, then the svx tool (used to generate the input volume).
+"""
+
+import os
+import subprocess
+import sys
+import tempfile
+
+from paraview import servermanager
+from paraview.simple import GetActiveViewOrCreate, LoadPlugin, Render, SaveScreenshot, Show, XMLImageDataReader
+from vtkmodules.util import numpy_support
+
+plugin, svx = sys.argv[1], sys.argv[2]
+# LoadPlugin adds the plugin's filters (SplitVoxelConverter, SplitVoxelResampler) to globals().
+LoadPlugin(plugin, remote=False, ns=globals())
+
+with tempfile.TemporaryDirectory() as tmp:
+    volume = os.path.join(tmp, "shapes.vti")
+    subprocess.run([svx, "generate", "shapes", volume, "--size", "48"], check=True)
+    reader = XMLImageDataReader(FileName=[volume])
+    reader.UpdatePipeline()
+
+    converter = SplitVoxelConverter(Input=reader)
+    converter.Kind = "Labels"
+    converter.UpdatePipeline()
+    info = converter.GetDataInformation()
+    # The split-voxel data travels as a vtkImageData with the input's geometry.
+    assert info.GetDataSetTypeAsString() == "vtkImageData", info.GetDataSetTypeAsString()
+    assert tuple(info.GetBounds()) == tuple(reader.GetDataInformation().GetBounds()), info.GetBounds()
+
+    resampler = SplitVoxelResampler(Input=converter)
+    resampler.UpdatePipeline()
+    original = servermanager.Fetch(reader)
+    resampled = servermanager.Fetch(resampler)
+    a = numpy_support.vtk_to_numpy(original.GetPointData().GetArray("labels"))
+    b = numpy_support.vtk_to_numpy(resampled.GetPointData().GetArray("labels"))
+    agreement = float((a == b).mean())
+    print("resampled labels equal to the input: %.4f" % agreement)
+    assert agreement > 0.97, agreement
+
+    resampler.SamplingRate = 2
+    resampler.UpdatePipeline()
+    assert resampler.GetDataInformation().GetNumberOfPoints() == 8 * a.size
+
+    view = GetActiveViewOrCreate("RenderView")
+    view.ViewSize = [301, 300]
+    Show(resampler, view)
+    Render(view)
+    screenshot = os.path.join(tmp, "plugin.png")
+    SaveScreenshot(screenshot, view)
+    assert os.path.getsize(screenshot) > 0
+print("plugin test passed")

@@ -1,0 +1,2 @@
+# Python tests of the splitvoxel package, with Debian's /usr/bin/python3 (it sees python3-paraview).
+svx_add_python_test(python.splitvoxel "${CMAKE_CURRENT_SOURCE_DIR}/test_splitvoxel_python.py" LABELS python)

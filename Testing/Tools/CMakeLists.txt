@@ -1,0 +1,1 @@
+svx_add_python_test(tools.svx_cli "${CMAKE_CURRENT_SOURCE_DIR}/test_svx_cli.py" LABELS tools)

@@ -1,0 +1,128 @@
+"""The svx command line: help, convert, info --json keys, resample, and clear errors."""
+
+import json
+import os
+import sqlite3
+import subprocess
+
+import pytest
+
+SVX = os.environ.get("SVX_BIN", "svx")
+
+
+def svx(*args, check=True):
+    result = subprocess.run([SVX, *map(str, args)], capture_output=True, text=True)
+    if check and result.returncode != 0:
+        raise AssertionError("svx %s failed (%d):\n%s%s" % (args, result.returncode, result.stdout, result.stderr))
+    return result
+
+
+@pytest.fixture(scope="module")
+def shapes(tmp_path_factory):
+    path = tmp_path_factory.mktemp("cli") / "shapes.vti"
+    svx("generate", "shapes", path, "--size", "40")
+    return path
+
+
+def test_help_documents_every_command_and_option():
+    top = svx("--help").stdout
+    for command in ("convert", "info", "resample", "generate", "demo"):
+        assert command in top
+    convert = svx("convert", "--help").stdout
+    for option in ("--kind", "--block", "--overlap", "--threads", "--separation", "--intensity-threshold",
+                   "--max-iterations", "--brick", "--array", "--verify", "--force", "--json"):
+        assert option in convert, option
+    assert "--json" in svx("info", "--help").stdout
+
+
+def test_convert_then_info_json(shapes, tmp_path):
+    store = tmp_path / "shapes.svx"
+    converted = json.loads(svx("convert", shapes, store, "--kind", "labels", "--threads", "2", "--verify",
+                               "--json").stdout)
+    info = json.loads(svx("info", store, "--json").stdout)
+    assert info["dims"] == [40, 40, 40]
+    assert info["kind"] == "labels"
+    assert info["complete"] is True
+    assert info["file_bytes"] == os.path.getsize(store)
+    assert len(info["levels"]) == 1
+    level = info["levels"][0]
+    assert level["dims"] == [20, 20, 20]
+    assert 0.0 < level["split_fraction"] < 1.0
+    assert level["bytes"] == 20 ** 3 * 6
+    assert level["bricks"] == 1 and level["uniform_bricks"] == 0
+    assert converted["levels"] == info["levels"]
+    assert converted["conversion"]["threads"] == 2
+    assert converted["conversion"]["agreement"] > 0.97
+    # The store is plain SQLite: its level table agrees with info.
+    with sqlite3.connect(store) as db:
+        split, voxels = db.execute("SELECT split_voxels, voxels FROM levels").fetchone()
+    assert split / voxels == pytest.approx(level["split_fraction"])
+
+
+def test_block_size_and_resample(shapes, tmp_path):
+    store = tmp_path / "coarse.svx"
+    svx("convert", shapes, store, "--kind", "labels", "--block", "4", "--overlap", "1", "--brick", "4")
+    info = json.loads(svx("info", store, "--json").stdout)
+    assert info["levels"][0]["dims"] == [10, 10, 10]
+    assert info["levels"][0]["level"] == 2
+    assert info["levels"][0]["bricks"] == 27
+    out = tmp_path / "back.mha"
+    svx("resample", store, out, "--rate", "2")
+    image = json.loads(svx("info", out, "--json").stdout)
+    assert image["format"] == "image" and image["dims"] == [80, 80, 80]
+
+
+def test_info_of_a_plain_volume(shapes):
+    info = json.loads(svx("info", shapes, "--json").stdout)
+    assert info["dims"] == [40, 40, 40] and info["kind"] is None and info["levels"] == []
+
+
+def test_missing_input_is_a_clear_error(tmp_path):
+    result = svx("convert", tmp_path / "nope.mha", tmp_path / "x.svx", "--kind", "labels", check=False)
+    assert result.returncode == 1
+    assert "no such file" in result.stderr
+    assert not (tmp_path / "x.svx").exists()
+
+
+def test_garbage_input_is_a_clear_error(tmp_path):
+    bad = tmp_path / "bad.mha"
+    bad.write_text("this is not a MetaImage header\n")
+    result = svx("convert", bad, tmp_path / "x.svx", "--kind", "intensity", check=False)
+    assert result.returncode == 1
+    assert "cannot read" in result.stderr and "Traceback" not in result.stderr
+
+
+def test_bad_option_values_are_usage_errors(shapes, tmp_path):
+    assert svx("convert", shapes, tmp_path / "x.svx", "--kind", "colour", check=False).returncode == 2
+    assert svx("convert", shapes, tmp_path / "x.svx", "--kind", "labels", "--block", "0",
+               check=False).returncode == 2
+    assert svx("convert", shapes, tmp_path / "x.svx", check=False).returncode == 2
+
+
+def test_never_overwrites_a_file_that_is_not_a_store(shapes, tmp_path):
+    precious = tmp_path / "notes.txt"
+    precious.write_text("keep me")
+    result = svx("convert", shapes, precious, "--kind", "labels", check=False)
+    assert result.returncode == 1 and "not overwriting" in result.stderr
+    assert precious.read_text() == "keep me"
+
+
+def test_corrupted_store_is_reported(shapes, tmp_path):
+    store = tmp_path / "s.svx"
+    svx("convert", shapes, store, "--kind", "labels")
+    with sqlite3.connect(store) as db:
+        db.execute("UPDATE meta SET value = '7' WHERE key = 'schema_version'")
+    result = svx("info", store, check=False)
+    assert result.returncode == 1 and "schema version 7" in result.stderr
+    data = store.read_bytes()
+    store.write_bytes(data[: len(data) // 3])
+    result = svx("resample", store, tmp_path / "out.vti", check=False)
+    assert result.returncode == 1 and str(store) in result.stderr
+
+
+def test_demo_reports_what_was_kept(tmp_path):
+    reports = json.loads(svx("demo", "--size", "32", "--output-dir", tmp_path, "--json").stdout)
+    assert [r["name"] for r in reports] == ["shapes", "phantom"]
+    assert [r["kind"] for r in reports] == ["labels", "intensity"]
+    assert reports[0]["conversion"]["agreement"] > 0.95
+    assert (tmp_path / "shapes.svx").exists() and (tmp_path / "phantom.svx").exists()

@@ -1,0 +1,24 @@
+# svx: the command-line tool (convert, info, resample, generate, demo).
+
+# First in svx's link order so that it interposes XML_ParserCreate (see the file).
+add_library(svxexpatfix SHARED ExpatReparseFix.cpp)
+target_link_libraries(svxexpatfix PRIVATE ${CMAKE_DL_LIBS})
+
+add_executable(svx
+  main.cpp
+  ConvertVolume.cpp
+  GeneratedVolumes.cpp
+  ConvertCommand.cpp
+  DemoCommand.cpp
+  GenerateCommand.cpp
+  InfoCommand.cpp
+  ResampleCommand.cpp
+  Progress.cpp
+  StoreReport.cpp
+  VolumeFiles.cpp)
+target_link_libraries(svx PRIVATE
+  -Wl,--no-as-needed svxexpatfix -Wl,--as-needed
+  SplitVoxel::Filters svxcore CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb
+  VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML VTK::IOLegacy)
+vtk_module_autoinit(TARGETS svx MODULES VTK::IOImage VTK::IOXML)
+target_compile_options(svx PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

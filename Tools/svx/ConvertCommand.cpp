@@ -1,0 +1,93 @@
+// svx convert INPUT OUTPUT --kind labels|intensity [...]
+#include "Commands.h"
+#include "ConvertVolume.h"
+#include "StoreReport.h"
+#include "VolumeFiles.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <memory>
+
+namespace svxtool
+{
+
+namespace
+{
+struct ConvertArguments
+{
+  std::string input;
+  std::string output;
+  ConversionSettings settings;
+  bool json = false;
+};
+
+void runConvert(ConvertArguments& args)
+{
+  const vtkSmartPointer<vtkImageData> image = readVolume(args.input);
+  args.settings.progress = !args.json;
+  const nlohmann::json report = convertToStore(image, args.output, args.settings);
+  if (args.json)
+  {
+    std::cout << report.dump(2) << "\n";
+    return;
+  }
+  printReport(std::cout, report);
+  const nlohmann::json& c = report["conversion"];
+  std::cout << "  converted in " << c["seconds"].get<double>() << " s on " << c["threads"].get<int>()
+            << " thread(s), " << c["input_mb_per_s"].get<double>() << " MB/s of input\n";
+  if (c.contains("agreement"))
+  {
+    std::cout << "  resampled at the input voxels: " << 100.0 * c["agreement"].get<double>() << " % equal";
+    if (report["kind"] == "intensity")
+    {
+      std::cout << ", mean absolute error " << c["mean_abs_error"].get<double>() << ", RMS error "
+                << c["rms_error"].get<double>();
+    }
+    std::cout << "\n";
+  }
+}
+} // namespace
+
+void addConvertCommand(CLI::App& app)
+{
+  auto args = std::make_shared<ConvertArguments>();
+  ConversionSettings& s = args->settings;
+  CLI::App* cmd = app.add_subcommand("convert", "Convert a volume into a split-voxel store (one level for now)");
+  cmd->add_option("INPUT", args->input, std::string("Volume to convert: ") + volumeExtensions())->required();
+  cmd->add_option("OUTPUT", args->output, "Split-voxel store to write (an SQLite file, by convention .svx)")
+    ->required();
+  cmd->add_option("--kind", s.kind, "What the values are: labels (a segmentation) or intensity (a scan)")
+    ->required()
+    ->check(CLI::IsMember({ "labels", "intensity" }));
+  cmd->add_option("--block", s.fit.blockSize, "N: input voxels per split-voxel edge")
+    ->capture_default_str()
+    ->check(CLI::Range(1, 64));
+  cmd->add_option("--overlap", s.fit.overlap, "M: neighbour layers around each block used by the fit")
+    ->capture_default_str()
+    ->check(CLI::Range(0, 8));
+  cmd->add_option("--separation", s.fit.separationThreshold,
+       "Classes whose barycentres are closer than this (input voxels) make a uniform voxel")
+    ->capture_default_str()
+    ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--intensity-threshold", s.fit.intensityThreshold,
+       "Intensity: 2-means clusters whose means differ by less than this (data units) make a uniform voxel")
+    ->capture_default_str()
+    ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-iterations", s.fit.maxIterations, "Intensity: cap on 2-means iterations")
+    ->capture_default_str()
+    ->check(CLI::Range(1, 1000));
+  cmd->add_option("--brick", s.brickSize, "Split voxels per brick edge in the store")
+    ->capture_default_str()
+    ->check(CLI::Range(1, 1024));
+  cmd->add_option("--threads", s.threads, "Worker threads (0: every core)")
+    ->capture_default_str()
+    ->check(CLI::Range(0, 4096));
+  cmd->add_option("--array", s.arrayName, "Point array to convert (default: the active scalars)");
+  cmd->add_flag("--verify", s.verify, "Resample at every input voxel and report how many values came back equal");
+  cmd->add_flag("--force", s.force, "Overwrite OUTPUT even if it is not a split-voxel store");
+  cmd->add_flag("--json", args->json, "Print the result as JSON (the keys of 'svx info --json' plus 'conversion')");
+  cmd->callback([args] { runConvert(*args); });
+}
+
+} // namespace svxtool

@@ -1,0 +1,87 @@
+// svx demo: the main job on the embedded default volumes.
+#include "Commands.h"
+#include "ConvertVolume.h"
+#include "GeneratedVolumes.h"
+#include "StoreReport.h"
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+namespace svxtool
+{
+
+namespace
+{
+struct DemoArguments
+{
+  int size = 128;
+  std::string outputDir = "svx-demo";
+  int threads = 0;
+  bool json = false;
+};
+
+void runDemo(const DemoArguments& args)
+{
+  std::filesystem::create_directories(args.outputDir);
+  nlohmann::json results = nlohmann::json::array();
+  for (const std::string name : { "shapes", "phantom" })
+  {
+    ConversionSettings settings;
+    settings.kind = generatedKind(name);
+    settings.threads = args.threads;
+    settings.verify = true;
+    settings.progress = false;
+    const std::string store = (std::filesystem::path(args.outputDir) / (name + ".svx")).string();
+    nlohmann::json report = convertToStore(generateVolume(name, svx::Dims(args.size)), store, settings);
+    report["name"] = name;
+    results.push_back(report);
+  }
+  if (args.json)
+  {
+    std::cout << results.dump(2) << "\n";
+    return;
+  }
+  std::cout << "Split-voxel demo: the embedded default volumes, " << args.size << "^3 voxels each.\n\n";
+  for (const nlohmann::json& r : results)
+  {
+    printReport(std::cout, r);
+    const nlohmann::json& c = r["conversion"];
+    const nlohmann::json& level = r["levels"][0];
+    std::cout << std::fixed << std::setprecision(2) << "  kept: " << 100.0 * c["agreement"].get<double>()
+              << " % of the voxels exactly";
+    if (r["kind"] == "intensity")
+    {
+      std::cout << " (mean absolute error " << c["mean_abs_error"].get<double>() << " of 255)";
+    }
+    std::cout << ", in " << 100.0 * level["bytes"].get<double>() / r["raw_bytes"].get<double>()
+              << " % of the raw bytes (" << 100.0 * level["stored_bytes"].get<double>() / r["raw_bytes"].get<double>()
+              << " % compressed)\n\n";
+    std::cout.unsetf(std::ios::fixed);
+  }
+  std::cout << "Stores written to " << args.outputDir << "/ (inspect them with 'svx info', "
+            << "'svx resample' or the sqlite3 shell).\n";
+}
+} // namespace
+
+void addDemoCommand(CLI::App& app)
+{
+  auto args = std::make_shared<DemoArguments>();
+  CLI::App* cmd = app.add_subcommand("demo",
+    "Convert the embedded default volumes (a labelled shapes scene and the Shepp-Logan phantom) and report "
+    "what the split voxels kept");
+  cmd->add_option("--size", args->size, "Voxels per axis of the generated volumes")
+    ->capture_default_str()
+    ->check(CLI::Range(8, 1024));
+  cmd->add_option("--output-dir", args->outputDir, "Where to write the stores")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Worker threads (0: every core)")
+    ->capture_default_str()
+    ->check(CLI::Range(0, 4096));
+  cmd->add_flag("--json", args->json, "Print the results as a JSON list of reports");
+  cmd->callback([args] { runDemo(*args); });
+}
+
+} // namespace svxtool

@@ -1,0 +1,147 @@
+#include "StoreReport.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
+
+#include <iomanip>
+
+namespace svxtool
+{
+
+using nlohmann::json;
+
+namespace
+{
+json triple(const glm::dvec3& v)
+{
+  return json::array({ v.x, v.y, v.z });
+}
+
+json triple(const svx::Dims& v)
+{
+  return json::array({ v.x, v.y, v.z });
+}
+
+std::string megabytes(double bytes)
+{
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(bytes < 1e5 ? 3 : 1) << bytes / 1e6 << " MB";
+  return s.str();
+}
+} // namespace
+
+json storeReport(const std::string& path, const svx::StoreInfo& info)
+{
+  const svx::VolumeInfo& v = info.volume;
+  json report = {
+    { "format", "splitvoxel-store" },
+    { "file", path },
+    { "file_bytes", info.fileBytes },
+    { "schema_version", info.schemaVersion },
+    { "complete", info.complete },
+    { "dims", triple(v.dims) },
+    { "spacing", triple(v.spacing) },
+    { "origin", triple(v.origin) },
+    { "scalar_type", svx::scalarTypeName(v.scalarType) },
+    { "kind", svx::volumeKindName(v.kind()) },
+    { "value_bytes", v.codec.valueBytes() },
+    { "fit",
+      { { "block", v.fit.blockSize }, { "overlap", v.fit.overlap },
+        { "separation_threshold", v.fit.separationThreshold },
+        { "intensity_threshold", v.fit.intensityThreshold }, { "max_iterations", v.fit.maxIterations } } },
+    { "brick_size", info.brickSize },
+    { "raw_bytes", svx::voxelCount(v.dims) * static_cast<size_t>(svx::scalarTypeBytes(v.scalarType)) },
+  };
+  if (v.kind() == svx::VolumeKind::Labels)
+  {
+    report["label_count"] = v.codec.codeCount();
+  }
+  else
+  {
+    report["codec"] = { { "offset", v.codec.offset() }, { "scale", v.codec.scale() }, { "exact", v.codec.isExact() } };
+  }
+  json levels = json::array();
+  for (const svx::StoreLevelInfo& level : info.levels)
+  {
+    svx::SplitVoxelLevel shape;
+    shape.blockSize = level.blockSize;
+    levels.push_back({
+      { "level", shape.levelNumber() },
+      { "block", level.blockSize },
+      { "dims", triple(level.dims) },
+      { "voxels", level.voxels },
+      { "split_voxels", level.splitVoxels },
+      { "split_fraction", level.splitFraction() },
+      { "uniform_fraction", 1.0 - level.splitFraction() },
+      { "bytes", level.voxels * static_cast<size_t>(4 + 2 * v.codec.valueBytes()) },
+      { "stored_bytes", level.storedBytes },
+      { "bricks", level.bricks },
+      { "uniform_bricks", level.uniformBricks },
+    });
+  }
+  report["levels"] = levels;
+  return report;
+}
+
+json imageReport(const std::string& path, vtkImageData* image)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  double spacing[3];
+  double origin[3];
+  image->GetSpacing(spacing);
+  image->GetOrigin(origin);
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  double range[2] = { 0, 0 };
+  scalars->GetRange(range, 0);
+  return {
+    { "format", "image" },
+    { "file", path },
+    { "dims", { dims[0], dims[1], dims[2] } },
+    { "spacing", { spacing[0], spacing[1], spacing[2] } },
+    { "origin", { origin[0], origin[1], origin[2] } },
+    { "scalar_type", scalars->GetDataTypeAsString() },
+    { "components", scalars->GetNumberOfComponents() },
+    { "range", { range[0], range[1] } },
+    { "kind", nullptr },
+    { "levels", json::array() },
+  };
+}
+
+void printReport(std::ostream& out, const json& r)
+{
+  const auto dims = [](const json& d) {
+    return std::to_string(d[0].get<long>()) + " x " + std::to_string(d[1].get<long>()) + " x " +
+      std::to_string(d[2].get<long>());
+  };
+  out << r["file"].get<std::string>() << "\n";
+  if (r["format"] == "image")
+  {
+    out << "  volume " << dims(r["dims"]) << " " << r["scalar_type"].get<std::string>() << ", range "
+        << r["range"][0].get<double>() << " to " << r["range"][1].get<double>() << "\n";
+    return;
+  }
+  out << "  " << r["kind"].get<std::string>() << " volume " << dims(r["dims"]) << " "
+      << r["scalar_type"].get<std::string>() << " (" << megabytes(r["raw_bytes"].get<double>()) << " raw)";
+  if (r.contains("label_count"))
+  {
+    out << ", " << r["label_count"].get<int>() << " labels";
+  }
+  out << "\n  fit: block " << r["fit"]["block"].get<int>() << ", overlap " << r["fit"]["overlap"].get<int>()
+      << "; split voxels of " << 4 + 2 * r["value_bytes"].get<int>() << " bytes\n";
+  out << "  store: " << megabytes(r["file_bytes"].get<double>()) << (r["complete"].get<bool>() ? "" : " (INCOMPLETE)")
+      << ", bricks of " << r["brick_size"].get<int>() << "^3\n";
+  for (const json& level : r["levels"])
+  {
+    out << "  level " << level["level"].get<int>() << ": " << dims(level["dims"]) << " split voxels, " << std::fixed
+        << std::setprecision(2) << 100.0 * level["split_fraction"].get<double>() << " % split, "
+        << 100.0 * level["uniform_fraction"].get<double>() << " % uniform, "
+        << megabytes(level["bytes"].get<double>()) << " encoded, " << megabytes(level["stored_bytes"].get<double>())
+        << " compressed, " << level["bricks"].get<size_t>() << " bricks (" << level["uniform_bricks"].get<size_t>()
+        << " uniform)\n";
+    out.unsetf(std::ios::fixed);
+  }
+}
+
+} // namespace svxtool

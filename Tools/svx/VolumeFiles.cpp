@@ -1,0 +1,222 @@
+#include "VolumeFiles.h"
+
+#include "Commands.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkDataArray.h"
+#include "vtkImageReader2.h"
+#include "vtkLogger.h"
+#include "vtkMetaImageReader.h"
+#include "vtkMetaImageWriter.h"
+#include "vtkNIFTIImageReader.h"
+#include "vtkNIFTIImageWriter.h"
+#include "vtkNew.h"
+#include "vtkNrrdReader.h"
+#include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
+#include "vtkPointData.h"
+#include "vtkStructuredPointsReader.h"
+#include "vtkXMLImageDataReader.h"
+#include "vtkXMLImageDataWriter.h"
+
+#include <filesystem>
+#include <iostream>
+
+namespace svxtool
+{
+
+namespace
+{
+/// Keeps the first line of VTK's error reports for throwIfVtkFailed; warnings go to stderr.
+class CollectingOutputWindow : public vtkOutputWindow
+{
+public:
+  static CollectingOutputWindow* New();
+  vtkTypeMacro(CollectingOutputWindow, vtkOutputWindow);
+
+  void DisplayErrorText(const char* text) override
+  {
+    if (this->Errors.empty())
+    {
+      this->Errors = messageOf(text);
+    }
+  }
+  void DisplayWarningText(const char* text) override { std::cerr << "svx: warning: " << messageOf(text) << "\n"; }
+  void DisplayGenericWarningText(const char* text) override { this->DisplayWarningText(text); }
+  void DisplayText(const char* text) override { std::cerr << text; }
+
+  std::string Errors;
+
+private:
+  /// VTK's report is "ERROR: In file, line N\nclass (address): message": keep the message.
+  static std::string messageOf(const char* text)
+  {
+    std::string s = text ? text : "";
+    const size_t header = s.find("): ");
+    if (header != std::string::npos)
+    {
+      s = s.substr(header + 3);
+    }
+    while (!s.empty() && (s.back() == '\n' || s.back() == ' '))
+    {
+      s.pop_back();
+    }
+    return s;
+  }
+};
+vtkStandardNewMacro(CollectingOutputWindow);
+
+CollectingOutputWindow* window = nullptr;
+
+std::string lowerExtension(const std::string& path)
+{
+  std::string name = std::filesystem::path(path).filename().string();
+  for (char& c : name)
+  {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  const auto endsWith = [&](const std::string& suffix) {
+    return name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  for (const char* e : { ".nii.gz", ".vti", ".mha", ".mhd", ".nii", ".nrrd", ".nhdr", ".vtk" })
+  {
+    if (endsWith(e))
+    {
+      return e;
+    }
+  }
+  return std::filesystem::path(name).extension().string();
+}
+
+vtkSmartPointer<vtkImageData> runReader(vtkAlgorithm* reader, const std::string& path)
+{
+  reader->Update();
+  throwIfVtkFailed("cannot read " + path);
+  vtkImageData* image = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!image || image->GetNumberOfPoints() == 0)
+  {
+    throw CommandError{ "cannot read " + path + ": no image data in the file" };
+  }
+  if (!image->GetPointData()->GetScalars())
+  {
+    throw CommandError{ "cannot read " + path + ": the image has no point scalars" };
+  }
+  vtkNew<vtkImageData> copy;
+  copy->ShallowCopy(image);
+  return vtkSmartPointer<vtkImageData>(copy.GetPointer());
+}
+} // namespace
+
+void captureVtkMessages()
+{
+  if (!window)
+  {
+    window = CollectingOutputWindow::New();
+    vtkOutputWindow::SetInstance(window);
+    // VTK also logs each error to stderr through loguru; the window above reports them instead.
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  }
+}
+
+void throwIfVtkFailed(const std::string& what)
+{
+  if (window && !window->Errors.empty())
+  {
+    const std::string message = window->Errors;
+    window->Errors.clear();
+    throw CommandError{ what + ": " + message };
+  }
+}
+
+const char* volumeExtensions()
+{
+  return ".vti, .mha, .mhd, .nii, .nii.gz, .nrrd, .nhdr, .vtk";
+}
+
+vtkSmartPointer<vtkImageData> readVolume(const std::string& path)
+{
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+  {
+    throw CommandError{ "cannot read " + path + ": no such file" };
+  }
+  const std::string ext = lowerExtension(path);
+  if (ext == ".vti")
+  {
+    vtkNew<vtkXMLImageDataReader> reader;
+    if (!reader->CanReadFile(path.c_str()))
+    {
+      throw CommandError{ "cannot read " + path + ": not a VTK XML image file" };
+    }
+    reader->SetFileName(path.c_str());
+    return runReader(reader, path);
+  }
+  if (ext == ".vtk")
+  {
+    vtkNew<vtkStructuredPointsReader> reader;
+    reader->SetFileName(path.c_str());
+    return runReader(reader, path);
+  }
+  vtkSmartPointer<vtkImageReader2> reader;
+  if (ext == ".mha" || ext == ".mhd")
+  {
+    reader = vtkSmartPointer<vtkMetaImageReader>::New();
+  }
+  else if (ext == ".nii" || ext == ".nii.gz")
+  {
+    reader = vtkSmartPointer<vtkNIFTIImageReader>::New();
+  }
+  else if (ext == ".nrrd" || ext == ".nhdr")
+  {
+    reader = vtkSmartPointer<vtkNrrdReader>::New();
+  }
+  else
+  {
+    throw CommandError{ "cannot read " + path + ": unknown volume extension (expected " +
+      std::string(volumeExtensions()) + ")" };
+  }
+  if (!reader->CanReadFile(path.c_str()))
+  {
+    throw CommandError{ "cannot read " + path + ": not a valid " + ext + " file" };
+  }
+  reader->SetFileName(path.c_str());
+  return runReader(reader, path);
+}
+
+void writeVolume(const std::string& path, vtkImageData* image)
+{
+  const std::string ext = lowerExtension(path);
+  if (ext == ".vti")
+  {
+    vtkNew<vtkXMLImageDataWriter> writer;
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(image);
+    // Inline binary rather than appended: this platform's VTK cannot read appended data back
+    // (see ExpatReparseFix.cpp), and other programs on it may not have the fix.
+    writer->SetDataModeToBinary();
+    writer->SetCompressorTypeToZLib();
+    writer->Write();
+  }
+  else if (ext == ".mha" || ext == ".mhd")
+  {
+    vtkNew<vtkMetaImageWriter> writer;
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(image);
+    writer->SetCompression(true);
+    writer->Write();
+  }
+  else if (ext == ".nii" || ext == ".nii.gz")
+  {
+    vtkNew<vtkNIFTIImageWriter> writer;
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(image);
+    writer->Write();
+  }
+  else
+  {
+    throw CommandError{ "cannot write " + path + ": unknown extension (expected .vti, .mha, .mhd, .nii or .nii.gz)" };
+  }
+  throwIfVtkFailed("cannot write " + path);
+}
+
+} // namespace svxtool

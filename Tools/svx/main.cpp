@@ -1,0 +1,50 @@
+// svx: split-voxel volumes from the command line.
+#include "Commands.h"
+#include "VolumeFiles.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+int main(int argc, char** argv)
+{
+  CLI::App app("svx: split-voxel volumes (Agus et al. 2010) from the command line.\n"
+               "Run 'svx COMMAND --help' for the options of each command.",
+    "svx");
+  app.require_subcommand(1);
+  app.set_help_all_flag("--help-all", "Print the help of every command");
+  svxtool::addConvertCommand(app);
+  svxtool::addInfoCommand(app);
+  svxtool::addResampleCommand(app);
+  svxtool::addGenerateCommand(app);
+  svxtool::addDemoCommand(app);
+  svxtool::captureVtkMessages();
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch (const CLI::CallForHelp& e)
+  {
+    return app.exit(e);
+  }
+  catch (const CLI::CallForAllHelp& e)
+  {
+    return app.exit(e);
+  }
+  catch (const CLI::ParseError& e)
+  {
+    app.exit(e);
+    return 2;
+  }
+  catch (const svxtool::CommandError& e)
+  {
+    std::cerr << "svx: " << e.message << "\n";
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "svx: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
