@@ -85,43 +85,59 @@ int vtkSplitVoxelResampler::RequestData(
                            << " level(s)");
     return 0;
   }
-  const int rate = this->SamplingRate;
-  const svx::Dims outDims = svx::resampledDims(volume.info.dims, rate);
+  // Only the requested extent is sampled, so that a view of a region at a high rate is cheap.
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   int extent[6];
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
   output->SetExtent(extent);
   output->SetSpacing(outInfo->Get(vtkDataObject::SPACING()));
   output->SetOrigin(outInfo->Get(vtkDataObject::ORIGIN()));
+  const svx::Dims first(extent[0], extent[2], extent[4]);
+  const svx::Dims count(extent[1] - extent[0] + 1, extent[3] - extent[2] + 1, extent[5] - extent[4] + 1);
+  if (glm::any(glm::lessThan(count, svx::Dims(1))))
+  {
+    return 1;
+  }
 
-  std::vector<uint16_t> codes(svx::voxelCount(outDims));
   svx::TaskOptions options;
   options.threads = this->NumberOfThreads;
   options.progress = [this](double fraction) {
     this->UpdateProgress(0.9 * fraction);
     return !this->GetAbortExecute();
   };
+  vtkSmartPointer<vtkDataArray> scalars = vtkSmartPointer<vtkDataArray>::Take(
+    vtkDataArray::CreateDataArray(vtkSplitVoxelScalarTypes::ToVTK(volume.info.scalarType)));
   try
   {
-    svx::resampleLevel(volume.levels[this->Level], volume.info.dims, rate, codes.data(), options);
+    std::vector<uint16_t> codes(svx::voxelCount(count));
+    svx::resampleRegion(volume.levels[this->Level], this->SamplingRate, first, count, codes.data(), options);
+    scalars->SetName(input->GetScalarsName());
+    scalars->SetNumberOfTuples(static_cast<vtkIdType>(codes.size()));
+    if (scalars->GetNumberOfTuples() != static_cast<vtkIdType>(codes.size()))
+    {
+      throw std::bad_alloc();
+    }
+    vtkSplitVoxelScalarTypes::Dispatch(scalars->GetDataType(), [&](auto zero) {
+      using T = decltype(zero);
+      svx::decodeCodes(codes.data(), codes.size(), volume.info.codec, static_cast<T*>(scalars->GetVoidPointer(0)));
+    });
   }
   catch (const svx::Cancelled&)
   {
     return 1;
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro("an output of " << count.x << " x " << count.y << " x " << count.z
+                                  << " samples does not fit in memory; lower the sampling rate or request a "
+                                     "smaller extent");
+    return 0;
   }
   catch (const std::exception& e)
   {
     vtkErrorMacro("resampling failed: " << e.what());
     return 0;
   }
-  vtkSmartPointer<vtkDataArray> scalars =
-    vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(vtkSplitVoxelScalarTypes::ToVTK(volume.info.scalarType)));
-  scalars->SetName(input->GetScalarsName());
-  scalars->SetNumberOfTuples(static_cast<vtkIdType>(codes.size()));
-  vtkSplitVoxelScalarTypes::Dispatch(scalars->GetDataType(), [&](auto zero) {
-    using T = decltype(zero);
-    svx::decodeCodes(codes.data(), codes.size(), volume.info.codec, static_cast<T*>(scalars->GetVoidPointer(0)));
-  });
   output->GetPointData()->SetScalars(scalars);
   this->UpdateProgress(1.0);
   return 1;

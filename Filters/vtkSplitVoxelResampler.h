@@ -5,7 +5,8 @@
  * The output grid has SamplingRate samples per input voxel along each axis: rate 1 gives the
  * input grid itself, with each voxel taking the sharp split-voxel value at its centre, so the
  * result can be compared voxel for voxel with the input; higher rates show the planes inside
- * each split voxel. Scalars have the input volume's type and array name.
+ * each split voxel. Scalars have the input volume's type and array name. Only the requested
+ * update extent is sampled, so a downstream vtkExtractVOI makes a close-up at a high rate cheap.
  *
  * @sa vtkSplitVoxelConverter
  */

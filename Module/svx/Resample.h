@@ -25,4 +25,9 @@ inline Dims resampledDims(const Dims& volumeDims, int rate)
 void resampleLevel(const SplitVoxelLevel& level, const Dims& volumeDims, int rate, uint16_t* out,
   const TaskOptions& options = {});
 
+/// The same for the box of samples [first, first + count) only: out holds voxelCount(count)
+/// codes, sample first + (i, j, k) at index (i, j, k).
+void resampleRegion(const SplitVoxelLevel& level, int rate, const Dims& first, const Dims& count, uint16_t* out,
+  const TaskOptions& options = {});
+
 } // namespace svx

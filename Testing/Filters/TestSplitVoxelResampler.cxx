@@ -72,6 +72,23 @@ int TestSplitVoxelResampler(int, char*[])
   std::cout << "oblique plane, rate 3: " << fine << " of the samples on the right side\n";
   SVX_CHECK(fine > 0.99);
 
+  // A requested sub-extent holds exactly the samples of the whole output there.
+  vtkNew<vtkImageData> whole;
+  whole->DeepCopy(back);
+  const int region[6] = { 10, 20, 5, 9, 30, 33 };
+  vtkNew<vtkSplitVoxelResampler> closeUp;
+  closeUp->SetInputConnection(converter->GetOutputPort());
+  closeUp->SetSamplingRate(3);
+  closeUp->UpdateExtent(region);
+  vtkImageData* part = closeUp->GetOutput();
+  SVX_CHECK(part->GetNumberOfPoints() == 11 * 5 * 4);
+  for (int c = region[4]; c <= region[5]; ++c)
+    for (int b = region[2]; b <= region[3]; ++b)
+      for (int a = region[0]; a <= region[1]; ++a)
+      {
+        SVX_CHECK(part->GetScalarComponentAsDouble(a, b, c, 0) == whole->GetScalarComponentAsDouble(a, b, c, 0));
+      }
+
   // Signed 16-bit intensities come back as signed 16-bit values.
   vtkNew<vtkShortArray> hu;
   hu->SetName("hu");

@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# Set-up, build and run on Debian 12, as root (or a user with sudo), with nothing prepared:
+#   ./setup.sh demo   install the Debian packages, configure, build, run the main job
+#   ./setup.sh test   the same, then run every test
+#   ./setup.sh build  install and build only
+# Idempotent: packages already installed are not fetched again, and the build is incremental.
+# SVX_BUILD_DIR chooses the build folder (default: build, beside this script).
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+build="${SVX_BUILD_DIR:-${here}/build}"
+action="${1:-demo}"
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config
+  # ParaView 5.11 and its VTK 9.2, with what their CMake configuration asks for
+  paraview-dev python3-paraview python3-dev libopenmpi-dev
+  qtbase5-dev qttools5-dev qttools5-dev-tools libqt5svg5-dev libqt5x11extras5-dev qtxmlpatterns5-dev-tools
+  libdouble-conversion-dev libutfcpp-dev liblz4-dev liblzma-dev libexpat1-dev libfreetype-dev
+  libgl2ps-dev libglew-dev libjpeg-dev libpng-dev libtiff-dev libxml2-dev zlib1g-dev libgl-dev
+  libx11-dev libxt-dev libeigen3-dev libtheora-dev
+  # the project's own libraries
+  libglm-dev libtbb-dev libsqlite3-dev sqlite3 libzstd-dev nlohmann-json3-dev libcli11-dev
+  libopenvdb-dev libopenimageio-dev
+  # tests
+  libgtest-dev xvfb xauth python3-pytest python3-numpy
+)
+
+as_root() {
+  if [ "$(id -u)" -eq 0 ]; then
+    "$@"
+  elif command -v sudo > /dev/null; then
+    sudo "$@"
+  else
+    echo "setup.sh: installing packages needs root (or sudo)" >&2
+    exit 1
+  fi
+}
+
+install_packages() {
+  local missing=()
+  for p in "${packages[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2> /dev/null | grep -q "install ok installed"; then
+      missing+=("$p")
+    fi
+  done
+  if [ ${#missing[@]} -eq 0 ]; then
+    echo "setup.sh: all ${#packages[@]} Debian packages are installed"
+    return
+  fi
+  echo "setup.sh: installing ${missing[*]}"
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get update -q
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+configure_and_build() {
+  # The CUDA toolkit's usual home, when nvcc is not on PATH already (its absence is fine).
+  if ! command -v nvcc > /dev/null && [ -x /usr/local/cuda/bin/nvcc ]; then
+    export PATH="/usr/local/cuda/bin:${PATH}"
+  fi
+  # Debian's /usr/bin/python3 is the one that sees python3-paraview's VTK.
+  cmake -S "${here}" -B "${build}" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3
+  cmake --build "${build}" --parallel "$(nproc)"
+}
+
+case "${action}" in
+  demo)
+    install_packages
+    configure_and_build
+    "${build}/bin/svx" demo --output-dir "${build}/demo"
+    ;;
+  test)
+    install_packages
+    configure_and_build
+    ctest --test-dir "${build}" --output-on-failure --parallel "$(nproc)"
+    ;;
+  build)
+    install_packages
+    configure_and_build
+    ;;
+  *)
+    echo "usage: ./setup.sh [demo|test|build]" >&2
+    exit 2
+    ;;
+esac
