@@ -4,5 +4,7 @@ vtk_module_add_module(SplitVoxel::Filters
     vtkSplitVoxelImageData
     vtkSplitVoxelResampler
   HEADERS
-    vtkSplitVoxelScalarTypes.h)
+    vtkSplitVoxelScalarTypes.h
+  PRIVATE_HEADERS
+    vtkSplitVoxelPipeline.h)
 vtk_module_link(SplitVoxel::Filters PUBLIC svxcore)

@@ -1,6 +1,7 @@
 #include "vtkSplitVoxelConverter.h"
 
 #include "vtkSplitVoxelImageData.h"
+#include "vtkSplitVoxelPipeline.h"
 #include "vtkSplitVoxelScalarTypes.h"
 
 #include "svx/Conversion.h"
@@ -60,38 +61,16 @@ int vtkSplitVoxelConverter::RequestDataObject(vtkInformation*, vtkInformationVec
 int vtkSplitVoxelConverter::RequestInformation(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  int extent[6];
-  double spacing[3] = { 1, 1, 1 };
-  double origin[3] = { 0, 0, 0 };
-  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
-  if (inInfo->Has(vtkDataObject::SPACING()))
-  {
-    inInfo->Get(vtkDataObject::SPACING(), spacing);
-  }
-  if (inInfo->Has(vtkDataObject::ORIGIN()))
-  {
-    inInfo->Get(vtkDataObject::ORIGIN(), origin);
-  }
   // The output starts at index 0: its origin is the input's first voxel.
-  const int outExtent[6] = { 0, extent[1] - extent[0], 0, extent[3] - extent[2], 0, extent[5] - extent[4] };
-  const double outOrigin[3] = { origin[0] + extent[0] * spacing[0], origin[1] + extent[2] * spacing[1],
-    origin[2] + extent[4] * spacing[2] };
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), outExtent, 6);
-  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
-  outInfo->Set(vtkDataObject::ORIGIN(), outOrigin, 3);
+  vtkSplitVoxelPipeline::SetSampledGeometry(
+    inputVector[0]->GetInformationObject(0), outputVector->GetInformationObject(0), 1);
   return 1;
 }
 
-int vtkSplitVoxelConverter::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkSplitVoxelConverter::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   // Every block's fit needs its neighbours: convert the whole input at once.
-  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  int extent[6];
-  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+  vtkSplitVoxelPipeline::RequestWholeExtent(inputVector[0]->GetInformationObject(0));
   return 1;
 }
 

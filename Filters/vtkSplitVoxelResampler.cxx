@@ -1,6 +1,7 @@
 #include "vtkSplitVoxelResampler.h"
 
 #include "vtkSplitVoxelImageData.h"
+#include "vtkSplitVoxelPipeline.h"
 #include "vtkSplitVoxelScalarTypes.h"
 
 #include "svx/Resample.h"
@@ -30,41 +31,14 @@ int vtkSplitVoxelResampler::FillInputPortInformation(int, vtkInformation* info)
 int vtkSplitVoxelResampler::RequestInformation(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  int extent[6];
-  double spacing[3] = { 1, 1, 1 };
-  double origin[3] = { 0, 0, 0 };
-  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
-  inInfo->Get(vtkDataObject::SPACING(), spacing);
-  inInfo->Get(vtkDataObject::ORIGIN(), origin);
-  const int rate = this->SamplingRate;
-  int outExtent[6];
-  double outSpacing[3];
-  double outOrigin[3];
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    const int voxels = extent[2 * axis + 1] - extent[2 * axis] + 1;
-    outExtent[2 * axis] = 0;
-    outExtent[2 * axis + 1] = voxels * rate - 1;
-    outSpacing[axis] = spacing[axis] / rate;
-    // Sample j lies at (j + 0.5) / rate voxels from the first voxel's lower face.
-    const double firstVoxel = origin[axis] + extent[2 * axis] * spacing[axis];
-    outOrigin[axis] = firstVoxel + (0.5 / rate - 0.5) * spacing[axis];
-  }
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), outExtent, 6);
-  outInfo->Set(vtkDataObject::SPACING(), outSpacing, 3);
-  outInfo->Set(vtkDataObject::ORIGIN(), outOrigin, 3);
+  vtkSplitVoxelPipeline::SetSampledGeometry(
+    inputVector[0]->GetInformationObject(0), outputVector->GetInformationObject(0), this->SamplingRate);
   return 1;
 }
 
-int vtkSplitVoxelResampler::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkSplitVoxelResampler::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
-  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  int extent[6];
-  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+  vtkSplitVoxelPipeline::RequestWholeExtent(inputVector[0]->GetInformationObject(0));
   return 1;
 }
 
