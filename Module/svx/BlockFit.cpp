@@ -41,16 +41,18 @@ SplitVoxel BlockFitter::fit(const FitWindow& window)
 SplitVoxel BlockFitter::fitLabels(const FitWindow& window)
 {
   Tallies.clear();
-  for (const WindowVoxel& v : window.voxels())
+  const std::vector<uint16_t>& codes = window.codes();
+  for (size_t i = 0; i < codes.size(); ++i)
   {
-    auto it = std::find_if(Tallies.begin(), Tallies.end(), [&](const LabelTally& t) { return t.code == v.code; });
+    const uint16_t code = codes[i];
+    auto it = std::find_if(Tallies.begin(), Tallies.end(), [&](const LabelTally& t) { return t.code == code; });
     if (it == Tallies.end())
     {
-      Tallies.push_back({ v.code, 0, {} });
+      Tallies.push_back({ code, 0, {} });
       it = Tallies.end() - 1;
     }
-    it->moments.add(v.position);
-    it->inBlock += v.inBlock ? 1 : 0;
+    it->moments.add(window.position(i));
+    it->inBlock += window.inBlock(i) ? 1 : 0;
   }
   // Only labels the block holds may be kept; among them, the most frequent in the window.
   Tallies.erase(std::remove_if(Tallies.begin(), Tallies.end(), [](const LabelTally& t) { return t.inBlock == 0; }),
@@ -88,78 +90,95 @@ SplitVoxel BlockFitter::fitLabels(const FitWindow& window)
 uint16_t BlockFitter::blockMedian(const FitWindow& window)
 {
   BlockCodes.clear();
-  for (const WindowVoxel& v : window.voxels())
+  const std::vector<uint16_t>& codes = window.codes();
+  for (size_t i = 0; i < codes.size(); ++i)
   {
-    if (v.inBlock)
+    if (window.inBlock(i))
     {
-      BlockCodes.push_back(v.code);
+      BlockCodes.push_back(codes[i]);
     }
   }
-  const auto mid = BlockCodes.begin() + (BlockCodes.size() - 1) / 2;
-  std::nth_element(BlockCodes.begin(), mid, BlockCodes.end());
+  return lowerMedian(BlockCodes);
+}
+
+uint16_t BlockFitter::lowerMedian(std::vector<uint16_t>& values)
+{
+  const auto mid = values.begin() + (values.size() - 1) / 2;
+  std::nth_element(values.begin(), mid, values.end());
   return *mid;
 }
 
 SplitVoxel BlockFitter::fitIntensity(const FitWindow& window)
 {
-  const std::vector<WindowVoxel>& voxels = window.voxels();
-  if (voxels.empty())
+  const std::vector<uint16_t>& codes = window.codes();
+  const size_t n = codes.size();
+  if (n == 0)
   {
     return SplitVoxel{};
   }
-  Sorted.clear();
-  for (const WindowVoxel& v : voxels)
-  {
-    Sorted.push_back(v.code);
-  }
-  std::sort(Sorted.begin(), Sorted.end());
-  const size_t n = Sorted.size();
-  if (Sorted.front() == Sorted.back() || static_cast<double>(Sorted.back() - Sorted.front()) < ThresholdCodes)
+  const auto [lowest, highest] = std::minmax_element(codes.begin(), codes.end());
+  if (*lowest == *highest || static_cast<double>(*highest - *lowest) < ThresholdCodes)
   {
     return makeUniformVoxel(blockMedian(window));
   }
-
-  // 1-D 2-means on sorted values: each cluster is a run, split at k (values <= cut go low).
-  double total = 0.0;
-  for (uint16_t c : Sorted)
+  uint64_t total = 0;
+  for (uint16_t c : codes)
   {
     total += c;
   }
-  double meanLow = Sorted.front();
-  double meanHigh = Sorted.back();
-  size_t k = 0;
+
+  // 1-D 2-means from the min and max. Codes are integers, so "at most the cut" is "at most
+  // floor(cut)": integer sums over the contiguous codes, which the compiler vectorises.
+  double meanLow = *lowest;
+  double meanHigh = *highest;
+  uint32_t cut = static_cast<uint32_t>(0.5 * (meanLow + meanHigh));
+  size_t lowCount = 0;
   for (int iteration = 0; iteration < Params.maxIterations; ++iteration)
   {
-    const double cut = 0.5 * (meanLow + meanHigh);
-    const size_t split =
-      std::upper_bound(Sorted.begin(), Sorted.end(), cut, [](double c, uint16_t v) { return c < v; }) - Sorted.begin();
-    if (split == k || split == 0 || split == n)
+    uint64_t count = 0;
+    uint64_t lowSum = 0;
+    for (uint16_t c : codes)
+    {
+      const uint32_t low = c <= cut;
+      count += low;
+      lowSum += low * c;
+    }
+    if (count == lowCount || count == 0 || count == n)
     {
       break;
     }
-    k = split;
-    double low = 0.0;
-    for (size_t i = 0; i < k; ++i)
+    lowCount = count;
+    meanLow = static_cast<double>(lowSum) / static_cast<double>(count);
+    meanHigh = static_cast<double>(total - lowSum) / static_cast<double>(n - count);
+    if (iteration + 1 < Params.maxIterations)
     {
-      low += Sorted[i];
+      cut = static_cast<uint32_t>(0.5 * (meanLow + meanHigh));
     }
-    meanLow = low / static_cast<double>(k);
-    meanHigh = (total - low) / static_cast<double>(n - k);
   }
-  if (k == 0 || meanHigh - meanLow < ThresholdCodes)
+  if (lowCount == 0 || meanHigh - meanLow < ThresholdCodes)
   {
     return makeUniformVoxel(blockMedian(window));
   }
-  const uint16_t back = Sorted[(k - 1) / 2];
-  const uint16_t front = Sorted[k + (n - k - 1) / 2];
-  const uint16_t lastLow = Sorted[k - 1];
 
+  LowCodes.clear();
+  HighCodes.clear();
   ClassMoments high;
   ClassMoments low;
-  for (const WindowVoxel& v : voxels)
+  for (size_t i = 0; i < n; ++i)
   {
-    (v.code > lastLow ? high : low).add(v.position);
+    if (codes[i] <= cut)
+    {
+      LowCodes.push_back(codes[i]);
+      low.add(window.position(i));
+    }
+    else
+    {
+      HighCodes.push_back(codes[i]);
+      high.add(window.position(i));
+    }
   }
+  const uint16_t back = lowerMedian(LowCodes);
+  const uint16_t front = lowerMedian(HighCodes);
   Plane plane;
   const float minSeparation = static_cast<float>(Params.separationThreshold / window.blockSize());
   if (!planeFromMoments(high, low, minSeparation, plane))

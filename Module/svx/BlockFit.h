@@ -62,13 +62,15 @@ private:
   };
 
   uint16_t blockMedian(const FitWindow& window);
+  static uint16_t lowerMedian(std::vector<uint16_t>& values);
 
   VolumeKind Kind;
   FitParameters Params;
   double ThresholdCodes;
   std::vector<LabelTally> Tallies;
-  std::vector<uint16_t> Sorted;
   std::vector<uint16_t> BlockCodes;
+  std::vector<uint16_t> LowCodes;
+  std::vector<uint16_t> HighCodes;
 };
 
 } // namespace svx

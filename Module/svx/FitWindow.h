@@ -3,7 +3,9 @@
  * @brief The (N + 2M)^3 neighbourhood of one block that a split voxel is fitted to.
  *
  * Window voxels outside the volume are left out. Positions are in the block's local frame
- * (the block is [0,1]^3), so fitted planes come out in that frame.
+ * (the block is [0,1]^3), so fitted planes come out in that frame. The codes are kept in one
+ * contiguous array so that the fitting loops over them vectorise; positions and the in-block
+ * flags of a window that lies wholly inside the volume come from a table made once.
  */
 #pragma once
 
@@ -31,13 +33,30 @@ public:
   /// Fills the window of block b (in block units) of a code volume.
   void gather(const VolumeView<uint16_t>& codes, const Dims& block, const FitParameters& params);
   /// Fills the window from explicit voxels (tests and synthetic fits).
-  void assign(std::vector<WindowVoxel> voxels, int blockSize);
+  void assign(const std::vector<WindowVoxel>& voxels, int blockSize);
 
-  const std::vector<WindowVoxel>& voxels() const { return Voxels; }
+  size_t size() const { return Codes.size(); }
+  const std::vector<uint16_t>& codes() const { return Codes; }
+  const glm::vec3& position(size_t i) const { return PositionData[i]; }
+  bool inBlock(size_t i) const { return InBlockData[i] != 0; }
+  WindowVoxel voxel(size_t i) const { return { PositionData[i], Codes[i], inBlock(i) }; }
+  std::vector<WindowVoxel> voxels() const;
   int blockSize() const { return BlockSize; }
 
 private:
-  std::vector<WindowVoxel> Voxels;
+  void makeLayout(int n, int m);
+
+  std::vector<uint16_t> Codes;
+  const glm::vec3* PositionData = nullptr;
+  const uint8_t* InBlockData = nullptr;
+  // A window clipped by the volume's border lists its own positions.
+  std::vector<glm::vec3> Positions;
+  std::vector<uint8_t> InBlock;
+  // The layout of a whole window, for the current N and M.
+  std::vector<glm::vec3> LayoutPositions;
+  std::vector<uint8_t> LayoutInBlock;
+  int LayoutBlock = -1;
+  int LayoutOverlap = -1;
   int BlockSize = 2;
 };
 
