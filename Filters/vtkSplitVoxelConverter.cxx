@@ -47,7 +47,8 @@ vtkTypeBool vtkSplitVoxelConverter::ProcessRequest(
   return this->Superclass::ProcessRequest(request, inputVector, outputVector);
 }
 
-int vtkSplitVoxelConverter::RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkSplitVoxelConverter::RequestDataObject(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   if (!vtkSplitVoxelImageData::GetData(outInfo))
@@ -67,7 +68,8 @@ int vtkSplitVoxelConverter::RequestInformation(
   return 1;
 }
 
-int vtkSplitVoxelConverter::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkSplitVoxelConverter::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   // Every block's fit needs its neighbours: convert the whole input at once.
   vtkSplitVoxelPipeline::RequestWholeExtent(inputVector[0]->GetInformationObject(0));
@@ -122,7 +124,8 @@ int vtkSplitVoxelConverter::RequestData(
   params.maxIterations = this->MaxIterations;
   svx::TaskOptions options;
   options.threads = this->NumberOfThreads;
-  options.progress = [this](double fraction) {
+  options.progress = [this](double fraction)
+  {
     this->UpdateProgress(fraction);
     return !this->GetAbortExecute();
   };
@@ -131,12 +134,14 @@ int vtkSplitVoxelConverter::RequestData(
   std::shared_ptr<svx::SplitVoxelVolume> volume;
   try
   {
-    const bool supported = vtkSplitVoxelScalarTypes::Dispatch(scalars->GetDataType(), [&](auto zero) {
-      using T = decltype(zero);
-      const T* values = static_cast<const T*>(scalars->GetVoidPointer(0));
-      volume = std::make_shared<svx::SplitVoxelVolume>(
-        svx::convertVolume(values, svx::Dims(dims[0], dims[1], dims[2]), kind, params, options));
-    });
+    const bool supported = vtkSplitVoxelScalarTypes::Dispatch(scalars->GetDataType(),
+      [&](auto zero)
+      {
+        using T = decltype(zero);
+        const T* values = static_cast<const T*>(scalars->GetVoidPointer(0));
+        volume = std::make_shared<svx::SplitVoxelVolume>(
+          svx::convertVolume(values, svx::Dims(dims[0], dims[1], dims[2]), kind, params, options));
+      });
     if (!supported)
     {
       vtkErrorMacro("scalar type " << scalars->GetDataTypeAsString() << " is not supported (use 8-, 16- or 32-bit "
@@ -159,8 +164,8 @@ int vtkSplitVoxelConverter::RequestData(
   input->GetOrigin(origin);
   const int* extent = input->GetExtent();
   volume->info.spacing = glm::dvec3(spacing[0], spacing[1], spacing[2]);
-  volume->info.origin = glm::dvec3(origin[0] + extent[0] * spacing[0], origin[1] + extent[2] * spacing[1],
-    origin[2] + extent[4] * spacing[2]);
+  volume->info.origin = glm::dvec3(
+    origin[0] + extent[0] * spacing[0], origin[1] + extent[2] * spacing[1], origin[2] + extent[4] * spacing[2]);
   output->SetSplitVoxelVolume(volume);
   output->SetScalarsName(scalars->GetName() ? scalars->GetName() : "Scalars");
   return 1;

@@ -128,8 +128,8 @@ void vtkSplitVoxelImageData::PrintSelf(ostream& os, vtkIndent indent)
   {
     int dims[3];
     this->GetLevelDimensions(level, dims);
-    os << indent << "Level " << level << ": " << dims[0] << " x " << dims[1] << " x " << dims[2]
-       << " split voxels of " << this->GetLevelBlockSize(level) << "^3 voxels, split fraction "
-       << this->GetSplitFraction(level) << ", " << this->GetLevelBytes(level) << " bytes\n";
+    os << indent << "Level " << level << ": " << dims[0] << " x " << dims[1] << " x " << dims[2] << " split voxels of "
+       << this->GetLevelBlockSize(level) << "^3 voxels, split fraction " << this->GetSplitFraction(level) << ", "
+       << this->GetLevelBytes(level) << " bytes\n";
   }
 }

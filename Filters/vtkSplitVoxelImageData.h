@@ -61,7 +61,10 @@ public:
 #if !defined(__VTK_WRAP__)
   /// The attached volume; the geometry is set from it.
   void SetSplitVoxelVolume(std::shared_ptr<const svx::SplitVoxelVolume> volume);
-  const std::shared_ptr<const svx::SplitVoxelVolume>& GetSplitVoxelVolume() const { return this->Volume; }
+  const std::shared_ptr<const svx::SplitVoxelVolume>& GetSplitVoxelVolume() const
+  {
+    return this->Volume;
+  }
 #endif
 
   static vtkSplitVoxelImageData* GetData(vtkInformation* info);

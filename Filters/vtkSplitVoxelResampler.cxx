@@ -36,7 +36,8 @@ int vtkSplitVoxelResampler::RequestInformation(
   return 1;
 }
 
-int vtkSplitVoxelResampler::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkSplitVoxelResampler::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   vtkSplitVoxelPipeline::RequestWholeExtent(inputVector[0]->GetInformationObject(0));
   return 1;
@@ -55,8 +56,7 @@ int vtkSplitVoxelResampler::RequestData(
   const svx::SplitVoxelVolume& volume = *input->GetSplitVoxelVolume();
   if (this->Level >= static_cast<int>(volume.levels.size()))
   {
-    vtkErrorMacro("level " << this->Level << " does not exist; the volume has " << volume.levels.size()
-                           << " level(s)");
+    vtkErrorMacro("level " << this->Level << " does not exist; the volume has " << volume.levels.size() << " level(s)");
     return 0;
   }
   // Only the requested extent is sampled, so that a view of a region at a high rate is cheap.
@@ -75,7 +75,8 @@ int vtkSplitVoxelResampler::RequestData(
 
   svx::TaskOptions options;
   options.threads = this->NumberOfThreads;
-  options.progress = [this](double fraction) {
+  options.progress = [this](double fraction)
+  {
     this->UpdateProgress(0.9 * fraction);
     return !this->GetAbortExecute();
   };
@@ -91,10 +92,12 @@ int vtkSplitVoxelResampler::RequestData(
     {
       throw std::bad_alloc();
     }
-    vtkSplitVoxelScalarTypes::Dispatch(scalars->GetDataType(), [&](auto zero) {
-      using T = decltype(zero);
-      svx::decodeCodes(codes.data(), codes.size(), volume.info.codec, static_cast<T*>(scalars->GetVoidPointer(0)));
-    });
+    vtkSplitVoxelScalarTypes::Dispatch(scalars->GetDataType(),
+      [&](auto zero)
+      {
+        using T = decltype(zero);
+        svx::decodeCodes(codes.data(), codes.size(), volume.info.codec, static_cast<T*>(scalars->GetVoidPointer(0)));
+      });
   }
   catch (const svx::Cancelled&)
   {

@@ -15,7 +15,7 @@ namespace vtkSplitVoxelScalarTypes
 {
 
 /// Calls f(T()) with T the C++ type of a VTK scalar type id the core takes; false otherwise.
-template <class F>
+template<class F>
 bool Dispatch(int vtkType, F&& f)
 {
   switch (vtkType)

@@ -46,7 +46,10 @@ public:
   ///@}
 
 #if !defined(__VTK_WRAP__)
-  const svx::TransferFunctionTable& GetTable() const { return *this->Table; }
+  const svx::TransferFunctionTable& GetTable() const
+  {
+    return *this->Table;
+  }
 #endif
 
 protected:

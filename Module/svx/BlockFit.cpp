@@ -55,15 +55,14 @@ SplitVoxel BlockFitter::fitLabels(const FitWindow& window)
     it->inBlock += window.inBlock(i) ? 1 : 0;
   }
   // Only labels the block holds may be kept; among them, the most frequent in the window.
-  Tallies.erase(std::remove_if(Tallies.begin(), Tallies.end(), [](const LabelTally& t) { return t.inBlock == 0; }),
-    Tallies.end());
+  Tallies.erase(
+    std::remove_if(Tallies.begin(), Tallies.end(), [](const LabelTally& t) { return t.inBlock == 0; }), Tallies.end());
   if (Tallies.empty())
   {
     return SplitVoxel{};
   }
-  const auto moreFrequent = [](const LabelTally& a, const LabelTally& b) {
-    return a.moments.count != b.moments.count ? a.moments.count > b.moments.count : a.code < b.code;
-  };
+  const auto moreFrequent = [](const LabelTally& a, const LabelTally& b)
+  { return a.moments.count != b.moments.count ? a.moments.count > b.moments.count : a.code < b.code; };
   if (Tallies.size() > 2)
   {
     std::partial_sort(Tallies.begin(), Tallies.begin() + 2, Tallies.end(), moreFrequent);

@@ -63,8 +63,8 @@ std::vector<SplitVoxel> decodeBrick(const std::vector<uint8_t>& bytes, size_t co
   const size_t size = ZSTD_decompress(raw.data(), raw.size(), bytes.data(), bytes.size());
   if (ZSTD_isError(size) || size != rawSize)
   {
-    throw std::runtime_error(std::string("brick data is corrupted (") +
-      (ZSTD_isError(size) ? ZSTD_getErrorName(size) : "wrong size") + ")");
+    throw std::runtime_error(
+      std::string("brick data is corrupted (") + (ZSTD_isError(size) ? ZSTD_getErrorName(size) : "wrong size") + ")");
   }
   std::vector<SplitVoxel> voxels(count);
   const uint8_t* planes = raw.data();

@@ -8,8 +8,8 @@
 namespace svx
 {
 
-SplitVoxelLevel fitLevel(const VolumeView<uint16_t>& codes, const ValueCodec& codec, const FitParameters& params,
-  const TaskOptions& options)
+SplitVoxelLevel fitLevel(
+  const VolumeView<uint16_t>& codes, const ValueCodec& codec, const FitParameters& params, const TaskOptions& options)
 {
   SplitVoxelLevel level;
   level.blockSize = params.blockSize;
@@ -23,23 +23,27 @@ SplitVoxelLevel fitLevel(const VolumeView<uint16_t>& codes, const ValueCodec& co
     BlockFitter fitter;
   };
   tbb::enumerable_thread_specific<Scratch> scratch(
-    [&] { return Scratch{ FitWindow{}, BlockFitter(codec.kind(), params, threshold) }; });
+    [&] {
+      return Scratch{ FitWindow{}, BlockFitter(codec.kind(), params, threshold) };
+    });
 
   const Dims g = level.dims;
   const size_t rows = static_cast<size_t>(g.y) * static_cast<size_t>(g.z);
-  parallelFor(rows, options, [&](size_t begin, size_t end) {
-    Scratch& s = scratch.local();
-    for (size_t row = begin; row < end; ++row)
+  parallelFor(rows, options,
+    [&](size_t begin, size_t end)
     {
-      const int by = static_cast<int>(row % static_cast<size_t>(g.y));
-      const int bz = static_cast<int>(row / static_cast<size_t>(g.y));
-      for (int bx = 0; bx < g.x; ++bx)
+      Scratch& s = scratch.local();
+      for (size_t row = begin; row < end; ++row)
       {
-        s.window.gather(codes, Dims(bx, by, bz), params);
-        level.voxels[linearIndex(g, bx, by, bz)] = s.fitter.fit(s.window);
+        const int by = static_cast<int>(row % static_cast<size_t>(g.y));
+        const int bz = static_cast<int>(row / static_cast<size_t>(g.y));
+        for (int bx = 0; bx < g.x; ++bx)
+        {
+          s.window.gather(codes, Dims(bx, by, bz), params);
+          level.voxels[linearIndex(g, bx, by, bz)] = s.fitter.fit(s.window);
+        }
       }
-    }
-  });
+    });
   return level;
 }
 

@@ -21,9 +21,9 @@ SplitVoxelLevel fitLevel(const VolumeView<uint16_t>& codes, const ValueCodec& co
   const TaskOptions& options = {});
 
 /// Encodes values of type T and fits the finest level. Throws std::invalid_argument on bad input.
-template <class T>
-SplitVoxelVolume convertVolume(const T* values, const Dims& dims, VolumeKind kind, const FitParameters& params,
-  const TaskOptions& options = {})
+template<class T>
+SplitVoxelVolume convertVolume(
+  const T* values, const Dims& dims, VolumeKind kind, const FitParameters& params, const TaskOptions& options = {})
 {
   const std::string problem = params.validate();
   if (!problem.empty())

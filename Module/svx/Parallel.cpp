@@ -21,10 +21,12 @@ void parallelFor(size_t count, const TaskOptions& options, const std::function<v
   {
     const size_t begin = count * r / rounds;
     const size_t end = count * (r + 1) / rounds;
-    arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<size_t>(begin, end),
-        [&](const tbb::blocked_range<size_t>& range) { work(range.begin(), range.end()); });
-    });
+    arena.execute(
+      [&]
+      {
+        tbb::parallel_for(tbb::blocked_range<size_t>(begin, end),
+          [&](const tbb::blocked_range<size_t>& range) { work(range.begin(), range.end()); });
+      });
     if (options.progress && !options.progress(static_cast<double>(r + 1) / static_cast<double>(rounds)))
     {
       throw Cancelled();

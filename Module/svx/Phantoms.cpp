@@ -45,42 +45,44 @@ std::vector<uint8_t> makeShapesScene(const Dims& dims)
   std::vector<uint8_t> labels(voxelCount(dims), 0);
   const glm::dmat3 boxFrame = glm::transpose(rotationZYX(0.5, 0.3, 0.2));
   const glm::dmat3 plateFrame = glm::transpose(rotationZYX(-0.4, 0.6, 0.0));
-  forEachVoxel(dims, [&](size_t i, const glm::dvec3& p) {
-    uint8_t label = 0;
-    if (glm::length(p - glm::dvec3(-0.45, -0.4, -0.35)) < 0.32)
+  forEachVoxel(dims,
+    [&](size_t i, const glm::dvec3& p)
     {
-      label = 1;
-    }
-    const glm::dvec3 b = boxFrame * (p - glm::dvec3(0.45, -0.4, -0.3));
-    if (std::abs(b.x) < 0.25 && std::abs(b.y) < 0.18 && std::abs(b.z) < 0.22)
-    {
-      label = 2;
-    }
-    const glm::dvec3 c = p - glm::dvec3(-0.45, 0.45, 0.0);
-    if (std::hypot(c.x, c.z) < 0.18 && std::abs(c.y) < 0.4)
-    {
-      label = 3;
-    }
-    const glm::dvec3 t = p - glm::dvec3(0.4, 0.4, 0.35);
-    const double ring = std::hypot(t.x, t.y) - 0.3;
-    if (std::hypot(ring, t.z) < 0.1)
-    {
-      label = 4;
-    }
-    // A plate about 2.5 % of the volume thick: thin structures are the hard case.
-    const glm::dvec3 q = plateFrame * (p - glm::dvec3(0.0, 0.0, 0.45));
-    if (std::abs(q.z) < 0.025 && std::abs(q.x) < 0.35 && std::abs(q.y) < 0.3)
-    {
-      label = 5;
-    }
-    const glm::dvec3 k = p - glm::dvec3(0.0, -0.1, -0.75);
-    const double height = 0.5;
-    if (k.z > 0.0 && k.z < height && std::hypot(k.x, k.y) < 0.25 * (1.0 - k.z / height))
-    {
-      label = 6;
-    }
-    labels[i] = label;
-  });
+      uint8_t label = 0;
+      if (glm::length(p - glm::dvec3(-0.45, -0.4, -0.35)) < 0.32)
+      {
+        label = 1;
+      }
+      const glm::dvec3 b = boxFrame * (p - glm::dvec3(0.45, -0.4, -0.3));
+      if (std::abs(b.x) < 0.25 && std::abs(b.y) < 0.18 && std::abs(b.z) < 0.22)
+      {
+        label = 2;
+      }
+      const glm::dvec3 c = p - glm::dvec3(-0.45, 0.45, 0.0);
+      if (std::hypot(c.x, c.z) < 0.18 && std::abs(c.y) < 0.4)
+      {
+        label = 3;
+      }
+      const glm::dvec3 t = p - glm::dvec3(0.4, 0.4, 0.35);
+      const double ring = std::hypot(t.x, t.y) - 0.3;
+      if (std::hypot(ring, t.z) < 0.1)
+      {
+        label = 4;
+      }
+      // A plate about 2.5 % of the volume thick: thin structures are the hard case.
+      const glm::dvec3 q = plateFrame * (p - glm::dvec3(0.0, 0.0, 0.45));
+      if (std::abs(q.z) < 0.025 && std::abs(q.x) < 0.35 && std::abs(q.y) < 0.3)
+      {
+        label = 5;
+      }
+      const glm::dvec3 k = p - glm::dvec3(0.0, -0.1, -0.75);
+      const double height = 0.5;
+      if (k.z > 0.0 && k.z < height && std::hypot(k.x, k.y) < 0.25 * (1.0 - k.z / height))
+      {
+        label = 6;
+      }
+      labels[i] = label;
+    });
   return labels;
 }
 
@@ -129,23 +131,25 @@ std::vector<uint8_t> makeSheppLogan(const Dims& dims, double noiseSigma)
   std::mt19937 random(20101103u);
   std::normal_distribution<double> noise(0.0, noiseSigma > 0.0 ? noiseSigma : 1.0);
   std::vector<uint8_t> values(voxelCount(dims), 0);
-  forEachVoxel(dims, [&](size_t i, const glm::dvec3& p) {
-    double density = 0.0;
-    for (const Placed& e : placed)
+  forEachVoxel(dims,
+    [&](size_t i, const glm::dvec3& p)
     {
-      const glm::dvec3 q = e.rotation * (p - e.centre) * e.inverseAxes;
-      if (glm::dot(q, q) <= 1.0)
+      double density = 0.0;
+      for (const Placed& e : placed)
       {
-        density += e.density;
+        const glm::dvec3 q = e.rotation * (p - e.centre) * e.inverseAxes;
+        if (glm::dot(q, q) <= 1.0)
+        {
+          density += e.density;
+        }
       }
-    }
-    double v = density * 255.0;
-    if (noiseSigma > 0.0)
-    {
-      v += noise(random);
-    }
-    values[i] = static_cast<uint8_t>(std::clamp(std::round(v), 0.0, 255.0));
-  });
+      double v = density * 255.0;
+      if (noiseSigma > 0.0)
+      {
+        v += noise(random);
+      }
+      values[i] = static_cast<uint8_t>(std::clamp(std::round(v), 0.0, 255.0));
+    });
   return values;
 }
 

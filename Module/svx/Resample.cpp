@@ -16,22 +16,24 @@ void resampleRegion(const SplitVoxelLevel& level, int rate, const Dims& first, c
   }
   const LevelView view = level.view();
   const size_t rows = static_cast<size_t>(count.y) * static_cast<size_t>(count.z);
-  parallelFor(rows, options, [&](size_t begin, size_t end) {
-    for (size_t row = begin; row < end; ++row)
+  parallelFor(rows, options,
+    [&](size_t begin, size_t end)
     {
-      const int y = static_cast<int>(row % static_cast<size_t>(count.y));
-      const int z = static_cast<int>(row / static_cast<size_t>(count.y));
-      uint16_t* line = out + linearIndex(count, 0, y, z);
-      for (int x = 0; x < count.x; ++x)
+      for (size_t row = begin; row < end; ++row)
       {
-        line[x] = resampleAt(view, rate, first.x + x, first.y + y, first.z + z);
+        const int y = static_cast<int>(row % static_cast<size_t>(count.y));
+        const int z = static_cast<int>(row / static_cast<size_t>(count.y));
+        uint16_t* line = out + linearIndex(count, 0, y, z);
+        for (int x = 0; x < count.x; ++x)
+        {
+          line[x] = resampleAt(view, rate, first.x + x, first.y + y, first.z + z);
+        }
       }
-    }
-  });
+    });
 }
 
-void resampleLevel(const SplitVoxelLevel& level, const Dims& volumeDims, int rate, uint16_t* out,
-  const TaskOptions& options)
+void resampleLevel(
+  const SplitVoxelLevel& level, const Dims& volumeDims, int rate, uint16_t* out, const TaskOptions& options)
 {
   resampleRegion(level, rate, Dims(0), resampledDims(volumeDims, rate), out, options);
 }

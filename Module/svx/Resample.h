@@ -22,8 +22,8 @@ inline Dims resampledDims(const Dims& volumeDims, int rate)
 
 /// Sample (i, j, k) of the output lies at ((i, j, k) + 0.5) / rate in input-voxel units, so
 /// rate 1 samples every input voxel centre. `out` holds resampledDims(volumeDims, rate) codes.
-void resampleLevel(const SplitVoxelLevel& level, const Dims& volumeDims, int rate, uint16_t* out,
-  const TaskOptions& options = {});
+void resampleLevel(
+  const SplitVoxelLevel& level, const Dims& volumeDims, int rate, uint16_t* out, const TaskOptions& options = {});
 
 /// The same for the box of samples [first, first + count) only: out holds voxelCount(count)
 /// codes, sample first + (i, j, k) at index (i, j, k).

@@ -29,23 +29,47 @@ ScalarType scalarTypeFromName(const std::string& name);
 bool isIntegerType(ScalarType type);
 int scalarTypeBytes(ScalarType type);
 
-template <class T>
+template<class T>
 constexpr ScalarType scalarTypeOf();
-template <>
-constexpr ScalarType scalarTypeOf<uint8_t>() { return ScalarType::UInt8; }
-template <>
-constexpr ScalarType scalarTypeOf<int8_t>() { return ScalarType::Int8; }
-template <>
-constexpr ScalarType scalarTypeOf<uint16_t>() { return ScalarType::UInt16; }
-template <>
-constexpr ScalarType scalarTypeOf<int16_t>() { return ScalarType::Int16; }
-template <>
-constexpr ScalarType scalarTypeOf<uint32_t>() { return ScalarType::UInt32; }
-template <>
-constexpr ScalarType scalarTypeOf<int32_t>() { return ScalarType::Int32; }
-template <>
-constexpr ScalarType scalarTypeOf<float>() { return ScalarType::Float32; }
-template <>
-constexpr ScalarType scalarTypeOf<double>() { return ScalarType::Float64; }
+template<>
+constexpr ScalarType scalarTypeOf<uint8_t>()
+{
+  return ScalarType::UInt8;
+}
+template<>
+constexpr ScalarType scalarTypeOf<int8_t>()
+{
+  return ScalarType::Int8;
+}
+template<>
+constexpr ScalarType scalarTypeOf<uint16_t>()
+{
+  return ScalarType::UInt16;
+}
+template<>
+constexpr ScalarType scalarTypeOf<int16_t>()
+{
+  return ScalarType::Int16;
+}
+template<>
+constexpr ScalarType scalarTypeOf<uint32_t>()
+{
+  return ScalarType::UInt32;
+}
+template<>
+constexpr ScalarType scalarTypeOf<int32_t>()
+{
+  return ScalarType::Int32;
+}
+template<>
+constexpr ScalarType scalarTypeOf<float>()
+{
+  return ScalarType::Float32;
+}
+template<>
+constexpr ScalarType scalarTypeOf<double>()
+{
+  return ScalarType::Float64;
+}
 
 } // namespace svx

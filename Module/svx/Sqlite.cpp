@@ -6,8 +6,7 @@ namespace svx
 SqliteDatabase::SqliteDatabase(const std::string& path, Mode mode)
   : Path(path)
 {
-  const int flags =
-    mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  const int flags = mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
   if (sqlite3_open_v2(path.c_str(), &Db, flags, nullptr) != SQLITE_OK)
   {
     const std::string message = Db ? sqlite3_errmsg(Db) : "out of memory";
@@ -85,8 +84,7 @@ SqliteStatement& SqliteStatement::bind(int index, int64_t value)
 
 SqliteStatement& SqliteStatement::bind(int index, const std::string& value)
 {
-  if (sqlite3_bind_text(Statement, index, value.c_str(), static_cast<int>(value.size()), SQLITE_TRANSIENT) !=
-    SQLITE_OK)
+  if (sqlite3_bind_text(Statement, index, value.c_str(), static_cast<int>(value.size()), SQLITE_TRANSIENT) != SQLITE_OK)
   {
     Db->fail("cannot bind a value");
   }
@@ -95,8 +93,7 @@ SqliteStatement& SqliteStatement::bind(int index, const std::string& value)
 
 SqliteStatement& SqliteStatement::bind(int index, const std::vector<uint8_t>& blob)
 {
-  if (sqlite3_bind_blob(Statement, index, blob.data(), static_cast<int>(blob.size()), SQLITE_TRANSIENT) !=
-    SQLITE_OK)
+  if (sqlite3_bind_blob(Statement, index, blob.data(), static_cast<int>(blob.size()), SQLITE_TRANSIENT) != SQLITE_OK)
   {
     Db->fail("cannot bind a value");
   }

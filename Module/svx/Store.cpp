@@ -85,8 +85,8 @@ EncodedBrick encodeBrickAt(const SplitVoxelLevel& level, int brickSize, const Di
   EncodedBrick brick;
   brick.coord = b;
   const std::vector<SplitVoxel> voxels = extractBrick(level, brickRange(level.dims, brickSize, b));
-  brick.splitVoxels = static_cast<size_t>(
-    std::count_if(voxels.begin(), voxels.end(), [](const SplitVoxel& v) { return v.isSplit(); }));
+  brick.splitVoxels =
+    static_cast<size_t>(std::count_if(voxels.begin(), voxels.end(), [](const SplitVoxel& v) { return v.isSplit(); }));
   const uint16_t first = voxels.front().front;
   brick.uniform = brick.splitVoxels == 0 &&
     std::all_of(voxels.begin(), voxels.end(), [&](const SplitVoxel& v) { return v.front == first; });
@@ -248,13 +248,15 @@ void writeStore(const std::string& path, const SplitVoxelVolume& volume, int bri
 
       const Dims grid = blockGridDims(level.dims, brickSize);
       std::vector<EncodedBrick> bricks(voxelCount(grid));
-      parallelFor(bricks.size(), options, [&](size_t begin, size_t end) {
-        for (size_t i = begin; i < end; ++i)
+      parallelFor(bricks.size(), options,
+        [&](size_t begin, size_t end)
         {
-          const Dims b(i % grid.x, (i / grid.x) % grid.y, i / (static_cast<size_t>(grid.x) * grid.y));
-          bricks[i] = encodeBrickAt(level, brickSize, b, valueBytes);
-        }
-      });
+          for (size_t i = begin; i < end; ++i)
+          {
+            const Dims b(i % grid.x, (i / grid.x) % grid.y, i / (static_cast<size_t>(grid.x) * grid.y));
+            bricks[i] = encodeBrickAt(level, brickSize, b, valueBytes);
+          }
+        });
       for (const EncodedBrick& brick : bricks)
       {
         brickRow.bind(1, static_cast<int64_t>(index));
@@ -311,8 +313,7 @@ SplitVoxelVolume readStore(const std::string& path, const TaskOptions& options)
     level.voxels.resize(levelInfo.voxels);
     const Dims grid = blockGridDims(level.dims, info.brickSize);
     std::vector<uint8_t> seen(voxelCount(grid), 0);
-    SqliteStatement bricks =
-      db.prepare("SELECT bx, by, bz, uniform_code, data FROM bricks WHERE level_index = ?");
+    SqliteStatement bricks = db.prepare("SELECT bx, by, bz, uniform_code, data FROM bricks WHERE level_index = ?");
     bricks.bind(1, static_cast<int64_t>(index));
     while (bricks.step())
     {

@@ -16,8 +16,8 @@
 #pragma once
 
 #include "Parallel.h"
-#include "Sqlite.h"
 #include "SplitVoxelVolume.h"
+#include "Sqlite.h"
 
 #include <cstddef>
 #include <string>

@@ -35,8 +35,8 @@ ValueCodec ValueCodec::forLabels(std::vector<double> labelValues)
   }
   if (labelValues.size() > 65536)
   {
-    throw std::invalid_argument("a label volume may hold at most 65536 distinct labels, this one has " +
-      std::to_string(labelValues.size()));
+    throw std::invalid_argument(
+      "a label volume may hold at most 65536 distinct labels, this one has " + std::to_string(labelValues.size()));
   }
   ValueCodec codec;
   codec.Kind = VolumeKind::Labels;
@@ -123,8 +123,8 @@ uint16_t ValueCodec::encode(double value) const
 
 bool ValueCodec::operator==(const ValueCodec& o) const
 {
-  return Kind == o.Kind && ValueBytes == o.ValueBytes && Exact == o.Exact && Labels == o.Labels &&
-    Offset == o.Offset && Scale == o.Scale;
+  return Kind == o.Kind && ValueBytes == o.ValueBytes && Exact == o.Exact && Labels == o.Labels && Offset == o.Offset &&
+    Scale == o.Scale;
 }
 
 } // namespace svx

@@ -22,8 +22,7 @@ SVX_HOSTDEV inline size_t voxelCount(const Dims& d)
 
 SVX_HOSTDEV inline size_t linearIndex(const Dims& d, int x, int y, int z)
 {
-  return (static_cast<size_t>(z) * static_cast<size_t>(d.y) + static_cast<size_t>(y)) *
-    static_cast<size_t>(d.x) +
+  return (static_cast<size_t>(z) * static_cast<size_t>(d.y) + static_cast<size_t>(y)) * static_cast<size_t>(d.x) +
     static_cast<size_t>(x);
 }
 
@@ -33,7 +32,7 @@ SVX_HOSTDEV inline Dims blockGridDims(const Dims& d, int n)
   return Dims((d.x + n - 1) / n, (d.y + n - 1) / n, (d.z + n - 1) / n);
 }
 
-template <class T>
+template<class T>
 struct VolumeView
 {
   const T* data = nullptr;

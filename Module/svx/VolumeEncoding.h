@@ -20,16 +20,16 @@ namespace svx
 
 namespace detail
 {
-template <class T>
+template<class T>
 constexpr bool HasSmallTable = std::is_integral_v<T> && sizeof(T) <= 2;
 
-template <class T>
+template<class T>
 size_t tableIndex(T v)
 {
   return static_cast<size_t>(static_cast<int64_t>(v) - static_cast<int64_t>(std::numeric_limits<T>::min()));
 }
 
-template <class T>
+template<class T>
 void checkFinite(const T* values, size_t n)
 {
   if constexpr (std::is_floating_point_v<T>)
@@ -44,7 +44,7 @@ void checkFinite(const T* values, size_t n)
   }
 }
 
-template <class T>
+template<class T>
 std::vector<double> distinctValues(const T* values, size_t n)
 {
   std::vector<double> out;
@@ -75,7 +75,7 @@ std::vector<double> distinctValues(const T* values, size_t n)
 } // namespace detail
 
 /// The codec of a volume: its label palette, or its intensity range mapping.
-template <class T>
+template<class T>
 ValueCodec makeCodec(VolumeKind kind, const T* values, size_t n)
 {
   if (n == 0)
@@ -92,7 +92,7 @@ ValueCodec makeCodec(VolumeKind kind, const T* values, size_t n)
 }
 
 /// codes[i] = codec.encode(values[i]), with a lookup table for small integer types.
-template <class T>
+template<class T>
 void encodeValues(const T* values, size_t n, const ValueCodec& codec, uint16_t* codes)
 {
   if constexpr (detail::HasSmallTable<T>)
@@ -137,7 +137,7 @@ void encodeValues(const T* values, size_t n, const ValueCodec& codec, uint16_t* 
 }
 
 /// values[i] = codec.decode(codes[i]), cast to T.
-template <class T>
+template<class T>
 void decodeCodes(const uint16_t* codes, size_t n, const ValueCodec& codec, T* values)
 {
   std::vector<T> table(static_cast<size_t>(codec.codeCount()));

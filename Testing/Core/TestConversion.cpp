@@ -91,7 +91,8 @@ TEST(Conversion, ProgressIsReportedAndCancels)
   const std::vector<uint8_t> scene = svx::makeShapesScene(dims);
   std::vector<double> reported;
   svx::TaskOptions options;
-  options.progress = [&](double f) {
+  options.progress = [&](double f)
+  {
     reported.push_back(f);
     return true;
   };

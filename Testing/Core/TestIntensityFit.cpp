@@ -41,9 +41,8 @@ TEST(IntensityFit, NoisyTwoMaterialBlocksRecoverTheMeans)
   {
     const glm::vec3 n = glm::normalize(glm::vec3(direction(random), direction(random), direction(random)));
     const glm::vec3 p(inside(random), inside(random), inside(random));
-    const svx::FitWindow window = windowOf({}, [&](const glm::vec3& x) {
-      return clampCode((glm::dot(n, x - p) > 0 ? 180.0 : 60.0) + noise(random));
-    });
+    const svx::FitWindow window = windowOf(
+      {}, [&](const glm::vec3& x) { return clampCode((glm::dot(n, x - p) > 0 ? 180.0 : 60.0) + noise(random)); });
     const svx::SplitVoxel fit = fitIntensity(window);
     ASSERT_TRUE(fit.isSplit());
     worstValueError = std::max({ worstValueError, std::abs(fit.front - 180.0), std::abs(fit.back - 60.0) });

@@ -105,9 +105,9 @@ TEST(LabelFit, RandomHalfSpacesMatchTheTruth)
             << percentile(angles, 0.5) << " deg, 95% " << percentile(angles, 0.95) << " deg, max "
             << percentile(angles, 1.0) << " deg; centre offset error 95% " << percentile(offsets, 0.95)
             << " blocks; wrong label " << 100.0 * meanWrong << " % of the block on average, "
-            << 100.0 * percentile(wrong, 0.95) << " % at the 95th percentile (the 2^3 input voxels themselves: "
-            << 100.0 * meanVoxelWrong << " %); " << uniformWhenBothInBlock
-            << " blocks with both labels fitted as uniform\n";
+            << 100.0 * percentile(wrong, 0.95)
+            << " % at the 95th percentile (the 2^3 input voxels themselves: " << 100.0 * meanVoxelWrong << " %); "
+            << uniformWhenBothInBlock << " blocks with both labels fitted as uniform\n";
   EXPECT_LT(percentile(angles, 0.5), 8.0);
   EXPECT_LT(percentile(angles, 0.95), 20.0);
   EXPECT_LT(percentile(offsets, 0.95), 0.1);
@@ -172,12 +172,14 @@ TEST(LabelFit, ThreeLabelsKeepTheTwoMostFrequent)
 TEST(LabelFit, LabelsAbsentFromTheBlockAreNeverKept)
 {
   // The block itself is all label 3; the overlap around it holds labels 1 and 2 in majority.
-  const svx::FitWindow window = windowOf({}, [](const glm::vec3& x) {
-    const bool inBlock = glm::all(glm::greaterThan(x, glm::vec3(0))) && glm::all(glm::lessThan(x, glm::vec3(1)));
-    if (inBlock)
-      return 3;
-    return x.x < 0.5f ? 1 : 2;
-  });
+  const svx::FitWindow window = windowOf({},
+    [](const glm::vec3& x)
+    {
+      const bool inBlock = glm::all(glm::greaterThan(x, glm::vec3(0))) && glm::all(glm::lessThan(x, glm::vec3(1)));
+      if (inBlock)
+        return 3;
+      return x.x < 0.5f ? 1 : 2;
+    });
   const svx::SplitVoxel fit = fitLabels(window);
   EXPECT_FALSE(fit.isSplit());
   EXPECT_EQ(fit.front, 3);
@@ -196,9 +198,8 @@ TEST(LabelFit, OneVoxelOfAnotherLabelClaimsAtMostItsCorner)
   // A lone voxel of label 2 at the block voxel (0.75, 0.75, 0.75): the plane passes almost
   // through its centre, across the diagonal, so label 2 keeps the corner x + y + z > 2.25
   // (7 % of the block) and label 1 the rest.
-  const svx::FitWindow window = windowOf({}, [](const glm::vec3& x) {
-    return glm::length(x - glm::vec3(0.75f)) < 0.1f ? 2 : 1;
-  });
+  const svx::FitWindow window =
+    windowOf({}, [](const glm::vec3& x) { return glm::length(x - glm::vec3(0.75f)) < 0.1f ? 2 : 1; });
   const svx::SplitVoxel fit = fitLabels(window);
   int minority = 0;
   const int s = 16;
@@ -218,9 +219,8 @@ TEST(LabelFit, OneVoxelOfAnotherLabelAtTheWindowCentreIsUniform)
   svx::FitParameters params;
   params.blockSize = 3;
   params.overlap = 1;
-  const svx::FitWindow window = windowOf(params, [](const glm::vec3& x) {
-    return glm::length(x - glm::vec3(0.5f)) < 0.1f ? 2 : 1;
-  });
+  const svx::FitWindow window =
+    windowOf(params, [](const glm::vec3& x) { return glm::length(x - glm::vec3(0.5f)) < 0.1f ? 2 : 1; });
   const svx::SplitVoxel fit = fitLabels(window, params);
   EXPECT_FALSE(fit.isSplit());
   EXPECT_EQ(fit.front, 1);
@@ -230,10 +230,12 @@ TEST(LabelFit, TiesAreBrokenTowardsTheLowerCode)
 {
   // Two labels with equal counts: a checkerboard has coincident barycentres, so the block is
   // uniform, and the tie goes to the lower code.
-  const svx::FitWindow window = windowOf({}, [](const glm::vec3& x) {
-    const glm::ivec3 c(glm::floor(x * 2.0f + 8.0f));
-    return (c.x + c.y + c.z) % 2 ? 8 : 3;
-  });
+  const svx::FitWindow window = windowOf({},
+    [](const glm::vec3& x)
+    {
+      const glm::ivec3 c(glm::floor(x * 2.0f + 8.0f));
+      return (c.x + c.y + c.z) % 2 ? 8 : 3;
+    });
   const svx::SplitVoxel fit = fitLabels(window);
   EXPECT_FALSE(fit.isSplit());
   EXPECT_EQ(fit.front, 3);

@@ -21,14 +21,15 @@ TEST(Phantoms, SheppLoganHasSkullBrainAndBackground)
 {
   const svx::Dims dims(64);
   const std::vector<uint8_t> head = svx::makeSheppLogan(dims, 0.0);
-  const auto at = [&](double x, double y, double z) {
+  const auto at = [&](double x, double y, double z)
+  {
     const glm::ivec3 v((glm::dvec3(x, y, z) + 1.0) * 32.0);
     return head[svx::linearIndex(dims, v.x, v.y, v.z)];
   };
-  EXPECT_EQ(at(0.0, 0.95, 0.0), 0);         // outside the head
-  EXPECT_EQ(at(0.0, 0.9, 0.0), 255);        // skull: density 1
-  EXPECT_EQ(at(0.0, -0.3, -0.5), 51);       // brain: 1 - 0.8 = 0.2
-  EXPECT_EQ(at(0.22, 0.0, 0.0), 0);         // left ventricle: 0.2 - 0.2
+  EXPECT_EQ(at(0.0, 0.95, 0.0), 0);   // outside the head
+  EXPECT_EQ(at(0.0, 0.9, 0.0), 255);  // skull: density 1
+  EXPECT_EQ(at(0.0, -0.3, -0.5), 51); // brain: 1 - 0.8 = 0.2
+  EXPECT_EQ(at(0.22, 0.0, 0.0), 0);   // left ventricle: 0.2 - 0.2
   const std::vector<uint8_t> noisy = svx::makeSheppLogan(dims, 3.0);
   EXPECT_EQ(noisy, svx::makeSheppLogan(dims, 3.0)) << "the noise has a fixed seed";
   EXPECT_NE(noisy, head);

@@ -48,9 +48,9 @@ TEST(PlaneCode, QuantisationErrorOverRandomPlanes)
       worstDisplacement = std::max(worstDisplacement, moved);
     }
   }
-  std::cout << "[ figures  ] planes " << planes << ", worst normal error " << worstAngle
-            << " deg, worst offset error " << worstOffset << " block widths (1/" << 1.0 / worstOffset
-            << "), worst displacement in the block " << worstDisplacement << " block widths\n";
+  std::cout << "[ figures  ] planes " << planes << ", worst normal error " << worstAngle << " deg, worst offset error "
+            << worstOffset << " block widths (1/" << 1.0 / worstOffset << "), worst displacement in the block "
+            << worstDisplacement << " block widths\n";
   RecordProperty("worst_normal_degrees", std::to_string(worstAngle));
   RecordProperty("worst_offset_blocks", std::to_string(worstOffset));
   EXPECT_LT(worstAngle, 1.0);

@@ -19,7 +19,8 @@ protected:
   void SetUp() override
   {
     Dir = fs::temp_directory_path() /
-      ("svx-store-" + std::to_string(::getpid()) + "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+      ("svx-store-" + std::to_string(::getpid()) + "-" +
+        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(Dir);
     const svx::Dims dims(40, 36, 20);
     const std::vector<uint8_t> scene = svx::makeShapesScene(dims);

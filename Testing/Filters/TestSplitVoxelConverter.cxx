@@ -77,8 +77,8 @@ int TestSplitVoxelConverter(int, char*[])
   // The output's index 0 is the input's first voxel, at the same place in the world.
   int extent[6];
   output->GetExtent(extent);
-  SVX_CHECK(extent[0] == 0 && extent[1] == 40 && extent[2] == 0 && extent[3] == 29 && extent[4] == 0 &&
-    extent[5] == 24);
+  SVX_CHECK(
+    extent[0] == 0 && extent[1] == 40 && extent[2] == 0 && extent[3] == 29 && extent[4] == 0 && extent[5] == 24);
   double origin[3];
   output->GetOrigin(origin);
   SVX_CHECK(origin[0] == 12.5 && origin[1] == -4.0 && origin[2] == -2.0);

@@ -17,8 +17,8 @@ int TestSplitVoxelResampler(int, char*[])
   // An oblique planar boundary between intensities 40 and 200: split voxels hold it exactly
   // enough that nearly every voxel comes back equal, by brute-force comparison.
   const auto side = [](double x, double y, double z) { return 0.42 * x + 0.61 * y + 0.67 * z > 21.0; };
-  vtkSmartPointer<vtkImageData> image = svxtest::makeImage(
-    36, 34, 30, [&](int i, int j, int k) { return side(i + 0.5, j + 0.5, k + 0.5) ? 200 : 40; });
+  vtkSmartPointer<vtkImageData> image =
+    svxtest::makeImage(36, 34, 30, [&](int i, int j, int k) { return side(i + 0.5, j + 0.5, k + 0.5) ? 200 : 40; });
   image->SetOrigin(1.0, 2.0, 3.0);
   image->SetSpacing(1.0, 2.0, 0.5);
   vtkNew<vtkSplitVoxelConverter> converter;

@@ -20,7 +20,7 @@
   {                                                                                                                    \
     if (!(condition))                                                                                                  \
     {                                                                                                                  \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #condition "\n";                                 \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #condition "\n";                                  \
       return 1;                                                                                                        \
     }                                                                                                                  \
   } while (false)

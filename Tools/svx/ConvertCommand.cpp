@@ -34,8 +34,8 @@ void runConvert(ConvertArguments& args)
   }
   printReport(std::cout, report);
   const nlohmann::json& c = report["conversion"];
-  std::cout << "  converted in " << c["seconds"].get<double>() << " s on " << c["threads"].get<int>()
-            << " thread(s), " << c["input_mb_per_s"].get<double>() << " MB/s of input\n";
+  std::cout << "  converted in " << c["seconds"].get<double>() << " s on " << c["threads"].get<int>() << " thread(s), "
+            << c["input_mb_per_s"].get<double>() << " MB/s of input\n";
   if (c.contains("agreement"))
   {
     std::cout << "  resampled at the input voxels: " << 100.0 * c["agreement"].get<double>() << " % equal";
@@ -66,12 +66,14 @@ void addConvertCommand(CLI::App& app)
   cmd->add_option("--overlap", s.fit.overlap, "M: neighbour layers around each block used by the fit")
     ->capture_default_str()
     ->check(CLI::Range(0, 8));
-  cmd->add_option("--separation", s.fit.separationThreshold,
-       "Classes whose barycentres are closer than this (input voxels) make a uniform voxel")
+  cmd
+    ->add_option("--separation", s.fit.separationThreshold,
+      "Classes whose barycentres are closer than this (input voxels) make a uniform voxel")
     ->capture_default_str()
     ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--intensity-threshold", s.fit.intensityThreshold,
-       "Intensity: 2-means clusters whose means differ by less than this (data units) make a uniform voxel")
+  cmd
+    ->add_option("--intensity-threshold", s.fit.intensityThreshold,
+      "Intensity: 2-means clusters whose means differ by less than this (data units) make a uniform voxel")
     ->capture_default_str()
     ->check(CLI::NonNegativeNumber);
   cmd->add_option("--max-iterations", s.fit.maxIterations, "Intensity: cap on 2-means iterations")

@@ -49,10 +49,12 @@ void checkOutputPath(const std::string& output, bool force)
 svx::ReconstructionStats verify(vtkDataArray* input, const svx::SplitVoxelVolume& volume, int threads)
 {
   std::vector<uint16_t> codes(static_cast<size_t>(input->GetNumberOfTuples()));
-  vtkSplitVoxelScalarTypes::Dispatch(input->GetDataType(), [&](auto zero) {
-    using T = decltype(zero);
-    svx::encodeValues(static_cast<const T*>(input->GetVoidPointer(0)), codes.size(), volume.info.codec, codes.data());
-  });
+  vtkSplitVoxelScalarTypes::Dispatch(input->GetDataType(),
+    [&](auto zero)
+    {
+      using T = decltype(zero);
+      svx::encodeValues(static_cast<const T*>(input->GetVoidPointer(0)), codes.size(), volume.info.codec, codes.data());
+    });
   svx::TaskOptions options;
   options.threads = threads;
   return svx::measureReconstruction(volume.levels[0], { codes.data(), volume.info.dims }, volume.info.codec, options);

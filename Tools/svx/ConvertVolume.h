@@ -21,7 +21,7 @@ namespace svxtool
 
 struct ConversionSettings
 {
-  std::string kind; ///< "labels" or "intensity"
+  std::string kind;      ///< "labels" or "intensity"
   std::string arrayName; ///< empty: the active scalars
   svx::FitParameters fit;
   int threads = 0;

@@ -31,9 +31,10 @@ void addGenerateCommand(CLI::App& app)
 {
   auto args = std::make_shared<GenerateArguments>();
   CLI::App* cmd = app.add_subcommand("generate", "Write one of the embedded default volumes to a file");
-  cmd->add_option("VOLUME", args->name,
-       "shapes: labels 0-6 (sphere, box, cylinder, torus, thin plate, cone); "
-       "phantom: the 3-D Shepp-Logan head, 8-bit intensities")
+  cmd
+    ->add_option("VOLUME", args->name,
+      "shapes: labels 0-6 (sphere, box, cylinder, torus, thin plate, cone); "
+      "phantom: the 3-D Shepp-Logan head, 8-bit intensities")
     ->required()
     ->check(CLI::IsMember({ "shapes", "phantom" }));
   cmd->add_option("OUTPUT", args->output, "Volume to write: .vti, .mha, .mhd, .nii or .nii.gz")->required();
@@ -44,14 +45,16 @@ void addGenerateCommand(CLI::App& app)
   cmd->add_option("--noise", args->noise, "phantom: standard deviation of the added Gaussian noise")
     ->capture_default_str()
     ->check(CLI::NonNegativeNumber);
-  cmd->callback([args] {
-    if (args->size.size() == 2)
+  cmd->callback(
+    [args]
     {
-      throw CommandError{ "--size takes one number or three" };
-    }
-    writeVolume(args->output, generateVolume(args->name, dimsOf(args->size), args->noise));
-    std::cout << args->output << ": " << args->name << " (" << generatedKind(args->name) << ")\n";
-  });
+      if (args->size.size() == 2)
+      {
+        throw CommandError{ "--size takes one number or three" };
+      }
+      writeVolume(args->output, generateVolume(args->name, dimsOf(args->size), args->noise));
+      std::cout << args->output << ": " << args->name << " (" << generatedKind(args->name) << ")\n";
+    });
 }
 
 } // namespace svxtool

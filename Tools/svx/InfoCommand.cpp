@@ -53,8 +53,11 @@ void runInfo(const InfoArguments& args)
 void addInfoCommand(CLI::App& app)
 {
   auto args = std::make_shared<InfoArguments>();
-  CLI::App* cmd = app.add_subcommand("info", "Describe a split-voxel store (levels, split fractions, bytes) or a volume");
-  cmd->add_option("FILE", args->file, std::string("A store written by 'svx convert', or a volume: ") + volumeExtensions())
+  CLI::App* cmd =
+    app.add_subcommand("info", "Describe a split-voxel store (levels, split fractions, bytes) or a volume");
+  cmd
+    ->add_option(
+      "FILE", args->file, std::string("A store written by 'svx convert', or a volume: ") + volumeExtensions())
     ->required();
   cmd->add_flag("--json", args->json,
     "Print JSON: dims, kind, complete, file_bytes, and levels (finest first) with split_fraction, bytes, bricks, "

@@ -48,8 +48,8 @@ json storeReport(const std::string& path, const svx::StoreInfo& info)
     { "value_bytes", v.codec.valueBytes() },
     { "fit",
       { { "block", v.fit.blockSize }, { "overlap", v.fit.overlap },
-        { "separation_threshold", v.fit.separationThreshold },
-        { "intensity_threshold", v.fit.intensityThreshold }, { "max_iterations", v.fit.maxIterations } } },
+        { "separation_threshold", v.fit.separationThreshold }, { "intensity_threshold", v.fit.intensityThreshold },
+        { "max_iterations", v.fit.maxIterations } } },
     { "brick_size", info.brickSize },
     { "raw_bytes", svx::voxelCount(v.dims) * static_cast<size_t>(svx::scalarTypeBytes(v.scalarType)) },
   };
@@ -111,7 +111,8 @@ json imageReport(const std::string& path, vtkImageData* image)
 
 void printReport(std::ostream& out, const json& r)
 {
-  const auto dims = [](const json& d) {
+  const auto dims = [](const json& d)
+  {
     return std::to_string(d[0].get<long>()) + " x " + std::to_string(d[1].get<long>()) + " x " +
       std::to_string(d[2].get<long>());
   };
@@ -136,10 +137,9 @@ void printReport(std::ostream& out, const json& r)
   {
     out << "  level " << level["level"].get<int>() << ": " << dims(level["dims"]) << " split voxels, " << std::fixed
         << std::setprecision(2) << 100.0 * level["split_fraction"].get<double>() << " % split, "
-        << 100.0 * level["uniform_fraction"].get<double>() << " % uniform, "
-        << megabytes(level["bytes"].get<double>()) << " encoded, " << megabytes(level["stored_bytes"].get<double>())
-        << " compressed, " << level["bricks"].get<size_t>() << " bricks (" << level["uniform_bricks"].get<size_t>()
-        << " uniform)\n";
+        << 100.0 * level["uniform_fraction"].get<double>() << " % uniform, " << megabytes(level["bytes"].get<double>())
+        << " encoded, " << megabytes(level["stored_bytes"].get<double>()) << " compressed, "
+        << level["bricks"].get<size_t>() << " bricks (" << level["uniform_bricks"].get<size_t>() << " uniform)\n";
     out.unsetf(std::ios::fixed);
   }
 }

@@ -75,9 +75,8 @@ std::string lowerExtension(const std::string& path)
   {
     c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   }
-  const auto endsWith = [&](const std::string& suffix) {
-    return name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
-  };
+  const auto endsWith = [&](const std::string& suffix)
+  { return name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0; };
   for (const char* e : { ".nii.gz", ".vti", ".mha", ".mhd", ".nii", ".nrrd", ".nhdr", ".vtk" })
   {
     if (endsWith(e))

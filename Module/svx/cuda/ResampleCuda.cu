@@ -22,7 +22,7 @@ void check(cudaError_t error, const char* what)
 }
 
 /// Device buffer freed on scope exit, so that a failure midway leaks nothing.
-template <class T>
+template<class T>
 struct DeviceBuffer
 {
   T* data = nullptr;
@@ -52,8 +52,7 @@ void resampleLevel(const SplitVoxelLevel& level, const Dims& volumeDims, int rat
   const size_t outCount = voxelCount(outDims);
   DeviceBuffer<SplitVoxel> voxels(level.voxels.size());
   DeviceBuffer<uint16_t> samples(outCount);
-  check(cudaMemcpy(voxels.data, level.voxels.data(), level.voxels.size() * sizeof(SplitVoxel),
-          cudaMemcpyHostToDevice),
+  check(cudaMemcpy(voxels.data, level.voxels.data(), level.voxels.size() * sizeof(SplitVoxel), cudaMemcpyHostToDevice),
     "upload");
   LevelView view = level.view();
   view.voxels = voxels.data;
