@@ -3,6 +3,7 @@
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
+#include "vtkSplitVoxelScalarTypes.h"
 
 #include <iomanip>
 
@@ -95,13 +96,17 @@ json imageReport(const std::string& path, vtkImageData* image)
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   double range[2] = { 0, 0 };
   scalars->GetRange(range, 0);
+  // The store's type names where the core takes the type, VTK's otherwise.
+  std::string type = scalars->GetDataTypeAsString();
+  vtkSplitVoxelScalarTypes::Dispatch(
+    scalars->GetDataType(), [&](auto zero) { type = svx::scalarTypeName(svx::scalarTypeOf<decltype(zero)>()); });
   return {
     { "format", "image" },
     { "file", path },
     { "dims", { dims[0], dims[1], dims[2] } },
     { "spacing", { spacing[0], spacing[1], spacing[2] } },
     { "origin", { origin[0], origin[1], origin[2] } },
-    { "scalar_type", scalars->GetDataTypeAsString() },
+    { "scalar_type", type },
     { "components", scalars->GetNumberOfComponents() },
     { "range", { range[0], range[1] } },
     { "kind", nullptr },
