@@ -28,20 +28,14 @@ SplitVoxelLevel fitLevel(
     });
 
   const Dims g = level.dims;
-  const size_t rows = static_cast<size_t>(g.y) * static_cast<size_t>(g.z);
-  parallelFor(rows, options,
-    [&](size_t begin, size_t end)
+  parallelForRows(g.y, g.z, options,
+    [&](int by, int bz)
     {
       Scratch& s = scratch.local();
-      for (size_t row = begin; row < end; ++row)
+      for (int bx = 0; bx < g.x; ++bx)
       {
-        const int by = static_cast<int>(row % static_cast<size_t>(g.y));
-        const int bz = static_cast<int>(row / static_cast<size_t>(g.y));
-        for (int bx = 0; bx < g.x; ++bx)
-        {
-          s.window.gather(codes, Dims(bx, by, bz), params);
-          level.voxels[linearIndex(g, bx, by, bz)] = s.fitter.fit(s.window);
-        }
+        s.window.gather(codes, Dims(bx, by, bz), params);
+        level.voxels[linearIndex(g, bx, by, bz)] = s.fitter.fit(s.window);
       }
     });
   return level;

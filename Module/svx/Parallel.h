@@ -33,4 +33,19 @@ struct TaskOptions
 /// between rounds, from the calling thread (VTK observers expect that).
 void parallelFor(size_t count, const TaskOptions& options, const std::function<void(size_t, size_t)>& work);
 
+/// Runs row(y, z) for every x-row of a grid with rowsY x rowsZ rows, in parallel.
+template<class Row>
+void parallelForRows(int rowsY, int rowsZ, const TaskOptions& options, const Row& row)
+{
+  const size_t ny = static_cast<size_t>(rowsY);
+  parallelFor(ny * static_cast<size_t>(rowsZ), options,
+    [&](size_t begin, size_t end)
+    {
+      for (size_t r = begin; r < end; ++r)
+      {
+        row(static_cast<int>(r % ny), static_cast<int>(r / ny));
+      }
+    });
+}
+
 } // namespace svx

@@ -24,23 +24,18 @@ ReconstructionStats measureReconstruction(
   tbb::enumerable_thread_specific<Sums> sums;
   const LevelView view = level.view();
   const Dims d = codes.dims;
-  parallelFor(static_cast<size_t>(d.y) * static_cast<size_t>(d.z), options,
-    [&](size_t begin, size_t end)
+  parallelForRows(d.y, d.z, options,
+    [&](int y, int z)
     {
       Sums& s = sums.local();
-      for (size_t row = begin; row < end; ++row)
+      for (int x = 0; x < d.x; ++x)
       {
-        const int y = static_cast<int>(row % static_cast<size_t>(d.y));
-        const int z = static_cast<int>(row / static_cast<size_t>(d.y));
-        for (int x = 0; x < d.x; ++x)
-        {
-          const int got = resampleAt(view, 1, x, y, z);
-          const int want = codes.at(x, y, z);
-          const uint64_t e = static_cast<uint64_t>(std::abs(got - want));
-          s.equal += e == 0;
-          s.absError += e;
-          s.squaredError += e * e;
-        }
+        const int got = resampleAt(view, 1, x, y, z);
+        const int want = codes.at(x, y, z);
+        const uint64_t e = static_cast<uint64_t>(std::abs(got - want));
+        s.equal += e == 0;
+        s.absError += e;
+        s.squaredError += e * e;
       }
     });
   Sums total;

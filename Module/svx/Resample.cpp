@@ -15,19 +15,13 @@ void resampleRegion(const SplitVoxelLevel& level, int rate, const Dims& first, c
     throw std::invalid_argument("the sampling rate must be at least 1, got " + std::to_string(rate));
   }
   const LevelView view = level.view();
-  const size_t rows = static_cast<size_t>(count.y) * static_cast<size_t>(count.z);
-  parallelFor(rows, options,
-    [&](size_t begin, size_t end)
+  parallelForRows(count.y, count.z, options,
+    [&](int y, int z)
     {
-      for (size_t row = begin; row < end; ++row)
+      uint16_t* line = out + linearIndex(count, 0, y, z);
+      for (int x = 0; x < count.x; ++x)
       {
-        const int y = static_cast<int>(row % static_cast<size_t>(count.y));
-        const int z = static_cast<int>(row / static_cast<size_t>(count.y));
-        uint16_t* line = out + linearIndex(count, 0, y, z);
-        for (int x = 0; x < count.x; ++x)
-        {
-          line[x] = resampleAt(view, rate, first.x + x, first.y + y, first.z + z);
-        }
+        line[x] = resampleAt(view, rate, first.x + x, first.y + y, first.z + z);
       }
     });
 }

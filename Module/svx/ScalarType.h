@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <type_traits>
 
 namespace svx
 {
@@ -29,47 +30,29 @@ ScalarType scalarTypeFromName(const std::string& name);
 bool isIntegerType(ScalarType type);
 int scalarTypeBytes(ScalarType type);
 
+/// The ScalarType of a C++ type (a compile-time error for types the core does not take).
 template<class T>
-constexpr ScalarType scalarTypeOf();
-template<>
-constexpr ScalarType scalarTypeOf<uint8_t>()
+constexpr ScalarType scalarTypeOf()
 {
-  return ScalarType::UInt8;
-}
-template<>
-constexpr ScalarType scalarTypeOf<int8_t>()
-{
-  return ScalarType::Int8;
-}
-template<>
-constexpr ScalarType scalarTypeOf<uint16_t>()
-{
-  return ScalarType::UInt16;
-}
-template<>
-constexpr ScalarType scalarTypeOf<int16_t>()
-{
-  return ScalarType::Int16;
-}
-template<>
-constexpr ScalarType scalarTypeOf<uint32_t>()
-{
-  return ScalarType::UInt32;
-}
-template<>
-constexpr ScalarType scalarTypeOf<int32_t>()
-{
-  return ScalarType::Int32;
-}
-template<>
-constexpr ScalarType scalarTypeOf<float>()
-{
-  return ScalarType::Float32;
-}
-template<>
-constexpr ScalarType scalarTypeOf<double>()
-{
-  return ScalarType::Float64;
+  if constexpr (std::is_same_v<T, uint8_t>)
+    return ScalarType::UInt8;
+  else if constexpr (std::is_same_v<T, int8_t>)
+    return ScalarType::Int8;
+  else if constexpr (std::is_same_v<T, uint16_t>)
+    return ScalarType::UInt16;
+  else if constexpr (std::is_same_v<T, int16_t>)
+    return ScalarType::Int16;
+  else if constexpr (std::is_same_v<T, uint32_t>)
+    return ScalarType::UInt32;
+  else if constexpr (std::is_same_v<T, int32_t>)
+    return ScalarType::Int32;
+  else if constexpr (std::is_same_v<T, float>)
+    return ScalarType::Float32;
+  else
+  {
+    static_assert(std::is_same_v<T, double>, "unsupported scalar type");
+    return ScalarType::Float64;
+  }
 }
 
 } // namespace svx
