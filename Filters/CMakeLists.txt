@@ -2,7 +2,9 @@ vtk_module_add_module(SplitVoxel::Filters
   CLASSES
     vtkSplitVoxelConverter
     vtkSplitVoxelImageData
+    vtkSplitVoxelReader
     vtkSplitVoxelResampler
+    vtkSplitVoxelWriter
   HEADERS
     vtkSplitVoxelScalarTypes.h
   PRIVATE_HEADERS

@@ -4,9 +4,14 @@
 #include "vtkSplitVoxelPipeline.h"
 #include "vtkSplitVoxelScalarTypes.h"
 
-#include "svx/Conversion.h"
+#include "svx/MemoryLevels.h"
+#include "svx/OctreeBuilder.h"
+#include "svx/StoreWriter.h"
+#include "svx/VolumeEncoding.h"
+#include "svx/VolumeSource.h"
 
 #include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -16,9 +21,64 @@
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
-#include <memory>
+#include <algorithm>
+#include <set>
 
 vtkStandardNewMacro(vtkSplitVoxelConverter);
+
+namespace
+{
+/// The scan of the input (labels, or the range of wide intensities) is a small share of the work.
+constexpr double ScanShare = 0.05;
+} // namespace
+
+/// One conversion, carried across the streamed updates of its slabs.
+struct vtkSplitVoxelConverter::Run
+{
+  enum class Phase
+  {
+    Scan,
+    Build,
+    Done
+  };
+  Phase phase = Phase::Scan;
+  int slab = 0;
+  int wholeExtent[6];
+  svx::VolumeInfo info;
+  svx::VolumeKind kind = svx::VolumeKind::Intensity;
+  bool typeKnown = false;
+  std::string outcome = "converted";
+  // Scan results.
+  std::set<double> labels;
+  double lowest = 0.0;
+  double highest = 0.0;
+  bool sawValues = false;
+  // The build.
+  svx::TaskOptions options;
+  std::unique_ptr<svx::StoreWriter> store;
+  std::unique_ptr<svx::MemoryLevels> memory;
+  std::unique_ptr<svx::OctreeBuilder> builder;
+  /// False for an upstream that cannot be asked for sub-extents: it is read whole, once.
+  bool streamInput = true;
+
+  int slabThickness = 1; ///< input slices per scan slab: those of one brick row
+
+  int scanSlabs() const { return (info.dims.z + slabThickness - 1) / slabThickness; }
+  /// Input slices [z0, z1) (volume indices) the current step needs.
+  std::pair<int, int> slices() const
+  {
+    if (phase == Phase::Scan)
+    {
+      return { slab * slabThickness, std::min(info.dims.z, (slab + 1) * slabThickness) };
+    }
+    if (phase == Phase::Build && slab < builder->slabCount())
+    {
+      return builder->slabInput(slab);
+    }
+    return { 0, 1 }; // nothing more to read: one slice keeps the pipeline going
+  }
+  bool needsInput() const { return phase == Phase::Scan || (phase == Phase::Build && slab < builder->slabCount()); }
+};
 
 vtkSplitVoxelConverter::vtkSplitVoxelConverter()
 {
@@ -28,8 +88,11 @@ vtkSplitVoxelConverter::vtkSplitVoxelConverter()
   this->SeparationThreshold = defaults.separationThreshold;
   this->IntensityThreshold = defaults.intensityThreshold;
   this->MaxIterations = defaults.maxIterations;
+  this->BrickSize = svx::DefaultBrickSize;
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
 }
+
+vtkSplitVoxelConverter::~vtkSplitVoxelConverter() = default;
 
 vtkSplitVoxelImageData* vtkSplitVoxelConverter::GetOutput()
 {
@@ -68,106 +131,340 @@ int vtkSplitVoxelConverter::RequestInformation(
   return 1;
 }
 
+void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo)
+{
+  auto run = std::make_unique<Run>();
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), run->wholeExtent);
+  const int* e = run->wholeExtent;
+  run->info.dims = svx::Dims(e[1] - e[0] + 1, e[3] - e[2] + 1, e[5] - e[4] + 1);
+  if (glm::any(glm::lessThan(run->info.dims, svx::Dims(1))))
+  {
+    throw std::invalid_argument("the input image is empty");
+  }
+  double spacing[3] = { 1, 1, 1 };
+  double origin[3] = { 0, 0, 0 };
+  if (inInfo->Has(vtkDataObject::SPACING()))
+  {
+    inInfo->Get(vtkDataObject::SPACING(), spacing);
+  }
+  if (inInfo->Has(vtkDataObject::ORIGIN()))
+  {
+    inInfo->Get(vtkDataObject::ORIGIN(), origin);
+  }
+  run->info.spacing = glm::dvec3(spacing[0], spacing[1], spacing[2]);
+  run->info.origin = glm::dvec3(origin[0], origin[1], origin[2]) + glm::dvec3(e[0], e[2], e[4]) * run->info.spacing;
+  run->info.fit.blockSize = this->BlockSize;
+  run->info.fit.overlap = this->Overlap;
+  run->info.fit.separationThreshold = this->SeparationThreshold;
+  run->info.fit.intensityThreshold = this->IntensityThreshold;
+  run->info.fit.maxIterations = this->MaxIterations;
+  if (svx::levelOfBlockSize(this->BlockSize) < 0)
+  {
+    throw std::invalid_argument(
+      "the block size must be a power of two (1, 2, 4, ...), got " + std::to_string(this->BlockSize));
+  }
+  run->kind = this->Kind == LABELS ? svx::VolumeKind::Labels : svx::VolumeKind::Intensity;
+  // VTK 9.2's vtkMetaImageReader writes past its output when asked for a sub-extent.
+  vtkAlgorithm* upstream = this->GetInputAlgorithm();
+  run->streamInput = !(upstream && upstream->IsA("vtkMetaImageReader"));
+  run->slabThickness = this->BrickSize * this->BlockSize;
+  run->options.threads = this->NumberOfThreads;
+
+  // The scalars' type and name, when the input's information tells them (readers do).
+  vtkInformation* chosen = this->GetInputArrayInformation(0);
+  if (chosen && chosen->Has(vtkDataObject::FIELD_NAME()))
+  {
+    run->info.scalarsName = chosen->Get(vtkDataObject::FIELD_NAME());
+  }
+  if (vtkInformation* field = vtkDataObject::GetActiveFieldInformation(
+        inInfo, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS))
+  {
+    if (field->Has(vtkDataObject::FIELD_NAME()) && !(chosen && chosen->Has(vtkDataObject::FIELD_NAME())))
+    {
+      run->info.scalarsName = field->Get(vtkDataObject::FIELD_NAME());
+    }
+    if (field->Has(vtkDataObject::FIELD_ARRAY_TYPE()))
+    {
+      vtkSplitVoxelScalarTypes::Dispatch(field->Get(vtkDataObject::FIELD_ARRAY_TYPE()),
+        [&](auto zero)
+        {
+          run->info.scalarType = svx::scalarTypeOf<decltype(zero)>();
+          run->typeKnown = true;
+        });
+    }
+  }
+  // An image given with SetInputData names its arrays itself.
+  if (auto* data = vtkImageData::SafeDownCast(inInfo->Get(vtkDataObject::DATA_OBJECT())))
+  {
+    vtkDataArray* scalars = data->GetPointData()->GetScalars();
+    if (scalars && scalars->GetName() && !(chosen && chosen->Has(vtkDataObject::FIELD_NAME())))
+    {
+      run->info.scalarsName = scalars->GetName();
+    }
+  }
+  if (!this->FileName.empty())
+  {
+    run->store = std::make_unique<svx::StoreWriter>(
+      this->FileName, run->info, run->kind, this->BrickSize, this->Baselines, this->InputDescription, run->options);
+    if (run->store->state() == svx::StoreWriter::State::UpToDate)
+    {
+      run->phase = Run::Phase::Done;
+      run->outcome = "up to date";
+    }
+    else if (run->store->state() == svx::StoreWriter::State::Resumable)
+    {
+      run->info = run->store->resumedInfo();
+      run->typeKnown = true;
+      run->outcome = "resumed";
+      run->phase = Run::Phase::Build;
+    }
+  }
+  this->Current = std::move(run);
+  if (this->Current->phase == Run::Phase::Scan)
+  {
+    // 8- and 16-bit intensities map to codes by their type alone: no scan is needed.
+    const bool byType = this->Current->kind == svx::VolumeKind::Intensity && this->Current->typeKnown &&
+      svx::scalarTypeBytes(this->Current->info.scalarType) <= 2;
+    if (byType)
+    {
+      this->Current->info.codec = svx::ValueCodec::forIntensity(this->Current->info.scalarType, 0.0, 0.0);
+      this->StartBuild();
+    }
+  }
+  else if (this->Current->phase == Run::Phase::Build)
+  {
+    this->StartBuild();
+  }
+}
+
+void vtkSplitVoxelConverter::StartBuild()
+{
+  Run& run = *this->Current;
+  run.phase = Run::Phase::Build;
+  const std::vector<svx::LevelShape> shapes =
+    svx::octreeLevels(run.info.dims, run.info.fit.blockSize, this->BrickSize, this->Baselines);
+  svx::LevelSink* sink = nullptr;
+  if (run.store)
+  {
+    if (run.store->state() == svx::StoreWriter::State::New)
+    {
+      run.store->create(run.info, shapes);
+    }
+    sink = run.store.get();
+  }
+  else
+  {
+    run.memory = std::make_unique<svx::MemoryLevels>(run.info, this->BrickSize, shapes);
+    sink = run.memory.get();
+  }
+  const double begin = run.sawValues ? ScanShare : 0.0;
+  svx::TaskOptions options = run.options;
+  options.progress = [this, begin](double fraction)
+  {
+    this->UpdateProgress(begin + (1.0 - begin) * fraction);
+    return !this->GetAbortExecute();
+  };
+  run.builder = std::make_unique<svx::OctreeBuilder>(run.info, this->BrickSize, this->Baselines, *sink, options);
+  run.slab = run.builder->firstPendingSlab();
+}
+
 int vtkSplitVoxelConverter::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
-  // Every block's fit needs its neighbours: convert the whole input at once.
-  vtkSplitVoxelPipeline::RequestWholeExtent(inputVector[0]->GetInformationObject(0));
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  try
+  {
+    if (!this->Current)
+    {
+      this->StartRun(inInfo);
+    }
+  }
+  catch (const std::exception& e)
+  {
+    this->Current.reset();
+    vtkErrorMacro("cannot start the conversion: " << e.what());
+    return 0;
+  }
+  const auto [z0, z1] = this->Current->slices();
+  int extent[6];
+  std::copy(this->Current->wholeExtent, this->Current->wholeExtent + 6, extent);
+  if (this->Current->streamInput)
+  {
+    extent[4] = this->Current->wholeExtent[4] + z0;
+    extent[5] = this->Current->wholeExtent[4] + z1 - 1;
+  }
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
   return 1;
 }
 
+void vtkSplitVoxelConverter::ProcessSlab(vtkImageData* input, vtkDataArray* scalars)
+{
+  Run& run = *this->Current;
+  const auto [z0, z1] = run.slices();
+  const int* e = input->GetExtent();
+  const int* w = run.wholeExtent;
+  if (e[0] > w[0] || e[1] < w[1] || e[2] > w[2] || e[3] < w[3] || e[4] > w[4] + z0 || e[5] < w[4] + z1 - 1)
+  {
+    throw std::runtime_error("the input did not provide the slab it was asked for");
+  }
+  const svx::Dims inDims(e[1] - e[0] + 1, e[3] - e[2] + 1, e[5] - e[4] + 1);
+  if (inDims.x != run.info.dims.x || inDims.y != run.info.dims.y)
+  {
+    throw std::runtime_error("the input's x and y extent changed during the conversion");
+  }
+  const size_t slice = static_cast<size_t>(inDims.x) * static_cast<size_t>(inDims.y);
+  const size_t first = slice * static_cast<size_t>(w[4] + z0 - e[4]);
+  const size_t count = slice * static_cast<size_t>(z1 - z0);
+  const bool supported = vtkSplitVoxelScalarTypes::Dispatch(scalars->GetDataType(),
+    [&](auto zero)
+    {
+      using T = decltype(zero);
+      const T* values = static_cast<const T*>(scalars->GetVoidPointer(0)) + first;
+      const svx::ScalarType type = svx::scalarTypeOf<T>();
+      if (run.typeKnown && type != run.info.scalarType)
+      {
+        throw std::runtime_error(std::string("the input's scalar type changed from ") +
+          svx::scalarTypeName(run.info.scalarType) + " to " + svx::scalarTypeName(type));
+      }
+      run.info.scalarType = type;
+      run.typeKnown = true;
+      if (run.phase == Run::Phase::Scan)
+      {
+        svx::detail::checkFinite(values, count);
+        if (run.kind == svx::VolumeKind::Labels)
+        {
+          for (double v : svx::detail::distinctValues(values, count))
+          {
+            run.labels.insert(v);
+          }
+          if (run.labels.size() > 65536)
+          {
+            throw std::invalid_argument("a label volume may hold at most 65536 distinct labels");
+          }
+        }
+        else
+        {
+          const auto [lo, hi] = std::minmax_element(values, values + count);
+          run.lowest = run.sawValues ? std::min(run.lowest, static_cast<double>(*lo)) : *lo;
+          run.highest = run.sawValues ? std::max(run.highest, static_cast<double>(*hi)) : *hi;
+        }
+        run.sawValues = true;
+        return;
+      }
+      std::vector<uint16_t> codes(count);
+      svx::encodeValues(values, count, run.info.codec, codes.data());
+      run.builder->addSlab(run.slab, svx::SlabView<uint16_t>(codes.data(), run.info.dims, z0, z1));
+    });
+  if (!supported)
+  {
+    throw std::invalid_argument(std::string("scalar type ") + scalars->GetDataTypeAsString() +
+      " is not supported (use 8-, 16- or 32-bit integers, float or double)");
+  }
+  ++run.slab;
+  if (run.phase == Run::Phase::Scan)
+  {
+    this->UpdateProgress(ScanShare * run.slab / run.scanSlabs());
+    if (this->GetAbortExecute())
+    {
+      throw svx::Cancelled();
+    }
+    if (run.slab == run.scanSlabs())
+    {
+      run.info.codec = run.kind == svx::VolumeKind::Labels
+        ? svx::ValueCodec::forLabels(std::vector<double>(run.labels.begin(), run.labels.end()))
+        : svx::ValueCodec::forIntensity(run.info.scalarType, run.lowest, run.highest);
+      this->StartBuild();
+    }
+  }
+}
+
+void vtkSplitVoxelConverter::Finish(vtkSplitVoxelImageData* output)
+{
+  Run& run = *this->Current;
+  std::shared_ptr<const svx::VolumeSource> source;
+  if (run.memory)
+  {
+    source = svx::memorySource(std::make_shared<const svx::SplitVoxelVolume>(run.memory->release()));
+  }
+  else
+  {
+    run.store.reset();
+    source = svx::storeSource(this->FileName);
+  }
+  output->SetVolumeSource(source);
+  this->LastOutcome = run.outcome;
+}
+
 int vtkSplitVoxelConverter::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkSplitVoxelImageData* output = vtkSplitVoxelImageData::GetData(outputVector);
+  request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+  if (!this->Current)
+  {
+    return 0; // RequestUpdateExtent failed and said why
+  }
   if (!input || !output)
   {
     vtkErrorMacro("the input must be a vtkImageData");
+    this->Current.reset();
     return 0;
   }
-  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector);
-  if (!scalars)
-  {
-    // No array chosen (ParaView leaves the name empty before its input has run).
-    scalars = input->GetPointData()->GetScalars();
-  }
-  if (!scalars)
-  {
-    vtkErrorMacro("the input has no point scalars to convert (set them active, or choose an array with "
-                  "SetInputArrayToProcess)");
-    return 0;
-  }
-  if (scalars->GetNumberOfComponents() != 1)
-  {
-    vtkErrorMacro("array '" << (scalars->GetName() ? scalars->GetName() : "") << "' has "
-                            << scalars->GetNumberOfComponents() << " components; split voxels take one");
-    return 0;
-  }
-  if (input->GetDirectionMatrix() && !input->GetDirectionMatrix()->IsIdentity())
-  {
-    vtkWarningMacro("the input's direction matrix is ignored: the output is axis-aligned");
-  }
-  int dims[3];
-  input->GetDimensions(dims);
-  if (scalars->GetNumberOfTuples() != input->GetNumberOfPoints())
-  {
-    vtkErrorMacro("array '" << scalars->GetName() << "' does not have one value per point");
-    return 0;
-  }
-
-  svx::FitParameters params;
-  params.blockSize = this->BlockSize;
-  params.overlap = this->Overlap;
-  params.separationThreshold = this->SeparationThreshold;
-  params.intensityThreshold = this->IntensityThreshold;
-  params.maxIterations = this->MaxIterations;
-  svx::TaskOptions options;
-  options.threads = this->NumberOfThreads;
-  options.progress = [this](double fraction)
-  {
-    this->UpdateProgress(fraction);
-    return !this->GetAbortExecute();
-  };
-  const svx::VolumeKind kind = this->Kind == LABELS ? svx::VolumeKind::Labels : svx::VolumeKind::Intensity;
-
-  std::shared_ptr<svx::SplitVoxelVolume> volume;
   try
   {
-    const bool supported = vtkSplitVoxelScalarTypes::Dispatch(scalars->GetDataType(),
-      [&](auto zero)
-      {
-        using T = decltype(zero);
-        const T* values = static_cast<const T*>(scalars->GetVoidPointer(0));
-        volume = std::make_shared<svx::SplitVoxelVolume>(
-          svx::convertVolume(values, svx::Dims(dims[0], dims[1], dims[2]), kind, params, options));
-      });
-    if (!supported)
+    vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector);
+    if (!scalars)
     {
-      vtkErrorMacro("scalar type " << scalars->GetDataTypeAsString() << " is not supported (use 8-, 16- or 32-bit "
-                                   << "integers, float or double)");
-      return 0;
+      // No array chosen (ParaView leaves the name empty before its input has run).
+      scalars = input->GetPointData()->GetScalars();
     }
+    if (this->Current->needsInput())
+    {
+      if (!scalars)
+      {
+        throw std::invalid_argument("the input has no point scalars to convert (set them active, or choose an "
+                                    "array with SetInputArrayToProcess)");
+      }
+      if (scalars->GetNumberOfComponents() != 1)
+      {
+        throw std::invalid_argument("array '" + std::string(scalars->GetName() ? scalars->GetName() : "") + "' has " +
+          std::to_string(scalars->GetNumberOfComponents()) + " components; split voxels take one");
+      }
+      if (scalars->GetNumberOfTuples() != input->GetNumberOfPoints())
+      {
+        throw std::invalid_argument("the scalars do not have one value per point");
+      }
+      if (this->Current->slab == 0 && input->GetDirectionMatrix() && !input->GetDirectionMatrix()->IsIdentity())
+      {
+        vtkWarningMacro("the input's direction matrix is ignored: the output is axis-aligned");
+      }
+      this->ProcessSlab(input, scalars);
+    }
+    if (this->Current->phase == Run::Phase::Build && !this->Current->needsInput())
+    {
+      this->Current->builder->buildCoarserLevels();
+      this->Current->phase = Run::Phase::Done;
+    }
+    if (this->Current->phase != Run::Phase::Done)
+    {
+      request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+      return 1;
+    }
+    this->Finish(output);
   }
   catch (const svx::Cancelled&)
   {
-    return 1;
+    output->Initialize();
   }
   catch (const std::exception& e)
   {
     vtkErrorMacro("conversion failed: " << e.what());
+    output->Initialize();
+    this->Current.reset();
     return 0;
   }
-  double spacing[3];
-  double origin[3];
-  input->GetSpacing(spacing);
-  input->GetOrigin(origin);
-  const int* extent = input->GetExtent();
-  volume->info.spacing = glm::dvec3(spacing[0], spacing[1], spacing[2]);
-  volume->info.origin = glm::dvec3(
-    origin[0] + extent[0] * spacing[0], origin[1] + extent[2] * spacing[1], origin[2] + extent[4] * spacing[2]);
-  output->SetSplitVoxelVolume(volume);
-  output->SetScalarsName(scalars->GetName() ? scalars->GetName() : "Scalars");
+  this->Current.reset();
   return 1;
 }
 
@@ -180,5 +477,9 @@ void vtkSplitVoxelConverter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SeparationThreshold: " << this->SeparationThreshold << "\n";
   os << indent << "IntensityThreshold: " << this->IntensityThreshold << "\n";
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
+  os << indent << "BrickSize: " << this->BrickSize << "\n";
+  os << indent << "Baselines: " << this->Baselines << "\n";
+  os << indent << "FileName: " << this->FileName << "\n";
+  os << indent << "InputDescription: " << this->InputDescription << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

@@ -1,20 +1,35 @@
 /**
  * @class vtkSplitVoxelConverter
- * @brief Converts a vtkImageData into split voxels (one level: one split voxel per N^3 block).
+ * @brief Converts a vtkImageData into a split-voxel octree, in memory or streamed into a store.
  *
  * The input's active point scalars (or the array chosen with SetInputArrayToProcess) must be a
  * single component of an 8-, 16- or 32-bit integer or floating-point type. Kind says whether
  * they are labels (a segmentation) or intensities (a scan). The output is a
- * vtkSplitVoxelImageData with the input's geometry. The work is multi-threaded and reports
+ * vtkSplitVoxelImageData with the input's geometry and every level of the octree (DESIGN
+ * section 2), up to the level whose grid fits one brick; with Baselines, also the nearest and
+ * trilinear pyramids.
+ *
+ * The input is read in slabs of its z extent through VTK's streaming (one UPDATE_EXTENT per
+ * slab), so with a reader that reads sub-extents (vtkImageReader for raw files, vtkNrrdReader,
+ * vtkNIFTIImageReader, vtkXMLImageDataReader) peak memory is bounded by a slab rather than by
+ * the volume. vtkMetaImageReader (VTK 9.2) corrupts memory when asked for a sub-extent, so it
+ * is asked for the whole volume instead; read uncompressed MetaImage through vtkImageReader to
+ * stream it (`svx convert` does). With a FileName the octree goes to a
+ * store on disk, row by row in transactions: a conversion killed at any moment resumes when
+ * run again with the same settings and input (InputDescription tells inputs apart); a file
+ * that is not a split-voxel store is never overwritten. Work is multi-threaded and reports
  * progress through VTK's progress events; AbortExecute stops it.
  *
- * @sa vtkSplitVoxelResampler, vtkSplitVoxelImageData
+ * @sa vtkSplitVoxelResampler, vtkSplitVoxelImageData, vtkSplitVoxelReader
  */
 #ifndef vtkSplitVoxelConverter_h
 #define vtkSplitVoxelConverter_h
 
 #include "vtkImageAlgorithm.h"
 #include "vtkSplitVoxelFiltersModule.h"
+
+#include <memory>
+#include <string>
 
 class vtkSplitVoxelImageData;
 
@@ -40,20 +55,20 @@ public:
   ///@}
 
   ///@{
-  /// N: input voxels per split-voxel edge. Default 2.
+  /// N: input voxels per split-voxel edge at the finest level, a power of two. Default 2.
   vtkSetClampMacro(BlockSize, int, 1, 64);
   vtkGetMacro(BlockSize, int);
   ///@}
 
   ///@{
-  /// M: layers of neighbouring voxels added around each block for the fit. Default 2.
+  /// M: layers of neighbouring cells added around each block for the fit. Default 2.
   vtkSetClampMacro(Overlap, int, 0, 8);
   vtkGetMacro(Overlap, int);
   ///@}
 
   ///@{
-  /// Classes whose barycentres are closer than this many input voxels give a uniform split
-  /// voxel. Default 0.25.
+  /// Classes whose barycentres are closer than this many cells give a uniform split voxel.
+  /// Default 0.25.
   vtkSetClampMacro(SeparationThreshold, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(SeparationThreshold, double);
   ///@}
@@ -72,10 +87,40 @@ public:
   ///@}
 
   ///@{
+  /// Cells per brick edge (the unit of storage and of the octree). Default 32.
+  vtkSetClampMacro(BrickSize, int, 2, 1024);
+  vtkGetMacro(BrickSize, int);
+  ///@}
+
+  ///@{
+  /// Also build the nearest and trilinear pyramids (level 0 = the input). Default off.
+  vtkSetMacro(Baselines, bool);
+  vtkGetMacro(Baselines, bool);
+  vtkBooleanMacro(Baselines, bool);
+  ///@}
+
+  ///@{
+  /// The store to write (an SQLite file); empty (the default) keeps the octree in memory.
+  vtkSetStdStringFromCharMacro(FileName);
+  vtkGetCharFromStdStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /// What the input is (a file name, size and time, say): a store is only resumed from the
+  /// input it was started from. Default empty.
+  vtkSetStdStringFromCharMacro(InputDescription);
+  vtkGetCharFromStdStringMacro(InputDescription);
+  ///@}
+
+  ///@{
   /// Worker threads; 0 (the default) uses every core.
   vtkSetClampMacro(NumberOfThreads, int, 0, 4096);
   vtkGetMacro(NumberOfThreads, int);
   ///@}
+
+  /// How the last update went: "converted", "resumed" (a store an earlier run left unfinished)
+  /// or "up to date" (a complete store of the same settings and input was already there).
+  const char* GetLastOutcome() const { return this->LastOutcome.c_str(); }
 
   vtkSplitVoxelImageData* GetOutput();
 
@@ -83,7 +128,7 @@ public:
 
 protected:
   vtkSplitVoxelConverter();
-  ~vtkSplitVoxelConverter() override = default;
+  ~vtkSplitVoxelConverter() override;
 
   int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -97,11 +142,24 @@ protected:
   double SeparationThreshold;
   double IntensityThreshold;
   int MaxIterations;
+  int BrickSize;
+  bool Baselines = false;
+  std::string FileName;
+  std::string InputDescription;
   int NumberOfThreads = 0;
 
 private:
   vtkSplitVoxelConverter(const vtkSplitVoxelConverter&) = delete;
   void operator=(const vtkSplitVoxelConverter&) = delete;
+
+  struct Run;
+  void StartRun(vtkInformation* inInfo);
+  void ProcessSlab(vtkImageData* input, vtkDataArray* scalars);
+  void StartBuild();
+  void Finish(vtkSplitVoxelImageData* output);
+
+  std::unique_ptr<Run> Current;
+  std::string LastOutcome;
 };
 
 #endif

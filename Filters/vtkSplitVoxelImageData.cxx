@@ -1,6 +1,6 @@
 #include "vtkSplitVoxelImageData.h"
 
-#include "svx/SplitVoxelVolume.h"
+#include "svx/VolumeSource.h"
 
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -11,12 +11,12 @@ vtkStandardNewMacro(vtkSplitVoxelImageData);
 vtkSplitVoxelImageData::vtkSplitVoxelImageData() = default;
 vtkSplitVoxelImageData::~vtkSplitVoxelImageData() = default;
 
-void vtkSplitVoxelImageData::SetSplitVoxelVolume(std::shared_ptr<const svx::SplitVoxelVolume> volume)
+void vtkSplitVoxelImageData::SetVolumeSource(std::shared_ptr<const svx::VolumeSource> source)
 {
-  this->Volume = std::move(volume);
-  if (this->Volume)
+  this->Source = std::move(source);
+  if (this->Source)
   {
-    const svx::VolumeInfo& info = this->Volume->info;
+    const svx::VolumeInfo& info = this->Source->info();
     this->SetExtent(0, info.dims.x - 1, 0, info.dims.y - 1, 0, info.dims.z - 1);
     this->SetSpacing(info.spacing.x, info.spacing.y, info.spacing.z);
     this->SetOrigin(info.origin.x, info.origin.y, info.origin.z);
@@ -24,56 +24,72 @@ void vtkSplitVoxelImageData::SetSplitVoxelVolume(std::shared_ptr<const svx::Spli
   this->Modified();
 }
 
+void vtkSplitVoxelImageData::SetSplitVoxelVolume(std::shared_ptr<const svx::SplitVoxelVolume> volume)
+{
+  this->SetVolumeSource(volume ? svx::memorySource(std::move(volume)) : nullptr);
+}
+
 std::string vtkSplitVoxelImageData::GetKind() const
 {
-  return this->Volume ? svx::volumeKindName(this->Volume->info.kind()) : std::string();
+  return this->Source ? svx::volumeKindName(this->Source->info().kind()) : std::string();
 }
 
 int vtkSplitVoxelImageData::GetNumberOfLevels() const
 {
-  return this->Volume ? static_cast<int>(this->Volume->levels.size()) : 0;
+  return this->Source ? static_cast<int>(this->Source->splitLevels().size()) : 0;
 }
 
-bool vtkSplitVoxelImageData::IsLevel(int level) const
+int vtkSplitVoxelImageData::GetLevelNumber(int index) const
 {
-  return level >= 0 && level < this->GetNumberOfLevels();
+  const std::vector<int> levels = this->Source ? this->Source->splitLevels() : std::vector<int>();
+  return index >= 0 && index < static_cast<int>(levels.size()) ? levels[static_cast<size_t>(index)] : -1;
+}
+
+bool vtkSplitVoxelImageData::HasBaselines() const
+{
+  return this->Source && this->Source->find(svx::Representation::Nearest, 0) != nullptr;
+}
+
+const char* vtkSplitVoxelImageData::GetScalarsName() const
+{
+  return this->Source ? this->Source->info().scalarsName.c_str() : "Scalars";
+}
+
+std::string vtkSplitVoxelImageData::GetFileName() const
+{
+  return this->Source ? this->Source->fileName() : std::string();
 }
 
 void vtkSplitVoxelImageData::GetLevelDimensions(int level, int dims[3]) const
 {
-  const svx::Dims d = this->IsLevel(level) ? this->Volume->levels[level].dims : svx::Dims(0);
+  const svx::LevelSummary* l = this->Source ? this->Source->find(svx::Representation::Split, level) : nullptr;
+  const svx::Dims d = l ? l->dims : svx::Dims(0);
   dims[0] = d.x;
   dims[1] = d.y;
   dims[2] = d.z;
 }
 
-int vtkSplitVoxelImageData::GetLevelBlockSize(int level) const
-{
-  return this->IsLevel(level) ? this->Volume->levels[level].blockSize : 0;
-}
-
 double vtkSplitVoxelImageData::GetSplitFraction(int level) const
 {
-  return this->IsLevel(level) ? this->Volume->levels[level].splitFraction() : 0.0;
+  const svx::LevelSummary* l = this->Source ? this->Source->find(svx::Representation::Split, level) : nullptr;
+  return l ? l->splitFraction() : 0.0;
 }
 
 vtkIdType vtkSplitVoxelImageData::GetLevelBytes(int level) const
 {
-  return this->IsLevel(level)
-    ? static_cast<vtkIdType>(this->Volume->levels[level].bytes(this->Volume->info.codec.valueBytes()))
-    : 0;
+  const svx::LevelSummary* l = this->Source ? this->Source->find(svx::Representation::Split, level) : nullptr;
+  return l ? static_cast<vtkIdType>(l->cells() * (4 + 2 * this->Source->info().codec.valueBytes())) : 0;
 }
 
 void vtkSplitVoxelImageData::CopyVolumeFrom(vtkDataObject* source)
 {
   if (auto* other = vtkSplitVoxelImageData::SafeDownCast(source))
   {
-    this->Volume = other->Volume;
-    this->ScalarsName = other->ScalarsName;
+    this->Source = other->Source;
   }
   else
   {
-    this->Volume.reset();
+    this->Source.reset();
   }
 }
 
@@ -93,17 +109,18 @@ void vtkSplitVoxelImageData::DeepCopy(vtkDataObject* source)
 void vtkSplitVoxelImageData::Initialize()
 {
   this->Superclass::Initialize();
-  this->Volume.reset();
+  this->Source.reset();
 }
 
 unsigned long vtkSplitVoxelImageData::GetActualMemorySize()
 {
   unsigned long kib = this->Superclass::GetActualMemorySize();
-  if (this->Volume)
+  if (this->Source && this->Source->fileName().empty())
   {
-    for (const svx::SplitVoxelLevel& level : this->Volume->levels)
+    for (const svx::LevelSummary& level : this->Source->levels())
     {
-      kib += static_cast<unsigned long>(level.voxels.size() * sizeof(svx::SplitVoxel) / 1024);
+      const size_t cell = level.representation == svx::Representation::Split ? sizeof(svx::SplitVoxel) : 2;
+      kib += static_cast<unsigned long>(level.cells() * cell / 1024);
     }
   }
   return kib;
@@ -122,14 +139,16 @@ vtkSplitVoxelImageData* vtkSplitVoxelImageData::GetData(vtkInformationVector* v,
 void vtkSplitVoxelImageData::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Kind: " << (this->Volume ? this->GetKind() : "(none)") << "\n";
-  os << indent << "ScalarsName: " << this->ScalarsName << "\n";
-  for (int level = 0; level < this->GetNumberOfLevels(); ++level)
+  os << indent << "Kind: " << (this->Source ? this->GetKind() : "(none)") << "\n";
+  os << indent << "FileName: " << this->GetFileName() << "\n";
+  os << indent << "ScalarsName: " << this->GetScalarsName() << "\n";
+  for (int i = 0; i < this->GetNumberOfLevels(); ++i)
   {
+    const int level = this->GetLevelNumber(i);
     int dims[3];
     this->GetLevelDimensions(level, dims);
-    os << indent << "Level " << level << ": " << dims[0] << " x " << dims[1] << " x " << dims[2] << " split voxels of "
-       << this->GetLevelBlockSize(level) << "^3 voxels, split fraction " << this->GetSplitFraction(level) << ", "
-       << this->GetLevelBytes(level) << " bytes\n";
+    os << indent << "Level " << level << ": " << dims[0] << " x " << dims[1] << " x " << dims[2]
+       << " split voxels, split fraction " << this->GetSplitFraction(level) << ", " << this->GetLevelBytes(level)
+       << " bytes\n";
   }
 }

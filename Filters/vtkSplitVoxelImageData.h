@@ -3,12 +3,15 @@
  * @brief A split-voxel volume travelling through a VTK pipeline.
  *
  * A vtkImageData whose geometry (extent, origin, spacing) is the full-resolution grid of the
- * volume it was converted from, and which carries the split-voxel levels themselves. It keeps
- * GetDataObjectType() == VTK_IMAGE_DATA, so it passes through ParaView 5.11, whose pipeline
- * cannot create unknown data-object classes by name. ShallowCopy and DeepCopy carry the levels
- * (shared: they are never modified once built).
+ * volume it was converted from, and which carries the multiresolution octree: its split-voxel
+ * levels and, when built, the nearest and trilinear pyramids. The levels live in memory or in
+ * a store on disk, read a level at a time when asked. It keeps GetDataObjectType() ==
+ * VTK_IMAGE_DATA, so it passes through ParaView 5.11, whose pipeline cannot create unknown
+ * data-object classes by name; ShallowCopy and DeepCopy carry the levels (shared: they are
+ * never modified once built).
  *
- * It holds no point arrays: vtkSplitVoxelResampler turns a level back into image scalars.
+ * Levels are numbered as their cells: level L has cells of 2^L input voxels on a side. It holds
+ * no point arrays: vtkSplitVoxelResampler turns a level back into image scalars.
  */
 #ifndef vtkSplitVoxelImageData_h
 #define vtkSplitVoxelImageData_h
@@ -21,6 +24,7 @@
 
 namespace svx
 {
+class VolumeSource;
 struct SplitVoxelVolume;
 }
 
@@ -32,26 +36,30 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// True when a split-voxel volume is attached.
-  bool HasSplitVoxels() const { return this->Volume != nullptr; }
+  bool HasSplitVoxels() const { return this->Source != nullptr; }
 
   ///@{
   /// What the volume holds: "labels" or "intensity" (empty when nothing is attached).
   std::string GetKind() const;
+  /// The number of split-voxel levels, and the level number of each, finest first.
   int GetNumberOfLevels() const;
+  int GetLevelNumber(int index) const;
+  /// True when the nearest and trilinear pyramids were built too.
+  bool HasBaselines() const;
+  /// The store the levels are read from, or an empty string when they are in memory.
+  std::string GetFileName() const;
   ///@}
 
   ///@{
-  /// Per level, finest first: split voxels per axis, input voxels per split-voxel edge, the
-  /// fraction of split (non-uniform) voxels, and the encoded size in bytes.
+  /// Per split level L: cells per axis, the fraction of split (non-uniform) cells, and the
+  /// encoded size in bytes (6 or 8 bytes a cell). Zero for a level that does not exist.
   void GetLevelDimensions(int level, int dims[3]) const;
-  int GetLevelBlockSize(int level) const;
   double GetSplitFraction(int level) const;
   vtkIdType GetLevelBytes(int level) const;
   ///@}
 
   /// Name given to the scalars resampled from this volume (the converted input's array name).
-  vtkSetStdStringFromCharMacro(ScalarsName);
-  vtkGetCharFromStdStringMacro(ScalarsName);
+  const char* GetScalarsName() const;
 
   void ShallowCopy(vtkDataObject* source) override;
   void DeepCopy(vtkDataObject* source) override;
@@ -59,11 +67,12 @@ public:
   unsigned long GetActualMemorySize() override;
 
 #if !defined(__VTK_WRAP__)
-  /// The attached volume; the geometry is set from it.
+  /// Attaches levels; the geometry is set from the volume's.
+  void SetVolumeSource(std::shared_ptr<const svx::VolumeSource> source);
   void SetSplitVoxelVolume(std::shared_ptr<const svx::SplitVoxelVolume> volume);
-  const std::shared_ptr<const svx::SplitVoxelVolume>& GetSplitVoxelVolume() const
+  const std::shared_ptr<const svx::VolumeSource>& GetVolumeSource() const
   {
-    return this->Volume;
+    return this->Source;
   }
 #endif
 
@@ -78,11 +87,9 @@ private:
   vtkSplitVoxelImageData(const vtkSplitVoxelImageData&) = delete;
   void operator=(const vtkSplitVoxelImageData&) = delete;
 
-  bool IsLevel(int level) const;
   void CopyVolumeFrom(vtkDataObject* source);
 
-  std::shared_ptr<const svx::SplitVoxelVolume> Volume;
-  std::string ScalarsName = "Scalars";
+  std::shared_ptr<const svx::VolumeSource> Source;
 };
 
 #endif

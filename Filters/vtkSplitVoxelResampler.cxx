@@ -5,8 +5,8 @@
 #include "vtkSplitVoxelScalarTypes.h"
 
 #include "svx/Resample.h"
-#include "svx/SplitVoxelVolume.h"
 #include "svx/VolumeEncoding.h"
+#include "svx/VolumeSource.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
@@ -18,6 +18,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include <algorithm>
 #include <vector>
 
 vtkStandardNewMacro(vtkSplitVoxelResampler);
@@ -53,10 +54,24 @@ int vtkSplitVoxelResampler::RequestData(
     vtkErrorMacro("the input holds no split voxels (connect a vtkSplitVoxelConverter or a split-voxel reader)");
     return 0;
   }
-  const svx::SplitVoxelVolume& volume = *input->GetSplitVoxelVolume();
-  if (this->Level >= static_cast<int>(volume.levels.size()))
+  const svx::VolumeSource& volume = *input->GetVolumeSource();
+  const svx::Representation representation = static_cast<svx::Representation>(this->Representation);
+  int level = this->Level;
+  if (level < 0)
   {
-    vtkErrorMacro("level " << this->Level << " does not exist; the volume has " << volume.levels.size() << " level(s)");
+    level = 30;
+    for (const svx::LevelSummary& l : volume.levels())
+    {
+      level = l.representation == representation ? std::min(level, l.level) : level;
+    }
+  }
+  if (!volume.find(representation, level))
+  {
+    vtkErrorMacro("the volume has no " << svx::representationName(representation) << " level "
+                                       << (this->Level < 0 ? std::string("at all") : std::to_string(level))
+                                       << (representation == svx::Representation::Split
+                                              ? ""
+                                              : " (convert with Baselines on to build the pyramids)"));
     return 0;
   }
   // Only the requested extent is sampled, so that a view of a region at a high rate is cheap.
@@ -81,11 +96,19 @@ int vtkSplitVoxelResampler::RequestData(
     return !this->GetAbortExecute();
   };
   vtkSmartPointer<vtkDataArray> scalars = vtkSmartPointer<vtkDataArray>::Take(
-    vtkDataArray::CreateDataArray(vtkSplitVoxelScalarTypes::ToVTK(volume.info.scalarType)));
+    vtkDataArray::CreateDataArray(vtkSplitVoxelScalarTypes::ToVTK(volume.info().scalarType)));
   try
   {
     std::vector<uint16_t> codes(svx::voxelCount(count));
-    svx::resampleRegion(volume.levels[this->Level], this->SamplingRate, first, count, codes.data(), options);
+    if (representation == svx::Representation::Split)
+    {
+      svx::resampleRegion(*volume.splitLevel(level), this->SamplingRate, first, count, codes.data(), options);
+    }
+    else
+    {
+      svx::resampleRegion(*volume.valueLevel(representation, level), representation, this->SamplingRate, first, count,
+        codes.data(), options);
+    }
     scalars->SetName(input->GetScalarsName());
     scalars->SetNumberOfTuples(static_cast<vtkIdType>(codes.size()));
     if (scalars->GetNumberOfTuples() != static_cast<vtkIdType>(codes.size()))
@@ -96,7 +119,7 @@ int vtkSplitVoxelResampler::RequestData(
       [&](auto zero)
       {
         using T = decltype(zero);
-        svx::decodeCodes(codes.data(), codes.size(), volume.info.codec, static_cast<T*>(scalars->GetVoidPointer(0)));
+        svx::decodeCodes(codes.data(), codes.size(), volume.info().codec, static_cast<T*>(scalars->GetVoidPointer(0)));
       });
   }
   catch (const svx::Cancelled&)
@@ -125,5 +148,6 @@ void vtkSplitVoxelResampler::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SamplingRate: " << this->SamplingRate << "\n";
   os << indent << "Level: " << this->Level << "\n";
+  os << indent << "Representation: " << this->Representation << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

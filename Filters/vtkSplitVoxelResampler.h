@@ -1,12 +1,15 @@
 /**
  * @class vtkSplitVoxelResampler
- * @brief Samples a level of a split-voxel volume back into image scalars (sharp values).
+ * @brief Samples a level of a split-voxel volume back into image scalars.
  *
- * The output grid has SamplingRate samples per input voxel along each axis: rate 1 gives the
- * input grid itself, with each voxel taking the sharp split-voxel value at its centre, so the
- * result can be compared voxel for voxel with the input; higher rates show the planes inside
- * each split voxel. Scalars have the input volume's type and array name. Only the requested
- * update extent is sampled, so a downstream vtkExtractVOI makes a close-up at a high rate cheap.
+ * Any level L of the octree (cells of 2^L input voxels) can be sampled, in any of its
+ * representations: split voxels (sharp values), or, when the converter built them, the
+ * nearest pyramid (each cell's value) and the trilinear pyramid (interpolated between cell
+ * centres). The output grid has SamplingRate samples per input voxel along each axis: rate 1
+ * gives the input grid itself, whatever the level, so the result can be compared voxel for
+ * voxel with the input and sliced like it; higher rates show the planes inside split voxels. Scalars have the input
+ * volume's type and array name. Only the requested update extent is sampled, so a downstream vtkExtractVOI makes a
+ * close-up at a high rate cheap.
  *
  * @sa vtkSplitVoxelConverter
  */
@@ -30,9 +33,26 @@ public:
   ///@}
 
   ///@{
-  /// Which level to sample, 0 being the finest. Default 0.
-  vtkSetClampMacro(Level, int, 0, 64);
+  /// Which level to sample: L has cells of 2^L input voxels. -1 (the default) is the finest
+  /// level of the chosen representation.
+  vtkSetClampMacro(Level, int, -1, 30);
   vtkGetMacro(Level, int);
+  ///@}
+
+  enum RepresentationType
+  {
+    SPLIT = 0,
+    NEAREST = 1,
+    LINEAR = 2
+  };
+
+  ///@{
+  /// Split voxels (the default), or the nearest or trilinear pyramid.
+  vtkSetClampMacro(Representation, int, SPLIT, LINEAR);
+  vtkGetMacro(Representation, int);
+  void SetRepresentationToSplit() { this->SetRepresentation(SPLIT); }
+  void SetRepresentationToNearest() { this->SetRepresentation(NEAREST); }
+  void SetRepresentationToLinear() { this->SetRepresentation(LINEAR); }
   ///@}
 
   ///@{
@@ -51,7 +71,8 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int SamplingRate = 1;
-  int Level = 0;
+  int Level = -1;
+  int Representation = SPLIT;
   int NumberOfThreads = 0;
 
 private:

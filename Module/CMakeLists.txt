@@ -2,20 +2,30 @@
 set(svx_sources
   svx/BlockFit.cpp
   svx/BrickCoding.cpp
+  svx/BrickRecords.cpp
   svx/Conversion.cpp
   svx/FitParameters.cpp
   svx/FitWindow.cpp
+  svx/LevelLayout.cpp
+  svx/MemoryLevels.cpp
+  svx/OctreeBuilder.cpp
   svx/Parallel.cpp
   svx/Phantoms.cpp
+  svx/Pyramid.cpp
   svx/Reconstruction.cpp
   svx/Resample.cpp
   svx/ScalarType.cpp
   svx/Sqlite.cpp
   svx/SplitVoxelLevel.cpp
+  svx/SplitVoxelVolume.cpp
   svx/Store.cpp
+  svx/StoreReader.cpp
+  svx/StoreSchema.cpp
+  svx/StoreWriter.cpp
   svx/TransferFunctionTable.cpp
   svx/ValueCodec.cpp
-  svx/VolumeInfoJson.cpp)
+  svx/VolumeInfoJson.cpp
+  svx/VolumeSource.cpp)
 
 # Shared: the VTK modules, the tool and the tests all use one copy.
 add_library(svxcore SHARED ${svx_sources})

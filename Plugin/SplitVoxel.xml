@@ -56,6 +56,20 @@
         <IntRangeDomain name="range" min="1" max="1000" />
         <Documentation>Intensity: the cap on 2-means iterations.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="BrickSize" command="SetBrickSize" number_of_elements="1" default_values="32"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="2" max="1024" />
+        <Documentation>Cells per brick edge, the unit of storage and of the octree.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Baselines" command="SetBaselines" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Also build the nearest and trilinear pyramids, for comparison.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="FileName" label="Store File" command="SetFileName" number_of_elements="1"
+        default_values="" panel_visibility="advanced">
+        <FileListDomain name="files" />
+        <Documentation>Stream the octree into this store (an SQLite file) instead of keeping it in memory.</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"
         default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" />
@@ -86,9 +100,17 @@
         <IntRangeDomain name="range" min="1" max="16" />
         <Documentation>Samples per input voxel along each axis.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Level" command="SetLevel" number_of_elements="1" default_values="0">
-        <IntRangeDomain name="range" min="0" max="64" />
-        <Documentation>The level to sample, 0 being the finest.</Documentation>
+      <IntVectorProperty name="Level" command="SetLevel" number_of_elements="1" default_values="-1">
+        <IntRangeDomain name="range" min="-1" max="30" />
+        <Documentation>The level L to sample (cells of 2^L voxels); -1 is the finest.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Representation" command="SetRepresentation" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Split" />
+          <Entry value="1" text="Nearest" />
+          <Entry value="2" text="Linear" />
+        </EnumerationDomain>
+        <Documentation>Split voxels, or the nearest or trilinear pyramid (built with Baselines).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1"
         default_values="0" panel_visibility="advanced">
@@ -97,6 +119,21 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Split Voxel" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="sources">
+    <SourceProxy name="SplitVoxelReader" class="vtkSplitVoxelReader" label="Split Voxel Store Reader">
+      <Documentation short_help="Read a split-voxel store." long_help="Reads a store written by svx convert.">
+        Reads the metadata of a split-voxel store; levels are read when a filter asks for them.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0">
+        <FileListDomain name="files" />
+        <Documentation>The store to read.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="svx" file_description="Split-voxel store" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -2,8 +2,8 @@
 
 #include "vtkSplitVoxelImageData.h"
 
-#include "svx/SplitVoxelVolume.h"
 #include "svx/TransferFunctionTable.h"
+#include "svx/VolumeSource.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkObjectFactory.h"
@@ -33,7 +33,7 @@ bool vtkSplitVoxelTransferFunction::Sample(vtkVolumeProperty* property, vtkSplit
     vtkErrorMacro("the volume holds no split voxels");
     return false;
   }
-  const svx::ValueCodec& codec = volume->GetSplitVoxelVolume()->info.codec;
+  const svx::ValueCodec& codec = volume->GetVolumeSource()->info().codec;
   const int count = codec.codeCount();
   vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
   const bool colour = property->GetColorChannels(0) == 3;

@@ -3,6 +3,7 @@
 #include <zstd.h>
 
 #include <stdexcept>
+#include <string>
 
 namespace svx
 {
@@ -26,6 +27,35 @@ uint32_t getLittleEndian(const uint8_t* in, int bytes)
   }
   return value;
 }
+
+std::vector<uint8_t> compress(const std::vector<uint8_t>& raw)
+{
+  std::vector<uint8_t> packed(ZSTD_compressBound(raw.size()));
+  const size_t size = ZSTD_compress(packed.data(), packed.size(), raw.data(), raw.size(), 3);
+  if (ZSTD_isError(size))
+  {
+    throw std::runtime_error(std::string("zstd compression failed: ") + ZSTD_getErrorName(size));
+  }
+  packed.resize(size);
+  return packed;
+}
+
+std::vector<uint8_t> decompress(const std::vector<uint8_t>& bytes, size_t rawSize)
+{
+  const unsigned long long declared = ZSTD_getFrameContentSize(bytes.data(), bytes.size());
+  if (declared != rawSize)
+  {
+    throw std::runtime_error("brick data is corrupted (not a zstd frame of the expected size)");
+  }
+  std::vector<uint8_t> raw(rawSize);
+  const size_t size = ZSTD_decompress(raw.data(), raw.size(), bytes.data(), bytes.size());
+  if (ZSTD_isError(size) || size != rawSize)
+  {
+    throw std::runtime_error(
+      std::string("brick data is corrupted (") + (ZSTD_isError(size) ? ZSTD_getErrorName(size) : "wrong size") + ")");
+  }
+  return raw;
+}
 } // namespace
 
 std::vector<uint8_t> encodeBrick(const std::vector<SplitVoxel>& voxels, int valueBytes)
@@ -41,31 +71,22 @@ std::vector<uint8_t> encodeBrick(const std::vector<SplitVoxel>& voxels, int valu
     putLittleEndian(fronts + valueBytes * i, voxels[i].front, valueBytes);
     putLittleEndian(backs + valueBytes * i, voxels[i].back, valueBytes);
   }
-  std::vector<uint8_t> packed(ZSTD_compressBound(raw.size()));
-  const size_t size = ZSTD_compress(packed.data(), packed.size(), raw.data(), raw.size(), 3);
-  if (ZSTD_isError(size))
+  return compress(raw);
+}
+
+std::vector<uint8_t> encodeValueBrick(const std::vector<uint16_t>& codes, int valueBytes)
+{
+  std::vector<uint8_t> raw(codes.size() * static_cast<size_t>(valueBytes));
+  for (size_t i = 0; i < codes.size(); ++i)
   {
-    throw std::runtime_error(std::string("zstd compression failed: ") + ZSTD_getErrorName(size));
+    putLittleEndian(raw.data() + valueBytes * i, codes[i], valueBytes);
   }
-  packed.resize(size);
-  return packed;
+  return compress(raw);
 }
 
 std::vector<SplitVoxel> decodeBrick(const std::vector<uint8_t>& bytes, size_t count, int valueBytes)
 {
-  const size_t rawSize = count * static_cast<size_t>(4 + 2 * valueBytes);
-  const unsigned long long declared = ZSTD_getFrameContentSize(bytes.data(), bytes.size());
-  if (declared != rawSize)
-  {
-    throw std::runtime_error("brick data is corrupted (not a zstd frame of the expected size)");
-  }
-  std::vector<uint8_t> raw(rawSize);
-  const size_t size = ZSTD_decompress(raw.data(), raw.size(), bytes.data(), bytes.size());
-  if (ZSTD_isError(size) || size != rawSize)
-  {
-    throw std::runtime_error(
-      std::string("brick data is corrupted (") + (ZSTD_isError(size) ? ZSTD_getErrorName(size) : "wrong size") + ")");
-  }
+  const std::vector<uint8_t> raw = decompress(bytes, count * static_cast<size_t>(4 + 2 * valueBytes));
   std::vector<SplitVoxel> voxels(count);
   const uint8_t* planes = raw.data();
   const uint8_t* fronts = planes + 4 * count;
@@ -77,6 +98,17 @@ std::vector<SplitVoxel> decodeBrick(const std::vector<uint8_t>& bytes, size_t co
     voxels[i].back = static_cast<uint16_t>(getLittleEndian(backs + valueBytes * i, valueBytes));
   }
   return voxels;
+}
+
+std::vector<uint16_t> decodeValueBrick(const std::vector<uint8_t>& bytes, size_t count, int valueBytes)
+{
+  const std::vector<uint8_t> raw = decompress(bytes, count * static_cast<size_t>(valueBytes));
+  std::vector<uint16_t> codes(count);
+  for (size_t i = 0; i < count; ++i)
+  {
+    codes[i] = static_cast<uint16_t>(getLittleEndian(raw.data() + valueBytes * i, valueBytes));
+  }
+  return codes;
 }
 
 } // namespace svx

@@ -1,7 +1,8 @@
 /**
  * @file BrickCoding.h
- * @brief The byte form of a brick of split voxels: planes, then front codes, then back codes
- * (4 + 2 * valueBytes bytes a voxel, little-endian), compressed with zstd.
+ * @brief The byte form of a brick, compressed with zstd. Split voxels: planes, then front
+ * codes, then back codes (4 + 2 * valueBytes bytes a voxel, little-endian). Pyramid cells:
+ * their codes (valueBytes each, little-endian).
  */
 #pragma once
 
@@ -15,8 +16,10 @@ namespace svx
 {
 
 std::vector<uint8_t> encodeBrick(const std::vector<SplitVoxel>& voxels, int valueBytes);
+std::vector<uint8_t> encodeValueBrick(const std::vector<uint16_t>& codes, int valueBytes);
 
-/// Throws std::runtime_error when the bytes are not a brick of `count` voxels.
+/// Throw std::runtime_error when the bytes are not a brick of `count` cells.
 std::vector<SplitVoxel> decodeBrick(const std::vector<uint8_t>& bytes, size_t count, int valueBytes);
+std::vector<uint16_t> decodeValueBrick(const std::vector<uint8_t>& bytes, size_t count, int valueBytes);
 
 } // namespace svx

@@ -2,21 +2,21 @@
 
 #include "BlockFit.h"
 #include "FitWindow.h"
+#include "MemoryLevels.h"
+#include "OctreeBuilder.h"
 
 #include <tbb/enumerable_thread_specific.h>
 
 namespace svx
 {
 
-SplitVoxelLevel fitLevel(
-  const VolumeView<uint16_t>& codes, const ValueCodec& codec, const FitParameters& params, const TaskOptions& options)
+std::vector<SplitVoxel> fitRows(const SlabView<uint16_t>& codes, const ValueCodec& codec, const FitParameters& params,
+  int rowBegin, int rowEnd, const TaskOptions& options)
 {
-  SplitVoxelLevel level;
-  level.blockSize = params.blockSize;
-  level.dims = blockGridDims(codes.dims, params.blockSize);
-  level.voxels.resize(voxelCount(level.dims));
+  const Dims g = blockGridDims(codes.dims, params.blockSize);
+  const Dims rows(g.x, g.y, rowEnd - rowBegin);
+  std::vector<SplitVoxel> voxels(voxelCount(rows));
   const double threshold = codec.toCodeUnits(params.intensityThreshold);
-
   struct Scratch
   {
     FitWindow window;
@@ -26,19 +26,42 @@ SplitVoxelLevel fitLevel(
     [&] {
       return Scratch{ FitWindow{}, BlockFitter(codec.kind(), params, threshold) };
     });
-
-  const Dims g = level.dims;
-  parallelForRows(g.y, g.z, options,
-    [&](int by, int bz)
+  parallelForRows(rows.y, rows.z, options,
+    [&](int by, int row)
     {
       Scratch& s = scratch.local();
-      for (int bx = 0; bx < g.x; ++bx)
+      for (int bx = 0; bx < rows.x; ++bx)
       {
-        s.window.gather(codes, Dims(bx, by, bz), params);
-        level.voxels[linearIndex(g, bx, by, bz)] = s.fitter.fit(s.window);
+        s.window.gather(codes, Dims(bx, by, rowBegin + row), params);
+        voxels[linearIndex(rows, bx, by, row)] = s.fitter.fit(s.window);
       }
     });
+  return voxels;
+}
+
+SplitVoxelLevel fitLevel(
+  const VolumeView<uint16_t>& codes, const ValueCodec& codec, const FitParameters& params, const TaskOptions& options)
+{
+  SplitVoxelLevel level;
+  level.blockSize = params.blockSize;
+  level.dims = blockGridDims(codes.dims, params.blockSize);
+  level.voxels = fitRows(codes, codec, params, 0, level.dims.z, options);
   return level;
+}
+
+SplitVoxelVolume buildOctree(
+  const VolumeInfo& info, const uint16_t* codes, const OctreeOptions& octree, const TaskOptions& options)
+{
+  MemoryLevels sink(
+    info, octree.brickSize, octreeLevels(info.dims, info.fit.blockSize, octree.brickSize, octree.baselines));
+  OctreeBuilder builder(info, octree.brickSize, octree.baselines, sink, options);
+  const SlabView<uint16_t> whole(VolumeView<uint16_t>{ codes, info.dims });
+  for (int slab = 0; slab < builder.slabCount(); ++slab)
+  {
+    builder.addSlab(slab, whole);
+  }
+  builder.buildCoarserLevels();
+  return sink.release();
 }
 
 } // namespace svx

@@ -38,7 +38,7 @@ void FitWindow::makeLayout(int n, int m)
   }
 }
 
-void FitWindow::gather(const VolumeView<uint16_t>& codes, const Dims& block, const FitParameters& params)
+void FitWindow::gather(const SlabView<uint16_t>& codes, const Dims& block, const FitParameters& params)
 {
   const int n = params.blockSize;
   const int m = params.overlap;

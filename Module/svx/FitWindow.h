@@ -30,8 +30,9 @@ struct WindowVoxel
 class FitWindow
 {
 public:
-  /// Fills the window of block b (in block units) of a code volume.
-  void gather(const VolumeView<uint16_t>& codes, const Dims& block, const FitParameters& params);
+  /// Fills the window of block b (in block units) of a code volume; the slab must hold every
+  /// window voxel inside the volume.
+  void gather(const SlabView<uint16_t>& codes, const Dims& block, const FitParameters& params);
   /// Fills the window from explicit voxels (tests and synthetic fits).
   void assign(const std::vector<WindowVoxel>& voxels, int blockSize);
 

@@ -4,8 +4,10 @@
  */
 #pragma once
 
+#include "LevelLayout.h"
 #include "Parallel.h"
 #include "SplitVoxelLevel.h"
+#include "ValueLevel.h"
 #include "Volume.h"
 
 #include <cstdint>
@@ -29,5 +31,10 @@ void resampleLevel(
 /// codes, sample first + (i, j, k) at index (i, j, k).
 void resampleRegion(const SplitVoxelLevel& level, int rate, const Dims& first, const Dims& count, uint16_t* out,
   const TaskOptions& options = {});
+
+/// The same from a pyramid level, reconstructed as `representation` says (Nearest: the cell's
+/// value; Linear: trilinear between cell centres).
+void resampleRegion(const ValueLevel& level, Representation representation, int rate, const Dims& first,
+  const Dims& count, uint16_t* out, const TaskOptions& options = {});
 
 } // namespace svx

@@ -38,6 +38,31 @@ void SqliteDatabase::execute(const std::string& sql)
   }
 }
 
+bool SqliteDatabase::tryExecute(const std::string& sql)
+{
+  return sqlite3_exec(Db, sql.c_str(), nullptr, nullptr, nullptr) == SQLITE_OK;
+}
+
+SqliteTransaction::SqliteTransaction(SqliteDatabase& db)
+  : Db(db)
+{
+  Db.execute("BEGIN IMMEDIATE");
+}
+
+SqliteTransaction::~SqliteTransaction()
+{
+  if (!Done)
+  {
+    Db.tryExecute("ROLLBACK");
+  }
+}
+
+void SqliteTransaction::commit()
+{
+  Db.execute("COMMIT");
+  Done = true;
+}
+
 SqliteStatement SqliteDatabase::prepare(const std::string& sql)
 {
   sqlite3_stmt* statement = nullptr;

@@ -37,6 +37,8 @@ public:
   SqliteDatabase& operator=(const SqliteDatabase&) = delete;
 
   void execute(const std::string& sql);
+  /// Like execute, but reports failure instead of throwing.
+  bool tryExecute(const std::string& sql);
   SqliteStatement prepare(const std::string& sql);
   bool hasTable(const std::string& name);
   /// Throws StoreError with the path, what was being done and SQLite's message.
@@ -47,6 +49,21 @@ public:
 private:
   sqlite3* Db = nullptr;
   std::string Path;
+};
+
+/// BEGIN IMMEDIATE on construction; ROLLBACK on destruction unless committed.
+class SqliteTransaction
+{
+public:
+  explicit SqliteTransaction(SqliteDatabase& db);
+  ~SqliteTransaction();
+  SqliteTransaction(const SqliteTransaction&) = delete;
+  SqliteTransaction& operator=(const SqliteTransaction&) = delete;
+  void commit();
+
+private:
+  SqliteDatabase& Db;
+  bool Done = false;
 };
 
 class SqliteStatement

@@ -1,20 +1,24 @@
 /**
  * @file Store.h
- * @brief The on-disk store: one SQLite file per dataset (DESIGN section 5).
+ * @brief The on-disk store: one SQLite file per dataset (DESIGN section 5), and what it holds.
  *
- * Tables (schema version 1):
+ * Schema version 2 (docs/FORMAT.md):
  *  - meta(key, value): format = "splitvoxel", schema_version, complete (0/1), brick_size,
- *    volume (JSON: dims, spacing, origin, scalar type, kind, value codec, fit parameters);
- *  - levels(level_index, block_size, dim_x, dim_y, dim_z, voxels, split_voxels): finest first;
- *  - bricks(level_index, bx, by, bz, uniform_code, split_voxels, data): a brick is a cube of
- *    brick_size^3 split voxels (clipped at the grid's end) stored as a zstd blob
- *    (BrickCoding.h); a brick whose voxels are all uniform with one value has only
- *    uniform_code and no blob.
- * A store is written into a temporary file beside the target and renamed into place when
- * complete, so a killed conversion never leaves a half-written store under the target's name.
+ *    baselines (0/1), volume (JSON: dims, spacing, origin, scalar type, kind, value codec,
+ *    fit parameters), input (what the build was made from), progress (JSON: brick rows done
+ *    per level, for resuming);
+ *  - levels(representation, level, dim_x, dim_y, dim_z): every level of the octree;
+ *  - bricks(representation, level, bx, by, bz, min_code, max_code, empty, uniform_code,
+ *    split_voxels, data): a brick is a cube of brick_size^3 cells of a level, clipped at its
+ *    end; its data is a zstd blob (BrickCoding.h), absent when uniform_code says that every
+ *    cell holds one value.
+ * A build writes rows of bricks in transactions (WAL journal, so readers can read meanwhile)
+ * and can be killed at any moment: the file then says it is incomplete, and the same build
+ * resumes it (StoreWriter.h).
  */
 #pragma once
 
+#include "LevelSink.h"
 #include "Parallel.h"
 #include "SplitVoxelVolume.h"
 #include "Sqlite.h"
@@ -26,21 +30,27 @@
 namespace svx
 {
 
-constexpr int StoreSchemaVersion = 1;
-constexpr int DefaultBrickSize = 32;
+class VolumeSource;
 
-struct StoreLevelInfo
+constexpr int StoreSchemaVersion = 2;
+
+struct LevelSummary
 {
-  int blockSize = 0;
+  Representation representation = Representation::Split;
+  int level = 0;
   Dims dims{ 0 };
-  size_t voxels = 0;
-  size_t splitVoxels = 0;
   size_t bricks = 0;
   size_t uniformBricks = 0;
+  size_t emptyBricks = 0;
+  size_t splitVoxels = 0;
   /// Bytes of the blobs as stored (compressed).
   size_t storedBytes = 0;
 
-  double splitFraction() const { return voxels ? static_cast<double>(splitVoxels) / static_cast<double>(voxels) : 0.0; }
+  size_t cells() const { return voxelCount(dims); }
+  double splitFraction() const
+  {
+    return cells() ? static_cast<double>(splitVoxels) / static_cast<double>(cells()) : 0.0;
+  }
 };
 
 struct StoreInfo
@@ -48,22 +58,29 @@ struct StoreInfo
   int schemaVersion = 0;
   bool complete = false;
   int brickSize = 0;
+  bool baselines = false;
   VolumeInfo volume;
-  std::vector<StoreLevelInfo> levels;
+  std::string input;
+  BuildProgress progress;
+  /// Split levels finest first, then the nearest and linear pyramids.
+  std::vector<LevelSummary> levels;
   size_t fileBytes = 0;
+
+  const LevelSummary* find(Representation representation, int level) const;
 };
 
 /// True when the file exists and starts with SQLite's header (it may still not be a store).
 bool looksLikeSqlite(const std::string& path);
 
-/// Writes the volume to path (replacing an existing store there). Throws StoreError.
-void writeStore(const std::string& path, const SplitVoxelVolume& volume, int brickSize = DefaultBrickSize,
-  const TaskOptions& options = {});
-
 /// Reads the metadata and per-level statistics without decoding bricks. Throws StoreError.
 StoreInfo readStoreInfo(const std::string& path);
 
-/// Reads the whole volume. Throws StoreError naming what is wrong with the file.
+/// Writes every level of a volume to a new store at path, replacing a store there (never
+/// another kind of file). Throws StoreError.
+void writeStore(const std::string& path, const VolumeSource& volume, const TaskOptions& options = {});
+void writeStore(const std::string& path, const SplitVoxelVolume& volume, const TaskOptions& options = {});
+
+/// Reads a complete store wholly into memory. Throws StoreError naming what is wrong.
 SplitVoxelVolume readStore(const std::string& path, const TaskOptions& options = {});
 
 } // namespace svx

@@ -41,4 +41,34 @@ struct VolumeView
   SVX_HOSTDEV const T& at(int x, int y, int z) const { return data[linearIndex(dims, x, y, z)]; }
 };
 
+/// The cells z in [zBegin, zEnd) of a grid of `dims`, stored contiguously (x fastest): what a
+/// streamed build holds of a volume at a time.
+template<class T>
+struct SlabView
+{
+  const T* data = nullptr;
+  Dims dims{ 0 };
+  int zBegin = 0;
+  int zEnd = 0;
+
+  SlabView() = default;
+  SlabView(const T* d, const Dims& full, int z0, int z1)
+    : data(d)
+    , dims(full)
+    , zBegin(z0)
+    , zEnd(z1)
+  {
+  }
+  /// The whole grid of a volume view.
+  SlabView(const VolumeView<T>& v)
+    : SlabView(v.data, v.dims, 0, v.dims.z)
+  {
+  }
+
+  const T& at(int x, int y, int z) const
+  {
+    return data[linearIndex(Dims(dims.x, dims.y, zEnd - zBegin), x, y, z - zBegin)];
+  }
+};
+
 } // namespace svx

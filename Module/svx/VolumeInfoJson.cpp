@@ -39,6 +39,7 @@ std::string volumeInfoToJson(const VolumeInfo& info)
     { "spacing", vectorJson(info.spacing) },
     { "origin", vectorJson(info.origin) },
     { "scalar_type", scalarTypeName(info.scalarType) },
+    { "scalars_name", info.scalarsName },
     { "kind", volumeKindName(info.kind()) },
     { "codec", codec },
     { "fit",
@@ -60,6 +61,7 @@ VolumeInfo volumeInfoFromJson(const std::string& text)
     info.spacing = vectorFrom(j.at("spacing"));
     info.origin = vectorFrom(j.at("origin"));
     info.scalarType = scalarTypeFromName(j.at("scalar_type").get<std::string>());
+    info.scalarsName = j.value("scalars_name", std::string("Scalars"));
     const VolumeKind kind = volumeKindFromName(j.at("kind").get<std::string>());
     const json& codec = j.at("codec");
     if (kind == VolumeKind::Labels)

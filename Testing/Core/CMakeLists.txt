@@ -7,6 +7,7 @@ add_executable(svxCoreTests
   TestLabelFit.cpp
   TestPhantoms.cpp
   TestPlaneCode.cpp
+  TestOctree.cpp
   TestStore.cpp
   TestValueCodec.cpp)
 target_link_libraries(svxCoreTests PRIVATE svxcore GTest::gtest_main SQLite::SQLite3)

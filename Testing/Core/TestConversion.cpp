@@ -28,21 +28,28 @@ std::vector<uint16_t> codesOf(const svx::SplitVoxelVolume& volume, const std::ve
 }
 } // namespace
 
-TEST(Conversion, GridCoversVolumesOfAnyShape)
+TEST(Conversion, FitLevelCoversVolumesOfAnyShapeAndBlock)
 {
   const svx::Dims dims(33, 17, 9);
-  const std::vector<uint8_t> values(svx::voxelCount(dims), 4);
+  const std::vector<uint16_t> codes(svx::voxelCount(dims), 4);
+  const svx::ValueCodec codec = svx::ValueCodec::forLabels({ 0, 1, 2, 3, 4 });
   for (int block : { 1, 2, 3, 4 })
   {
     svx::FitParameters params;
     params.blockSize = block;
-    const svx::SplitVoxelVolume volume = svx::convertVolume(values.data(), dims, svx::VolumeKind::Labels, params);
-    ASSERT_EQ(volume.levels.size(), 1u);
-    const svx::SplitVoxelLevel& level = volume.levels[0];
+    const svx::SplitVoxelLevel level = svx::fitLevel({ codes.data(), dims }, codec, params);
     EXPECT_EQ(level.dims, svx::Dims((33 + block - 1) / block, (17 + block - 1) / block, (9 + block - 1) / block));
     EXPECT_EQ(level.splitCount(), 0u);
     EXPECT_EQ(level.bytes(1), level.voxels.size() * 6);
   }
+}
+
+TEST(Conversion, OctreeBlockSizeMustBeAPowerOfTwo)
+{
+  const std::vector<uint8_t> values(27, 1);
+  svx::OctreeOptions octree;
+  octree.fit.blockSize = 3;
+  EXPECT_THROW(svx::buildOctree(values.data(), svx::Dims(3), svx::VolumeKind::Labels, octree), std::invalid_argument);
 }
 
 TEST(Conversion, PlanarBoundaryIsKeptAtTheVoxelLevel)
@@ -53,7 +60,7 @@ TEST(Conversion, PlanarBoundaryIsKeptAtTheVoxelLevel)
   const std::vector<uint8_t> values = halfSpaceVolume(dims, n, 50.0f);
   for (svx::VolumeKind kind : { svx::VolumeKind::Labels, svx::VolumeKind::Intensity })
   {
-    const svx::SplitVoxelVolume volume = svx::convertVolume(values.data(), dims, kind, {});
+    const svx::SplitVoxelVolume volume = svx::buildOctree(values.data(), dims, kind, {});
     const std::vector<uint16_t> codes = codesOf(volume, values);
     const svx::ReconstructionStats stats =
       svx::measureReconstruction(volume.levels[0], { codes.data(), dims }, volume.info.codec);
@@ -74,14 +81,18 @@ TEST(Conversion, SameResultForAnyThreadCount)
   one.threads = 1;
   svx::TaskOptions two;
   two.threads = 2;
-  const auto a = svx::convertVolume(phantom.data(), dims, svx::VolumeKind::Intensity, {}, one);
-  const auto b = svx::convertVolume(phantom.data(), dims, svx::VolumeKind::Intensity, {}, two);
-  ASSERT_EQ(a.levels[0].voxels.size(), b.levels[0].voxels.size());
-  for (size_t i = 0; i < a.levels[0].voxels.size(); ++i)
+  const auto a = svx::buildOctree(phantom.data(), dims, svx::VolumeKind::Intensity, {}, one);
+  const auto b = svx::buildOctree(phantom.data(), dims, svx::VolumeKind::Intensity, {}, two);
+  ASSERT_EQ(a.levels.size(), b.levels.size());
+  for (size_t l = 0; l < a.levels.size(); ++l)
   {
-    ASSERT_EQ(a.levels[0].voxels[i].plane, b.levels[0].voxels[i].plane);
-    ASSERT_EQ(a.levels[0].voxels[i].front, b.levels[0].voxels[i].front);
-    ASSERT_EQ(a.levels[0].voxels[i].back, b.levels[0].voxels[i].back);
+    ASSERT_EQ(a.levels[l].voxels.size(), b.levels[l].voxels.size());
+    for (size_t i = 0; i < a.levels[l].voxels.size(); ++i)
+    {
+      ASSERT_EQ(a.levels[l].voxels[i].plane, b.levels[l].voxels[i].plane);
+      ASSERT_EQ(a.levels[l].voxels[i].front, b.levels[l].voxels[i].front);
+      ASSERT_EQ(a.levels[l].voxels[i].back, b.levels[l].voxels[i].back);
+    }
   }
 }
 
@@ -96,29 +107,29 @@ TEST(Conversion, ProgressIsReportedAndCancels)
     reported.push_back(f);
     return true;
   };
-  svx::convertVolume(scene.data(), dims, svx::VolumeKind::Labels, {}, options);
+  svx::buildOctree(scene.data(), dims, svx::VolumeKind::Labels, {}, options);
   ASSERT_FALSE(reported.empty());
   EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
   EXPECT_DOUBLE_EQ(reported.back(), 1.0);
   options.progress = [](double f) { return f < 0.3; };
-  EXPECT_THROW(svx::convertVolume(scene.data(), dims, svx::VolumeKind::Labels, {}, options), svx::Cancelled);
+  EXPECT_THROW(svx::buildOctree(scene.data(), dims, svx::VolumeKind::Labels, {}, options), svx::Cancelled);
 }
 
 TEST(Conversion, BadParametersAreRejectedWithAMessage)
 {
   const std::vector<uint8_t> v(8, 1);
-  svx::FitParameters params;
-  params.blockSize = 0;
+  svx::OctreeOptions params;
+  params.fit.blockSize = 0;
   try
   {
-    svx::convertVolume(v.data(), svx::Dims(2), svx::VolumeKind::Labels, params);
+    svx::buildOctree(v.data(), svx::Dims(2), svx::VolumeKind::Labels, params);
     FAIL() << "expected an error";
   }
   catch (const std::invalid_argument& e)
   {
     EXPECT_NE(std::string(e.what()).find("block size"), std::string::npos);
   }
-  EXPECT_THROW(svx::convertVolume(v.data(), svx::Dims(0, 2, 2), svx::VolumeKind::Labels, {}), std::invalid_argument);
+  EXPECT_THROW(svx::buildOctree(v.data(), svx::Dims(0, 2, 2), svx::VolumeKind::Labels, {}), std::invalid_argument);
 }
 
 TEST(Resample, RateTwoSamplesHalfVoxels)
@@ -131,9 +142,9 @@ TEST(Resample, RateTwoSamplesHalfVoxels)
     for (int y = 0; y < 2; ++y)
       for (int x = 0; x < 4; ++x)
         values[svx::linearIndex(dims, x, y, z)] = (x % 2) ? 9 : 1;
-  svx::FitParameters params;
-  params.overlap = 0;
-  const svx::SplitVoxelVolume volume = svx::convertVolume(values.data(), dims, svx::VolumeKind::Labels, params);
+  svx::OctreeOptions params;
+  params.fit.overlap = 0;
+  const svx::SplitVoxelVolume volume = svx::buildOctree(values.data(), dims, svx::VolumeKind::Labels, params);
   std::vector<uint16_t> out(svx::voxelCount(svx::resampledDims(dims, 2)));
   svx::resampleLevel(volume.levels[0], dims, 2, out.data());
   const svx::Dims od = svx::resampledDims(dims, 2);

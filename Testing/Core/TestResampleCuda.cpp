@@ -17,7 +17,7 @@ TEST(ResampleCuda, MatchesTheCpuPath)
   std::cout << "[ device   ] " << svx::cuda::deviceName() << "\n";
   const svx::Dims dims(70, 61, 53);
   const std::vector<uint8_t> phantom = svx::makeSheppLogan(dims);
-  const svx::SplitVoxelVolume volume = svx::convertVolume(phantom.data(), dims, svx::VolumeKind::Intensity, {});
+  const svx::SplitVoxelVolume volume = svx::buildOctree(phantom.data(), dims, svx::VolumeKind::Intensity, {});
   for (int rate : { 1, 2, 3 })
   {
     const size_t n = svx::voxelCount(svx::resampledDims(dims, rate));

@@ -1,4 +1,7 @@
-// The SQLite store: an exact round trip, and clear errors for files that are not good stores.
+// The SQLite store: exact round trips, resuming, and clear errors for files that are not good
+// stores.
+#include "StoreBuild.h"
+
 #include "svx/Conversion.h"
 #include "svx/Phantoms.h"
 #include "svx/Store.h"
@@ -13,6 +16,30 @@ namespace fs = std::filesystem;
 
 namespace
 {
+void expectSameVolumes(const svx::SplitVoxelVolume& a, const svx::SplitVoxelVolume& b)
+{
+  ASSERT_EQ(a.shapes().size(), b.shapes().size());
+  for (size_t l = 0; l < a.levels.size(); ++l)
+  {
+    ASSERT_EQ(a.levels[l].dims, b.levels[l].dims);
+    ASSERT_EQ(a.levels[l].blockSize, b.levels[l].blockSize);
+    for (size_t i = 0; i < a.levels[l].voxels.size(); ++i)
+    {
+      const svx::SplitVoxel &u = a.levels[l].voxels[i], &v = b.levels[l].voxels[i];
+      ASSERT_TRUE(u.plane == v.plane && u.front == v.front && u.back == v.back) << "level " << l << " voxel " << i;
+    }
+  }
+  for (const auto* pyramid : { &a.nearest, &a.linear })
+  {
+    const auto& other = pyramid == &a.nearest ? b.nearest : b.linear;
+    ASSERT_EQ(pyramid->size(), other.size());
+    for (size_t l = 0; l < pyramid->size(); ++l)
+    {
+      ASSERT_EQ((*pyramid)[l].codes, other[l].codes) << "pyramid level " << l;
+    }
+  }
+}
+
 class StoreTest : public ::testing::Test
 {
 protected:
@@ -22,13 +49,14 @@ protected:
       ("svx-store-" + std::to_string(::getpid()) + "-" +
         ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(Dir);
-    const svx::Dims dims(40, 36, 20);
-    const std::vector<uint8_t> scene = svx::makeShapesScene(dims);
-    Volume = svx::convertVolume(scene.data(), dims, svx::VolumeKind::Labels, {});
+    Scene = svx::makeShapesScene(Dims);
+    Octree.brickSize = 8;
+    Octree.baselines = true;
+    Volume = svx::buildOctree(Scene.data(), Dims, svx::VolumeKind::Labels, Octree);
     Volume.info.spacing = glm::dvec3(0.5, 0.5, 1.5);
     Volume.info.origin = glm::dvec3(-3, 2, 7);
     Path = (Dir / "scene.svx").string();
-    svx::writeStore(Path, Volume, 8);
+    svx::writeStore(Path, Volume);
   }
   void TearDown() override { fs::remove_all(Dir); }
 
@@ -53,6 +81,9 @@ protected:
     }
   }
 
+  const svx::Dims Dims{ 40, 36, 20 };
+  std::vector<uint8_t> Scene;
+  svx::OctreeOptions Octree;
   fs::path Dir;
   std::string Path;
   svx::SplitVoxelVolume Volume;
@@ -67,28 +98,89 @@ TEST_F(StoreTest, RoundTripIsIdentical)
   EXPECT_EQ(back.info.origin, Volume.info.origin);
   EXPECT_TRUE(back.info.codec == Volume.info.codec);
   EXPECT_EQ(back.info.fit.blockSize, Volume.info.fit.blockSize);
-  ASSERT_EQ(back.levels.size(), 1u);
-  const auto& a = Volume.levels[0].voxels;
-  const auto& b = back.levels[0].voxels;
-  ASSERT_EQ(a.size(), b.size());
-  for (size_t i = 0; i < a.size(); ++i)
-  {
-    ASSERT_TRUE(a[i].plane == b[i].plane && a[i].front == b[i].front && a[i].back == b[i].back) << i;
-  }
+  expectSameVolumes(Volume, back);
 }
 
 TEST_F(StoreTest, InfoCountsBricksAndSplitVoxels)
 {
   const svx::StoreInfo info = svx::readStoreInfo(Path);
   EXPECT_TRUE(info.complete);
-  ASSERT_EQ(info.levels.size(), 1u);
-  const svx::StoreLevelInfo& level = info.levels[0];
-  EXPECT_EQ(level.dims, svx::Dims(20, 18, 10));
-  EXPECT_EQ(level.bricks, 3u * 3u * 2u);
-  EXPECT_EQ(level.splitVoxels, Volume.levels[0].splitCount());
-  EXPECT_GT(level.uniformBricks, 0u) << "the scene's empty corners make uniform bricks";
-  EXPECT_LT(level.uniformBricks, level.bricks);
+  EXPECT_TRUE(info.baselines);
+  // Split levels 1 to 3 (3: 5 x 5 x 3 cells fit one brick of 8), pyramids 0 to 3.
+  ASSERT_EQ(info.levels.size(), 3u + 4u + 4u);
+  for (const svx::LevelSummary& level : info.levels)
+  {
+    EXPECT_EQ(level.dims, svx::levelDims(Dims, level.level));
+    EXPECT_EQ(level.bricks, svx::voxelCount(svx::blockGridDims(level.dims, 8)));
+    EXPECT_LE(level.emptyBricks, level.uniformBricks);
+  }
+  const svx::LevelSummary* first = info.find(svx::Representation::Split, 1);
+  ASSERT_NE(first, nullptr);
+  EXPECT_EQ(first->dims, svx::Dims(20, 18, 10));
+  EXPECT_EQ(first->splitVoxels, Volume.levels[0].splitCount());
+  EXPECT_GT(first->uniformBricks, 0u) << "the scene's empty corners make uniform bricks";
+  EXPECT_GT(first->emptyBricks, 0u);
+  EXPECT_EQ(info.find(svx::Representation::Nearest, 0)->splitVoxels, 0u);
   EXPECT_EQ(info.fileBytes, fs::file_size(Path));
+}
+
+TEST_F(StoreTest, StreamedBuildEqualsTheInMemoryOne)
+{
+  const std::string streamed = (Dir / "streamed.svx").string();
+  EXPECT_EQ(
+    svx::test::buildStore(streamed, Scene, Dims, svx::VolumeKind::Labels, Octree), svx::StoreWriter::State::New);
+  svx::SplitVoxelVolume memory = Volume;
+  expectSameVolumes(memory, svx::readStore(streamed));
+  EXPECT_EQ(
+    svx::test::buildStore(streamed, Scene, Dims, svx::VolumeKind::Labels, Octree), svx::StoreWriter::State::UpToDate);
+}
+
+TEST_F(StoreTest, CancelledBuildsResumeToTheSameResult)
+{
+  const std::string path = (Dir / "resumed.svx").string();
+  // Stop after k progress reports, for growing k, until a build gets through.
+  int attempts = 0;
+  for (int stopAfter = 1;; stopAfter += 3, ++attempts)
+  {
+    int reports = 0;
+    svx::TaskOptions options;
+    options.progress = [&](double) { return ++reports < stopAfter; };
+    try
+    {
+      svx::test::buildStore(path, Scene, Dims, svx::VolumeKind::Labels, Octree, options);
+      break;
+    }
+    catch (const svx::Cancelled&)
+    {
+      const svx::StoreInfo info = svx::readStoreInfo(path);
+      ASSERT_FALSE(info.complete);
+      EXPECT_THROW(svx::readStore(path), svx::StoreError);
+    }
+  }
+  EXPECT_GT(attempts, 3) << "the build should have been interrupted several times";
+  expectSameVolumes(Volume, svx::readStore(path));
+}
+
+TEST_F(StoreTest, OtherSettingsReplaceTheStore)
+{
+  svx::OctreeOptions other = Octree;
+  other.fit.overlap = 1;
+  EXPECT_EQ(svx::test::buildStore(Path, Scene, Dims, svx::VolumeKind::Labels, other), svx::StoreWriter::State::New);
+  EXPECT_EQ(svx::readStoreInfo(Path).volume.fit.overlap, 1);
+}
+
+TEST_F(StoreTest, WriterNeverTouchesAFileThatIsNotAStore)
+{
+  const std::string notes = (Dir / "notes.txt").string();
+  std::ofstream(notes) << "keep me";
+  EXPECT_THROW(svx::test::buildStore(notes, Scene, Dims, svx::VolumeKind::Labels, Octree), svx::StoreError);
+  std::ifstream in(notes);
+  std::string text;
+  std::getline(in, text);
+  EXPECT_EQ(text, "keep me");
+  fs::remove(Path);
+  execute("CREATE TABLE photos(id INTEGER)");
+  EXPECT_THROW(svx::test::buildStore(Path, Scene, Dims, svx::VolumeKind::Labels, Octree), svx::StoreError);
 }
 
 TEST_F(StoreTest, NotSqliteAtAll)
@@ -137,7 +229,7 @@ TEST_F(StoreTest, OutOfRangeCode)
 
 TEST_F(StoreTest, MissingBrick)
 {
-  execute("DELETE FROM bricks WHERE bx = 1 AND by = 1 AND bz = 1");
+  execute("DELETE FROM bricks WHERE representation = 'split' AND bx = 1 AND by = 1 AND bz = 0");
   expectError("missing bricks");
 }
 

@@ -31,7 +31,7 @@ inline FitWindow windowOf(const FitParameters& params, const std::function<uint1
     }
   }
   FitWindow window;
-  window.gather({ codes.data(), dims }, Dims(1), params);
+  window.gather(VolumeView<uint16_t>{ codes.data(), dims }, Dims(1), params);
   return window;
 }
 

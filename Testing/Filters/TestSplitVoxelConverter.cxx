@@ -4,7 +4,7 @@
 #include "vtkSplitVoxelConverter.h"
 #include "vtkSplitVoxelImageData.h"
 
-#include "svx/SplitVoxelVolume.h"
+#include "svx/VolumeSource.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkDoubleArray.h"
@@ -48,10 +48,10 @@ int TestSplitVoxelConverter(int, char*[])
   SVX_CHECK(output->GetKind() == "labels");
   SVX_CHECK(output->GetNumberOfLevels() == 1);
   int levelDims[3];
-  output->GetLevelDimensions(0, levelDims);
+  SVX_CHECK(output->GetLevelNumber(0) == 1); // cells of 2 voxels; it fits one brick, so it is the root
+  output->GetLevelDimensions(1, levelDims);
   SVX_CHECK(levelDims[0] == 21 && levelDims[1] == 15 && levelDims[2] == 13);
-  SVX_CHECK(output->GetLevelBlockSize(0) == 2);
-  SVX_CHECK(output->GetLevelBytes(0) == 21 * 15 * 13 * 6);
+  SVX_CHECK(output->GetLevelBytes(1) == 21 * 15 * 13 * 6);
   // Split voxels are the blocks whose own voxels hold both labels (brute force), less the few
   // whose plane misses the block.
   int mixed = 0;
@@ -69,7 +69,7 @@ int TestSplitVoxelConverter(int, char*[])
             }
         mixed += inside > 0 && inside < count;
       }
-  const double split = output->GetSplitFraction(0);
+  const double split = output->GetSplitFraction(1);
   const double splitCount = split * 4095;
   std::cout << "sphere at N = 2: " << splitCount << " split voxels, " << mixed << " blocks holding both labels\n";
   SVX_CHECK(splitCount <= mixed && splitCount >= 0.9 * mixed);
@@ -82,14 +82,14 @@ int TestSplitVoxelConverter(int, char*[])
   double origin[3];
   output->GetOrigin(origin);
   SVX_CHECK(origin[0] == 12.5 && origin[1] == -4.0 && origin[2] == -2.0);
-  const svx::VolumeInfo& info = output->GetSplitVoxelVolume()->info;
+  const svx::VolumeInfo& info = output->GetVolumeSource()->info();
   SVX_CHECK(info.origin == glm::dvec3(12.5, -4.0, -2.0) && info.spacing == glm::dvec3(0.5, 0.5, 2.0));
   SVX_CHECK(std::string(output->GetScalarsName()) == "values");
 
   // Copies carry the split voxels; Initialize drops them.
   vtkNew<vtkSplitVoxelImageData> shallow;
   shallow->ShallowCopy(output);
-  SVX_CHECK(shallow->HasSplitVoxels() && shallow->GetSplitFraction(0) == split);
+  SVX_CHECK(shallow->HasSplitVoxels() && shallow->GetSplitFraction(1) == split);
   vtkNew<vtkSplitVoxelImageData> deep;
   deep->DeepCopy(output);
   SVX_CHECK(deep->HasSplitVoxels() && deep->GetNumberOfLevels() == 1);
@@ -99,11 +99,25 @@ int TestSplitVoxelConverter(int, char*[])
   fromPlain->ShallowCopy(image);
   SVX_CHECK(!fromPlain->HasSplitVoxels());
 
-  // Changing a parameter re-executes: a block of 4 gives a coarser grid.
+  // Changing a parameter re-executes: a block of 4 starts the octree at level 2; small bricks
+  // give more levels, up to one whose grid fits a brick.
   converter->SetBlockSize(4);
+  converter->SetBrickSize(4);
   converter->Update();
-  converter->GetOutput()->GetLevelDimensions(0, levelDims);
+  SVX_CHECK(converter->GetOutput()->GetNumberOfLevels() == 3);
+  SVX_CHECK(converter->GetOutput()->GetLevelNumber(0) == 2 && converter->GetOutput()->GetLevelNumber(2) == 4);
+  converter->GetOutput()->GetLevelDimensions(2, levelDims);
   SVX_CHECK(levelDims[0] == 11 && levelDims[1] == 8 && levelDims[2] == 7);
+  converter->GetOutput()->GetLevelDimensions(4, levelDims);
+  SVX_CHECK(levelDims[0] == 3 && levelDims[1] == 2 && levelDims[2] == 2);
+  SVX_CHECK(!converter->GetOutput()->HasBaselines());
+
+  // A block size that is no power of two is refused.
+  vtkNew<svxtest::ErrorCounter> blockErrors;
+  converter->AddObserver(vtkCommand::ErrorEvent, blockErrors);
+  converter->SetBlockSize(3);
+  converter->Update();
+  SVX_CHECK(blockErrors->Count > 0);
 
   // A three-component array is refused with a message naming the problem.
   vtkNew<vtkDoubleArray> vectors;

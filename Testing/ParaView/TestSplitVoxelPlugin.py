@@ -13,7 +13,8 @@ from paraview.simple import GetActiveViewOrCreate, LoadPlugin, Render, SaveScree
 from vtkmodules.util import numpy_support
 
 plugin, svx = sys.argv[1], sys.argv[2]
-# LoadPlugin adds the plugin's filters (SplitVoxelConverter, SplitVoxelResampler) to globals().
+# LoadPlugin adds the plugin's proxies (SplitVoxelConverter, SplitVoxelResampler, SplitVoxelStoreReader)
+# to globals().
 LoadPlugin(plugin, remote=False, ns=globals())
 
 with tempfile.TemporaryDirectory() as tmp:
@@ -43,6 +44,23 @@ with tempfile.TemporaryDirectory() as tmp:
     resampler.SamplingRate = 2
     resampler.UpdatePipeline()
     assert resampler.GetDataInformation().GetNumberOfPoints() == 8 * a.size
+
+    # The converter streams into a store, which the reader opens; the pyramids come with it.
+    store = os.path.join(tmp, "shapes.svx")
+    converter.StoreFile = store
+    converter.Baselines = 1
+    converter.BrickSize = 8
+    converter.UpdatePipeline()
+    assert os.path.getsize(store) > 0
+    stored = SplitVoxelStoreReader(FileName=store)
+    coarse = SplitVoxelResampler(Input=stored)
+    coarse.Representation = "Nearest"
+    coarse.Level = 2
+    coarse.UpdatePipeline()
+    nearest = numpy_support.vtk_to_numpy(servermanager.Fetch(coarse).GetPointData().GetArray("labels"))
+    assert nearest.size == a.size
+    print("nearest level 2 equal to the input: %.4f" % float((nearest == a).mean()))
+    assert 0.5 < float((nearest == a).mean()) < 1.0
 
     view = GetActiveViewOrCreate("RenderView")
     view.ViewSize = [301, 300]

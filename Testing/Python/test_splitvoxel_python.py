@@ -45,13 +45,14 @@ def test_convert_and_resample_labels():
     assert isinstance(out, splitvoxel.vtkSplitVoxelImageData)
     assert out.GetKind() == "labels"
     assert out.GetNumberOfLevels() == 1
+    assert out.GetLevelNumber(0) == 1
     dims = [0, 0, 0]
-    out.GetLevelDimensions(0, dims)
+    out.GetLevelDimensions(1, dims)
     assert dims == [19, 17, 15]
     # Blocks whose own voxels hold both labels, counted by brute force, are the split ones.
     blocks = labels.reshape(15, 2, 17, 2, 19, 2)
     mixed = (blocks.min(axis=(1, 3, 5)) != blocks.max(axis=(1, 3, 5))).sum()
-    assert out.GetSplitFraction(0) * 15 * 17 * 19 == pytest.approx(mixed, abs=0.5)
+    assert out.GetSplitFraction(1) * 15 * 17 * 19 == pytest.approx(mixed, abs=0.5)
 
     back = scalars_of(resampler.GetOutput())
     assert back.dtype == np.uint8
@@ -104,7 +105,49 @@ def test_copies_carry_the_split_voxels():
     copy = splitvoxel.vtkSplitVoxelImageData()
     copy.ShallowCopy(converter.GetOutput())
     assert copy.HasSplitVoxels()
-    assert copy.GetSplitFraction(0) == converter.GetOutput().GetSplitFraction(0)
+    assert copy.GetSplitFraction(1) == converter.GetOutput().GetSplitFraction(1)
+
+
+def test_octree_store_reader_and_writer(tmp_path):
+    z, y, x = np.indices((40, 36, 44))
+    labels = np.where((x - 20) ** 2 + (y - 18) ** 2 + (z - 22) ** 2 < 150, 5, 1).astype(np.uint8)
+    converter = splitvoxel.vtkSplitVoxelConverter()
+    converter.SetInputData(image_from(labels))
+    converter.SetKindToLabels()
+    converter.SetBrickSize(4)
+    converter.BaselinesOn()
+    converter.Update()
+    memory = converter.GetOutput()
+    assert [memory.GetLevelNumber(i) for i in range(memory.GetNumberOfLevels())] == [1, 2, 3, 4]
+    assert memory.HasBaselines() and memory.GetFileName() == ""
+
+    writer = splitvoxel.vtkSplitVoxelWriter()
+    writer.SetInputData(memory)
+    writer.SetFileName(str(tmp_path / "ball.svx"))
+    writer.Write()
+    reader = splitvoxel.vtkSplitVoxelReader()
+    reader.SetFileName(str(tmp_path / "ball.svx"))
+    reader.Update()
+    stored = reader.GetOutput()
+    assert stored.GetFileName() == str(tmp_path / "ball.svx")
+    assert stored.GetDimensions() == (44, 36, 40)
+    for level in (1, 2, 3, 4):
+        assert stored.GetSplitFraction(level) == memory.GetSplitFraction(level)
+
+    # Every representation and level resamples onto the input grid; the linear pyramid at level
+    # 0 is the input itself.
+    for representation, level in ((0, 3), (1, 2), (2, 0)):
+        resampler = splitvoxel.vtkSplitVoxelResampler()
+        resampler.SetInputConnection(reader.GetOutputPort())
+        resampler.SetRepresentation(representation)
+        resampler.SetLevel(level)
+        resampler.Update()
+        back = scalars_of(resampler.GetOutput())
+        assert back.shape == labels.shape
+        if level == 0:
+            assert (back == labels).all()
+        else:
+            assert 0.9 < (back == labels).mean() < 1.0
 
 
 def test_multicomponent_input_is_refused():

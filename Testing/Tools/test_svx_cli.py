@@ -30,9 +30,16 @@ def test_help_documents_every_command_and_option():
         assert command in top
     convert = svx("convert", "--help").stdout
     for option in ("--kind", "--block", "--overlap", "--threads", "--separation", "--intensity-threshold",
-                   "--max-iterations", "--brick", "--array", "--verify", "--force", "--json"):
+                   "--max-iterations", "--brick", "--baselines", "--array", "--verify", "--force", "--json"):
         assert option in convert, option
     assert "--json" in svx("info", "--help").stdout
+
+
+def bricks_of(store):
+    """Every brick row of a store, in order: what two stores must share to be identical."""
+    with sqlite3.connect(store) as db:
+        return db.execute("SELECT representation, level, bx, by, bz, min_code, max_code, empty, uniform_code, "
+                          "split_voxels, data FROM bricks ORDER BY 1, 2, 3, 4, 5").fetchall()
 
 
 def test_convert_then_info_json(shapes, tmp_path):
@@ -44,24 +51,63 @@ def test_convert_then_info_json(shapes, tmp_path):
     assert info["kind"] == "labels"
     assert info["complete"] is True
     assert info["file_bytes"] == os.path.getsize(store)
+    # 20^3 cells at level 1 fit one brick of 32: level 1 is the root.
     assert len(info["levels"]) == 1
     level = info["levels"][0]
+    assert level["level"] == 1 and level["block"] == 2
     assert level["dims"] == [20, 20, 20]
     assert 0.0 < level["split_fraction"] < 1.0
     assert level["bytes"] == 20 ** 3 * 6
     assert level["bricks"] == 1 and level["uniform_bricks"] == 0
+    assert info["baselines"] is None
+    assert info["octree"]["stored_bytes"] == level["stored_bytes"]
+    assert info["octree"]["compression_ratio"] == pytest.approx(40 ** 3 / level["stored_bytes"])
     assert converted["levels"] == info["levels"]
+    assert converted["conversion"]["outcome"] == "converted"
     assert converted["conversion"]["threads"] == 2
     assert converted["conversion"]["agreement"] > 0.97
-    # The store is plain SQLite: its level table agrees with info.
+    # The store is plain SQLite: its bricks agree with info.
     with sqlite3.connect(store) as db:
-        split, voxels = db.execute("SELECT split_voxels, voxels FROM levels").fetchone()
-    assert split / voxels == pytest.approx(level["split_fraction"])
+        (split,) = db.execute("SELECT SUM(split_voxels) FROM bricks WHERE representation = 'split'").fetchone()
+    assert split / level["voxels"] == pytest.approx(level["split_fraction"])
+    # The same command again finds the store up to date.
+    again = json.loads(svx("convert", shapes, store, "--kind", "labels", "--json").stdout)
+    assert again["conversion"]["outcome"] == "up to date"
+
+
+def test_hierarchy_with_baselines(shapes, tmp_path):
+    store = tmp_path / "tree.svx"
+    info = json.loads(svx("convert", shapes, store, "--kind", "labels", "--brick", "4", "--baselines",
+                          "--json").stdout)
+    assert [l["level"] for l in info["levels"]] == [1, 2, 3, 4]
+    assert [l["dims"] for l in info["levels"]] == [[20] * 3, [10] * 3, [5] * 3, [3] * 3]
+    assert info["levels"][0]["bricks"] == 125 and info["levels"][-1]["bricks"] == 1
+    for name in ("nearest", "linear"):
+        pyramid = info["baselines"][name]
+        assert [l["level"] for l in pyramid["levels"]] == [0, 1, 2, 3, 4]
+        assert pyramid["levels"][0]["dims"] == [40, 40, 40]
+        assert pyramid["levels"][0]["bytes"] == 40 ** 3
+        assert pyramid["stored_bytes"] == sum(l["stored_bytes"] for l in pyramid["levels"])
+    # The octree's bytes are reported apart from the pyramids'.
+    assert info["octree"]["stored_bytes"] == sum(l["stored_bytes"] for l in info["levels"])
+    assert info["file_bytes"] > info["octree"]["stored_bytes"] + info["baselines"]["nearest"]["stored_bytes"]
+
+
+def test_streamed_metaimage_equals_the_whole_volume(tmp_path):
+    # An uncompressed .mhd streams through vtkImageReader; the .vti is read whole.
+    svx("generate", "phantom", tmp_path / "head.mhd", "--size", "48")
+    svx("generate", "phantom", tmp_path / "head.vti", "--size", "48")
+    assert (tmp_path / "head.raw").stat().st_size == 48 ** 3
+    for name in ("head.mhd", "head.vti"):
+        svx("convert", tmp_path / name, tmp_path / (name + ".svx"), "--kind", "intensity", "--brick", "8",
+            "--baselines")
+    assert bricks_of(tmp_path / "head.mhd.svx") == bricks_of(tmp_path / "head.vti.svx")
 
 
 def test_block_size_and_resample(shapes, tmp_path):
     store = tmp_path / "coarse.svx"
-    svx("convert", shapes, store, "--kind", "labels", "--block", "4", "--overlap", "1", "--brick", "4")
+    svx("convert", shapes, store, "--kind", "labels", "--block", "4", "--overlap", "1", "--brick", "4",
+        "--baselines")
     info = json.loads(svx("info", store, "--json").stdout)
     assert info["levels"][0]["dims"] == [10, 10, 10]
     assert info["levels"][0]["level"] == 2
@@ -70,6 +116,11 @@ def test_block_size_and_resample(shapes, tmp_path):
     svx("resample", store, out, "--rate", "2")
     image = json.loads(svx("info", out, "--json").stdout)
     assert image["format"] == "image" and image["dims"] == [80, 80, 80]
+    for mode, level in (("nearest", 0), ("linear", 3), ("split", 4)):
+        svx("resample", store, tmp_path / "l.vti", "--mode", mode, "--level", level)
+        assert json.loads(svx("info", tmp_path / "l.vti", "--json").stdout)["dims"] == [40, 40, 40]
+    missing = svx("resample", store, tmp_path / "x.vti", "--level", "1", check=False)
+    assert missing.returncode == 1 and "no split level 1" in missing.stderr
 
 
 def test_info_of_a_plain_volume(shapes):
@@ -105,6 +156,9 @@ def test_never_overwrites_a_file_that_is_not_a_store(shapes, tmp_path):
     result = svx("convert", shapes, precious, "--kind", "labels", check=False)
     assert result.returncode == 1 and "not overwriting" in result.stderr
     assert precious.read_text() == "keep me"
+    # --force is the user saying otherwise.
+    svx("convert", shapes, precious, "--kind", "labels", "--force")
+    assert json.loads(svx("info", precious, "--json").stdout)["complete"] is True
 
 
 def test_corrupted_store_is_reported(shapes, tmp_path):

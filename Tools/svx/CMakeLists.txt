@@ -12,6 +12,7 @@ add_executable(svx
   DemoCommand.cpp
   GenerateCommand.cpp
   InfoCommand.cpp
+  MetaImageHeader.cpp
   ResampleCommand.cpp
   Progress.cpp
   StoreReport.cpp

@@ -24,9 +24,10 @@ struct ConvertArguments
 
 void runConvert(ConvertArguments& args)
 {
-  const vtkSmartPointer<vtkImageData> image = readVolume(args.input);
+  const vtkSmartPointer<vtkAlgorithm> reader = openVolume(args.input);
   args.settings.progress = !args.json;
-  const nlohmann::json report = convertToStore(image, args.output, args.settings);
+  args.settings.inputDescription = describeFile(args.input);
+  const nlohmann::json report = convertToStore(reader, args.output, args.settings);
   if (args.json)
   {
     std::cout << report.dump(2) << "\n";
@@ -53,16 +54,18 @@ void addConvertCommand(CLI::App& app)
 {
   auto args = std::make_shared<ConvertArguments>();
   ConversionSettings& s = args->settings;
-  CLI::App* cmd = app.add_subcommand("convert", "Convert a volume into a split-voxel store (one level for now)");
+  CLI::App* cmd = app.add_subcommand("convert",
+    "Convert a volume into a split-voxel store: the octree of every level, streamed from the input; run it again "
+    "on an unfinished store to resume");
   cmd->add_option("INPUT", args->input, std::string("Volume to convert: ") + volumeExtensions())->required();
   cmd->add_option("OUTPUT", args->output, "Split-voxel store to write (an SQLite file, by convention .svx)")
     ->required();
   cmd->add_option("--kind", s.kind, "What the values are: labels (a segmentation) or intensity (a scan)")
     ->required()
     ->check(CLI::IsMember({ "labels", "intensity" }));
-  cmd->add_option("--block", s.fit.blockSize, "N: input voxels per split-voxel edge")
+  cmd->add_option("--block", s.fit.blockSize, "N: input voxels per split-voxel edge at the finest level (1, 2, 4, ...)")
     ->capture_default_str()
-    ->check(CLI::Range(1, 64));
+    ->check(CLI::IsMember({ 1, 2, 4, 8, 16, 32, 64 }));
   cmd->add_option("--overlap", s.fit.overlap, "M: neighbour layers around each block used by the fit")
     ->capture_default_str()
     ->check(CLI::Range(0, 8));
@@ -79,15 +82,18 @@ void addConvertCommand(CLI::App& app)
   cmd->add_option("--max-iterations", s.fit.maxIterations, "Intensity: cap on 2-means iterations")
     ->capture_default_str()
     ->check(CLI::Range(1, 1000));
-  cmd->add_option("--brick", s.brickSize, "Split voxels per brick edge in the store")
+  cmd->add_option("--brick", s.brickSize, "Cells per brick edge: the unit of storage and of the octree")
     ->capture_default_str()
-    ->check(CLI::Range(1, 1024));
+    ->check(CLI::Range(2, 1024));
+  cmd->add_flag("--baselines", s.baselines,
+    "Also build the nearest (median / most frequent) and trilinear (mean) pyramids, level 0 being the input");
   cmd->add_option("--threads", s.threads, "Worker threads (0: every core)")
     ->capture_default_str()
     ->check(CLI::Range(0, 4096));
   cmd->add_option("--array", s.arrayName, "Point array to convert (default: the active scalars)");
-  cmd->add_flag("--verify", s.verify, "Resample at every input voxel and report how many values came back equal");
-  cmd->add_flag("--force", s.force, "Overwrite OUTPUT even if it is not a split-voxel store");
+  cmd->add_flag("--verify", s.verify,
+    "Sample the finest level at every input voxel and report how many values came back equal (reads the whole input)");
+  cmd->add_flag("--force", s.force, "Replace OUTPUT whatever it is, and start over instead of resuming");
   cmd->add_flag("--json", args->json, "Print the result as JSON (the keys of 'svx info --json' plus 'conversion')");
   cmd->callback([args] { runConvert(*args); });
 }

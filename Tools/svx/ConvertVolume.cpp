@@ -5,10 +5,13 @@
 #include "StoreReport.h"
 #include "VolumeFiles.h"
 
+#include "svx/Reconstruction.h"
 #include "svx/Store.h"
 #include "svx/VolumeEncoding.h"
+#include "svx/VolumeSource.h"
 
 #include "vtkDataArray.h"
+#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkSplitVoxelConverter.h"
@@ -25,56 +28,65 @@ namespace svxtool
 
 namespace
 {
-vtkDataArray* scalarsToConvert(vtkImageData* image, const std::string& arrayName)
-{
-  vtkPointData* points = image->GetPointData();
-  vtkDataArray* array = arrayName.empty() ? points->GetScalars() : points->GetArray(arrayName.c_str());
-  if (!array)
-  {
-    throw CommandError{ arrayName.empty() ? std::string("the volume has no point scalars")
-                                          : "the volume has no point array named '" + arrayName + "'" };
-  }
-  return array;
-}
-
-void checkOutputPath(const std::string& output, bool force)
+/// --force replaces whatever is at the output; otherwise the store writer decides (it resumes
+/// or replaces stores, and refuses any other file).
+void prepareOutput(const std::string& output, bool force)
 {
   std::error_code ec;
-  if (std::filesystem::exists(output, ec) && !svx::looksLikeSqlite(output) && !force)
+  if (force)
   {
-    throw CommandError{ output + " exists and is not a split-voxel store; not overwriting it (use --force)" };
+    for (const char* suffix : { "", "-wal", "-shm", "-journal" })
+    {
+      std::filesystem::remove(output + suffix, ec);
+    }
   }
 }
 
-svx::ReconstructionStats verify(vtkDataArray* input, const svx::SplitVoxelVolume& volume, int threads)
+/// The finest split level sampled at every input voxel, against the input.
+nlohmann::json verify(vtkAlgorithm* source, const svx::VolumeSource& volume, const std::string& arrayName, int threads)
 {
+  source->UpdateWholeExtent();
+  vtkImageData* image = vtkImageData::SafeDownCast(source->GetOutputDataObject(0));
+  vtkDataArray* input =
+    arrayName.empty() ? image->GetPointData()->GetScalars() : image->GetPointData()->GetArray(arrayName.c_str());
+  const svx::VolumeInfo& info = volume.info();
   std::vector<uint16_t> codes(static_cast<size_t>(input->GetNumberOfTuples()));
   vtkSplitVoxelScalarTypes::Dispatch(input->GetDataType(),
     [&](auto zero)
     {
       using T = decltype(zero);
-      svx::encodeValues(static_cast<const T*>(input->GetVoidPointer(0)), codes.size(), volume.info.codec, codes.data());
+      svx::encodeValues(static_cast<const T*>(input->GetVoidPointer(0)), codes.size(), info.codec, codes.data());
     });
   svx::TaskOptions options;
   options.threads = threads;
-  return svx::measureReconstruction(volume.levels[0], { codes.data(), volume.info.dims }, volume.info.codec, options);
+  const auto level = volume.splitLevel(volume.splitLevels().front());
+  const svx::ReconstructionStats stats =
+    svx::measureReconstruction(*level, { codes.data(), info.dims }, info.codec, options);
+  return { { "agreement", stats.agreement() }, { "mean_abs_error", stats.meanAbsError },
+    { "rms_error", stats.rmsError } };
 }
 } // namespace
 
-nlohmann::json convertToStore(vtkImageData* image, const std::string& output, const ConversionSettings& settings)
+nlohmann::json convertToStore(vtkAlgorithm* source, const std::string& output, const ConversionSettings& settings)
 {
-  checkOutputPath(output, settings.force);
-  vtkDataArray* scalars = scalarsToConvert(image, settings.arrayName);
+  prepareOutput(output, settings.force);
   vtkNew<vtkSplitVoxelConverter> converter;
-  converter->SetInputData(image);
-  converter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, scalars->GetName());
+  converter->SetInputConnection(source->GetOutputPort());
+  if (!settings.arrayName.empty())
+  {
+    converter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, settings.arrayName.c_str());
+  }
   converter->SetKind(settings.kind == "labels" ? vtkSplitVoxelConverter::LABELS : vtkSplitVoxelConverter::INTENSITY);
   converter->SetBlockSize(settings.fit.blockSize);
   converter->SetOverlap(settings.fit.overlap);
   converter->SetSeparationThreshold(settings.fit.separationThreshold);
   converter->SetIntensityThreshold(settings.fit.intensityThreshold);
   converter->SetMaxIterations(settings.fit.maxIterations);
+  converter->SetBrickSize(settings.brickSize);
+  converter->SetBaselines(settings.baselines);
   converter->SetNumberOfThreads(settings.threads);
+  converter->SetFileName(output.c_str());
+  converter->SetInputDescription(settings.inputDescription.c_str());
   if (settings.progress)
   {
     showProgress(converter, "converting");
@@ -88,24 +100,18 @@ nlohmann::json convertToStore(vtkImageData* image, const std::string& output, co
   {
     throw CommandError{ "conversion produced nothing" };
   }
-  const svx::SplitVoxelVolume& volume = *result->GetSplitVoxelVolume();
-  svx::TaskOptions storeOptions;
-  storeOptions.threads = settings.threads;
-  svx::writeStore(output, volume, settings.brickSize, storeOptions);
-
   nlohmann::json report = storeReport(output, svx::readStoreInfo(output));
-  const double inputBytes = static_cast<double>(scalars->GetNumberOfTuples()) * scalars->GetDataTypeSize();
+  const svx::VolumeInfo& info = result->GetVolumeSource()->info();
+  const double inputBytes = static_cast<double>(svx::voxelCount(info.dims)) * svx::scalarTypeBytes(info.scalarType);
   nlohmann::json conversion = {
+    { "outcome", converter->GetLastOutcome() },
     { "seconds", seconds },
     { "threads", settings.threads > 0 ? settings.threads : tbb::info::default_concurrency() },
     { "input_mb_per_s", inputBytes / 1e6 / seconds },
   };
   if (settings.verify)
   {
-    const svx::ReconstructionStats stats = verify(scalars, volume, settings.threads);
-    conversion["agreement"] = stats.agreement();
-    conversion["mean_abs_error"] = stats.meanAbsError;
-    conversion["rms_error"] = stats.rmsError;
+    conversion.update(verify(source, *result->GetVolumeSource(), settings.arrayName, settings.threads));
   }
   report["conversion"] = conversion;
   return report;

@@ -1,19 +1,17 @@
 /**
  * @file ConvertVolume.h
- * @brief The conversion that `svx convert` and `svx demo` share: image to store, with timing
- * and an optional check of what the representation kept.
+ * @brief The conversion that `svx convert` and `svx demo` share: a streamed input to a store,
+ * with timing and an optional check of what the representation kept.
  */
 #pragma once
 
 #include "svx/FitParameters.h"
-#include "svx/Reconstruction.h"
-#include "svx/SplitVoxelVolume.h"
+#include "svx/LevelLayout.h"
 
-#include "vtkImageData.h"
+#include "vtkAlgorithm.h"
 
 #include <nlohmann/json.hpp>
 
-#include <memory>
 #include <string>
 
 namespace svxtool
@@ -25,15 +23,19 @@ struct ConversionSettings
   std::string arrayName; ///< empty: the active scalars
   svx::FitParameters fit;
   int threads = 0;
-  int brickSize = 32;
-  bool force = false; ///< overwrite an output that is not a split-voxel store
+  int brickSize = svx::DefaultBrickSize;
+  bool baselines = false;
+  bool force = false; ///< replace an output that is not a split-voxel store
   bool verify = false;
   bool progress = true;
+  std::string inputDescription; ///< tells inputs apart when resuming
 };
 
-/// Converts `image`, writes the store to `output` and returns the report of `svx info` with a
-/// "conversion" object added (seconds, threads, input_mb_per_s; agreement, mean_abs_error and
-/// rms_error when verifying).
-nlohmann::json convertToStore(vtkImageData* image, const std::string& output, const ConversionSettings& settings);
+/// Converts what `source` produces (a reader, streamed slab by slab) into the store at
+/// `output`, resuming it when an earlier run with the same settings left it unfinished, and
+/// returns the report of `svx info` with a "conversion" object added: outcome (converted,
+/// resumed or up to date), seconds, threads, input_mb_per_s; with verify, agreement,
+/// mean_abs_error and rms_error of the finest level against the input.
+nlohmann::json convertToStore(vtkAlgorithm* source, const std::string& output, const ConversionSettings& settings);
 
 } // namespace svxtool

@@ -6,6 +6,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "vtkNew.h"
+#include "vtkTrivialProducer.h"
+
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -35,8 +38,11 @@ void runDemo(const DemoArguments& args)
     settings.threads = args.threads;
     settings.verify = true;
     settings.progress = false;
+    settings.inputDescription = "svx demo " + name + " " + std::to_string(args.size);
     const std::string store = (std::filesystem::path(args.outputDir) / (name + ".svx")).string();
-    nlohmann::json report = convertToStore(generateVolume(name, svx::Dims(args.size)), store, settings);
+    vtkNew<vtkTrivialProducer> volume;
+    volume->SetOutput(generateVolume(name, svx::Dims(args.size)));
+    nlohmann::json report = convertToStore(volume, store, settings);
     report["name"] = name;
     results.push_back(report);
   }
@@ -57,9 +63,9 @@ void runDemo(const DemoArguments& args)
     {
       std::cout << " (mean absolute error " << c["mean_abs_error"].get<double>() << " of 255)";
     }
-    std::cout << ", in " << 100.0 * level["bytes"].get<double>() / r["raw_bytes"].get<double>()
-              << " % of the raw bytes (" << 100.0 * level["stored_bytes"].get<double>() / r["raw_bytes"].get<double>()
-              << " % compressed)\n\n";
+    std::cout << " at level " << level["level"].get<int>() << ", whose "
+              << 100.0 * level["bytes"].get<double>() / r["raw_bytes"].get<double>() << " % of the raw bytes are "
+              << 100.0 * level["stored_bytes"].get<double>() / r["raw_bytes"].get<double>() << " % stored\n\n";
     std::cout.unsetf(std::ios::fixed);
   }
   std::cout << "Stores written to " << args.outputDir << "/ (inspect them with 'svx info', "

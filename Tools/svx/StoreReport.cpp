@@ -62,26 +62,57 @@ json storeReport(const std::string& path, const svx::StoreInfo& info)
   {
     report["codec"] = { { "offset", v.codec.offset() }, { "scale", v.codec.scale() }, { "exact", v.codec.isExact() } };
   }
-  json levels = json::array();
-  for (const svx::StoreLevelInfo& level : info.levels)
+  const int valueBytes = v.codec.valueBytes();
+  const auto levelsOf = [&](svx::Representation r)
   {
-    svx::SplitVoxelLevel shape;
-    shape.blockSize = level.blockSize;
-    levels.push_back({
-      { "level", shape.levelNumber() },
-      { "block", level.blockSize },
-      { "dims", triple(level.dims) },
-      { "voxels", level.voxels },
-      { "split_voxels", level.splitVoxels },
-      { "split_fraction", level.splitFraction() },
-      { "uniform_fraction", 1.0 - level.splitFraction() },
-      { "bytes", level.voxels * static_cast<size_t>(4 + 2 * v.codec.valueBytes()) },
-      { "stored_bytes", level.storedBytes },
-      { "bricks", level.bricks },
-      { "uniform_bricks", level.uniformBricks },
-    });
+    json out = json::array();
+    size_t bytes = 0, stored = 0;
+    for (const svx::LevelSummary& level : info.levels)
+    {
+      if (level.representation != r)
+        continue;
+      const size_t cellBytes = r == svx::Representation::Split ? 4 + 2 * valueBytes : valueBytes;
+      out.push_back({
+        { "level", level.level },
+        { "block", 1 << level.level },
+        { "dims", triple(level.dims) },
+        { "voxels", level.cells() },
+        { "split_voxels", level.splitVoxels },
+        { "split_fraction", level.splitFraction() },
+        { "uniform_fraction", 1.0 - level.splitFraction() },
+        { "bytes", level.cells() * cellBytes },
+        { "stored_bytes", level.storedBytes },
+        { "bricks", level.bricks },
+        { "uniform_bricks", level.uniformBricks },
+        { "empty_bricks", level.emptyBricks },
+      });
+      bytes += level.cells() * cellBytes;
+      stored += level.storedBytes;
+    }
+    const double raw = static_cast<double>(report["raw_bytes"].get<size_t>());
+    return std::make_pair(out,
+      json{ { "bytes", bytes }, { "stored_bytes", stored },
+        { "compression_ratio", stored ? raw / static_cast<double>(stored) : 0.0 } });
+  };
+  auto [split, octree] = levelsOf(svx::Representation::Split);
+  report["levels"] = split;
+  report["octree"] = octree;
+  report["baselines"] = nullptr;
+  if (info.baselines)
+  {
+    json baselines;
+    for (svx::Representation r : { svx::Representation::Nearest, svx::Representation::Linear })
+    {
+      auto [levels, totals] = levelsOf(r);
+      totals["levels"] = levels;
+      baselines[svx::representationName(r)] = totals;
+    }
+    report["baselines"] = baselines;
   }
-  report["levels"] = levels;
+  if (!info.complete)
+  {
+    report["progress"] = { { "rows_done", info.progress.rowsDone } };
+  }
   return report;
 }
 
@@ -142,10 +173,26 @@ void printReport(std::ostream& out, const json& r)
   {
     out << "  level " << level["level"].get<int>() << ": " << dims(level["dims"]) << " split voxels, " << std::fixed
         << std::setprecision(2) << 100.0 * level["split_fraction"].get<double>() << " % split, "
-        << 100.0 * level["uniform_fraction"].get<double>() << " % uniform, " << megabytes(level["bytes"].get<double>())
-        << " encoded, " << megabytes(level["stored_bytes"].get<double>()) << " compressed, "
-        << level["bricks"].get<size_t>() << " bricks (" << level["uniform_bricks"].get<size_t>() << " uniform)\n";
+        << megabytes(level["bytes"].get<double>()) << " encoded, " << megabytes(level["stored_bytes"].get<double>())
+        << " stored, " << level["bricks"].get<size_t>() << " bricks (" << level["uniform_bricks"].get<size_t>()
+        << " uniform)\n";
     out.unsetf(std::ios::fixed);
+  }
+  const json& octree = r["octree"];
+  out << "  octree: " << megabytes(octree["stored_bytes"].get<double>()) << " stored, " << std::setprecision(3)
+      << octree["compression_ratio"].get<double>() << " x smaller than the raw input\n";
+  if (!r["baselines"].is_null())
+  {
+    for (const char* name : { "nearest", "linear" })
+    {
+      const json& b = r["baselines"][name];
+      out << "  " << name << " pyramid: " << b["levels"].size() << " levels, "
+          << megabytes(b["stored_bytes"].get<double>()) << " stored\n";
+    }
+  }
+  if (r.contains("progress"))
+  {
+    out << "  INCOMPLETE: rerun the same conversion to resume\n";
   }
 }
 

@@ -1,6 +1,7 @@
 #include "VolumeFiles.h"
 
 #include "Commands.h"
+#include "MetaImageHeader.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
@@ -87,22 +88,11 @@ std::string lowerExtension(const std::string& path)
   return std::filesystem::path(name).extension().string();
 }
 
-vtkSmartPointer<vtkImageData> runReader(vtkAlgorithm* reader, const std::string& path)
+vtkSmartPointer<vtkAlgorithm> prepared(vtkAlgorithm* reader, const std::string& path)
 {
-  reader->Update();
+  reader->UpdateInformation();
   throwIfVtkFailed("cannot read " + path);
-  vtkImageData* image = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
-  if (!image || image->GetNumberOfPoints() == 0)
-  {
-    throw CommandError{ "cannot read " + path + ": no image data in the file" };
-  }
-  if (!image->GetPointData()->GetScalars())
-  {
-    throw CommandError{ "cannot read " + path + ": the image has no point scalars" };
-  }
-  vtkNew<vtkImageData> copy;
-  copy->ShallowCopy(image);
-  return vtkSmartPointer<vtkImageData>(copy.GetPointer());
+  return vtkSmartPointer<vtkAlgorithm>(reader);
 }
 } // namespace
 
@@ -132,7 +122,7 @@ const char* volumeExtensions()
   return ".vti, .mha, .mhd, .nii, .nii.gz, .nrrd, .nhdr, .vtk";
 }
 
-vtkSmartPointer<vtkImageData> readVolume(const std::string& path)
+vtkSmartPointer<vtkAlgorithm> openVolume(const std::string& path)
 {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
@@ -148,17 +138,22 @@ vtkSmartPointer<vtkImageData> readVolume(const std::string& path)
       throw CommandError{ "cannot read " + path + ": not a VTK XML image file" };
     }
     reader->SetFileName(path.c_str());
-    return runReader(reader, path);
+    return prepared(reader, path);
   }
   if (ext == ".vtk")
   {
     vtkNew<vtkStructuredPointsReader> reader;
     reader->SetFileName(path.c_str());
-    return runReader(reader, path);
+    return prepared(reader, path);
   }
   vtkSmartPointer<vtkImageReader2> reader;
   if (ext == ".mha" || ext == ".mhd")
   {
+    // Uncompressed MetaImage streams through vtkImageReader; the rest is read whole.
+    if (vtkSmartPointer<vtkImageReader> raw = streamingMetaImageReader(path))
+    {
+      return prepared(raw, path);
+    }
     reader = vtkSmartPointer<vtkMetaImageReader>::New();
   }
   else if (ext == ".nii" || ext == ".nii.gz")
@@ -179,7 +174,35 @@ vtkSmartPointer<vtkImageData> readVolume(const std::string& path)
     throw CommandError{ "cannot read " + path + ": not a valid " + ext + " file" };
   }
   reader->SetFileName(path.c_str());
-  return runReader(reader, path);
+  return prepared(reader, path);
+}
+
+vtkSmartPointer<vtkImageData> readVolume(const std::string& path)
+{
+  const vtkSmartPointer<vtkAlgorithm> reader = openVolume(path);
+  reader->Update();
+  throwIfVtkFailed("cannot read " + path);
+  vtkImageData* image = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!image || image->GetNumberOfPoints() == 0)
+  {
+    throw CommandError{ "cannot read " + path + ": no image data in the file" };
+  }
+  if (!image->GetPointData()->GetScalars())
+  {
+    throw CommandError{ "cannot read " + path + ": the image has no point scalars" };
+  }
+  vtkNew<vtkImageData> copy;
+  copy->ShallowCopy(image);
+  return vtkSmartPointer<vtkImageData>(copy.GetPointer());
+}
+
+std::string describeFile(const std::string& path)
+{
+  std::error_code ec;
+  const auto absolute = std::filesystem::absolute(path, ec);
+  const auto size = std::filesystem::file_size(path, ec);
+  const auto time = std::filesystem::last_write_time(path, ec).time_since_epoch().count();
+  return absolute.string() + " (" + std::to_string(size) + " bytes, modified " + std::to_string(time) + ")";
 }
 
 void writeVolume(const std::string& path, vtkImageData* image)
@@ -198,10 +221,16 @@ void writeVolume(const std::string& path, vtkImageData* image)
   }
   else if (ext == ".mha" || ext == ".mhd")
   {
+    // .mha: one compressed file; .mhd: a header beside an uncompressed .raw, which svx streams.
     vtkNew<vtkMetaImageWriter> writer;
     writer->SetFileName(path.c_str());
+    const std::string raw = std::filesystem::path(path).replace_extension(".raw").string();
+    if (ext == ".mhd")
+    {
+      writer->SetRAWFileName(raw.c_str());
+    }
     writer->SetInputData(image);
-    writer->SetCompression(true);
+    writer->SetCompression(ext == ".mha");
     writer->Write();
   }
   else if (ext == ".nii" || ext == ".nii.gz")

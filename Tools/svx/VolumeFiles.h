@@ -5,6 +5,7 @@
  */
 #pragma once
 
+#include "vtkAlgorithm.h"
 #include "vtkImageData.h"
 #include "vtkSmartPointer.h"
 
@@ -20,8 +21,15 @@ void captureVtkMessages();
 /// The extensions readVolume takes, for help texts.
 const char* volumeExtensions();
 
-/// Reads .vti, .mha/.mhd, .nii/.nii.gz, .nrrd/.nhdr or legacy .vtk image files.
+/// A reader for .vti, .mha/.mhd, .nii/.nii.gz, .nrrd/.nhdr or legacy .vtk image files, with
+/// its information read (dimensions, type) but no voxels yet: downstream filters stream it.
+vtkSmartPointer<vtkAlgorithm> openVolume(const std::string& path);
+
+/// Reads the whole volume.
 vtkSmartPointer<vtkImageData> readVolume(const std::string& path);
+
+/// What identifies an input file for resuming: its absolute path, size and modification time.
+std::string describeFile(const std::string& path);
 
 /// Writes .vti, .mha/.mhd or .nii/.nii.gz.
 void writeVolume(const std::string& path, vtkImageData* image);

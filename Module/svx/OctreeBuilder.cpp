@@ -1,0 +1,220 @@
+#include "OctreeBuilder.h"
+
+#include "Conversion.h"
+#include "Pyramid.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace svx
+{
+
+namespace
+{
+/// Phase 1 is the bulk of the work: each coarser level has an eighth of the cells of the one below.
+constexpr double Phase1Share = 0.875;
+} // namespace
+
+OctreeBuilder::OctreeBuilder(
+  const VolumeInfo& info, int brickSize, bool baselines, LevelSink& sink, const TaskOptions& options)
+  : Info(info)
+  , BrickSize(brickSize)
+  , Baselines(baselines)
+  , Sink(sink)
+  , Options(options)
+{
+  const std::string problem = info.fit.validate();
+  if (!problem.empty())
+  {
+    throw std::invalid_argument(problem);
+  }
+  if (brickSize < 2 || brickSize > 1024)
+  {
+    throw std::invalid_argument("the brick size must be between 2 and 1024, got " + std::to_string(brickSize));
+  }
+  if (glm::any(glm::lessThan(info.dims, Dims(1))))
+  {
+    throw std::invalid_argument("the volume has no voxels");
+  }
+  Levels = octreeLevels(info.dims, info.fit.blockSize, brickSize, baselines);
+  FirstLevel = levelOfBlockSize(info.fit.blockSize);
+  RootLevel = Levels.front().level;
+  for (const LevelShape& shape : Levels)
+  {
+    RootLevel = std::max(RootLevel, shape.level);
+  }
+  SlabCount = rowCount(FirstLevel);
+  Progress = Sink.progress();
+  Progress.rowsDone.resize(static_cast<size_t>(RootLevel + 1), 0);
+}
+
+int OctreeBuilder::rowCount(int level) const
+{
+  return (levelDims(Info.dims, level).z + BrickSize - 1) / BrickSize;
+}
+
+int OctreeBuilder::firstPendingSlab() const
+{
+  return Progress.rows(FirstLevel);
+}
+
+std::pair<int, int> OctreeBuilder::slabInput(int slab) const
+{
+  const int slices = BrickSize * Info.fit.blockSize;
+  return { std::max(0, slab * slices - Info.fit.overlap),
+    std::min(Info.dims.z, (slab + 1) * slices + Info.fit.overlap) };
+}
+
+TaskOptions OctreeBuilder::stage(double begin, double end) const
+{
+  TaskOptions inner = Options;
+  if (Options.progress)
+  {
+    const auto& outer = Options.progress;
+    inner.progress = [outer, begin, end](double f) { return outer(begin + f * (end - begin)); };
+  }
+  return inner;
+}
+
+LevelRows OctreeBuilder::splitRows(int level, int rowBegin, int rowEnd, std::vector<SplitVoxel> voxels) const
+{
+  LevelRows rows;
+  rows.representation = Representation::Split;
+  rows.level = level;
+  rows.zBegin = rowBegin;
+  const Dims d = levelDims(Info.dims, level);
+  rows.dims = Dims(d.x, d.y, rowEnd - rowBegin);
+  rows.split = std::move(voxels);
+  return rows;
+}
+
+void OctreeBuilder::commit(const std::vector<LevelRows>& rows, int level, int rowsDone)
+{
+  BuildProgress next = Progress;
+  next.rowsDone[static_cast<size_t>(level)] = rowsDone;
+  // Phase 1 also completes the pyramid rows below the first split level.
+  for (const LevelRows& r : rows)
+  {
+    const int done = std::min(rowCount(r.level), (r.zBegin + r.dims.z + BrickSize - 1) / BrickSize);
+    int& entry = next.rowsDone[static_cast<size_t>(r.level)];
+    entry = std::max(entry, done);
+  }
+  Sink.commit(rows, next);
+  Progress = next;
+}
+
+void OctreeBuilder::addSlab(int slab, const SlabView<uint16_t>& codes)
+{
+  const double begin = Phase1Share * slab / SlabCount;
+  const double end = Phase1Share * (slab + 1) / SlabCount;
+  const TaskOptions options = stage(begin, end);
+  const int rowBegin = slab * BrickSize;
+  const int rowEnd = std::min((slab + 1) * BrickSize, levelDims(Info.dims, FirstLevel).z);
+  std::vector<LevelRows> rows;
+  rows.push_back(
+    splitRows(FirstLevel, rowBegin, rowEnd, fitRows(codes, Info.codec, Info.fit, rowBegin, rowEnd, options)));
+  if (Baselines)
+  {
+    // Level 0 is the input itself, without the overlap; each next level halves the one below.
+    const int z0 = slab * BrickSize * Info.fit.blockSize;
+    const int z1 = std::min(Info.dims.z, (slab + 1) * BrickSize * Info.fit.blockSize);
+    std::vector<uint16_t> input;
+    input.reserve(static_cast<size_t>(Info.dims.x) * Info.dims.y * (z1 - z0));
+    for (int z = z0; z < z1; ++z)
+    {
+      const uint16_t* slice = &codes.at(0, 0, z);
+      input.insert(input.end(), slice, slice + static_cast<size_t>(Info.dims.x) * Info.dims.y);
+    }
+    for (Representation r : { Representation::Nearest, Representation::Linear })
+    {
+      LevelRows fine;
+      fine.representation = r;
+      fine.level = 0;
+      fine.zBegin = z0;
+      fine.dims = Dims(Info.dims.x, Info.dims.y, z1 - z0);
+      fine.values = input;
+      for (int level = 1; level <= FirstLevel; ++level)
+      {
+        LevelRows coarse;
+        coarse.representation = r;
+        coarse.level = level;
+        coarse.zBegin = fine.zBegin / 2;
+        coarse.values = halveSlab({ fine.values.data(), fine.dims }, r, Info.codec, options);
+        coarse.dims = blockGridDims(fine.dims, 2);
+        rows.push_back(std::move(fine));
+        fine = std::move(coarse);
+      }
+      rows.push_back(std::move(fine));
+    }
+  }
+  commit(rows, FirstLevel, slab + 1);
+  if (Options.progress && !Options.progress(end))
+  {
+    throw Cancelled();
+  }
+}
+
+void OctreeBuilder::buildCoarserLevels()
+{
+  FitParameters coarse = Info.fit;
+  coarse.blockSize = 2;
+  const int m = coarse.overlap;
+  int totalRows = 0;
+  for (int level = FirstLevel + 1; level <= RootLevel; ++level)
+  {
+    totalRows += rowCount(level);
+  }
+  int rowsSoFar = 0;
+  for (int level = FirstLevel + 1; level <= RootLevel; ++level)
+  {
+    const Dims fineDims = levelDims(Info.dims, level - 1);
+    const Dims dims = levelDims(Info.dims, level);
+    for (int row = 0; row < rowCount(level); ++row, ++rowsSoFar)
+    {
+      if (row < Progress.rows(level))
+      {
+        continue;
+      }
+      const double begin = Phase1Share + (1.0 - Phase1Share) * rowsSoFar / totalRows;
+      const TaskOptions options = stage(begin, Phase1Share + (1.0 - Phase1Share) * (rowsSoFar + 1) / totalRows);
+      const int rowBegin = row * BrickSize;
+      const int rowEnd = std::min(rowBegin + BrickSize, dims.z);
+      std::vector<LevelRows> rows;
+      // Split voxels: fitted to the dominant values of the finer level, with its overlap.
+      const int z0 = std::max(0, 2 * rowBegin - m);
+      const int z1 = std::min(fineDims.z, 2 * rowEnd + m);
+      const std::vector<SplitVoxel> finer = Sink.readSplit(level - 1, z0, z1);
+      const std::vector<uint16_t> dominant = dominantCodes(finer.data(), finer.size(), options);
+      rows.push_back(splitRows(level, rowBegin, rowEnd,
+        fitRows({ dominant.data(), fineDims, z0, z1 }, Info.codec, coarse, rowBegin, rowEnd, options)));
+      if (Baselines)
+      {
+        for (Representation r : { Representation::Nearest, Representation::Linear })
+        {
+          const int f0 = 2 * rowBegin;
+          const int f1 = std::min(fineDims.z, 2 * rowEnd);
+          const std::vector<uint16_t> fine = Sink.readValues(r, level - 1, f0, f1);
+          LevelRows halved;
+          halved.representation = r;
+          halved.level = level;
+          halved.zBegin = rowBegin;
+          halved.dims = Dims(dims.x, dims.y, rowEnd - rowBegin);
+          halved.values = halveSlab({ fine.data(), Dims(fineDims.x, fineDims.y, f1 - f0) }, r, Info.codec, options);
+          rows.push_back(std::move(halved));
+        }
+      }
+      commit(rows, level, row + 1);
+      if (Options.progress && !Options.progress(begin))
+      {
+        throw Cancelled();
+      }
+    }
+  }
+  Sink.finish();
+  if (Options.progress)
+  {
+    Options.progress(1.0);
+  }
+}
+
+} // namespace svx

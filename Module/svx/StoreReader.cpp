@@ -1,0 +1,68 @@
+#include "StoreReader.h"
+
+#include "StoreSchema.h"
+
+#include <filesystem>
+
+namespace svx
+{
+
+StoreReader::StoreReader(const std::string& path)
+  : Path(path)
+{
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+  {
+    throw StoreError(path + ": no such file");
+  }
+  if (!looksLikeSqlite(path))
+  {
+    throw StoreError(path + ": not a split-voxel store (not an SQLite file)");
+  }
+  Db = std::make_unique<SqliteDatabase>(path, SqliteDatabase::Mode::ReadOnly);
+  Info = store::readInfo(*Db);
+  Info.fileBytes = static_cast<size_t>(std::filesystem::file_size(path));
+}
+
+void StoreReader::requireComplete() const
+{
+  if (!Info.complete)
+  {
+    throw StoreError(Path + ": the store is incomplete (its conversion did not finish; run it again to resume)");
+  }
+}
+
+SplitVoxelLevel StoreReader::readSplitLevel(int level)
+{
+  requireComplete();
+  const std::lock_guard<std::mutex> lock(Mutex);
+  const LevelSummary* shape = Info.find(Representation::Split, level);
+  if (!shape)
+  {
+    throw StoreError(Path + ": the store has no split level " + std::to_string(level));
+  }
+  SplitVoxelLevel out;
+  out.blockSize = 1 << level;
+  out.dims = shape->dims;
+  out.voxels = store::readSplitCells(*Db, Info, level, 0, shape->dims.z);
+  return out;
+}
+
+ValueLevel StoreReader::readValueLevel(Representation representation, int level)
+{
+  requireComplete();
+  const std::lock_guard<std::mutex> lock(Mutex);
+  const LevelSummary* shape = Info.find(representation, level);
+  if (!shape || representation == Representation::Split)
+  {
+    throw StoreError(
+      Path + ": the store has no " + representationName(representation) + " level " + std::to_string(level));
+  }
+  ValueLevel out;
+  out.level = level;
+  out.dims = shape->dims;
+  out.codes = store::readValueCells(*Db, Info, representation, level, 0, shape->dims.z);
+  return out;
+}
+
+} // namespace svx

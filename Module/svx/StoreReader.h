@@ -1,0 +1,40 @@
+/**
+ * @file StoreReader.h
+ * @brief Reading a store: its metadata and statistics at once, its levels when asked.
+ */
+#pragma once
+
+#include "SplitVoxelLevel.h"
+#include "Sqlite.h"
+#include "Store.h"
+#include "ValueLevel.h"
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+namespace svx
+{
+
+class StoreReader
+{
+public:
+  /// Opens a store read-only and checks its metadata. Throws StoreError.
+  explicit StoreReader(const std::string& path);
+
+  const StoreInfo& info() const { return Info; }
+  /// A whole level, decoded; throws StoreError when the store is incomplete, lacks the level
+  /// or holds a damaged brick. Safe to call from several threads.
+  SplitVoxelLevel readSplitLevel(int level);
+  ValueLevel readValueLevel(Representation representation, int level);
+
+private:
+  void requireComplete() const;
+
+  std::string Path;
+  std::unique_ptr<SqliteDatabase> Db;
+  StoreInfo Info;
+  std::mutex Mutex;
+};
+
+} // namespace svx

@@ -1,0 +1,198 @@
+#include "StoreWriter.h"
+
+#include "BrickRecords.h"
+#include "StoreSchema.h"
+#include "VolumeInfoJson.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <thread>
+
+namespace svx
+{
+
+namespace fs = std::filesystem;
+
+namespace
+{
+/// The code of the data value 0, which makes a brick "empty", or -1.
+int zeroCodeOf(const ValueCodec& codec)
+{
+  if (codec.kind() == VolumeKind::Labels)
+  {
+    const std::vector<double>& labels = codec.labelValues();
+    const auto it = std::find(labels.begin(), labels.end(), 0.0);
+    return it == labels.end() ? -1 : static_cast<int>(it - labels.begin());
+  }
+  const double code = -codec.offset() / codec.scale();
+  return code >= 0.0 && code == std::floor(code) && code < codec.codeCount() ? static_cast<int>(code) : -1;
+}
+} // namespace
+
+StoreWriter::StoreWriter(const std::string& path, const VolumeInfo& info, VolumeKind kind, int brickSize,
+  bool baselines, const std::string& input, const TaskOptions& options)
+  : Path(path)
+  , BrickSize(brickSize)
+  , Baselines(baselines)
+  , Input(input)
+  , Options(options)
+  , Requested(info)
+{
+  // The writer's own loops only use the threads; progress is the builder's to report.
+  Options.progress = nullptr;
+  std::error_code ec;
+  if (fs::exists(path, ec))
+  {
+    if (!looksLikeSqlite(path))
+    {
+      throw StoreError(path + " exists and is not a split-voxel store; not overwriting it");
+    }
+    openExisting(store::buildSettings(info, kind, brickSize, baselines, input));
+  }
+}
+
+StoreWriter::~StoreWriter() = default;
+
+void StoreWriter::openExisting(const std::string& settings)
+{
+  auto db = std::make_unique<SqliteDatabase>(Path, SqliteDatabase::Mode::Create);
+  if (!db->hasTable("meta"))
+  {
+    throw StoreError(Path + " exists and is not a split-voxel store; not overwriting it");
+  }
+  std::string format;
+  try
+  {
+    format = store::metaValue(*db, "format");
+  }
+  catch (const StoreError&)
+  {
+  }
+  if (format != "splitvoxel")
+  {
+    throw StoreError(Path + " exists and is not a split-voxel store; not overwriting it");
+  }
+  try
+  {
+    const StoreInfo existing = store::readInfo(*db);
+    const std::string found = store::buildSettings(
+      existing.volume, existing.volume.kind(), existing.brickSize, existing.baselines, existing.input);
+    if (found == settings)
+    {
+      Resumed = existing.volume;
+      Status = existing.complete ? State::UpToDate : State::Resumable;
+      Info = existing;
+      Progress = existing.progress;
+      ZeroCode = zeroCodeOf(existing.volume.codec);
+      db->execute("PRAGMA journal_mode = WAL");
+      db->execute("PRAGMA synchronous = NORMAL");
+      Db = std::move(db);
+      return;
+    }
+  }
+  catch (const StoreError&)
+  {
+    // A store of another version, or damaged: it is replaced by the new build.
+  }
+}
+
+void StoreWriter::removeFiles()
+{
+  Db.reset();
+  std::error_code ec;
+  for (const char* suffix : { "", "-wal", "-shm", "-journal" })
+  {
+    fs::remove(Path + suffix, ec);
+  }
+}
+
+void StoreWriter::create(const VolumeInfo& info, const std::vector<LevelShape>& shapes)
+{
+  removeFiles();
+  Db = std::make_unique<SqliteDatabase>(Path, SqliteDatabase::Mode::Create);
+  Db->execute("PRAGMA journal_mode = WAL");
+  Db->execute("PRAGMA synchronous = NORMAL");
+  SqliteTransaction transaction(*Db);
+  store::createSchema(*Db);
+  store::setMeta(*Db, "format", "splitvoxel");
+  store::setMeta(*Db, "schema_version", std::to_string(StoreSchemaVersion));
+  store::setMeta(*Db, "complete", "0");
+  store::setMeta(*Db, "brick_size", std::to_string(BrickSize));
+  store::setMeta(*Db, "baselines", Baselines ? "1" : "0");
+  store::setMeta(*Db, "volume", volumeInfoToJson(info));
+  store::setMeta(*Db, "input", Input);
+  Progress = BuildProgress{};
+  store::setMeta(*Db, "progress", store::progressToJson(Progress));
+  SqliteStatement level = Db->prepare("INSERT INTO levels VALUES (?, ?, ?, ?, ?)");
+  for (const LevelShape& shape : shapes)
+  {
+    level.bind(1, std::string(representationName(shape.representation))).bind(2, shape.level);
+    level.bind(3, shape.dims.x).bind(4, shape.dims.y).bind(5, shape.dims.z).run();
+  }
+  transaction.commit();
+  Info = store::readInfo(*Db);
+  Resumed = info;
+  ZeroCode = zeroCodeOf(info.codec);
+  Status = State::New;
+}
+
+void StoreWriter::commit(const std::vector<LevelRows>& rows, const BuildProgress& progress)
+{
+  const int valueBytes = Info.volume.codec.valueBytes();
+  std::vector<BrickRecord> bricks;
+  for (const LevelRows& r : rows)
+  {
+    std::vector<BrickRecord> more = encodeRowBricks(r, BrickSize, valueBytes, ZeroCode, Options);
+    bricks.insert(bricks.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+  }
+  SqliteTransaction transaction(*Db);
+  SqliteStatement insert = Db->prepare("INSERT OR REPLACE INTO bricks VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  for (const BrickRecord& b : bricks)
+  {
+    insert.bind(1, std::string(representationName(b.representation))).bind(2, b.level);
+    insert.bind(3, b.coord.x).bind(4, b.coord.y).bind(5, b.coord.z);
+    insert.bind(6, b.minCode).bind(7, b.maxCode).bind(8, b.empty ? 1 : 0);
+    if (b.uniformCode)
+    {
+      insert.bind(9, *b.uniformCode).bindNull(11);
+    }
+    else
+    {
+      insert.bindNull(9).bind(11, b.data);
+    }
+    insert.bind(10, static_cast<int64_t>(b.splitVoxels)).run();
+  }
+  store::setMeta(*Db, "progress", store::progressToJson(progress));
+  transaction.commit();
+  Progress = progress;
+}
+
+std::vector<SplitVoxel> StoreWriter::readSplit(int level, int zBegin, int zEnd)
+{
+  return store::readSplitCells(*Db, Info, level, zBegin, zEnd);
+}
+
+std::vector<uint16_t> StoreWriter::readValues(Representation representation, int level, int zBegin, int zEnd)
+{
+  return store::readValueCells(*Db, Info, representation, level, zBegin, zEnd);
+}
+
+void StoreWriter::finish()
+{
+  SqliteTransaction transaction(*Db);
+  store::setMeta(*Db, "complete", "1");
+  transaction.commit();
+  // Everything into the main file, so that it alone is the whole store; then back to a
+  // rollback journal, which fails harmlessly while a reader is still attached.
+  for (int attempt = 0; attempt < 100 && !Db->tryExecute("PRAGMA wal_checkpoint(TRUNCATE)"); ++attempt)
+  {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  Db->tryExecute("PRAGMA journal_mode = DELETE");
+  Progress.complete = true;
+  Status = State::UpToDate;
+}
+
+} // namespace svx

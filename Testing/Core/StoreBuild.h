@@ -1,0 +1,54 @@
+/**
+ * @file StoreBuild.h
+ * @brief Test helper: build a store from an in-memory volume slab by slab, as a streamed
+ * conversion does, resuming whatever an earlier build left.
+ */
+#pragma once
+
+#include "svx/Conversion.h"
+#include "svx/OctreeBuilder.h"
+#include "svx/StoreWriter.h"
+
+#include <string>
+
+namespace svx::test
+{
+
+/// Returns the writer's state on opening (New, Resumable or UpToDate).
+inline StoreWriter::State buildStore(const std::string& path, const std::vector<uint8_t>& values, const Dims& dims,
+  VolumeKind kind, const OctreeOptions& octree, const TaskOptions& options = {})
+{
+  VolumeInfo info;
+  info.dims = dims;
+  info.fit = octree.fit;
+  StoreWriter writer(path, info, kind, octree.brickSize, octree.baselines, "test input", options);
+  const StoreWriter::State state = writer.state();
+  if (state == StoreWriter::State::UpToDate)
+  {
+    return state;
+  }
+  if (state == StoreWriter::State::New)
+  {
+    info.codec = makeCodec(kind, values.data(), values.size());
+    writer.create(info, octreeLevels(dims, octree.fit.blockSize, octree.brickSize, octree.baselines));
+  }
+  else
+  {
+    info = writer.resumedInfo();
+  }
+  std::vector<uint16_t> codes(values.size());
+  encodeValues(values.data(), values.size(), info.codec, codes.data());
+  OctreeBuilder builder(info, octree.brickSize, octree.baselines, writer, options);
+  const size_t slice = static_cast<size_t>(dims.x) * dims.y;
+  for (int slab = builder.firstPendingSlab(); slab < builder.slabCount(); ++slab)
+  {
+    // Only the slices the slab asks for, as a streamed reader would give them.
+    const auto [z0, z1] = builder.slabInput(slab);
+    const std::vector<uint16_t> part(codes.begin() + slice * z0, codes.begin() + slice * z1);
+    builder.addSlab(slab, SlabView<uint16_t>(part.data(), dims, z0, z1));
+  }
+  builder.buildCoarserLevels();
+  return state;
+}
+
+} // namespace svx::test
