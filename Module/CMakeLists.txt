@@ -25,7 +25,8 @@ set(svx_sources
   svx/TransferFunctionTable.cpp
   svx/ValueCodec.cpp
   svx/VolumeInfoJson.cpp
-  svx/VolumeSource.cpp)
+  svx/VolumeSource.cpp
+  svx/WindowKernels.cpp)
 
 # Shared: the VTK modules, the tool and the tests all use one copy.
 add_library(svxcore SHARED ${svx_sources})

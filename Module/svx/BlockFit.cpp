@@ -1,5 +1,7 @@
 #include "BlockFit.h"
 
+#include "WindowKernels.h"
+
 #include <algorithm>
 
 namespace svx
@@ -42,6 +44,10 @@ SplitVoxel BlockFitter::fitLabels(const FitWindow& window)
 {
   Tallies.clear();
   const std::vector<uint16_t>& codes = window.codes();
+  if (!codes.empty() && std::all_of(codes.begin(), codes.end(), [&](uint16_t c) { return c == codes.front(); }))
+  {
+    return makeUniformVoxel(codes.front());
+  }
   for (size_t i = 0; i < codes.size(); ++i)
   {
     const uint16_t code = codes[i];
@@ -97,14 +103,50 @@ uint16_t BlockFitter::blockMedian(const FitWindow& window)
       BlockCodes.push_back(codes[i]);
     }
   }
-  return lowerMedian(BlockCodes);
+  const auto mid = BlockCodes.begin() + (BlockCodes.size() - 1) / 2;
+  std::nth_element(BlockCodes.begin(), mid, BlockCodes.end());
+  return *mid;
 }
 
-uint16_t BlockFitter::lowerMedian(std::vector<uint16_t>& values)
+std::pair<uint16_t, uint16_t> BlockFitter::clusterMedians(
+  const std::vector<uint16_t>& codes, uint16_t lowest, uint16_t highest, uint32_t cut, size_t lowCount)
 {
-  const auto mid = values.begin() + (values.size() - 1) / 2;
-  std::nth_element(values.begin(), mid, values.end());
-  return *mid;
+  const size_t n = codes.size();
+  const size_t lowRank = (lowCount - 1) / 2;
+  const size_t highRank = lowCount + (n - lowCount - 1) / 2;
+  const size_t range = static_cast<size_t>(highest - lowest) + 1;
+  if (range <= 1024)
+  {
+    Histogram.assign(range, 0);
+    for (uint16_t c : codes)
+    {
+      ++Histogram[c - lowest];
+    }
+    std::pair<uint16_t, uint16_t> medians{ lowest, highest };
+    size_t seen = 0;
+    size_t v = 0;
+    for (; v < range && (seen += Histogram[v]) <= lowRank; ++v)
+    {
+    }
+    medians.first = static_cast<uint16_t>(lowest + v);
+    for (; seen <= highRank && ++v < range;)
+    {
+      seen += Histogram[v];
+    }
+    medians.second = static_cast<uint16_t>(lowest + std::min(v, range - 1));
+    return medians;
+  }
+  // Wide ranges (16-bit data): partition, then select in each cluster.
+  BlockCodes.clear();
+  HighCodes.clear();
+  for (uint16_t c : codes)
+  {
+    (c <= cut ? BlockCodes : HighCodes).push_back(c);
+  }
+  std::nth_element(BlockCodes.begin(), BlockCodes.begin() + lowRank, BlockCodes.end());
+  const size_t inHigh = highRank - lowCount;
+  std::nth_element(HighCodes.begin(), HighCodes.begin() + inHigh, HighCodes.end());
+  return { BlockCodes[lowRank], HighCodes[inHigh] };
 }
 
 SplitVoxel BlockFitter::fitIntensity(const FitWindow& window)
@@ -115,40 +157,33 @@ SplitVoxel BlockFitter::fitIntensity(const FitWindow& window)
   {
     return SplitVoxel{};
   }
-  const auto [lowest, highest] = std::minmax_element(codes.begin(), codes.end());
-  if (*lowest == *highest || static_cast<double>(*highest - *lowest) < ThresholdCodes)
+  const kernels::CodeSummary summary = kernels::summarize(codes.data(), n);
+  const uint16_t lowest = static_cast<uint16_t>(summary.lowest);
+  const uint16_t highest = static_cast<uint16_t>(summary.highest);
+  if (lowest == highest || static_cast<double>(highest - lowest) < ThresholdCodes)
   {
     return makeUniformVoxel(blockMedian(window));
   }
-  uint64_t total = 0;
-  for (uint16_t c : codes)
-  {
-    total += c;
-  }
 
   // 1-D 2-means from the min and max. Codes are integers, so "at most the cut" is "at most
-  // floor(cut)": integer sums over the contiguous codes, which the compiler vectorises.
-  double meanLow = *lowest;
-  double meanHigh = *highest;
+  // floor(cut)": each step is one branch-free pass over the codes.
+  const double total = static_cast<double>(summary.sum);
+  double meanLow = lowest;
+  double meanHigh = highest;
   uint32_t cut = static_cast<uint32_t>(0.5 * (meanLow + meanHigh));
   size_t lowCount = 0;
   for (int iteration = 0; iteration < Params.maxIterations; ++iteration)
   {
-    uint64_t count = 0;
+    uint32_t count = 0;
     uint64_t lowSum = 0;
-    for (uint16_t c : codes)
-    {
-      const uint32_t low = c <= cut;
-      count += low;
-      lowSum += low * c;
-    }
+    kernels::countAtMost(codes.data(), n, cut, count, lowSum);
     if (count == lowCount || count == 0 || count == n)
     {
       break;
     }
     lowCount = count;
     meanLow = static_cast<double>(lowSum) / static_cast<double>(count);
-    meanHigh = static_cast<double>(total - lowSum) / static_cast<double>(n - count);
+    meanHigh = (total - static_cast<double>(lowSum)) / static_cast<double>(n - count);
     if (iteration + 1 < Params.maxIterations)
     {
       cut = static_cast<uint32_t>(0.5 * (meanLow + meanHigh));
@@ -158,26 +193,19 @@ SplitVoxel BlockFitter::fitIntensity(const FitWindow& window)
   {
     return makeUniformVoxel(blockMedian(window));
   }
+  const auto [back, front] = clusterMedians(codes, lowest, highest, cut, lowCount);
 
-  LowCodes.clear();
-  HighCodes.clear();
+  // Barycentres in exact integer sums, without branches: the high class's sums, and the low
+  // class's by difference.
+  const glm::ivec4 above = kernels::sumsAbove(codes.data(), window.xs(), window.ys(), window.zs(), n, cut);
+  const glm::ivec3 highSum(above);
+  const int highCount = above.w;
   ClassMoments high;
+  high.sum = glm::vec3(highSum) * window.columnScale();
+  high.count = highCount;
   ClassMoments low;
-  for (size_t i = 0; i < n; ++i)
-  {
-    if (codes[i] <= cut)
-    {
-      LowCodes.push_back(codes[i]);
-      low.add(window.position(i));
-    }
-    else
-    {
-      HighCodes.push_back(codes[i]);
-      high.add(window.position(i));
-    }
-  }
-  const uint16_t back = lowerMedian(LowCodes);
-  const uint16_t front = lowerMedian(HighCodes);
+  low.sum = glm::vec3(window.columnSum() - highSum) * window.columnScale();
+  low.count = static_cast<int>(n) - highCount;
   Plane plane;
   const float minSeparation = static_cast<float>(Params.separationThreshold / window.blockSize());
   if (!planeFromMoments(high, low, minSeparation, plane))

@@ -18,6 +18,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace svx
@@ -62,14 +63,17 @@ private:
   };
 
   uint16_t blockMedian(const FitWindow& window);
-  static uint16_t lowerMedian(std::vector<uint16_t>& values);
+  /// The lower medians of the codes <= cut (lowCount of them) and of the others: a walk over
+  /// a histogram for small code ranges, selection otherwise.
+  std::pair<uint16_t, uint16_t> clusterMedians(
+    const std::vector<uint16_t>& codes, uint16_t lowest, uint16_t highest, uint32_t cut, size_t lowCount);
 
   VolumeKind Kind;
   FitParameters Params;
   double ThresholdCodes;
   std::vector<LabelTally> Tallies;
   std::vector<uint16_t> BlockCodes;
-  std::vector<uint16_t> LowCodes;
+  std::vector<uint16_t> Histogram;
   std::vector<uint16_t> HighCodes;
 };
 

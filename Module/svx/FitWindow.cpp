@@ -7,9 +7,10 @@ namespace svx
 
 namespace
 {
-glm::vec3 localPosition(const Dims& offset, float inverseBlock)
+/// A voxel's offset from the block's first voxel as an integer column (2 offset + 1).
+glm::ivec3 column(const Dims& offset)
 {
-  return (glm::vec3(offset) + 0.5f) * inverseBlock;
+  return 2 * offset + 1;
 }
 
 bool insideBlock(const Dims& offset, int n)
@@ -18,21 +19,36 @@ bool insideBlock(const Dims& offset, int n)
 }
 } // namespace
 
+void FitWindow::PositionColumns::clear()
+{
+  x.clear();
+  y.clear();
+  z.clear();
+  inBlock.clear();
+  sum = glm::ivec3(0);
+}
+
+void FitWindow::PositionColumns::add(const glm::ivec3& c, bool isInBlock)
+{
+  x.push_back(static_cast<int16_t>(c.x));
+  y.push_back(static_cast<int16_t>(c.y));
+  z.push_back(static_cast<int16_t>(c.z));
+  inBlock.push_back(isInBlock);
+  sum += c;
+}
+
 void FitWindow::makeLayout(int n, int m)
 {
   LayoutBlock = n;
   LayoutOverlap = m;
-  LayoutPositions.clear();
-  LayoutInBlock.clear();
-  const float inv = 1.0f / static_cast<float>(n);
+  Layout.clear();
   for (int z = -m; z < n + m; ++z)
   {
     for (int y = -m; y < n + m; ++y)
     {
       for (int x = -m; x < n + m; ++x)
       {
-        LayoutPositions.push_back(localPosition(Dims(x, y, z), inv));
-        LayoutInBlock.push_back(insideBlock(Dims(x, y, z), n));
+        Layout.add(column(Dims(x, y, z)), insideBlock(Dims(x, y, z), n));
       }
     }
   }
@@ -61,14 +77,11 @@ void FitWindow::gather(const SlabView<uint16_t>& codes, const Dims& block, const
   }
   if (lo == first - m && hi == first + n + m)
   {
-    PositionData = LayoutPositions.data();
-    InBlockData = LayoutInBlock.data();
+    UsesLayout = true;
     return;
   }
   // Clipped by the border: list the positions of the voxels present.
-  Positions.clear();
-  InBlock.clear();
-  const float inv = 1.0f / static_cast<float>(n);
+  Own.clear();
   for (int z = lo.z; z < hi.z; ++z)
   {
     for (int y = lo.y; y < hi.y; ++y)
@@ -76,29 +89,25 @@ void FitWindow::gather(const SlabView<uint16_t>& codes, const Dims& block, const
       for (int x = lo.x; x < hi.x; ++x)
       {
         const Dims offset = Dims(x, y, z) - first;
-        Positions.push_back(localPosition(offset, inv));
-        InBlock.push_back(insideBlock(offset, n));
+        Own.add(column(offset), insideBlock(offset, n));
       }
     }
   }
-  PositionData = Positions.data();
-  InBlockData = InBlock.data();
+  UsesLayout = false;
 }
 
 void FitWindow::assign(const std::vector<WindowVoxel>& voxels, int blockSize)
 {
   BlockSize = blockSize;
   Codes.clear();
-  Positions.clear();
-  InBlock.clear();
+  Own.clear();
   for (const WindowVoxel& v : voxels)
   {
+    // Positions of explicit voxels are voxel centres: (offset + 0.5) / N.
     Codes.push_back(v.code);
-    Positions.push_back(v.position);
-    InBlock.push_back(v.inBlock);
+    Own.add(glm::ivec3(glm::round(v.position * static_cast<float>(2 * blockSize))), v.inBlock);
   }
-  PositionData = Positions.data();
-  InBlockData = InBlock.data();
+  UsesLayout = false;
 }
 
 std::vector<WindowVoxel> FitWindow::voxels() const
