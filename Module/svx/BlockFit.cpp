@@ -103,9 +103,24 @@ uint16_t BlockFitter::blockMedian(const FitWindow& window)
       BlockCodes.push_back(codes[i]);
     }
   }
-  const auto mid = BlockCodes.begin() + (BlockCodes.size() - 1) / 2;
-  std::nth_element(BlockCodes.begin(), mid, BlockCodes.end());
-  return *mid;
+  if (BlockCodes.size() > 64)
+  {
+    const auto mid = BlockCodes.begin() + (BlockCodes.size() - 1) / 2;
+    std::nth_element(BlockCodes.begin(), mid, BlockCodes.end());
+    return *mid;
+  }
+  // Small blocks (8 codes for N = 2): an insertion sort beats selection.
+  for (size_t i = 1; i < BlockCodes.size(); ++i)
+  {
+    const uint16_t c = BlockCodes[i];
+    size_t j = i;
+    for (; j > 0 && BlockCodes[j - 1] > c; --j)
+    {
+      BlockCodes[j] = BlockCodes[j - 1];
+    }
+    BlockCodes[j] = c;
+  }
+  return BlockCodes[(BlockCodes.size() - 1) / 2];
 }
 
 std::pair<uint16_t, uint16_t> BlockFitter::clusterMedians(

@@ -66,13 +66,18 @@ void FitWindow::gather(const SlabView<uint16_t>& codes, const Dims& block, const
   const Dims first = block * n;
   const Dims lo = glm::max(first - m, Dims(0));
   const Dims hi = glm::min(first + n + m, codes.dims);
-  Codes.clear();
+  const Dims extent = hi - lo;
+  Codes.resize(voxelCount(extent));
+  uint16_t* out = Codes.data();
   for (int z = lo.z; z < hi.z; ++z)
   {
     for (int y = lo.y; y < hi.y; ++y)
     {
-      const uint16_t* row = &codes.at(0, y, z);
-      Codes.insert(Codes.end(), row + lo.x, row + hi.x);
+      const uint16_t* row = &codes.at(lo.x, y, z);
+      for (int x = 0; x < extent.x; ++x)
+      {
+        *out++ = row[x];
+      }
     }
   }
   if (lo == first - m && hi == first + n + m)
@@ -80,16 +85,18 @@ void FitWindow::gather(const SlabView<uint16_t>& codes, const Dims& block, const
     UsesLayout = true;
     return;
   }
-  // Clipped by the border: list the positions of the voxels present.
+  // Clipped by the border: the positions of the voxels present, taken from the layout.
   Own.clear();
+  const int w = n + 2 * m;
   for (int z = lo.z; z < hi.z; ++z)
   {
     for (int y = lo.y; y < hi.y; ++y)
     {
       for (int x = lo.x; x < hi.x; ++x)
       {
-        const Dims offset = Dims(x, y, z) - first;
-        Own.add(column(offset), insideBlock(offset, n));
+        const Dims offset = Dims(x, y, z) - first + m;
+        const size_t i = (static_cast<size_t>(offset.z) * w + offset.y) * w + offset.x;
+        Own.add(glm::ivec3(Layout.x[i], Layout.y[i], Layout.z[i]), Layout.inBlock[i] != 0);
       }
     }
   }
