@@ -3,6 +3,7 @@
 #   ./setup.sh demo   install the Debian packages, configure, build, run the main job
 #   ./setup.sh test   the same, then run every test
 #   ./setup.sh build  install and build only
+#   ./setup.sh bench  install, build, run the benchmarks (docs/benchmarks/)
 # Idempotent: packages already installed are not fetched again, and the build is incremental.
 # SVX_BUILD_DIR chooses the build folder (default: build, beside this script).
 set -euo pipefail
@@ -79,8 +80,15 @@ case "${action}" in
     install_packages
     configure_and_build
     ;;
+  bench)
+    install_packages
+    configure_and_build
+    # shellcheck source=/dev/null
+    . "${build}/env.sh"
+    /usr/bin/python3 "${here}/Benchmarks/convert_benchmark.py"
+    ;;
   *)
-    echo "usage: ./setup.sh [demo|test|build]" >&2
+    echo "usage: ./setup.sh [demo|test|build|bench]" >&2
     exit 2
     ;;
 esac

@@ -1,6 +1,7 @@
 # The VTK-free core: namespace svx.
 set(svx_sources
   svx/BlockFit.cpp
+  svx/BlockRanges.cpp
   svx/BrickCoding.cpp
   svx/BrickRecords.cpp
   svx/Conversion.cpp

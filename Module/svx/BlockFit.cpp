@@ -103,6 +103,27 @@ uint16_t BlockFitter::blockMedian(const FitWindow& window)
       BlockCodes.push_back(codes[i]);
     }
   }
+  return blockCodesMedian();
+}
+
+SplitVoxel BlockFitter::uniformBlock(const SlabView<uint16_t>& codes, const Dims& block, int blockSize)
+{
+  BlockCodes.clear();
+  const Dims lo = block * blockSize;
+  const Dims hi = glm::min(lo + blockSize, codes.dims);
+  for (int z = lo.z; z < hi.z; ++z)
+  {
+    for (int y = lo.y; y < hi.y; ++y)
+    {
+      const uint16_t* row = &codes.at(0, y, z);
+      BlockCodes.insert(BlockCodes.end(), row + lo.x, row + hi.x);
+    }
+  }
+  return makeUniformVoxel(blockCodesMedian());
+}
+
+uint16_t BlockFitter::blockCodesMedian()
+{
   if (BlockCodes.size() > 64)
   {
     const auto mid = BlockCodes.begin() + (BlockCodes.size() - 1) / 2;

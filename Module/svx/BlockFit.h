@@ -51,6 +51,9 @@ public:
   BlockFitter(VolumeKind kind, const FitParameters& params, double intensityThresholdCodes);
 
   SplitVoxel fit(const FitWindow& window);
+  /// The uniform voxel of an intensity block: the median of its own codes (as fitIntensity
+  /// gives for a window whose range is under the threshold).
+  SplitVoxel uniformBlock(const SlabView<uint16_t>& codes, const Dims& block, int blockSize);
   SplitVoxel fitLabels(const FitWindow& window);
   SplitVoxel fitIntensity(const FitWindow& window);
 
@@ -63,6 +66,8 @@ private:
   };
 
   uint16_t blockMedian(const FitWindow& window);
+  /// The lower median of BlockCodes.
+  uint16_t blockCodesMedian();
   /// The lower medians of the codes <= cut (lowCount of them) and of the others: a walk over
   /// a histogram for small code ranges, selection otherwise.
   std::pair<uint16_t, uint16_t> clusterMedians(

@@ -1,6 +1,7 @@
 #include "Conversion.h"
 
 #include "BlockFit.h"
+#include "BlockRanges.h"
 #include "FitWindow.h"
 #include "MemoryLevels.h"
 #include "OctreeBuilder.h"
@@ -26,14 +27,34 @@ std::vector<SplitVoxel> fitRows(const SlabView<uint16_t>& codes, const ValueCode
     [&] {
       return Scratch{ FitWindow{}, BlockFitter(codec.kind(), params, threshold) };
     });
+  // Blocks within `reach` blocks cover the window: when they hold one value, or intensities
+  // closer than the threshold, the full fit would give a uniform voxel, and so does this.
+  const int reach = (params.overlap + params.blockSize - 1) / params.blockSize;
+  TaskOptions quiet = options; // a short pass: the fit below reports the progress
+  quiet.progress = nullptr;
+  const BlockRanges ranges(codes, params.blockSize, rowBegin - reach, rowEnd + reach, quiet);
+  const bool labels = codec.kind() == VolumeKind::Labels;
   parallelForRows(rows.y, rows.z, options,
     [&](int by, int row)
     {
       Scratch& s = scratch.local();
       for (int bx = 0; bx < rows.x; ++bx)
       {
-        s.window.gather(codes, Dims(bx, by, rowBegin + row), params);
-        voxels[linearIndex(rows, bx, by, row)] = s.fitter.fit(s.window);
+        const Dims block(bx, by, rowBegin + row);
+        SplitVoxel& out = voxels[linearIndex(rows, bx, by, row)];
+        const auto [low, high] = ranges.around(block, reach);
+        if (low == high)
+        {
+          out = makeUniformVoxel(low);
+          continue;
+        }
+        if (!labels && static_cast<double>(high - low) < threshold)
+        {
+          out = s.fitter.uniformBlock(codes, block, params.blockSize);
+          continue;
+        }
+        s.window.gather(codes, block, params);
+        out = s.fitter.fit(s.window);
       }
     });
   return voxels;
