@@ -124,6 +124,51 @@ TEST_F(StoreTest, InfoCountsBricksAndSplitVoxels)
   EXPECT_EQ(info.fileBytes, fs::file_size(Path));
 }
 
+TEST_F(StoreTest, UniformRegionGivesUniformBricks)
+{
+  // Label 3 fills z < 32 of a 48^3 volume, a ball the rest: with bricks of 4 cells, every brick
+  // whose cells (and the fit's reach around them) lie in z < 32 must be stored as one value.
+  const svx::Dims dims(48);
+  std::vector<uint8_t> labels(svx::voxelCount(dims));
+  for (int z = 0; z < 48; ++z)
+    for (int y = 0; y < 48; ++y)
+      for (int x = 0; x < 48; ++x)
+        labels[svx::linearIndex(dims, x, y, z)] =
+          z < 32 ? 3 : (glm::length(glm::vec3(x, y, z) - glm::vec3(24, 24, 40)) < 6 ? 7 : 1);
+  svx::OctreeOptions octree;
+  octree.brickSize = 4;
+  octree.baselines = true;
+  const std::string path = (Dir / "slab.svx").string();
+  svx::test::buildStore(path, labels, dims, svx::VolumeKind::Labels, octree);
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  sqlite3_stmt* query = nullptr;
+  ASSERT_EQ(
+    sqlite3_prepare_v2(db, "SELECT representation, level, bz, uniform_code IS NOT NULL, min_code, max_code FROM bricks",
+      -1, &query, nullptr),
+    SQLITE_OK);
+  int inside = 0, uniformInside = 0;
+  const uint16_t three = svx::ValueCodec::forLabels({ 1, 3, 7 }).encode(3);
+  while (sqlite3_step(query) == SQLITE_ROW)
+  {
+    const int level = sqlite3_column_int(query, 1);
+    const int edge = 1 << level;
+    // The brick's cells and the two cells of the level below around them (the fit's window).
+    const int lastVoxel = (sqlite3_column_int(query, 2) + 1) * 4 * edge + 2 * std::max(1, edge / 2);
+    if (lastVoxel <= 32)
+    {
+      ++inside;
+      uniformInside += sqlite3_column_int(query, 3);
+      EXPECT_EQ(sqlite3_column_int(query, 4), three);
+      EXPECT_EQ(sqlite3_column_int(query, 5), three);
+    }
+  }
+  sqlite3_finalize(query);
+  sqlite3_close(db);
+  EXPECT_GT(inside, 10);
+  EXPECT_EQ(uniformInside, inside);
+}
+
 TEST_F(StoreTest, StreamedBuildEqualsTheInMemoryOne)
 {
   const std::string streamed = (Dir / "streamed.svx").string();
