@@ -14,6 +14,8 @@ set(svx_sources
   svx/Phantoms.cpp
   svx/Pyramid.cpp
   svx/Reconstruction.cpp
+  svx/render/CpuRenderer.cpp
+  svx/render/CutSelection.cpp
   svx/Resample.cpp
   svx/ScalarType.cpp
   svx/Sqlite.cpp

@@ -65,4 +65,32 @@ ValueLevel StoreReader::readValueLevel(Representation representation, int level)
   return out;
 }
 
+std::vector<std::pair<uint16_t, uint16_t>> StoreReader::readBrickRanges(Representation representation, int level)
+{
+  requireComplete();
+  const std::lock_guard<std::mutex> lock(Mutex);
+  const LevelSummary* shape = Info.find(representation, level);
+  if (!shape)
+  {
+    throw StoreError(
+      Path + ": the store has no " + representationName(representation) + " level " + std::to_string(level));
+  }
+  const Dims grid = blockGridDims(shape->dims, Info.brickSize);
+  std::vector<std::pair<uint16_t, uint16_t>> ranges(voxelCount(grid), { 0xFFFF, 0 });
+  SqliteStatement query =
+    Db->prepare("SELECT bx, by, bz, min_code, max_code FROM bricks WHERE representation = ? AND level = ?");
+  query.bind(1, std::string(representationName(representation))).bind(2, level);
+  while (query.step())
+  {
+    const Dims b(query.integer(0), query.integer(1), query.integer(2));
+    if (glm::any(glm::lessThan(b, Dims(0))) || glm::any(glm::greaterThanEqual(b, grid)))
+    {
+      throw StoreError(Path + ": a brick lies outside its level");
+    }
+    ranges[linearIndex(grid, b.x, b.y, b.z)] = { static_cast<uint16_t>(query.integer(3)),
+      static_cast<uint16_t>(query.integer(4)) };
+  }
+  return ranges;
+}
+
 } // namespace svx

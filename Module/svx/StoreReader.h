@@ -12,6 +12,8 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace svx
 {
@@ -27,6 +29,9 @@ public:
   /// or holds a damaged brick. Safe to call from several threads.
   SplitVoxelLevel readSplitLevel(int level);
   ValueLevel readValueLevel(Representation representation, int level);
+  /// Smallest and largest code of every brick of a level (x-fastest), from the statistics
+  /// stored with the bricks.
+  std::vector<std::pair<uint16_t, uint16_t>> readBrickRanges(Representation representation, int level);
 
 private:
   void requireComplete() const;

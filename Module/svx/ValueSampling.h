@@ -32,6 +32,12 @@ struct ValueLevelView
   /// Trilinear interpolation between cell centres (clamped at the grid's faces), rounded.
   SVX_HOSTDEV uint16_t sampleLinear(const glm::vec3& point) const
   {
+    return static_cast<uint16_t>(sampleLinearValue(point) + 0.5f);
+  }
+
+  /// The interpolated value itself.
+  SVX_HOSTDEV float sampleLinearValue(const glm::vec3& point) const
+  {
     const glm::vec3 q = point / static_cast<float>(edge) - 0.5f;
     const glm::vec3 base = glm::floor(q);
     const glm::vec3 t = q - base;
@@ -45,7 +51,7 @@ struct ValueLevelView
           const float w = (i ? t.x : 1.0f - t.x) * (j ? t.y : 1.0f - t.y) * (k ? t.z : 1.0f - t.z);
           value += w * static_cast<float>(at(c));
         }
-    return static_cast<uint16_t>(value + 0.5f);
+    return value;
   }
 };
 

@@ -2,6 +2,7 @@
 
 #include "StoreReader.h"
 
+#include <algorithm>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -36,6 +37,25 @@ std::vector<int> VolumeSource::splitLevels() const
 
 namespace
 {
+/// Ranges of the bricks of a dense level, computed from its cells.
+template<class Cell, class Codes>
+std::vector<std::pair<uint16_t, uint16_t>> rangesOf(
+  const std::vector<Cell>& cells, const Dims& dims, int brickSize, const Codes& codes)
+{
+  const Dims grid = blockGridDims(dims, brickSize);
+  std::vector<std::pair<uint16_t, uint16_t>> ranges(voxelCount(grid), { 0xFFFF, 0 });
+  for (int z = 0; z < dims.z; ++z)
+    for (int y = 0; y < dims.y; ++y)
+      for (int x = 0; x < dims.x; ++x)
+      {
+        auto& r = ranges[linearIndex(grid, x / brickSize, y / brickSize, z / brickSize)];
+        const auto [lo, hi] = codes(cells[linearIndex(dims, x, y, z)]);
+        r.first = std::min(r.first, lo);
+        r.second = std::max(r.second, hi);
+      }
+  return ranges;
+}
+
 std::runtime_error missing(Representation representation, int level)
 {
   return std::runtime_error(
@@ -86,6 +106,18 @@ public:
     return std::shared_ptr<const ValueLevel>(Volume, l);
   }
 
+  std::vector<std::pair<uint16_t, uint16_t>> brickRanges(Representation representation, int level) const override
+  {
+    if (representation == Representation::Split)
+    {
+      const auto l = splitLevel(level);
+      return rangesOf(l->voxels, l->dims, brickSize(),
+        [](const SplitVoxel& v) { return std::make_pair(std::min(v.front, v.back), std::max(v.front, v.back)); });
+    }
+    const auto l = valueLevel(representation, level);
+    return rangesOf(l->codes, l->dims, brickSize(), [](uint16_t c) { return std::make_pair(c, c); });
+  }
+
 private:
   std::shared_ptr<const SplitVoxelVolume> Volume;
   std::vector<LevelSummary> Summaries;
@@ -113,6 +145,12 @@ public:
   std::shared_ptr<const SplitVoxelLevel> splitLevel(int level) const override
   {
     return cached(SplitCache, level, [&] { return Reader->readSplitLevel(level); });
+  }
+
+  std::vector<std::pair<uint16_t, uint16_t>> brickRanges(Representation representation, int level) const override
+  {
+    const std::lock_guard<std::mutex> lock(Mutex);
+    return Reader->readBrickRanges(representation, level);
   }
 
   std::shared_ptr<const ValueLevel> valueLevel(Representation representation, int level) const override

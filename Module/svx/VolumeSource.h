@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace svx
@@ -30,6 +31,9 @@ public:
   virtual std::shared_ptr<const ValueLevel> valueLevel(Representation representation, int level) const = 0;
   /// The store file behind the levels, or empty for memory.
   virtual std::string fileName() const { return {}; }
+  /// Smallest and largest value code of every brick of a level (brickSize() cells on a side),
+  /// bricks in x-fastest order.
+  virtual std::vector<std::pair<uint16_t, uint16_t>> brickRanges(Representation representation, int level) const = 0;
 
   const LevelSummary* find(Representation representation, int level) const;
   /// Level numbers of the split levels, finest first.

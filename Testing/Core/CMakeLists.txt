@@ -7,6 +7,7 @@ add_executable(svxCoreTests
   TestLabelFit.cpp
   TestPhantoms.cpp
   TestPlaneCode.cpp
+  TestRayCaster.cpp
   TestOctree.cpp
   TestStore.cpp
   TestValueCodec.cpp)

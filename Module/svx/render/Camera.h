@@ -1,0 +1,73 @@
+/**
+ * @file Camera.h
+ * @brief A pinhole or parallel camera as plain data, and the primary ray of a pixel.
+ */
+#pragma once
+
+#include "../HostDevice.h"
+
+#include <glm/glm.hpp>
+
+namespace svx
+{
+
+struct Ray
+{
+  glm::vec3 origin;
+  glm::vec3 direction; ///< unit length, in world units
+};
+
+struct Camera
+{
+  glm::vec3 position{ 0.0f, 0.0f, 1.0f };
+  glm::vec3 forward{ 0.0f, 0.0f, -1.0f }; ///< unit view direction
+  glm::vec3 up{ 0.0f, 1.0f, 0.0f };       ///< unit, orthogonal to forward
+  glm::vec3 right{ 1.0f, 0.0f, 0.0f };    ///< forward x up
+  float viewAngle = 30.0f;                ///< vertical, in degrees (perspective)
+  bool parallel = false;
+  float parallelScale = 1.0f; ///< half the view height in world units (parallel)
+  int width = 1;
+  int height = 1;
+
+  /// Half the view height at unit distance (perspective).
+  SVX_HOSTDEV float halfHeightAtUnit() const { return glm::tan(glm::radians(viewAngle) * 0.5f); }
+
+  /// The ray through the centre of pixel (x, y); y counts from the bottom row, as VTK's do.
+  SVX_HOSTDEV Ray pixelRay(int x, int y) const
+  {
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    const float sx = ((static_cast<float>(x) + 0.5f) / static_cast<float>(width)) * 2.0f - 1.0f;
+    const float sy = ((static_cast<float>(y) + 0.5f) / static_cast<float>(height)) * 2.0f - 1.0f;
+    if (parallel)
+    {
+      const glm::vec3 offset = right * (sx * parallelScale * aspect) + up * (sy * parallelScale);
+      return { position + offset, forward };
+    }
+    const float h = halfHeightAtUnit();
+    return { position, glm::normalize(forward + right * (sx * h * aspect) + up * (sy * h)) };
+  }
+
+  /// World size of one pixel at a distance along the view direction.
+  SVX_HOSTDEV float pixelSizeAt(float depth) const
+  {
+    const float viewHeight = parallel ? 2.0f * parallelScale : 2.0f * glm::max(depth, 1e-6f) * halfHeightAtUnit();
+    return viewHeight / static_cast<float>(height);
+  }
+};
+
+/// A camera from its position, focal point and view up (orthogonalised), as VTK sets one.
+inline Camera lookAt(const glm::vec3& position, const glm::vec3& focalPoint, const glm::vec3& viewUp, float viewAngle,
+  int width, int height)
+{
+  Camera c;
+  c.position = position;
+  c.forward = glm::normalize(focalPoint - position);
+  c.right = glm::normalize(glm::cross(c.forward, viewUp));
+  c.up = glm::cross(c.right, c.forward);
+  c.viewAngle = viewAngle;
+  c.width = width;
+  c.height = height;
+  return c;
+}
+
+} // namespace svx

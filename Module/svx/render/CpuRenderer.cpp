@@ -1,0 +1,158 @@
+#include "CpuRenderer.h"
+
+#include "RayCaster.h"
+
+#include <tbb/enumerable_thread_specific.h>
+
+#include <algorithm>
+#include <chrono>
+
+namespace svx
+{
+
+namespace
+{
+Representation representationOf(RenderMode mode)
+{
+  switch (mode)
+  {
+    case RenderMode::Nearest:
+      return Representation::Nearest;
+    case RenderMode::Linear:
+      return Representation::Linear;
+    default:
+      return Representation::Split;
+  }
+}
+
+double millisecondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+} // namespace
+
+CpuRenderer::CpuRenderer(std::shared_ptr<const VolumeSource> volume)
+  : Volume(std::move(volume))
+{
+}
+
+const OctreeIndex& CpuRenderer::index(Representation representation)
+{
+  auto& slot = Indexes[representation];
+  if (!slot)
+  {
+    slot = std::make_unique<OctreeIndex>(*Volume, representation);
+  }
+  return *slot;
+}
+
+RenderedImage CpuRenderer::render(
+  const Camera& camera, const TransferFunctionTable& transfer, const RenderSettings& settings, const float* rayLimits)
+{
+  RenderedImage image;
+  image.width = camera.width;
+  image.height = camera.height;
+  const size_t pixels = static_cast<size_t>(camera.width) * static_cast<size_t>(camera.height);
+  image.rgba.assign(pixels, glm::vec4(0.0f));
+  image.hitDepth.assign(pixels, -1.0f);
+  image.hitCode.assign(pixels, 0);
+
+  const auto cutStart = std::chrono::steady_clock::now();
+  const Representation representation = representationOf(settings.mode);
+  const OctreeIndex& octree = index(representation);
+  const VolumeInfo& info = Volume->info();
+  const glm::vec3 origin(info.origin);
+  const glm::vec3 spacing(info.spacing);
+  const Cut cut = selectCut(octree, camera, origin, spacing, VisibleCodes(transfer), settings.cut);
+
+  // The levels the cut uses, loaded (or kept) whole; leaves point into them.
+  std::vector<CellGridView> grids;
+  std::map<int, int> gridOfLevel;
+  std::map<std::pair<Representation, int>, std::shared_ptr<const void>> held;
+  for (const CutLeaf& leaf : cut.leaves)
+  {
+    if (gridOfLevel.count(leaf.level))
+    {
+      continue;
+    }
+    CellGridView g;
+    g.level = leaf.level;
+    if (representation == Representation::Split)
+    {
+      auto level = Volume->splitLevel(leaf.level);
+      g.split = level->voxels.data();
+      g.dims = level->dims;
+      held[{ representation, leaf.level }] = level;
+    }
+    else
+    {
+      auto level = Volume->valueLevel(representation, leaf.level);
+      g.values = level->codes.data();
+      g.dims = level->dims;
+      held[{ representation, leaf.level }] = level;
+    }
+    gridOfLevel[leaf.level] = static_cast<int>(grids.size());
+    grids.push_back(g);
+  }
+  Held = std::move(held);
+  std::vector<Leaf> leaves;
+  for (const CutLeaf& leaf : cut.leaves)
+  {
+    Leaf l;
+    l.grid = gridOfLevel[leaf.level];
+    l.lo = leaf.brick * octree.brickSize();
+    l.hi = glm::min(l.lo + octree.brickSize(), grids[static_cast<size_t>(l.grid)].dims);
+    leaves.push_back(l);
+  }
+
+  RenderScene scene;
+  scene.volumeDims = info.dims;
+  scene.origin = origin;
+  scene.spacing = spacing;
+  scene.mode = settings.mode;
+  scene.grids = grids.data();
+  scene.gridCount = static_cast<int>(grids.size());
+  scene.leaves = leaves.data();
+  scene.leafCount = static_cast<int>(leaves.size());
+  scene.index = cut.index.data();
+  scene.indexDims = cut.indexDims;
+  scene.indexEdge = cut.indexEdge;
+  scene.transfer = transfer.view();
+  scene.shading = settings.shading;
+  scene.earlyTermination = settings.earlyTermination;
+  scene.hitOpacity = settings.hitOpacity;
+  image.cutBricks = cut.leaves.size();
+  image.cutCells = cut.cells;
+  image.cutMilliseconds = millisecondsSince(cutStart);
+
+  const auto renderStart = std::chrono::steady_clock::now();
+  // Each thread marks the leaves its rays enter; the marks are merged after the frame.
+  tbb::enumerable_thread_specific<std::vector<uint8_t>> touched(std::vector<uint8_t>(leaves.size(), 0));
+  if (!leaves.empty())
+  {
+    parallelForRows(camera.height, 1, settings.task,
+      [&](int y, int)
+      {
+        uint8_t* marks = touched.local().data();
+        for (int x = 0; x < camera.width; ++x)
+        {
+          const size_t p = static_cast<size_t>(y) * static_cast<size_t>(camera.width) + static_cast<size_t>(x);
+          const float limit = rayLimits ? rayLimits[p] : raycast::Infinity;
+          const RayResult r = castRay(scene, camera.pixelRay(x, y), limit, marks);
+          image.rgba[p] = glm::vec4(r.color, r.alpha);
+          image.hitDepth[p] = r.hitT;
+          image.hitCode[p] = r.hitCode;
+        }
+      });
+  }
+  image.renderMilliseconds = millisecondsSince(renderStart);
+  std::vector<uint8_t> any(leaves.size(), 0);
+  for (const std::vector<uint8_t>& marks : touched)
+  {
+    std::transform(marks.begin(), marks.end(), any.begin(), any.begin(), [](uint8_t a, uint8_t b) { return a | b; });
+  }
+  image.bricksTouched = static_cast<size_t>(std::count(any.begin(), any.end(), 1));
+  return image;
+}
+
+} // namespace svx

@@ -1,0 +1,74 @@
+/**
+ * @file CpuRenderer.h
+ * @brief The reference renderer: selects the cut, gathers the levels it uses, and casts one ray
+ * per pixel on the CPU threads (RayCaster.h). The image is the same for any number of threads.
+ */
+#pragma once
+
+#include "../Parallel.h"
+#include "../TransferFunctionTable.h"
+#include "../VolumeSource.h"
+#include "Camera.h"
+#include "CutSelection.h"
+#include "RenderScene.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <vector>
+
+namespace svx
+{
+
+struct RenderSettings
+{
+  RenderMode mode = RenderMode::Split;
+  CutRequest cut;
+  Shading shading;
+  float earlyTermination = 0.99f;
+  float hitOpacity = 0.5f;
+  TaskOptions task;
+};
+
+struct RenderedImage
+{
+  int width = 0;
+  int height = 0;
+  /// Premultiplied colour and opacity, bottom row first (as VTK images).
+  std::vector<glm::vec4> rgba;
+  /// World distance along each pixel's ray where opacity reached the hit opacity, or -1.
+  std::vector<float> hitDepth;
+  /// Value code crossed there (meaningful where hitDepth >= 0).
+  std::vector<uint16_t> hitCode;
+  // What the frame cost.
+  size_t cutBricks = 0;
+  size_t cutCells = 0;
+  size_t bricksTouched = 0;
+  double cutMilliseconds = 0.0;
+  double renderMilliseconds = 0.0;
+};
+
+class CpuRenderer
+{
+public:
+  explicit CpuRenderer(std::shared_ptr<const VolumeSource> volume);
+
+  const VolumeSource& volume() const { return *Volume; }
+
+  /// One frame. `rayLimits`, when given, holds per pixel the world distance where opaque
+  /// geometry stops the ray.
+  RenderedImage render(const Camera& camera, const TransferFunctionTable& transfer, const RenderSettings& settings,
+    const float* rayLimits = nullptr);
+
+private:
+  const OctreeIndex& index(Representation representation);
+
+  std::shared_ptr<const VolumeSource> Volume;
+  std::map<Representation, std::unique_ptr<OctreeIndex>> Indexes;
+  /// Levels in use keep their cells loaded between frames.
+  std::map<std::pair<Representation, int>, std::shared_ptr<const void>> Held;
+};
+
+} // namespace svx

@@ -1,0 +1,88 @@
+/**
+ * @file CutSelection.h
+ * @brief Choosing the octree cut for a view (DESIGN section 2): from the root down, a brick is
+ * refined while its cells project larger than the pixel tolerance; bricks whose values are all
+ * transparent under the transfer function (over the brick and every finer brick below it) are
+ * skipped. The leaves and a coarse index grid make the spatial index that rays walk.
+ */
+#pragma once
+
+#include "../LevelLayout.h"
+#include "../TransferFunctionTable.h"
+#include "../VolumeSource.h"
+#include "Camera.h"
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace svx
+{
+
+/// Which codes are visible (extinction > 0), asked for code ranges in constant time.
+class VisibleCodes
+{
+public:
+  explicit VisibleCodes(const TransferFunctionTable& table);
+  /// True when some code in [low, high] has extinction > 0.
+  bool any(uint16_t low, uint16_t high) const;
+
+private:
+  std::vector<uint32_t> Prefix; ///< visible codes below each code
+};
+
+/// The bricks of one representation at every level, with the range of values each holds over
+/// itself and every finer brick beneath it.
+class OctreeIndex
+{
+public:
+  OctreeIndex(const VolumeSource& volume, Representation representation);
+
+  Representation representation() const { return Kind; }
+  int brickSize() const { return BrickSize; }
+  const Dims& volumeDims() const { return VolumeDims; }
+  int finestLevel() const { return Levels.front(); }
+  int coarsestLevel() const { return Levels.back(); }
+  bool hasLevel(int level) const;
+  Dims brickGrid(int level) const;
+  /// Values of the brick and all bricks below it.
+  std::pair<uint16_t, uint16_t> subtreeRange(int level, const Dims& brick) const;
+
+private:
+  Representation Kind;
+  int BrickSize;
+  Dims VolumeDims;
+  std::vector<int> Levels;                                        ///< ascending
+  std::vector<std::vector<std::pair<uint16_t, uint16_t>>> Ranges; ///< by level, x-fastest bricks
+};
+
+struct CutLeaf
+{
+  int level = 0;
+  Dims brick{ 0 };
+};
+
+struct Cut
+{
+  std::vector<CutLeaf> leaves;
+  /// Leaf of each index cell (indexEdge voxels on a side), or -1 where nothing is visible.
+  std::vector<int32_t> index;
+  Dims indexDims{ 0 };
+  int indexEdge = 1;
+  /// Cells held by the leaves.
+  size_t cells = 0;
+};
+
+struct CutRequest
+{
+  /// Refine while a cell projects larger than this many pixels.
+  float pixelTolerance = 1.0f;
+  /// Use this level everywhere instead (-1: choose by tolerance).
+  int forcedLevel = -1;
+};
+
+/// The cut for a camera; the volume's voxel i is centred at origin + i spacing.
+Cut selectCut(const OctreeIndex& octree, const Camera& camera, const glm::vec3& origin, const glm::vec3& spacing,
+  const VisibleCodes& visible, const CutRequest& request);
+
+} // namespace svx

@@ -1,0 +1,314 @@
+/**
+ * @file RayCaster.h
+ * @brief The per-ray code (DESIGN section 2): front to back over the cut's leaves, a 3-D DDA
+ * over the cells of each, emission-absorption with alpha = 1 - exp(-tau dt). A uniform cell
+ * adds its colour unshaded (ambient only when shading is on); a split cell orders its two
+ * values by the sign of n . d, splits the segment at the plane, and shades both parts with the
+ * plane's normal. Nearest and linear cells shade with the gradient of their level's values.
+ */
+#pragma once
+
+#include "../HostDevice.h"
+#include "../ValueSampling.h"
+#include "Camera.h"
+#include "RenderScene.h"
+
+#include <glm/glm.hpp>
+
+namespace svx
+{
+
+struct RayResult
+{
+  glm::vec3 color{ 0.0f }; ///< premultiplied by alpha
+  float alpha = 0.0f;
+  float hitT = -1.0f;   ///< world distance where alpha reached the hit opacity, or -1
+  uint16_t hitCode = 0; ///< the value code being crossed there
+};
+
+namespace raycast
+{
+
+constexpr float Infinity = 3.0e38f;
+
+/// Entry and exit of the ray p(t) = o + t d through the box [lo, hi]; empty when t0 >= t1.
+SVX_HOSTDEV inline void boxSpan(
+  const glm::vec3& o, const glm::vec3& d, const glm::vec3& lo, const glm::vec3& hi, float& t0, float& t1)
+{
+  t0 = -Infinity;
+  t1 = Infinity;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (d[a] == 0.0f)
+    {
+      if (o[a] < lo[a] || o[a] > hi[a])
+      {
+        t0 = Infinity;
+        t1 = -Infinity;
+        return;
+      }
+      continue;
+    }
+    const float inv = 1.0f / d[a];
+    float n = (lo[a] - o[a]) * inv;
+    float f = (hi[a] - o[a]) * inv;
+    if (n > f)
+    {
+      const float s = n;
+      n = f;
+      f = s;
+    }
+    t0 = glm::max(t0, n);
+    t1 = glm::min(t1, f);
+  }
+}
+
+/// Blinn-Phong under a headlight (light and eye along -d); a zero normal gets ambient only.
+SVX_HOSTDEV inline glm::vec3 shade(
+  const glm::vec3& rgb, const glm::vec3& normal, const glm::vec3& towardsEye, const Shading& s)
+{
+  if (!s.enabled)
+  {
+    return rgb;
+  }
+  const float length = glm::length(normal);
+  if (!(length > 0.0f))
+  {
+    return rgb * s.ambient;
+  }
+  // Two-sided: a split voxel's normal points to its front value, not necessarily outwards.
+  const float cosine = glm::abs(glm::dot(normal / length, towardsEye));
+  return rgb * (s.ambient + s.diffuse * cosine) + glm::vec3(s.specular * glm::pow(cosine, s.specularPower));
+}
+
+/// What a ray gathers, front to back.
+struct Accumulator
+{
+  RayResult result;
+
+  SVX_HOSTDEV bool saturated(float limit) const { return result.alpha >= limit; }
+
+  /// A segment [t0, t1] of constant extinction and colour.
+  SVX_HOSTDEV void add(const glm::vec3& rgb, float tau, float t0, float t1, uint16_t code, float hitOpacity)
+  {
+    const float dt = t1 - t0;
+    if (!(dt > 0.0f) || !(tau > 0.0f))
+    {
+      return;
+    }
+    const float transmitted = 1.0f - result.alpha;
+    const float a = 1.0f - glm::exp(-tau * dt);
+    if (result.hitT < 0.0f && result.alpha + transmitted * a >= hitOpacity)
+    {
+      // Where in the segment 1 - (1 - A) exp(-tau s) reaches the hit opacity.
+      const float s = -glm::log((1.0f - hitOpacity) / transmitted) / tau;
+      result.hitT = t0 + glm::clamp(s, 0.0f, dt);
+      result.hitCode = code;
+    }
+    result.color += transmitted * a * rgb;
+    result.alpha += transmitted * a;
+  }
+};
+
+/// The world normal of a plane given in a cell's frame (cells are cubes in voxel space).
+SVX_HOSTDEV inline glm::vec3 worldNormal(const glm::vec3& voxelNormal, const glm::vec3& spacing)
+{
+  return voxelNormal / spacing;
+}
+
+SVX_HOSTDEV inline void addCode(const RenderScene& scene, uint16_t code, const glm::vec3& normal,
+  const glm::vec3& towardsEye, float t0, float t1, Accumulator& acc)
+{
+  const glm::vec4 entry = scene.transfer.lookup(code);
+  if (entry.a > 0.0f)
+  {
+    acc.add(shade(glm::vec3(entry), normal, towardsEye, scene.shading), entry.a, t0, t1, code, scene.hitOpacity);
+  }
+}
+
+/// One split cell crossed on [t0, t1]; the ray is o + t d in voxel space.
+SVX_HOSTDEV inline void addSplitCell(const RenderScene& scene, const SplitVoxel& v, const glm::vec3& cellLo, float edge,
+  const glm::vec3& o, const glm::vec3& d, const glm::vec3& towardsEye, float t0, float t1, Accumulator& acc)
+{
+  if (!v.isSplit())
+  {
+    addCode(scene, v.front, glm::vec3(0.0f), towardsEye, t0, t1, acc);
+    return;
+  }
+  const Plane plane = decodePlane(v.plane);
+  const glm::vec3 normal = worldNormal(plane.normal, scene.spacing);
+  // Signed distance along the ray: a at t0, changing by b per unit t.
+  const float a = planeDistance(plane, (o + t0 * d - cellLo) / edge);
+  const float b = glm::dot(plane.normal, d) / edge;
+  if (b == 0.0f)
+  {
+    // Parallel to the plane: one side all along.
+    addCode(scene, a > 0.0f ? v.front : v.back, normal, towardsEye, t0, t1, acc);
+    return;
+  }
+  const bool frontFirst = b < 0.0f;
+  const uint16_t first = frontFirst ? v.front : v.back;
+  const uint16_t second = frontFirst ? v.back : v.front;
+  const float tPlane = t0 - a / b;
+  if (tPlane <= t0)
+  {
+    addCode(scene, second, normal, towardsEye, t0, t1, acc);
+  }
+  else if (tPlane >= t1)
+  {
+    addCode(scene, first, normal, towardsEye, t0, t1, acc);
+  }
+  else
+  {
+    addCode(scene, first, normal, towardsEye, t0, tPlane, acc);
+    if (!acc.saturated(scene.earlyTermination))
+    {
+      addCode(scene, second, normal, towardsEye, tPlane, t1, acc);
+    }
+  }
+}
+
+/// Central differences of a value grid at a cell (clamped at its faces), in world units.
+SVX_HOSTDEV inline glm::vec3 cellGradient(const CellGridView& g, const Dims& c, const glm::vec3& spacing)
+{
+  glm::vec3 gradient;
+  for (int a = 0; a < 3; ++a)
+  {
+    Dims lo = c;
+    Dims hi = c;
+    lo[a] = glm::max(c[a] - 1, 0);
+    hi[a] = glm::min(c[a] + 1, g.dims[a] - 1);
+    const float span = static_cast<float>(hi[a] - lo[a]) * static_cast<float>(g.edge()) * spacing[a];
+    gradient[a] = span > 0.0f
+      ? (static_cast<float>(g.values[g.index(hi)]) - static_cast<float>(g.values[g.index(lo)])) / span
+      : 0.0f;
+  }
+  return gradient;
+}
+
+/// Linear mode: samples half a cell apart over [t0, t1], values and gradients interpolated.
+SVX_HOSTDEV inline void addLinearSpan(const RenderScene& scene, const CellGridView& g, const glm::vec3& o,
+  const glm::vec3& d, const glm::vec3& towardsEye, float t0, float t1, Accumulator& acc)
+{
+  const ValueLevelView view{ g.values, g.dims, g.edge() };
+  const float edge = static_cast<float>(g.edge());
+  const glm::vec3 step = 0.5f * edge * scene.spacing;
+  const float h = 0.5f * edge * glm::min(scene.spacing.x, glm::min(scene.spacing.y, scene.spacing.z));
+  for (float t = t0; t < t1 && !acc.saturated(scene.earlyTermination); t += h)
+  {
+    const float tEnd = glm::min(t + h, t1);
+    const glm::vec3 p = o + 0.5f * (t + tEnd) * d;
+    glm::vec3 gradient;
+    for (int a = 0; a < 3; ++a)
+    {
+      glm::vec3 offset(0.0f);
+      offset[a] = 0.5f * edge;
+      gradient[a] = (view.sampleLinearValue(p + offset) - view.sampleLinearValue(p - offset)) / (2.0f * step[a]);
+    }
+    addCode(scene, view.sampleLinear(p), gradient, towardsEye, t, tEnd, acc);
+  }
+}
+
+/// The cells of one leaf crossed on [t0, t1], by a 3-D DDA.
+SVX_HOSTDEV inline void traverseLeaf(const RenderScene& scene, const Leaf& leaf, const glm::vec3& o, const glm::vec3& d,
+  const glm::vec3& towardsEye, float t0, float t1, Accumulator& acc)
+{
+  const CellGridView& g = scene.grids[leaf.grid];
+  if (scene.mode == RenderMode::Linear)
+  {
+    addLinearSpan(scene, g, o, d, towardsEye, t0, t1, acc);
+    return;
+  }
+  const float edge = static_cast<float>(g.edge());
+  const glm::vec3 entry = o + (t0 + 1e-4f * edge / glm::max(glm::length(d), 1e-12f)) * d;
+  Dims cell = glm::clamp(Dims(glm::floor(entry / edge)), leaf.lo, leaf.hi - 1);
+  Dims step;
+  glm::vec3 tNext;
+  glm::vec3 tDelta;
+  for (int a = 0; a < 3; ++a)
+  {
+    step[a] = d[a] > 0.0f ? 1 : (d[a] < 0.0f ? -1 : 0);
+    if (step[a] == 0)
+    {
+      tNext[a] = Infinity;
+      tDelta[a] = Infinity;
+      continue;
+    }
+    const float boundary = static_cast<float>(cell[a] + (step[a] > 0 ? 1 : 0)) * edge;
+    tNext[a] = (boundary - o[a]) / d[a];
+    tDelta[a] = edge / glm::abs(d[a]);
+  }
+  float t = t0;
+  while (t < t1 && !acc.saturated(scene.earlyTermination))
+  {
+    const int axis = tNext.x < tNext.y ? (tNext.x < tNext.z ? 0 : 2) : (tNext.y < tNext.z ? 1 : 2);
+    const float tExit = glm::min(tNext[axis], t1);
+    if (scene.mode == RenderMode::Split)
+    {
+      addSplitCell(scene, g.split[g.index(cell)], glm::vec3(cell) * edge, edge, o, d, towardsEye, t, tExit, acc);
+    }
+    else
+    {
+      addCode(scene, g.values[g.index(cell)], cellGradient(g, cell, scene.spacing), towardsEye, t, tExit, acc);
+    }
+    t = tExit;
+    cell[axis] += step[axis];
+    tNext[axis] += tDelta[axis];
+    if (cell[axis] < leaf.lo[axis] || cell[axis] >= leaf.hi[axis])
+    {
+      break;
+    }
+  }
+}
+
+} // namespace raycast
+
+/// Casts one world ray, no further than tMax (opaque geometry in front, say). When `touched`
+/// is given, touched[leaf] is set for every leaf the ray enters.
+SVX_HOSTDEV inline RayResult castRay(
+  const RenderScene& scene, const Ray& ray, float tMax = raycast::Infinity, uint8_t* touched = nullptr)
+{
+  using namespace raycast;
+  Accumulator acc;
+  // Voxel space: p_voxel = (p_world - origin) / spacing + 0.5; t stays the world distance.
+  const glm::vec3 o = (ray.origin - scene.origin) / scene.spacing + 0.5f;
+  const glm::vec3 d = ray.direction / scene.spacing;
+  const glm::vec3 towardsEye = -ray.direction;
+  float tEnter, tExit;
+  boxSpan(o, d, glm::vec3(0.0f), glm::vec3(scene.volumeDims), tEnter, tExit);
+  tEnter = glm::max(tEnter, 0.0f);
+  tExit = glm::min(tExit, tMax);
+  const float edge = static_cast<float>(scene.indexEdge);
+  const float nudge = 1e-4f / glm::max(glm::length(d), 1e-12f);
+  float t = tEnter;
+  while (t < tExit && !acc.saturated(scene.earlyTermination))
+  {
+    const glm::vec3 p = o + (t + nudge) * d;
+    const Dims cell = glm::clamp(Dims(glm::floor(p / edge)), Dims(0), scene.indexDims - 1);
+    const int32_t id = scene.index[linearIndex(scene.indexDims, cell.x, cell.y, cell.z)];
+    glm::vec3 lo = glm::vec3(cell) * edge;
+    glm::vec3 hi = lo + edge;
+    if (id >= 0)
+    {
+      const Leaf& leaf = scene.leaves[id];
+      const float leafEdge = static_cast<float>(scene.grids[leaf.grid].edge());
+      lo = glm::vec3(leaf.lo) * leafEdge;
+      hi = glm::vec3(leaf.hi) * leafEdge;
+    }
+    float b0, b1;
+    boxSpan(o, d, lo, hi, b0, b1);
+    const float tOut = glm::min(glm::max(b1, t + nudge), tExit);
+    if (id >= 0)
+    {
+      if (touched)
+      {
+        touched[id] = 1;
+      }
+      traverseLeaf(scene, scene.leaves[id], o, d, towardsEye, t, tOut, acc);
+    }
+    t = tOut;
+  }
+  return acc.result;
+}
+
+} // namespace svx

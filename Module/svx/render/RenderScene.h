@@ -1,0 +1,84 @@
+/**
+ * @file RenderScene.h
+ * @brief Everything a ray needs, as plain views (pointers and sizes, no containers), so that
+ * the same per-ray code runs in the CPU loop and, later, in a CUDA kernel.
+ *
+ * The volume sits in voxel space [0, dims] (voxel i spans [i, i + 1)); its voxel i has its
+ * centre at world position origin + i * spacing. The cut is a set of leaves, bricks of cells at
+ * various levels that together cover the volume; a coarse index grid tells which leaf holds a
+ * point (-1: nothing visible there).
+ */
+#pragma once
+
+#include "../HostDevice.h"
+#include "../SplitVoxel.h"
+#include "../TransferFunctionTable.h"
+#include "../Volume.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+
+namespace svx
+{
+
+enum class RenderMode : int
+{
+  Split = 0,   ///< split voxels: two values and a plane per cell
+  Nearest = 1, ///< the nearest pyramid: one value per cell
+  Linear = 2   ///< the trilinear pyramid: values interpolated between cell centres
+};
+
+/// Blinn-Phong with a headlight, the volume property's coefficients.
+struct Shading
+{
+  bool enabled = true;
+  float ambient = 0.1f;
+  float diffuse = 0.7f;
+  float specular = 0.2f;
+  float specularPower = 10.0f;
+};
+
+/// The cells of one level, dense, x fastest.
+struct CellGridView
+{
+  const SplitVoxel* split = nullptr; ///< RenderMode::Split
+  const uint16_t* values = nullptr;  ///< Nearest and Linear
+  Dims dims{ 0 };
+  int level = 0; ///< cells of 2^level voxels
+
+  SVX_HOSTDEV int edge() const { return 1 << level; }
+  SVX_HOSTDEV size_t index(const Dims& c) const { return linearIndex(dims, c.x, c.y, c.z); }
+};
+
+/// One brick of the cut: cells [lo, hi) of a level.
+struct Leaf
+{
+  int grid = 0; ///< index into RenderScene::grids
+  Dims lo{ 0 };
+  Dims hi{ 0 };
+};
+
+struct RenderScene
+{
+  Dims volumeDims{ 0 };
+  glm::vec3 origin{ 0.0f };
+  glm::vec3 spacing{ 1.0f };
+  RenderMode mode = RenderMode::Split;
+  const CellGridView* grids = nullptr;
+  int gridCount = 0;
+  const Leaf* leaves = nullptr;
+  int leafCount = 0;
+  /// Leaf of each index cell (indexEdge voxels on a side), or -1.
+  const int32_t* index = nullptr;
+  Dims indexDims{ 0 };
+  int indexEdge = 1;
+  TransferFunctionView transfer;
+  Shading shading;
+  /// Rays stop once this much opacity has gathered.
+  float earlyTermination = 0.99f;
+  /// The opacity at which a ray records its hit (depth and id map).
+  float hitOpacity = 0.5f;
+};
+
+} // namespace svx

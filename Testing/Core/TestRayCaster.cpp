@@ -1,0 +1,272 @@
+// The reference ray caster against analytic answers: a single split voxel seen face-on and
+// edge-on, the order of its two values, planes crossed outside the cell, the silhouette of a
+// sphere, and the same image for any thread count.
+#include "svx/Conversion.h"
+#include "svx/Phantoms.h"
+#include "svx/VolumeSource.h"
+#include "svx/render/CpuRenderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+namespace
+{
+constexpr float FrontTau = 0.5f;
+constexpr float BackTau = 0.25f;
+const glm::vec3 Red(1, 0, 0);
+const glm::vec3 Blue(0, 0, 1);
+
+/// One split voxel of a 2^3-voxel volume (world [-0.5, 1.5]^3), front code 1 and back code 2.
+std::shared_ptr<const svx::VolumeSource> singleVoxel(const svx::Plane& plane)
+{
+  auto volume = std::make_shared<svx::SplitVoxelVolume>();
+  volume->info.dims = svx::Dims(2);
+  volume->info.codec = svx::ValueCodec::forIntensity(svx::ScalarType::UInt8, 0, 255);
+  svx::SplitVoxelLevel level;
+  level.blockSize = 2;
+  level.dims = svx::Dims(1);
+  level.voxels = { svx::makeSplitVoxel(plane, 1, 2) };
+  EXPECT_TRUE(level.voxels[0].isSplit());
+  volume->levels.push_back(level);
+  return svx::memorySource(volume);
+}
+
+svx::TransferFunctionTable twoMaterials()
+{
+  svx::TransferFunctionTable table;
+  table.resize(256);
+  table.set(1, Red, FrontTau);
+  table.set(2, Blue, BackTau);
+  return table;
+}
+
+/// A 1 x 1 parallel camera whose one ray starts at `from` along `direction`.
+svx::Camera rayCamera(const glm::vec3& from, const glm::vec3& direction)
+{
+  svx::Camera c = svx::lookAt(
+    from, from + direction, std::abs(direction.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0), 30.0f, 1, 1);
+  c.parallel = true;
+  c.parallelScale = 1e-3f;
+  return c;
+}
+
+svx::RenderSettings unshaded()
+{
+  svx::RenderSettings s;
+  s.shading.enabled = false;
+  s.earlyTermination = 1.0f;
+  return s;
+}
+
+glm::vec4 castOne(const svx::Plane& plane, const glm::vec3& from, const glm::vec3& direction)
+{
+  svx::CpuRenderer renderer(singleVoxel(plane));
+  const svx::RenderedImage image =
+    renderer.render(rayCamera(from, glm::normalize(direction)), twoMaterials(), unshaded());
+  return image.rgba[0];
+}
+
+float opacity(float tau, float length)
+{
+  return 1.0f - std::exp(-tau * length);
+}
+} // namespace
+
+TEST(RayCaster, FaceOnCrossesBothValuesInOrder)
+{
+  const svx::Plane plane{ { 1, 0, 0 }, 0.0f }; // x = 0.5 of the block (world 0.5), front at +x
+  // The renderer sees the plane as stored: the crossing of its decoded plane, in world units
+  // (the block spans world [-0.5, 1.5]); it lies within 0.002 of 0.5.
+  const svx::Plane stored = svx::decodePlane(svx::encodePlane(plane));
+  const float crossing = 2.0f * (0.5f - stored.offset / stored.normal.x) - 0.5f;
+  ASSERT_NEAR(crossing, 0.5f, 2e-3f);
+  const float backLength = crossing + 0.5f;
+  const float frontLength = 1.5f - crossing;
+  // Along +x the ray meets the back value first.
+  const glm::vec4 backFirst = castOne(plane, { -5.0f, 0.5f, 0.5f }, { 1, 0, 0 });
+  EXPECT_NEAR(backFirst.a, 1.0f - std::exp(-(FrontTau * frontLength + BackTau * backLength)), 1e-5f);
+  EXPECT_NEAR(backFirst.b, opacity(BackTau, backLength), 1e-5f);
+  EXPECT_NEAR(backFirst.r, (1 - opacity(BackTau, backLength)) * opacity(FrontTau, frontLength), 1e-5f);
+  // Along -x the front value comes first.
+  const glm::vec4 frontFirst = castOne(plane, { 5.0f, 0.5f, 0.5f }, { -1, 0, 0 });
+  EXPECT_NEAR(frontFirst.a, backFirst.a, 1e-5f);
+  EXPECT_NEAR(frontFirst.r, opacity(FrontTau, frontLength), 1e-5f);
+  EXPECT_NEAR(frontFirst.b, (1 - opacity(FrontTau, frontLength)) * opacity(BackTau, backLength), 1e-5f);
+  EXPECT_GT(frontFirst.r, backFirst.r);
+}
+
+TEST(RayCaster, EdgeOnStaysOnOneSide)
+{
+  const svx::Plane plane{ { 1, 0, 0 }, 0.0f };
+  // Parallel to the plane, 2 world units through the front half (world x 1.0) or the back (0.0).
+  const glm::vec4 front = castOne(plane, { 1.0f, -5.0f, 0.5f }, { 0, 1, 0 });
+  EXPECT_NEAR(front.a, opacity(FrontTau, 2), 1e-5f);
+  EXPECT_NEAR(front.b, 0.0f, 1e-6f);
+  const glm::vec4 back = castOne(plane, { 0.0f, 0.5f, -5.0f }, { 0, 0, 1 });
+  EXPECT_NEAR(back.a, opacity(BackTau, 2), 1e-5f);
+  EXPECT_NEAR(back.r, 0.0f, 1e-6f);
+}
+
+TEST(RayCaster, PlaneCrossedOutsideTheCellGivesOneValue)
+{
+  // The plane x = 0.9 of the block (world 1.3); a ray entering the bottom face at world x = -0.4
+  // and rising 2 for every 1 across leaves through the top face at x = 0.6: the plane lies
+  // beyond t_out one way and before t_in the other, so the whole segment, sqrt(5) long, is back.
+  const svx::Plane plane{ { 1, 0, 0 }, -0.4f };
+  const glm::vec3 direction = glm::normalize(glm::vec3(1, 2, 0));
+  const glm::vec4 up = castOne(plane, glm::vec3(-0.4f, -0.5f, 0.5f) - 3.0f * direction, direction);
+  EXPECT_NEAR(up.a, opacity(BackTau, std::sqrt(5.0f)), 1e-4f);
+  EXPECT_NEAR(up.r, 0.0f, 1e-6f);
+  const glm::vec4 down = castOne(plane, glm::vec3(0.6f, 1.5f, 0.5f) + 3.0f * direction, -direction);
+  EXPECT_NEAR(down.a, up.a, 1e-5f);
+  EXPECT_NEAR(down.r, 0.0f, 1e-6f);
+}
+
+TEST(RayCaster, ObliquePlaneSplitsTheSegmentWhereItIsCrossed)
+{
+  // Plane normal (1, 1, 0)/sqrt(2) through the block centre; a ray along +x at world y = 0.25
+  // (block 0.375) crosses it at block x = 0.625 (world 0.75): 1.25 of back, then 0.75 of front.
+  const svx::Plane plane{ glm::normalize(glm::vec3(1, 1, 0)), 0.0f };
+  const glm::vec4 c = castOne(plane, { -5.0f, 0.25f, 0.5f }, { 1, 0, 0 });
+  EXPECT_NEAR(c.a, 1.0f - std::exp(-(BackTau * 1.25f + FrontTau * 0.75f)), 2e-3f);
+  EXPECT_NEAR(c.b, opacity(BackTau, 1.25f), 2e-3f);
+}
+
+TEST(RayCaster, SphereSilhouetteMatchesTheDisk)
+{
+  // An opaque labelled ball of radius 20 voxels, seen along -z by parallel and perspective
+  // cameras: pixels reaching opacity 0.5 form its disk, within part of a cell.
+  const svx::Dims dims(64);
+  std::vector<uint8_t> labels(svx::voxelCount(dims));
+  for (int z = 0; z < 64; ++z)
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 64; ++x)
+        labels[svx::linearIndex(dims, x, y, z)] = glm::length(glm::vec3(x, y, z) - glm::vec3(31.5f)) < 20.0f;
+  svx::OctreeOptions octree;
+  octree.brickSize = 8;
+  auto volume =
+    std::make_shared<svx::SplitVoxelVolume>(svx::buildOctree(labels.data(), dims, svx::VolumeKind::Labels, octree));
+  svx::CpuRenderer renderer(svx::memorySource(volume));
+  svx::TransferFunctionTable table;
+  table.resize(2);
+  table.set(1, glm::vec3(1.0f), 5.0f);
+  for (bool parallel : { true, false })
+  {
+    const int size = 61;
+    svx::Camera camera = svx::lookAt({ 31.5f, 31.5f, 300.0f }, glm::vec3(31.5f), { 0, 1, 0 }, 15.0f, size, size);
+    camera.parallel = parallel;
+    camera.parallelScale = 32.0f;
+    for (int level : { 1, 2, 3 })
+    {
+      svx::RenderSettings settings;
+      settings.cut.forcedLevel = level;
+      const svx::RenderedImage image = renderer.render(camera, table, settings);
+      int both = 0, either = 0;
+      for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x)
+        {
+          const svx::Ray ray = camera.pixelRay(x, y);
+          // Distance of the ray (a line) from the ball's centre.
+          const glm::vec3 toCentre = glm::vec3(31.5f) - ray.origin;
+          const float distance = glm::length(toCentre - glm::dot(toCentre, ray.direction) * ray.direction);
+          const bool disk = distance < 20.0f;
+          const bool drawn = image.rgba[static_cast<size_t>(y) * size + x].a >= 0.5f;
+          both += disk && drawn;
+          either += disk || drawn;
+        }
+      const double iou = static_cast<double>(both) / either;
+      std::cout << "[ figures  ] ball silhouette, " << (parallel ? "parallel" : "perspective") << ", level " << level
+                << ": IoU " << iou << ", " << image.cutBricks << " bricks, " << image.bricksTouched << " touched\n";
+      // The outline may be off by part of a cell (2^level voxels) on a radius of 20 voxels.
+      EXPECT_GT(iou, level == 1 ? 0.9 : (level == 2 ? 0.85 : 0.6));
+    }
+  }
+}
+
+TEST(RayCaster, SameImageForAnyThreadCount)
+{
+  const svx::Dims dims(48, 40, 36);
+  const std::vector<uint8_t> head = svx::makeSheppLogan(dims);
+  svx::OctreeOptions octree;
+  octree.brickSize = 8;
+  auto volume =
+    std::make_shared<svx::SplitVoxelVolume>(svx::buildOctree(head.data(), dims, svx::VolumeKind::Intensity, octree));
+  svx::CpuRenderer renderer(svx::memorySource(volume));
+  svx::TransferFunctionTable table;
+  table.resize(256);
+  for (int c = 40; c < 256; ++c)
+  {
+    table.set(static_cast<uint16_t>(c), glm::vec3(c / 255.0f, 0.5f, 1.0f - c / 255.0f), 0.02f * (c - 40) / 215.0f);
+  }
+  const svx::Camera camera = svx::lookAt({ 90, 70, 80 }, { 24, 20, 18 }, { 0, 0, 1 }, 30.0f, 37, 29);
+  svx::RenderSettings one;
+  one.task.threads = 1;
+  svx::RenderSettings two = one;
+  two.task.threads = 2;
+  const svx::RenderedImage a = renderer.render(camera, table, one);
+  const svx::RenderedImage b = renderer.render(camera, table, two);
+  ASSERT_EQ(a.rgba.size(), b.rgba.size());
+  double total = 0.0;
+  for (size_t i = 0; i < a.rgba.size(); ++i)
+  {
+    ASSERT_EQ(a.rgba[i], b.rgba[i]) << "pixel " << i;
+    ASSERT_EQ(a.hitDepth[i], b.hitDepth[i]) << "pixel " << i;
+    total += a.rgba[i].a;
+  }
+  EXPECT_GT(total, 10.0) << "the head must show";
+}
+
+TEST(CutSelection, ToleranceAndTransferFunctionChooseTheLeaves)
+{
+  const svx::Dims dims(64);
+  const std::vector<uint8_t> scene = svx::makeShapesScene(dims);
+  svx::OctreeOptions octree;
+  octree.brickSize = 8;
+  auto volume =
+    std::make_shared<svx::SplitVoxelVolume>(svx::buildOctree(scene.data(), dims, svx::VolumeKind::Labels, octree));
+  const auto source = svx::memorySource(volume);
+  const svx::OctreeIndex index(*source, svx::Representation::Split);
+  EXPECT_EQ(index.finestLevel(), 1);
+  EXPECT_EQ(index.coarsestLevel(), 3);
+  svx::TransferFunctionTable all;
+  all.resize(7);
+  for (uint16_t c = 1; c < 7; ++c)
+  {
+    all.set(c, glm::vec3(1.0f), 1.0f);
+  }
+  const svx::Camera camera = svx::lookAt({ 32, 32, 200 }, glm::vec3(32), { 0, 1, 0 }, 30.0f, 200, 200);
+  const glm::vec3 origin(0.0f), spacing(1.0f);
+  svx::CutRequest coarse;
+  coarse.pixelTolerance = 1000.0f;
+  const svx::Cut root = svx::selectCut(index, camera, origin, spacing, svx::VisibleCodes(all), coarse);
+  ASSERT_EQ(root.leaves.size(), 1u);
+  EXPECT_EQ(root.leaves[0].level, 3);
+  svx::CutRequest fine;
+  fine.pixelTolerance = 0.01f;
+  const svx::Cut finest = svx::selectCut(index, camera, origin, spacing, svx::VisibleCodes(all), fine);
+  for (const svx::CutLeaf& leaf : finest.leaves)
+  {
+    EXPECT_EQ(leaf.level, 1);
+  }
+  EXPECT_GT(finest.leaves.size(), 8u);
+  // Only the thin plate (label 5) visible: bricks without it, at every level below, are skipped.
+  svx::TransferFunctionTable plate;
+  plate.resize(7);
+  plate.set(5, glm::vec3(1.0f), 1.0f);
+  const svx::Cut platesOnly = svx::selectCut(index, camera, origin, spacing, svx::VisibleCodes(plate), fine);
+  EXPECT_LT(platesOnly.leaves.size(), finest.leaves.size());
+  EXPECT_GT(platesOnly.leaves.size(), 0u);
+  svx::TransferFunctionTable none;
+  none.resize(7);
+  EXPECT_TRUE(svx::selectCut(index, camera, origin, spacing, svx::VisibleCodes(none), fine).leaves.empty());
+  svx::CutRequest forced;
+  forced.forcedLevel = 2;
+  for (const svx::CutLeaf& leaf : svx::selectCut(index, camera, origin, spacing, svx::VisibleCodes(all), forced).leaves)
+  {
+    EXPECT_EQ(leaf.level, 2);
+  }
+  forced.forcedLevel = 0;
+  EXPECT_THROW(svx::selectCut(index, camera, origin, spacing, svx::VisibleCodes(all), forced), std::invalid_argument);
+}
