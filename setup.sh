@@ -25,7 +25,7 @@ packages=(
   libglm-dev libtbb-dev libsqlite3-dev sqlite3 libzstd-dev nlohmann-json3-dev libcli11-dev
   libopenvdb-dev libopenimageio-dev
   # tests
-  libgtest-dev xvfb xauth python3-pytest python3-numpy
+  libgtest-dev xvfb xauth python3-pytest python3-numpy python3-pil python3-matplotlib
 )
 
 as_root() {

@@ -1,4 +1,6 @@
 vtk_module_add_module(SplitVoxel::Rendering
   CLASSES
-    vtkSplitVoxelTransferFunction)
+    vtkSplitVoxelTransferFunction
+  HEADERS
+    vtkSplitVoxelCamera.h)
 vtk_module_link(SplitVoxel::Rendering PUBLIC svxcore)

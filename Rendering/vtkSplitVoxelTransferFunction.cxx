@@ -4,6 +4,7 @@
 
 #include "svx/TransferFunctionTable.h"
 #include "svx/VolumeSource.h"
+#include "svx/render/RenderScene.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkObjectFactory.h"
@@ -33,7 +34,16 @@ bool vtkSplitVoxelTransferFunction::Sample(vtkVolumeProperty* property, vtkSplit
     vtkErrorMacro("the volume holds no split voxels");
     return false;
   }
-  const svx::ValueCodec& codec = volume->GetVolumeSource()->info().codec;
+  return this->Sample(property, volume->GetVolumeSource()->info().codec);
+}
+
+bool vtkSplitVoxelTransferFunction::Sample(vtkVolumeProperty* property, const svx::ValueCodec& codec)
+{
+  if (!property)
+  {
+    vtkErrorMacro("no volume property to sample");
+    return false;
+  }
   const int count = codec.codeCount();
   vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
   const bool colour = property->GetColorChannels(0) == 3;
@@ -62,6 +72,17 @@ bool vtkSplitVoxelTransferFunction::Sample(vtkVolumeProperty* property, vtkSplit
   }
   this->Modified();
   return true;
+}
+
+svx::Shading vtkSplitVoxelTransferFunction::GetShading(vtkVolumeProperty* property)
+{
+  svx::Shading shading;
+  shading.enabled = property->GetShade(0) != 0;
+  shading.ambient = static_cast<float>(property->GetAmbient(0));
+  shading.diffuse = static_cast<float>(property->GetDiffuse(0));
+  shading.specular = static_cast<float>(property->GetSpecular(0));
+  shading.specularPower = static_cast<float>(property->GetSpecularPower(0));
+  return shading;
 }
 
 int vtkSplitVoxelTransferFunction::GetNumberOfCodes() const

@@ -24,6 +24,8 @@ class vtkVolumeProperty;
 namespace svx
 {
 class TransferFunctionTable;
+class ValueCodec;
+struct Shading;
 }
 
 class VTKSPLITVOXELRENDERING_EXPORT vtkSplitVoxelTransferFunction : public vtkObject
@@ -46,10 +48,14 @@ public:
   ///@}
 
 #if !defined(__VTK_WRAP__)
+  /// The same for the codes of a codec (a volume not in a pipeline).
+  bool Sample(vtkVolumeProperty* property, const svx::ValueCodec& codec);
   const svx::TransferFunctionTable& GetTable() const
   {
     return *this->Table;
   }
+  /// The property's shading: on or off, ambient, diffuse, specular and specular power.
+  static svx::Shading GetShading(vtkVolumeProperty* property);
 #endif
 
 protected:

@@ -134,6 +134,41 @@ TEST(RayCaster, ObliquePlaneSplitsTheSegmentWhereItIsCrossed)
   EXPECT_NEAR(c.b, opacity(BackTau, 1.25f), 2e-3f);
 }
 
+TEST(RayCaster, SplitVoxelsAreShadedWithTheirPlaneAndUniformOnesNot)
+{
+  // Face-on, the headlight meets the plane's normal head-on: colour (ka + kd) rgb + ks per
+  // material; the same ray through a uniform voxel gets the colour unshaded.
+  const svx::Plane plane{ { 1, 0, 0 }, 0.0f };
+  svx::RenderSettings shaded = unshaded();
+  shaded.shading.enabled = true;
+  const glm::vec3 from(5.0f, 0.5f, 0.5f), direction(-1, 0, 0);
+  svx::CpuRenderer split(singleVoxel(plane));
+  const svx::RenderedImage lit = split.render(rayCamera(from, direction), twoMaterials(), shaded);
+  const svx::RenderedImage flat = split.render(rayCamera(from, direction), twoMaterials(), unshaded());
+  const svx::Shading& s = shaded.shading;
+  const float cosine = std::abs(svx::decodePlane(svx::encodePlane(plane)).normal.x);
+  const float gain = s.ambient + s.diffuse * cosine;
+  const float highlight = s.specular * std::pow(cosine, s.specularPower);
+  // Each material's weight is its share of the opacity: weight * (gain rgb + highlight).
+  const float redWeight = flat.rgba[0].r, blueWeight = flat.rgba[0].b;
+  EXPECT_NEAR(lit.rgba[0].r, gain * redWeight + highlight * (redWeight + blueWeight), 1e-5f);
+  EXPECT_NEAR(lit.rgba[0].b, gain * blueWeight + highlight * (redWeight + blueWeight), 1e-5f);
+  EXPECT_NEAR(lit.rgba[0].a, flat.rgba[0].a, 1e-6f);
+
+  auto volume = std::make_shared<svx::SplitVoxelVolume>();
+  volume->info.dims = svx::Dims(2);
+  volume->info.codec = svx::ValueCodec::forIntensity(svx::ScalarType::UInt8, 0, 255);
+  svx::SplitVoxelLevel level;
+  level.blockSize = 2;
+  level.dims = svx::Dims(1);
+  level.voxels = { svx::makeUniformVoxel(1) };
+  volume->levels.push_back(level);
+  svx::CpuRenderer uniform(svx::memorySource(volume));
+  const glm::vec4 u = uniform.render(rayCamera(from, direction), twoMaterials(), shaded).rgba[0];
+  EXPECT_NEAR(u.r, opacity(FrontTau, 2), 1e-5f);
+  EXPECT_NEAR(u.a, opacity(FrontTau, 2), 1e-5f);
+}
+
 TEST(RayCaster, SphereSilhouetteMatchesTheDisk)
 {
   // An opaque labelled ball of radius 20 voxels, seen along -z by parallel and perspective

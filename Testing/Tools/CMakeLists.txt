@@ -1,2 +1,3 @@
 svx_add_python_test(tools.svx_cli "${CMAKE_CURRENT_SOURCE_DIR}/test_svx_cli.py" LABELS tools)
 svx_add_python_test(tools.store_resume "${CMAKE_CURRENT_SOURCE_DIR}/test_store_resume.py" LABELS tools)
+svx_add_python_test(tools.svx_render "${CMAKE_CURRENT_SOURCE_DIR}/test_svx_render.py" LABELS tools)

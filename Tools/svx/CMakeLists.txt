@@ -8,18 +8,22 @@ add_executable(svx
   main.cpp
   ConvertVolume.cpp
   GeneratedVolumes.cpp
+  ImageFiles.cpp
   ConvertCommand.cpp
   DemoCommand.cpp
   GenerateCommand.cpp
   InfoCommand.cpp
   MetaImageHeader.cpp
+  RenderCommand.cpp
+  RenderView.cpp
   ResampleCommand.cpp
   Progress.cpp
   StoreReport.cpp
+  TransferFunctionFile.cpp
   VolumeFiles.cpp)
 target_link_libraries(svx PRIVATE
   -Wl,--no-as-needed svxexpatfix -Wl,--as-needed
-  SplitVoxel::Filters svxcore CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb
-  VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML VTK::IOLegacy)
+  SplitVoxel::Filters SplitVoxel::Rendering svxcore svx_openimageio CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb
+  VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML VTK::IOLegacy VTK::RenderingCore)
 vtk_module_autoinit(TARGETS svx MODULES VTK::IOImage VTK::IOXML)
 target_compile_options(svx PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

@@ -2,6 +2,7 @@
 #include "Commands.h"
 #include "ConvertVolume.h"
 #include "GeneratedVolumes.h"
+#include "RenderView.h"
 #include "StoreReport.h"
 
 #include <CLI/CLI.hpp>
@@ -44,6 +45,8 @@ void runDemo(const DemoArguments& args)
     volume->SetOutput(generateVolume(name, svx::Dims(args.size)));
     nlohmann::json report = convertToStore(volume, store, settings);
     report["name"] = name;
+    const std::string image = (std::filesystem::path(args.outputDir) / (name + ".png")).string();
+    report["render"] = renderDefaultView(store, image, args.threads);
     results.push_back(report);
   }
   if (args.json)
@@ -68,8 +71,13 @@ void runDemo(const DemoArguments& args)
               << 100.0 * level["stored_bytes"].get<double>() / r["raw_bytes"].get<double>() << " % stored\n\n";
     std::cout.unsetf(std::ios::fixed);
   }
+  for (const nlohmann::json& r : results)
+  {
+    std::cout << "Rendered " << r["render"]["image"].get<std::string>() << " (800 x 600, the CPU reference ray caster, "
+              << r["render"]["render_ms_median"].get<double>() << " ms).\n";
+  }
   std::cout << "Stores written to " << args.outputDir << "/ (inspect them with 'svx info', "
-            << "'svx resample' or the sqlite3 shell).\n";
+            << "'svx render', 'svx resample' or the sqlite3 shell).\n";
 }
 } // namespace
 

@@ -16,6 +16,7 @@ int main(int argc, char** argv)
   svxtool::addConvertCommand(app);
   svxtool::addInfoCommand(app);
   svxtool::addResampleCommand(app);
+  svxtool::addRenderCommand(app);
   svxtool::addGenerateCommand(app);
   svxtool::addDemoCommand(app);
   svxtool::captureVtkMessages();

@@ -2,9 +2,10 @@
  * @file RayCaster.h
  * @brief The per-ray code (DESIGN section 2): front to back over the cut's leaves, a 3-D DDA
  * over the cells of each, emission-absorption with alpha = 1 - exp(-tau dt). A uniform cell
- * adds its colour unshaded (ambient only when shading is on); a split cell orders its two
+ * adds its colour unshaded; a split cell orders its two
  * values by the sign of n . d, splits the segment at the plane, and shades both parts with the
  * plane's normal. Nearest and linear cells shade with the gradient of their level's values.
+ * Uniform cells (and flat pyramid regions) add their colour unshaded.
  */
 #pragma once
 
@@ -63,18 +64,15 @@ SVX_HOSTDEV inline void boxSpan(
   }
 }
 
-/// Blinn-Phong under a headlight (light and eye along -d); a zero normal gets ambient only.
+/// Blinn-Phong under a headlight (light and eye along -d). A zero normal (a uniform cell, a
+/// flat region of a pyramid) leaves the colour unshaded, as VTK shows a volume with shading off.
 SVX_HOSTDEV inline glm::vec3 shade(
   const glm::vec3& rgb, const glm::vec3& normal, const glm::vec3& towardsEye, const Shading& s)
 {
-  if (!s.enabled)
+  const float length = glm::length(normal);
+  if (!s.enabled || !(length > 0.0f))
   {
     return rgb;
-  }
-  const float length = glm::length(normal);
-  if (!(length > 0.0f))
-  {
-    return rgb * s.ambient;
   }
   // Two-sided: a split voxel's normal points to its front value, not necessarily outwards.
   const float cosine = glm::abs(glm::dot(normal / length, towardsEye));

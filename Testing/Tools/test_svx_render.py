@@ -1,0 +1,97 @@
+"""svx render: images, the id map, the JSON keys, frames, and clear errors."""
+
+import json
+import os
+import subprocess
+
+import numpy as np
+import pytest
+from PIL import Image
+
+SVX = os.environ.get("SVX_BIN", "svx")
+
+
+def svx(*args, check=True):
+    result = subprocess.run([SVX, *map(str, args)], capture_output=True, text=True)
+    if check and result.returncode != 0:
+        raise AssertionError("svx %s failed (%d):\n%s%s" % (args, result.returncode, result.stdout, result.stderr))
+    return result
+
+
+@pytest.fixture(scope="module")
+def scene(tmp_path_factory):
+    root = tmp_path_factory.mktemp("render")
+    svx("generate", "shapes", root / "shapes.vti", "--size", "48")
+    svx("convert", root / "shapes.vti", root / "shapes.svx", "--kind", "labels", "--brick", "8", "--baselines")
+    return root
+
+
+def test_json_report_and_frames(scene):
+    out = scene / "a.png"
+    report = json.loads(svx("render", scene / "shapes.svx", "-o", out, "--size", "301x300", "--frames", "4",
+                            "--threads", "2", "--json").stdout)
+    for key in ("render_ms_median", "cut_ms_median", "frames_ms", "cut_bricks", "cut_voxels", "bricks_touched",
+                "threads"):
+        assert key in report, key
+    assert len(report["frames_ms"]) == 4
+    assert report["threads"] == 2
+    assert 0 < report["bricks_touched"] <= report["cut_bricks"]
+    assert report["cut_voxels"] > 0
+    image = np.asarray(Image.open(out))
+    assert image.shape == (300, 301, 3)
+    assert (image.max(axis=2) > 0).mean() > 0.05, "the shapes must show"
+
+
+def test_same_image_for_any_thread_count(scene):
+    svx("render", scene / "shapes.svx", "-o", scene / "t1.png", "--size", "97x61", "--threads", "1", "--azimuth", "30")
+    svx("render", scene / "shapes.svx", "-o", scene / "t2.png", "--size", "97x61", "--threads", "2", "--azimuth", "30")
+    assert (np.asarray(Image.open(scene / "t1.png")) == np.asarray(Image.open(scene / "t2.png"))).all()
+
+
+def test_id_map_holds_the_first_opaque_label(scene):
+    tf = scene / "box.json"
+    tf.write_text(json.dumps({"unit_distance": 1.0, "labels": {"2": [0.2, 0.4, 1.0, 0.9]}}))
+    svx("render", scene / "shapes.svx", "-o", scene / "box.png", "--tf", tf, "--id-map", scene / "box_ids.png",
+        "--size", "121x97")
+    ids = np.asarray(Image.open(scene / "box_ids.png"))
+    assert ids.dtype == np.uint16 or ids.max() <= 65535
+    assert set(np.unique(ids)) == {0, 3}, "only label 2 (stored as 3) is opaque"
+    colour = np.asarray(Image.open(scene / "box.png")).max(axis=2)
+    # Where the id map has a hit, the ray gathered at least half its opacity: the pixel is lit.
+    assert (colour[ids == 3] > 0).mean() > 0.99
+
+
+def test_modes_levels_and_exr(scene):
+    for mode, level in (("split", 2), ("nearest", 0), ("linear", 1), ("split", 3)):
+        report = json.loads(svx("render", scene / "shapes.svx", "-o", scene / ("%s%d.png" % (mode, level)), "--mode",
+                                mode, "--level", level, "--size", "64x48", "--json").stdout)
+        assert report["level"] == level
+    svx("render", scene / "shapes.svx", "-o", scene / "f.exr", "--size", "32x24")
+    assert (scene / "f.exr").read_bytes()[:4] == b"\x76\x2f\x31\x01"
+
+
+def test_volume_input_is_converted_in_memory(scene):
+    report = json.loads(svx("render", scene / "shapes.vti", "--kind", "labels", "-o", scene / "v.png", "--size",
+                            "64x48", "--json").stdout)
+    assert report["cut_bricks"] > 0
+
+
+def test_clear_errors(scene, tmp_path):
+    store = scene / "shapes.svx"
+    r = svx("render", store, "-o", tmp_path / "x.png", "--level", "0", check=False)
+    assert r.returncode == 1 and "level 0" in r.stderr
+    r = svx("render", store, "-o", tmp_path / "x.png", "--level", "9", check=False)
+    assert r.returncode == 1 and "no split level 9" in r.stderr
+    r = svx("render", store, "-o", tmp_path / "x.png", "--tf", tmp_path / "missing.json", check=False)
+    assert r.returncode == 1 and "no such file" in r.stderr
+    bad = tmp_path / "bad.json"
+    bad.write_text("{not json")
+    r = svx("render", store, "-o", tmp_path / "x.png", "--tf", bad, check=False)
+    assert r.returncode == 1 and "malformed" in r.stderr
+    r = svx("render", store, "-o", tmp_path / "x.png", "--size", "800by600", check=False)
+    assert r.returncode == 1 and "WIDTHxHEIGHT" in r.stderr
+    svx("convert", scene / "shapes.vti", tmp_path / "plain.svx", "--kind", "labels")
+    r = svx("render", tmp_path / "plain.svx", "-o", tmp_path / "x.png", "--mode", "nearest", check=False)
+    assert r.returncode == 1 and "--baselines" in r.stderr
+    r = svx("render", store, "-o", tmp_path / "nowhere" / "x.png", "--size", "8x8", check=False)
+    assert r.returncode == 1 and "cannot write" in r.stderr

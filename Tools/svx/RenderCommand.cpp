@@ -1,0 +1,105 @@
+// svx render INPUT -o out.png [...]: the CPU reference renderer on a store or a volume.
+#include "Commands.h"
+#include "RenderView.h"
+#include "VolumeFiles.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <memory>
+#include <regex>
+
+namespace svxtool
+{
+
+namespace
+{
+struct RenderArguments
+{
+  RenderRequest request;
+  std::string size = "800x600";
+  bool json = false;
+};
+
+void runRender(RenderArguments& args)
+{
+  std::smatch m;
+  if (!std::regex_match(args.size, m, std::regex("([0-9]+)x([0-9]+)")))
+  {
+    throw CommandError{ "--size takes WIDTHxHEIGHT, got '" + args.size + "'" };
+  }
+  args.request.width = std::stoi(m[1]);
+  args.request.height = std::stoi(m[2]);
+  if (args.request.width < 1 || args.request.height < 1 || args.request.width > 16384 || args.request.height > 16384)
+  {
+    throw CommandError{ "--size must be between 1x1 and 16384x16384" };
+  }
+  const nlohmann::json report = renderToFiles(args.request);
+  if (args.json)
+  {
+    std::cout << report.dump(2) << "\n";
+    return;
+  }
+  std::cout << args.request.output << ": " << args.size << ", " << args.request.mode << ", "
+            << report["cut_bricks"].get<size_t>() << " bricks in the cut (" << report["bricks_touched"].get<size_t>()
+            << " touched), " << report["render_ms_median"].get<double>() << " ms per frame\n";
+}
+} // namespace
+
+void addRenderCommand(CLI::App& app)
+{
+  auto args = std::make_shared<RenderArguments>();
+  CLI::App* cmd = app.add_subcommand("render", "Render a store or a volume with the CPU reference ray caster");
+  cmd
+    ->add_option(
+      "INPUT", args->request.input, std::string("A store, or a volume (converted in memory): ") + volumeExtensions())
+    ->required();
+  cmd
+    ->add_option(
+      "-o,--output", args->request.output, "Image to write: .png (8-bit RGB over black) or .exr (float RGBA)")
+    ->required();
+  cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+  cmd
+    ->add_option(
+      "--mode", args->request.mode, "split voxels, or the nearest or linear pyramid (a store with --baselines)")
+    ->capture_default_str()
+    ->check(CLI::IsMember({ "split", "nearest", "linear" }));
+  cmd
+    ->add_option(
+      "--tolerance", args->request.tolerance, "Refine the octree while a cell projects larger than this many pixels")
+    ->capture_default_str()
+    ->check(CLI::PositiveNumber);
+  cmd
+    ->add_option("--level", args->request.level,
+      "Render level L everywhere (cells of 2^L voxels; 0, the input, for nearest and linear)")
+    ->check(CLI::Range(0, 30));
+  cmd->add_option("--azimuth", args->request.azimuth, "Camera azimuth in degrees, after resetting it to the volume")
+    ->capture_default_str();
+  cmd->add_option("--elevation", args->request.elevation, "Camera elevation in degrees")->capture_default_str();
+  cmd->add_option("--zoom", args->request.zoom, "Camera zoom factor")
+    ->capture_default_str()
+    ->check(CLI::PositiveNumber);
+  cmd->add_option("--tf", args->request.transferFunction,
+    "Transfer function JSON: {\"unit_distance\": u, \"shade\": true, \"color\": [[x, r, g, b], ...], \"opacity\": "
+    "[[x, a], ...]} or {\"unit_distance\": u, \"labels\": {\"<label>\": [r, g, b, a], ...}} (default: colours per "
+    "label, or a ramp over the intensity range)");
+  cmd->add_option("--id-map", args->request.idMap,
+    "16-bit PNG of the value + 1 where each ray's opacity first reaches 0.5 (0 where it never does)");
+  cmd
+    ->add_option("--frames", args->request.frames,
+      "Render this many frames orbiting 360/K degrees of azimuth each, after a "
+      "warm-up frame (the image is the warm-up's)")
+    ->capture_default_str()
+    ->check(CLI::Range(0, 100000));
+  cmd->add_option("--threads", args->request.threads, "Worker threads (0: every core)")
+    ->capture_default_str()
+    ->check(CLI::Range(0, 4096));
+  cmd->add_option("--kind", args->request.kind, "For a volume input: labels or intensity")
+    ->capture_default_str()
+    ->check(CLI::IsMember({ "labels", "intensity" }));
+  cmd->add_flag("--json", args->json,
+    "Print render_ms_median, cut_ms_median, frames_ms, cut_bricks, cut_voxels, bricks_touched and threads as JSON");
+  cmd->callback([args] { runRender(*args); });
+}
+
+} // namespace svxtool

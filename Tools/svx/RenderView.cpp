@@ -1,0 +1,178 @@
+#include "RenderView.h"
+
+#include "Commands.h"
+#include "ImageFiles.h"
+#include "TransferFunctionFile.h"
+#include "VolumeFiles.h"
+
+#include "svx/Store.h"
+#include "svx/VolumeSource.h"
+#include "svx/render/CpuRenderer.h"
+
+#include "vtkCamera.h"
+#include "vtkNew.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSplitVoxelCamera.h"
+#include "vtkSplitVoxelConverter.h"
+#include "vtkSplitVoxelImageData.h"
+#include "vtkSplitVoxelTransferFunction.h"
+
+#include <tbb/info.h>
+
+#include <algorithm>
+#include <memory>
+
+namespace svxtool
+{
+
+namespace
+{
+
+/// A store as it is; a volume converted in memory (with the pyramids when a baseline mode
+/// needs them).
+std::shared_ptr<const svx::VolumeSource> openInput(const RenderRequest& args, bool baselines)
+{
+  if (svx::looksLikeSqlite(args.input))
+  {
+    try
+    {
+      return svx::storeSource(args.input);
+    }
+    catch (const svx::StoreError& e)
+    {
+      throw CommandError{ e.what() };
+    }
+  }
+  vtkNew<vtkSplitVoxelConverter> converter;
+  converter->SetInputConnection(openVolume(args.input)->GetOutputPort());
+  converter->SetKind(args.kind == "labels" ? vtkSplitVoxelConverter::LABELS : vtkSplitVoxelConverter::INTENSITY);
+  converter->SetBaselines(baselines);
+  converter->SetNumberOfThreads(args.threads);
+  converter->Update();
+  throwIfVtkFailed("cannot convert " + args.input);
+  return converter->GetOutput()->GetVolumeSource();
+}
+
+/// As vtkRenderer::ResetCamera leaves it for the volume's bounds, looking down -Z with +Y up,
+/// then Azimuth, Elevation, OrthogonalizeViewUp and Zoom.
+vtkSmartPointer<vtkCamera> initialCamera(const svx::VolumeInfo& info, int width, int height, const RenderRequest& a)
+{
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(width, height);
+  vtkNew<vtkRenderer> renderer;
+  window->AddRenderer(renderer);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(0, 0, 1);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 1, 0);
+  const glm::dvec3 hi = info.origin + glm::dvec3(info.dims - 1) * info.spacing;
+  double bounds[6] = { info.origin.x, hi.x, info.origin.y, hi.y, info.origin.z, hi.z };
+  renderer->ResetCamera(bounds);
+  camera->Azimuth(a.azimuth);
+  camera->Elevation(a.elevation);
+  camera->OrthogonalizeViewUp();
+  camera->Zoom(a.zoom);
+  return vtkSmartPointer<vtkCamera>(camera);
+}
+
+double median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
+}
+
+} // namespace
+
+nlohmann::json renderToFiles(const RenderRequest& args)
+{
+  const int width = args.width;
+  const int height = args.height;
+  const svx::RenderMode mode = args.mode == "nearest" ? svx::RenderMode::Nearest
+    : args.mode == "linear"                           ? svx::RenderMode::Linear
+                                                      : svx::RenderMode::Split;
+  if (args.level == 0 && mode == svx::RenderMode::Split)
+  {
+    throw CommandError{ "level 0 is the input itself: it exists for --mode nearest and linear only" };
+  }
+  const std::shared_ptr<const svx::VolumeSource> volume = openInput(args, mode != svx::RenderMode::Split);
+  const svx::VolumeInfo& info = volume->info();
+  const svx::Representation representation = mode == svx::RenderMode::Nearest ? svx::Representation::Nearest
+    : mode == svx::RenderMode::Linear                                         ? svx::Representation::Linear
+                                                                              : svx::Representation::Split;
+  if (!volume->find(representation, 0) && !volume->find(representation, volume->splitLevels().front()))
+  {
+    throw CommandError{ args.input + " has no " + args.mode + " pyramid (convert it with --baselines)" };
+  }
+  const svx::OctreeIndex octree(*volume, representation);
+  const auto [low, high] = octree.subtreeRange(octree.coarsestLevel(), svx::Dims(0));
+  const vtkSmartPointer<vtkVolumeProperty> property =
+    loadTransferFunction(args.transferFunction, info, { info.codec.decode(low), info.codec.decode(high) });
+  vtkNew<vtkSplitVoxelTransferFunction> transfer;
+  transfer->Sample(property, info.codec);
+
+  svx::RenderSettings settings;
+  settings.mode = mode;
+  settings.cut.pixelTolerance = static_cast<float>(args.tolerance);
+  settings.cut.forcedLevel = args.level;
+  settings.shading = vtkSplitVoxelTransferFunction::GetShading(property);
+  settings.task.threads = args.threads;
+  svx::CpuRenderer renderer(volume);
+  vtkSmartPointer<vtkCamera> camera = initialCamera(info, width, height, args);
+  svx::RenderedImage first;
+  try
+  {
+    first = renderer.render(vtkSplitVoxelCamera::FromVTK(camera, width, height), transfer->GetTable(), settings);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw CommandError{ e.what() };
+  }
+  std::vector<double> frames, cuts, renders;
+  for (int k = 0; k < args.frames; ++k)
+  {
+    camera->Azimuth(360.0 / args.frames);
+    const svx::RenderedImage frame =
+      renderer.render(vtkSplitVoxelCamera::FromVTK(camera, width, height), transfer->GetTable(), settings);
+    frames.push_back(frame.cutMilliseconds + frame.renderMilliseconds);
+    cuts.push_back(frame.cutMilliseconds);
+    renders.push_back(frame.renderMilliseconds);
+  }
+  if (frames.empty())
+  {
+    frames.push_back(first.cutMilliseconds + first.renderMilliseconds);
+    cuts.push_back(first.cutMilliseconds);
+    renders.push_back(first.renderMilliseconds);
+  }
+  writeImage(args.output, first);
+  if (!args.idMap.empty())
+  {
+    writeIdMap(args.idMap, first, info.codec);
+  }
+  const nlohmann::json report = {
+    { "image", args.output },
+    { "size", { width, height } },
+    { "mode", args.mode },
+    { "tolerance", args.tolerance },
+    { "level", args.level },
+    { "threads", args.threads > 0 ? args.threads : tbb::info::default_concurrency() },
+    { "render_ms_median", median(renders) },
+    { "cut_ms_median", median(cuts) },
+    { "frames_ms", frames },
+    { "cut_bricks", first.cutBricks },
+    { "cut_voxels", first.cutCells },
+    { "bricks_touched", first.bricksTouched },
+  };
+  return report;
+}
+
+nlohmann::json renderDefaultView(const std::string& input, const std::string& image, int threads)
+{
+  RenderRequest request;
+  request.input = input;
+  request.output = image;
+  request.threads = threads;
+  return renderToFiles(request);
+}
+
+} // namespace svxtool

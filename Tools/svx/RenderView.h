@@ -1,0 +1,42 @@
+/**
+ * @file RenderView.h
+ * @brief What `svx render` does, for it and for `svx demo`: open a store (or convert a volume in
+ * memory), set the camera as VTK would, sample the transfer function, render with the CPU
+ * reference ray caster, write the image (and id map).
+ */
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace svxtool
+{
+
+struct RenderRequest
+{
+  std::string input;
+  std::string output;
+  int width = 800;
+  int height = 600;
+  std::string mode = "split"; ///< split, nearest or linear
+  double tolerance = 1.0;
+  int level = -1; ///< -1: chosen by tolerance
+  double azimuth = 0.0;
+  double elevation = 0.0;
+  double zoom = 1.0;
+  std::string transferFunction; ///< JSON file, or empty for the default
+  std::string idMap;
+  int frames = 0;
+  int threads = 0;
+  std::string kind = "intensity"; ///< for a volume input
+};
+
+/// Renders and writes the files; returns the report of `svx render --json`. Throws
+/// CommandError on bad input.
+nlohmann::json renderToFiles(const RenderRequest& request);
+
+/// The default view of a store (800 x 600, default transfer function) into an image.
+nlohmann::json renderDefaultView(const std::string& input, const std::string& image, int threads);
+
+} // namespace svxtool

@@ -1,0 +1,182 @@
+#include "TransferFunctionFile.h"
+
+#include "Commands.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <map>
+
+namespace svxtool
+{
+
+namespace
+{
+using nlohmann::json;
+
+double smallestSpacing(const svx::VolumeInfo& info)
+{
+  return std::min(info.spacing.x, std::min(info.spacing.y, info.spacing.z));
+}
+
+/// A distinct, saturated colour for the n-th label (golden-ratio hues).
+void labelColour(int n, double rgb[3])
+{
+  const double hue = std::fmod(0.13 + 0.618033988749895 * n, 1.0) * 6.0;
+  const double f = hue - std::floor(hue);
+  const double v = 0.95, s = 0.65;
+  const double p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
+  const double table[6][3] = { { v, t, p }, { q, v, p }, { p, v, t }, { p, q, v }, { t, p, v }, { v, p, q } };
+  const int i = static_cast<int>(hue) % 6;
+  rgb[0] = table[i][0];
+  rgb[1] = table[i][1];
+  rgb[2] = table[i][2];
+}
+
+/// Labels: a point at every label of the palette, so that exact label values get exactly the
+/// colour and opacity given (and unlisted labels nothing).
+void setLabels(
+  vtkVolumeProperty* property, const svx::VolumeInfo& info, const std::map<double, std::array<double, 4>>& given)
+{
+  vtkNew<vtkColorTransferFunction> colour;
+  vtkNew<vtkPiecewiseFunction> opacity;
+  for (double label : info.codec.labelValues())
+  {
+    const auto it = given.find(label);
+    const std::array<double, 4> c = it != given.end() ? it->second : std::array<double, 4>{ 0, 0, 0, 0 };
+    colour->AddRGBPoint(label, c[0], c[1], c[2]);
+    opacity->AddPoint(label, c[3]);
+  }
+  property->SetColor(colour);
+  property->SetScalarOpacity(opacity);
+}
+
+vtkSmartPointer<vtkVolumeProperty> defaultProperty(const svx::VolumeInfo& info, const std::pair<double, double>& range)
+{
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  property->SetScalarOpacityUnitDistance(smallestSpacing(info));
+  property->ShadeOn();
+  if (info.kind() == svx::VolumeKind::Labels)
+  {
+    std::map<double, std::array<double, 4>> given;
+    int n = 0;
+    for (double label : info.codec.labelValues())
+    {
+      if (label != 0.0)
+      {
+        double rgb[3];
+        labelColour(n++, rgb);
+        given[label] = { rgb[0], rgb[1], rgb[2], 0.9 };
+      }
+    }
+    setLabels(property, info, given);
+    return property;
+  }
+  const double lo = range.first, span = std::max(range.second - range.first, 1e-12);
+  vtkNew<vtkColorTransferFunction> colour;
+  colour->AddRGBPoint(lo, 0.25, 0.2, 0.2);
+  colour->AddRGBPoint(lo + 0.5 * span, 0.9, 0.55, 0.35);
+  colour->AddRGBPoint(lo + span, 1.0, 1.0, 0.95);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(lo, 0.0);
+  opacity->AddPoint(lo + 0.25 * span, 0.0);
+  opacity->AddPoint(lo + 0.6 * span, 0.08);
+  opacity->AddPoint(lo + span, 0.9);
+  property->SetColor(colour);
+  property->SetScalarOpacity(opacity);
+  return property;
+}
+
+const json& require(const json& j, const char* key, const std::string& path)
+{
+  if (!j.contains(key))
+  {
+    throw CommandError{ path + ": the transfer function has no \"" + key + "\"" };
+  }
+  return j.at(key);
+}
+} // namespace
+
+vtkSmartPointer<vtkVolumeProperty> loadTransferFunction(
+  const std::string& path, const svx::VolumeInfo& info, const std::pair<double, double>& valueRange)
+{
+  if (path.empty())
+  {
+    return defaultProperty(info, valueRange);
+  }
+  std::ifstream in(path);
+  if (!in)
+  {
+    throw CommandError{ "cannot read " + path + ": no such file" };
+  }
+  try
+  {
+    const json j = json::parse(in);
+    auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+    const double unit = j.value("unit_distance", smallestSpacing(info));
+    if (!(unit > 0.0))
+    {
+      throw CommandError{ path + ": unit_distance must be positive" };
+    }
+    property->SetScalarOpacityUnitDistance(unit);
+    property->SetShade(j.value("shade", true) ? 1 : 0);
+    if (j.contains("labels"))
+    {
+      if (info.kind() != svx::VolumeKind::Labels)
+      {
+        throw CommandError{ path + ": a \"labels\" transfer function needs a label volume" };
+      }
+      std::map<double, std::array<double, 4>> given;
+      for (const auto& [label, rgba] : j.at("labels").items())
+      {
+        const std::vector<double> v = rgba.get<std::vector<double>>();
+        if (v.size() != 4)
+        {
+          throw CommandError{ path + ": label " + label + " needs [r, g, b, a]" };
+        }
+        given[std::stod(label)] = { v[0], v[1], v[2], v[3] };
+      }
+      setLabels(property, info, given);
+      return property;
+    }
+    vtkNew<vtkColorTransferFunction> colour;
+    for (const json& point : require(j, "color", path))
+    {
+      const std::vector<double> v = point.get<std::vector<double>>();
+      if (v.size() != 4)
+      {
+        throw CommandError{ path + ": each color point is [x, r, g, b]" };
+      }
+      colour->AddRGBPoint(v[0], v[1], v[2], v[3]);
+    }
+    vtkNew<vtkPiecewiseFunction> opacity;
+    for (const json& point : require(j, "opacity", path))
+    {
+      const std::vector<double> v = point.get<std::vector<double>>();
+      if (v.size() != 2)
+      {
+        throw CommandError{ path + ": each opacity point is [x, a]" };
+      }
+      opacity->AddPoint(v[0], v[1]);
+    }
+    property->SetColor(colour);
+    property->SetScalarOpacity(opacity);
+    return property;
+  }
+  catch (const json::exception& e)
+  {
+    throw CommandError{ path + ": malformed transfer function (" + std::string(e.what()) + ")" };
+  }
+  catch (const std::invalid_argument&)
+  {
+    throw CommandError{ path + ": label names must be numbers" };
+  }
+}
+
+} // namespace svxtool
