@@ -28,10 +28,22 @@ def meta_of(store):
         return dict(db.execute("SELECT key, value FROM meta WHERE key != 'progress'").fetchall())
 
 
+def progress_of(store):
+    """The build progress recorded in a store, or None before it exists."""
+    if not store.exists():
+        return None
+    try:
+        with contextlib.closing(sqlite3.connect("file:%s?mode=ro" % store, uri=True, timeout=10)) as db:
+            row = db.execute("SELECT value FROM meta WHERE key = 'progress'").fetchone()
+            return row[0] if row else None
+    except sqlite3.Error:
+        return None  # the schema is being created
+
+
 @pytest.fixture(scope="module")
 def volume(tmp_path_factory):
     path = tmp_path_factory.mktemp("resume") / "scene.mhd"
-    subprocess.run([SVX, "generate", "shapes", path, "--size", "192"], check=True, capture_output=True)
+    subprocess.run([SVX, "generate", "shapes", path, "--size", "224"], check=True, capture_output=True)
     return path
 
 
@@ -50,16 +62,16 @@ def test_killed_conversions_resume_to_the_same_store(volume, tmp_path):
     rng = random.Random(1234)
     interrupted = 0
     for attempt in range(8):
-        # Short runs killed at random moments. A kill may also land after the store is complete
-        # (while the command reports), which is as good: the file opens as complete.
+        # Each run is killed at a random moment shortly after it has committed something new
+        # (so that every run moves the build on), or lands after completion, which is as good.
+        before = progress_of(store)
         process = subprocess.Popen(convert_command(volume, store), stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-        try:
-            process.wait(timeout=rng.uniform(0.1, 0.35) * duration)
-        except subprocess.TimeoutExpired:
+        while process.poll() is None and progress_of(store) == before:
+            time.sleep(0.005)
+        time.sleep(rng.uniform(0.0, 0.05))
+        if process.poll() is None:
             process.send_signal(signal.SIGKILL)
         process.communicate()
-        if not store.exists():
-            continue
         info = subprocess.run([SVX, "info", str(store), "--json"], capture_output=True, text=True)
         assert info.returncode == 0, info.stderr
         state = json.loads(info.stdout)
