@@ -9,15 +9,25 @@ if (SVX_HAVE_VTK)
     set(SVX_PYTHON "${Python3_EXECUTABLE}")
   endif ()
 
-  # svx_add_python_test(NAME FILE LABELS ... [SCRIPT]): a pytest file, or with SCRIPT a plain
-  # script that exits 125 to be reported as skipped.
+  # Tests that open an OpenGL window run under a real X server. It runs with -ac: on a loaded
+  # machine the client's X authority check fails now and then ("bad X server connection"), and
+  # the server only listens on a local socket anyway.
+  find_program(SVX_XVFB_RUN xvfb-run REQUIRED)
+  set(SVX_XVFB "${SVX_XVFB_RUN}" -a -s "-ac -screen 0 1280x1024x24")
+
+  # svx_add_python_test(NAME FILE LABELS ... [SCRIPT] [WINDOW]): a pytest file, or with SCRIPT a
+  # plain script that exits 125 to be reported as skipped; WINDOW runs it under xvfb-run.
   function (svx_add_python_test name file)
-    cmake_parse_arguments(arg "SCRIPT" "" "LABELS" ${ARGN})
+    cmake_parse_arguments(arg "SCRIPT;WINDOW" "" "LABELS" ${ARGN})
+    set(launcher)
+    if (arg_WINDOW)
+      set(launcher ${SVX_XVFB})
+    endif ()
     if (arg_SCRIPT)
-      add_test(NAME "${name}" COMMAND "${SVX_PYTHON}" "${file}")
+      add_test(NAME "${name}" COMMAND ${launcher} "${SVX_PYTHON}" "${file}")
       set_tests_properties("${name}" PROPERTIES SKIP_RETURN_CODE 125)
     else ()
-      add_test(NAME "${name}" COMMAND "${SVX_PYTHON}" -m pytest -q -p no:cacheprovider "${file}")
+      add_test(NAME "${name}" COMMAND ${launcher} "${SVX_PYTHON}" -m pytest -q -p no:cacheprovider "${file}")
     endif ()
     set_tests_properties("${name}" PROPERTIES LABELS "${arg_LABELS}" TIMEOUT 900
       ENVIRONMENT "PYTHONPATH=${SVX_PYTHON_BUILD_DIR};LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib;SVX_BIN=$<TARGET_FILE:svx>;SVX_DATA_DIR=${SVX_DATA_DIR}")

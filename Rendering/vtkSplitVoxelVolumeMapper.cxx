@@ -1,0 +1,308 @@
+#include "vtkSplitVoxelVolumeMapper.h"
+
+#include "vtkSplitVoxelCamera.h"
+#include "vtkSplitVoxelConverter.h"
+#include "vtkSplitVoxelImageData.h"
+#include "vtkSplitVoxelTransferFunction.h"
+
+#include "svx/VolumeSource.h"
+#include "svx/render/CpuRenderer.h"
+
+#include "vtkCamera.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRayCastImageDisplayHelper.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+vtkStandardNewMacro(vtkSplitVoxelVolumeMapper);
+
+struct vtkSplitVoxelVolumeMapper::Internals
+{
+  // A plain vtkImageData input, converted once.
+  vtkNew<vtkSplitVoxelConverter> Converter;
+  vtkSmartPointer<vtkSplitVoxelImageData> Converted;
+  vtkMTimeType ConvertedAt = 0;
+  // The renderer of the current volume, and the transfer function sampled for it.
+  std::shared_ptr<const svx::VolumeSource> Source;
+  std::unique_ptr<svx::CpuRenderer> Renderer;
+  vtkNew<vtkSplitVoxelTransferFunction> Transfer;
+  vtkVolumeProperty* SampledProperty = nullptr;
+  vtkMTimeType SampledAt = 0;
+  vtkNew<vtkOpenGLRayCastImageDisplayHelper> Display;
+  std::vector<float> Depths;
+  std::vector<float> RayLimits;
+  std::vector<unsigned char> Pixels;
+};
+
+namespace
+{
+/// A point or a direction through a 4x4 matrix.
+glm::dvec3 transformPoint(vtkMatrix4x4* m, const glm::dvec3& p, double w = 1.0)
+{
+  double in[4] = { p.x, p.y, p.z, w };
+  double out[4];
+  m->MultiplyPoint(in, out);
+  const double scale = w != 0.0 && out[3] != 0.0 ? 1.0 / out[3] : 1.0;
+  return glm::dvec3(out[0], out[1], out[2]) * scale;
+}
+} // namespace
+
+vtkSplitVoxelVolumeMapper::vtkSplitVoxelVolumeMapper()
+  : Internal(new Internals)
+{
+}
+
+vtkSplitVoxelVolumeMapper::~vtkSplitVoxelVolumeMapper() = default;
+
+int vtkSplitVoxelVolumeMapper::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+vtkSplitVoxelImageData* vtkSplitVoxelVolumeMapper::GetSplitVoxelInput()
+{
+  if (this->GetNumberOfInputConnections(0) > 0)
+  {
+    this->GetInputAlgorithm()->Update();
+  }
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
+  if (auto* ready = vtkSplitVoxelImageData::SafeDownCast(input); ready && ready->HasSplitVoxels())
+  {
+    return ready;
+  }
+  if (!input)
+  {
+    return nullptr;
+  }
+  Internals& in = *this->Internal;
+  const bool baselines = this->ReconstructionMode != SPLIT;
+  const bool stale = !in.Converted || input->GetMTime() > in.ConvertedAt ||
+    in.Converter->GetKind() != this->InputKind || (baselines && !in.Converted->HasBaselines());
+  if (stale)
+  {
+    in.Converter->SetInputData(input);
+    in.Converter->SetKind(this->InputKind);
+    in.Converter->SetBaselines(baselines);
+    in.Converter->SetNumberOfThreads(this->NumberOfThreads);
+    in.Converter->Update();
+    in.Converted = vtkSmartPointer<vtkSplitVoxelImageData>::New();
+    in.Converted->ShallowCopy(in.Converter->GetOutput());
+    in.ConvertedAt = input->GetMTime();
+  }
+  return in.Converted->HasSplitVoxels() ? in.Converted.Get() : nullptr;
+}
+
+/// Everything a frame needs, from the VTK objects.
+struct vtkSplitVoxelVolumeMapper::Frame
+{
+  svx::Camera camera;
+  svx::RenderSettings settings;
+  vtkSmartPointer<vtkMatrix4x4> toData; ///< world to the data's coordinates
+};
+
+void vtkSplitVoxelVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  int width = 0, height = 0, x0 = 0, y0 = 0;
+  ren->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
+  if (width < 1 || height < 1)
+  {
+    return;
+  }
+  double tolerance = this->PixelTolerance;
+  vtkRenderWindow* window = ren->GetRenderWindow();
+  if (window && window->GetDesiredUpdateRate() > this->InteractiveUpdateRate)
+  {
+    tolerance *= this->InteractiveToleranceFactor;
+  }
+  Frame frame;
+  if (!this->PrepareFrame(ren, vol, width, height, tolerance, frame))
+  {
+    return;
+  }
+  Internals& in = *this->Internal;
+  const size_t pixels = static_cast<size_t>(width) * static_cast<size_t>(height);
+
+  // Rays stop at the opaque geometry drawn before the volume: its depth, back to world distances.
+  in.Depths.resize(pixels);
+  in.RayLimits.assign(pixels, std::numeric_limits<float>::infinity());
+  window->GetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1, in.Depths.data());
+  double aspect[2];
+  ren->GetAspect(aspect);
+  vtkNew<vtkMatrix4x4> toWindow;
+  toWindow->DeepCopy(ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(aspect[0] / aspect[1], -1, 1));
+  vtkNew<vtkMatrix4x4> fromWindow;
+  vtkMatrix4x4::Invert(toWindow, fromWindow);
+  for (int y = 0; y < height; ++y)
+  {
+    for (int x = 0; x < width; ++x)
+    {
+      const size_t p = static_cast<size_t>(y) * width + x;
+      if (in.Depths[p] >= 1.0f)
+      {
+        continue;
+      }
+      const glm::dvec3 ndc((x + 0.5) / width * 2.0 - 1.0, (y + 0.5) / height * 2.0 - 1.0, 2.0 * in.Depths[p] - 1.0);
+      const glm::dvec3 world = transformPoint(fromWindow, ndc);
+      const glm::vec3 data(transformPoint(frame.toData, world));
+      const svx::Ray ray = frame.camera.pixelRay(x, y);
+      in.RayLimits[p] = std::max(0.0f, glm::dot(data - ray.origin, ray.direction));
+    }
+  }
+  const svx::RenderedImage image =
+    in.Renderer->render(frame.camera, in.Transfer->GetTable(), frame.settings, in.RayLimits.data());
+  this->RecordFrame(image, tolerance);
+
+  in.Pixels.resize(pixels * 4);
+  for (size_t p = 0; p < pixels; ++p)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      in.Pixels[4 * p + c] = static_cast<unsigned char>(std::clamp(image.rgba[p][c] * 255.0f + 0.5f, 0.0f, 255.0f));
+    }
+  }
+  // The image is drawn at the volume's nearest depth, so that geometry in front hides it.
+  double bounds[6];
+  vol->GetBounds(bounds);
+  double nearest = 1.0;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const glm::dvec3 world(bounds[corner & 1], bounds[2 + ((corner >> 1) & 1)], bounds[4 + (corner >> 2)]);
+    nearest = std::min(nearest, 0.5 * (transformPoint(toWindow, world).z + 1.0));
+  }
+  in.Display->SetPreMultipliedColors(1);
+  int size[2] = { width, height };
+  int origin[2] = { 0, 0 };
+  in.Display->RenderTexture(
+    vol, ren, size, size, size, origin, static_cast<float>(std::clamp(nearest, 1e-6, 1.0)), in.Pixels.data());
+}
+
+bool vtkSplitVoxelVolumeMapper::RenderToImage(
+  vtkRenderer* ren, vtkVolume* vol, int width, int height, vtkImageData* output)
+{
+  if (!ren || !vol || !output || width < 1 || height < 1)
+  {
+    vtkErrorMacro("RenderToImage needs a renderer, a volume, an output image and a size of at least 1 x 1");
+    return false;
+  }
+  Frame frame;
+  if (!this->PrepareFrame(ren, vol, width, height, this->PixelTolerance, frame))
+  {
+    return false;
+  }
+  Internals& in = *this->Internal;
+  const svx::RenderedImage image = in.Renderer->render(frame.camera, in.Transfer->GetTable(), frame.settings);
+  this->RecordFrame(image, this->PixelTolerance);
+  output->Initialize();
+  output->SetDimensions(width, height, 1);
+  vtkNew<vtkFloatArray> rgba;
+  rgba->SetName("RGBA");
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(static_cast<vtkIdType>(image.rgba.size()));
+  vtkNew<vtkFloatArray> hits;
+  hits->SetName("HitValue");
+  hits->SetNumberOfTuples(static_cast<vtkIdType>(image.rgba.size()));
+  const svx::ValueCodec& codec = in.Source->info().codec;
+  for (size_t p = 0; p < image.rgba.size(); ++p)
+  {
+    const glm::vec4& c = image.rgba[p];
+    const float tuple[4] = { c.r, c.g, c.b, c.a };
+    rgba->SetTypedTuple(static_cast<vtkIdType>(p), tuple);
+    hits->SetValue(static_cast<vtkIdType>(p),
+      image.hitDepth[p] >= 0.0f ? static_cast<float>(codec.decode(image.hitCode[p]))
+                                : std::numeric_limits<float>::quiet_NaN());
+  }
+  output->GetPointData()->SetScalars(rgba);
+  output->GetPointData()->AddArray(hits);
+  return true;
+}
+
+void vtkSplitVoxelVolumeMapper::RecordFrame(const svx::RenderedImage& image, double tolerance)
+{
+  this->LastCutBricks = static_cast<vtkIdType>(image.cutBricks);
+  this->LastCutCells = static_cast<vtkIdType>(image.cutCells);
+  this->LastBricksTouched = static_cast<vtkIdType>(image.bricksTouched);
+  this->LastCutTime = image.cutMilliseconds;
+  this->LastRenderTime = image.renderMilliseconds;
+  this->LastPixelTolerance = tolerance;
+}
+
+bool vtkSplitVoxelVolumeMapper::PrepareFrame(
+  vtkRenderer* ren, vtkVolume* vol, int width, int height, double tolerance, Frame& frame)
+{
+  Internals& in = *this->Internal;
+  vtkSplitVoxelImageData* data = this->GetSplitVoxelInput();
+  if (!data)
+  {
+    vtkErrorMacro("no input to render (a vtkSplitVoxelImageData or a vtkImageData with scalars)");
+    return false;
+  }
+  if (data->GetVolumeSource() != in.Source)
+  {
+    in.Source = data->GetVolumeSource();
+    in.Renderer = std::make_unique<svx::CpuRenderer>(in.Source);
+    in.SampledProperty = nullptr;
+  }
+  vtkVolumeProperty* property = vol->GetProperty();
+  if (property != in.SampledProperty || property->GetMTime() > in.SampledAt)
+  {
+    if (!in.Transfer->Sample(property, in.Source->info().codec))
+    {
+      return false;
+    }
+    in.SampledProperty = property;
+    in.SampledAt = property->GetMTime();
+  }
+  // The camera in the data's coordinates (the volume's matrix may move it in the world).
+  vtkCamera* camera = ren->GetActiveCamera();
+  frame.toData = vtkSmartPointer<vtkMatrix4x4>::New();
+  vtkMatrix4x4::Invert(vol->GetMatrix(), frame.toData);
+  double position[3], focal[3], up[3];
+  camera->GetPosition(position);
+  camera->GetFocalPoint(focal);
+  camera->GetViewUp(up);
+  const glm::dvec3 p = transformPoint(frame.toData, glm::dvec3(position[0], position[1], position[2]));
+  const glm::dvec3 f = transformPoint(frame.toData, glm::dvec3(focal[0], focal[1], focal[2]));
+  const glm::dvec3 u = transformPoint(frame.toData, glm::dvec3(up[0], up[1], up[2]), 0.0);
+  frame.camera =
+    svx::lookAt(glm::vec3(p), glm::vec3(f), glm::vec3(u), static_cast<float>(camera->GetViewAngle()), width, height);
+  frame.camera.parallel = camera->GetParallelProjection() != 0;
+  frame.camera.parallelScale = static_cast<float>(camera->GetParallelScale());
+  frame.settings.mode = static_cast<svx::RenderMode>(this->ReconstructionMode);
+  frame.settings.cut.pixelTolerance = static_cast<float>(tolerance);
+  frame.settings.cut.forcedLevel = this->Level;
+  frame.settings.shading = vtkSplitVoxelTransferFunction::GetShading(property);
+  frame.settings.task.threads = this->NumberOfThreads;
+  return true;
+}
+
+void vtkSplitVoxelVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Internal->Display->ReleaseGraphicsResources(window);
+}
+
+void vtkSplitVoxelVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "PixelTolerance: " << this->PixelTolerance << "\n";
+  os << indent << "ReconstructionMode: " << this->ReconstructionMode << "\n";
+  os << indent << "Level: " << this->Level << "\n";
+  os << indent << "InputKind: " << this->InputKind << "\n";
+  os << indent << "InteractiveUpdateRate: " << this->InteractiveUpdateRate << "\n";
+  os << indent << "InteractiveToleranceFactor: " << this->InteractiveToleranceFactor << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+}

@@ -1,0 +1,155 @@
+/**
+ * @class vtkSplitVoxelVolumeMapper
+ * @brief A volume mapper for split-voxel octrees, with the CPU reference ray caster.
+ *
+ * Its input is a vtkSplitVoxelImageData (from vtkSplitVoxelConverter or vtkSplitVoxelReader),
+ * or a plain vtkImageData, which it converts once (InputKind says labels or intensities) and
+ * keeps until the input changes. Colour and opacity come from the vtkVolumeProperty like VTK's
+ * own mappers: the colour transfer function, the scalar opacity per
+ * ScalarOpacityUnitDistance (as extinction), shading on or off with ambient, diffuse, specular
+ * and specular power; label volumes are sampled at their exact label values.
+ *
+ * PixelTolerance picks the octree cut: a brick is refined while its cells project larger than
+ * that many pixels. While the user interacts (the render window asks for more than
+ * InteractiveUpdateRate frames per second) the tolerance is multiplied by
+ * InteractiveToleranceFactor, and the still frame that follows refines it again.
+ *
+ * The image goes through VTK's ray-cast image display helper: rays stop at the depth of the
+ * opaque geometry already drawn, and the image is drawn at the volume's nearest depth, so that
+ * geometry occludes the volume and is occluded by it. RenderToImage renders without OpenGL.
+ */
+#ifndef vtkSplitVoxelVolumeMapper_h
+#define vtkSplitVoxelVolumeMapper_h
+
+#include "vtkSplitVoxelRenderingModule.h"
+#include "vtkVolumeMapper.h"
+
+#include <memory>
+
+class vtkImageData;
+class vtkSplitVoxelImageData;
+namespace svx
+{
+struct RenderedImage;
+}
+
+class VTKSPLITVOXELRENDERING_EXPORT vtkSplitVoxelVolumeMapper : public vtkVolumeMapper
+{
+public:
+  static vtkSplitVoxelVolumeMapper* New();
+  vtkTypeMacro(vtkSplitVoxelVolumeMapper, vtkVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Refine the octree while a cell projects larger than this many pixels. Default 1.
+  vtkSetClampMacro(PixelTolerance, double, 1e-3, 1e6);
+  vtkGetMacro(PixelTolerance, double);
+  ///@}
+
+  enum ReconstructionModes
+  {
+    SPLIT = 0,
+    NEAREST = 1,
+    LINEAR = 2
+  };
+
+  ///@{
+  /// Split voxels (the default), or the nearest or trilinear pyramid for comparison.
+  vtkSetClampMacro(ReconstructionMode, int, SPLIT, LINEAR);
+  vtkGetMacro(ReconstructionMode, int);
+  void SetReconstructionModeToSplit() { this->SetReconstructionMode(SPLIT); }
+  void SetReconstructionModeToNearest() { this->SetReconstructionMode(NEAREST); }
+  void SetReconstructionModeToLinear() { this->SetReconstructionMode(LINEAR); }
+  ///@}
+
+  ///@{
+  /// Render this level everywhere instead of choosing by tolerance; -1 (the default) chooses.
+  vtkSetClampMacro(Level, int, -1, 30);
+  vtkGetMacro(Level, int);
+  ///@}
+
+  enum InputKinds
+  {
+    LABELS = 0,
+    INTENSITY = 1
+  };
+
+  ///@{
+  /// What a plain vtkImageData input holds, for converting it. Default INTENSITY.
+  vtkSetClampMacro(InputKind, int, LABELS, INTENSITY);
+  vtkGetMacro(InputKind, int);
+  ///@}
+
+  ///@{
+  /// Interaction: above this desired update rate the tolerance is multiplied by the factor.
+  vtkSetClampMacro(InteractiveUpdateRate, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(InteractiveUpdateRate, double);
+  vtkSetClampMacro(InteractiveToleranceFactor, double, 1.0, 1e6);
+  vtkGetMacro(InteractiveToleranceFactor, double);
+  ///@}
+
+  ///@{
+  /// Worker threads; 0 (the default) uses every core.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 4096);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /// The last frame: bricks in its cut, cells they hold, bricks its rays entered, and the
+  /// milliseconds of the cut and of the rays.
+  vtkGetMacro(LastCutBricks, vtkIdType);
+  vtkGetMacro(LastCutCells, vtkIdType);
+  vtkGetMacro(LastBricksTouched, vtkIdType);
+  vtkGetMacro(LastCutTime, double);
+  vtkGetMacro(LastRenderTime, double);
+  /// The tolerance the last frame used (larger while interacting).
+  vtkGetMacro(LastPixelTolerance, double);
+  ///@}
+
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+
+  /// Renders the volume as `ren`'s active camera sees it into `output` (width x height pixels,
+  /// point arrays "RGBA": float, premultiplied, and "HitValue": the data value where each ray's
+  /// opacity reached 0.5, NaN where it never did), without OpenGL. Returns false on error.
+  bool RenderToImage(vtkRenderer* ren, vtkVolume* vol, int width, int height, vtkImageData* output);
+
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+  /// The split-voxel volume being rendered (the input, or its conversion).
+  vtkSplitVoxelImageData* GetSplitVoxelInput();
+
+protected:
+  vtkSplitVoxelVolumeMapper();
+  ~vtkSplitVoxelVolumeMapper() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  double PixelTolerance = 1.0;
+  int ReconstructionMode = SPLIT;
+  int Level = -1;
+  int InputKind = INTENSITY;
+  double InteractiveUpdateRate = 1.0;
+  double InteractiveToleranceFactor = 4.0;
+  int NumberOfThreads = 0;
+  vtkIdType LastCutBricks = 0;
+  vtkIdType LastCutCells = 0;
+  vtkIdType LastBricksTouched = 0;
+  double LastCutTime = 0.0;
+  double LastRenderTime = 0.0;
+  double LastPixelTolerance = 1.0;
+
+private:
+  vtkSplitVoxelVolumeMapper(const vtkSplitVoxelVolumeMapper&) = delete;
+  void operator=(const vtkSplitVoxelVolumeMapper&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+
+  struct Frame;
+  /// The camera, settings and transfer function of a frame of width x height pixels.
+  bool PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int width, int height, double tolerance, Frame& frame);
+  /// Copies the counters and timings of the frame just rendered.
+  void RecordFrame(const svx::RenderedImage& image, double tolerance);
+};
+
+#endif
