@@ -61,35 +61,37 @@ SplitVoxel BlockFitter::fitLabels(const FitWindow& window)
     it->inBlock += window.inBlock(i) ? 1 : 0;
   }
   // Only labels the block holds may be kept; among them, the most frequent in the window.
-  Tallies.erase(
-    std::remove_if(Tallies.begin(), Tallies.end(), [](const LabelTally& t) { return t.inBlock == 0; }), Tallies.end());
-  if (Tallies.empty())
+  const auto moreFrequent = [](const LabelTally& a, const LabelTally& b)
+  {
+    const bool aIn = a.inBlock > 0, bIn = b.inBlock > 0;
+    if (aIn != bIn)
+    {
+      return aIn;
+    }
+    return a.moments.count != b.moments.count ? a.moments.count > b.moments.count : a.code < b.code;
+  };
+  std::partial_sort(
+    Tallies.begin(), Tallies.begin() + std::min<size_t>(2, Tallies.size()), Tallies.end(), moreFrequent);
+  const LabelTally& first = Tallies[0];
+  if (first.inBlock == 0)
   {
     return SplitVoxel{};
   }
-  const auto moreFrequent = [](const LabelTally& a, const LabelTally& b)
-  { return a.moments.count != b.moments.count ? a.moments.count > b.moments.count : a.code < b.code; };
-  if (Tallies.size() > 2)
-  {
-    std::partial_sort(Tallies.begin(), Tallies.begin() + 2, Tallies.end(), moreFrequent);
-  }
-  else
-  {
-    std::sort(Tallies.begin(), Tallies.end(), moreFrequent);
-  }
-  if (Tallies.size() == 1)
-  {
-    return makeUniformVoxel(Tallies[0].code);
-  }
-  const LabelTally& first = Tallies[0];
-  const LabelTally& second = Tallies[1];
-  Plane plane;
   const float minSeparation = static_cast<float>(Params.separationThreshold / window.blockSize());
-  if (!planeFromMoments(first.moments, second.moments, minSeparation, plane))
+  Plane plane;
+  if (Tallies.size() > 1 && Tallies[1].inBlock == 0)
+  {
+    // One label in the block, another in the window around it: the block stays uniform and keeps
+    // the boundary's plane for shading.
+    return planeFromMoments(first.moments, Tallies[1].moments, minSeparation, plane)
+      ? makeUniformVoxel(first.code, plane)
+      : makeUniformVoxel(first.code);
+  }
+  if (Tallies.size() == 1 || !planeFromMoments(first.moments, Tallies[1].moments, minSeparation, plane))
   {
     return makeUniformVoxel(first.code);
   }
-  return makeSplitVoxel(plane, first.code, second.code);
+  return makeSplitVoxel(plane, first.code, Tallies[1].code);
 }
 
 uint16_t BlockFitter::blockMedian(const FitWindow& window)

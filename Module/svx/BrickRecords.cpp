@@ -26,9 +26,10 @@ std::vector<T> cutBrick(const std::vector<T>& rows, const Dims& rowDims, int zBe
 }
 
 /// Sets the uniform and empty flags from the statistics; true when the brick needs its data.
-bool needsData(BrickRecord& brick, int zeroCode)
+/// A brick whose cells keep planes for shading is not uniform.
+bool needsData(BrickRecord& brick, int zeroCode, bool planes = false)
 {
-  const bool uniform = brick.minCode == brick.maxCode && brick.splitVoxels == 0;
+  const bool uniform = brick.minCode == brick.maxCode && brick.splitVoxels == 0 && !planes;
   if (uniform)
   {
     brick.uniformCode = brick.minCode;
@@ -66,13 +67,15 @@ std::vector<BrickRecord> encodeRowBricks(
         {
           const std::vector<SplitVoxel> voxels = cutBrick(rows.split, rows.dims, rows.zBegin, box);
           brick.minCode = 0xFFFF;
+          bool planes = false;
           for (const SplitVoxel& v : voxels)
           {
             brick.minCode = std::min({ brick.minCode, v.front, v.back });
             brick.maxCode = std::max({ brick.maxCode, v.front, v.back });
             brick.splitVoxels += v.isSplit();
+            planes = planes || v.hasPlane();
           }
-          if (needsData(brick, zeroCode))
+          if (needsData(brick, zeroCode, planes))
           {
             brick.data = encodeBrick(voxels, valueBytes);
           }

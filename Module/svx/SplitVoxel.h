@@ -5,7 +5,9 @@
  * In memory a split voxel is 8 bytes (plane word + two 16-bit value codes). On disk and in the
  * byte counts it takes 4 + 2 * valueBytes bytes: 6 for data whose codes fit one byte (8-bit
  * intensities, label volumes of up to 256 labels), 8 otherwise (see ValueCodec.h).
- * A uniform voxel has front == back and a zero plane word.
+ * A uniform voxel has front == back. Its plane word is zero, or, where the fitting window saw a
+ * boundary that misses the block (one lying on a block face, say), that boundary's plane: the
+ * value is the same everywhere in the block, and the plane gives the renderer its normal.
  */
 #pragma once
 
@@ -26,6 +28,8 @@ struct SplitVoxel
   uint16_t back = 0;  ///< value code elsewhere
 
   SVX_HOSTDEV bool isSplit() const { return front != back; }
+  /// A split voxel's plane, or a uniform voxel's nearby boundary.
+  SVX_HOSTDEV bool hasPlane() const { return plane != 0u; }
 };
 
 SVX_HOSTDEV inline SplitVoxel makeUniformVoxel(uint16_t code)
@@ -52,13 +56,24 @@ SVX_HOSTDEV inline uint16_t sampleSplitVoxel(const SplitVoxel& voxel, const glm:
   return planeDistance(decodePlane(voxel.plane), local) > 0.0f ? voxel.front : voxel.back;
 }
 
+/// A uniform voxel that keeps the plane of a boundary just outside it, for shading.
+SVX_HOSTDEV inline SplitVoxel makeUniformVoxel(uint16_t code, const Plane& nearby)
+{
+  SplitVoxel v = makeUniformVoxel(code);
+  // Word 0 means "no plane"; it encodes an offset at the end of the range, so the next one up
+  // stands for it with the same normal.
+  const uint32_t word = encodePlane(nearby);
+  v.plane = word != 0u ? word : 1u;
+  return v;
+}
+
 /// A split voxel from a fitted plane; a plane that misses the block gives a uniform voxel
-/// holding the value of the side the block lies on.
+/// holding the value of the side the block lies on, which keeps the plane for shading.
 SVX_HOSTDEV inline SplitVoxel makeSplitVoxel(const Plane& plane, uint16_t front, uint16_t back)
 {
   if (front == back || glm::abs(plane.offset) >= cubeSupport(plane.normal))
   {
-    return makeUniformVoxel(plane.offset > 0.0f ? front : back);
+    return makeUniformVoxel(plane.offset > 0.0f ? front : back, plane);
   }
   SplitVoxel v;
   v.plane = encodePlane(plane);
@@ -68,7 +83,7 @@ SVX_HOSTDEV inline SplitVoxel makeSplitVoxel(const Plane& plane, uint16_t front,
   const Plane q = decodePlane(v.plane);
   if (glm::abs(q.offset) >= cubeSupport(q.normal))
   {
-    return makeUniformVoxel(q.offset > 0.0f ? front : back);
+    return makeUniformVoxel(q.offset > 0.0f ? front : back, plane);
   }
   return v;
 }

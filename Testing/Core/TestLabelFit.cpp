@@ -185,6 +185,24 @@ TEST(LabelFit, LabelsAbsentFromTheBlockAreNeverKept)
   EXPECT_EQ(fit.front, 3);
 }
 
+TEST(LabelFit, BoundaryOnABlockFaceKeepsItsPlaneForShading)
+{
+  // Label 4 below y = 0 (the block's lower face), label 9 above: the block is all 9, and the
+  // window's barycentres put the plane exactly on that face. The block stays uniform but keeps
+  // the plane, normal along +y (towards the block's label), for the renderer.
+  const svx::SplitVoxel fit = fitLabels(windowOf({}, [](const glm::vec3& x) { return x.y < 0.0f ? 4 : 9; }));
+  EXPECT_FALSE(fit.isSplit());
+  EXPECT_EQ(fit.front, 9);
+  ASSERT_TRUE(fit.hasPlane());
+  const svx::Plane plane = svx::decodePlane(fit.plane);
+  EXPECT_GT(plane.normal.y, std::cos(1.0 * M_PI / 180.0));
+  EXPECT_NEAR(plane.offset, 0.5, 1.0 / 64.0);
+  for (float t : { 0.01f, 0.5f, 0.99f })
+    EXPECT_EQ(svx::sampleSplitVoxel(fit, glm::vec3(0.5f, t, 0.5f)), 9);
+  // Far from any boundary there is no plane.
+  EXPECT_FALSE(fitLabels(windowOf({}, [](const glm::vec3&) { return 9; })).hasPlane());
+}
+
 TEST(LabelFit, UniformBlockIsUniform)
 {
   const svx::SplitVoxel fit = fitLabels(windowOf({}, [](const glm::vec3&) { return 12; }));

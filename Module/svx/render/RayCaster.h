@@ -2,10 +2,11 @@
  * @file RayCaster.h
  * @brief The per-ray code (DESIGN section 2): front to back over the cut's leaves, a 3-D DDA
  * over the cells of each, emission-absorption with alpha = 1 - exp(-tau dt). A uniform cell
- * adds its colour unshaded; a split cell orders its two
+ * adds its colour unshaded, or shaded with the plane of a boundary next to it when the fitting
+ * kept one (SplitVoxel.h); a split cell orders its two
  * values by the sign of n . d, splits the segment at the plane, and shades both parts with the
  * plane's normal. Nearest and linear cells shade with the gradient of their level's values.
- * Uniform cells (and flat pyramid regions) add their colour unshaded.
+ * Flat regions of the pyramids add their colour unshaded.
  */
 #pragma once
 
@@ -130,7 +131,9 @@ SVX_HOSTDEV inline void addSplitCell(const RenderScene& scene, const SplitVoxel&
 {
   if (!v.isSplit())
   {
-    addCode(scene, v.front, glm::vec3(0.0f), towardsEye, t0, t1, acc);
+    // A uniform cell next to a boundary shades with that boundary's plane.
+    const glm::vec3 normal = v.hasPlane() ? worldNormal(decodePlane(v.plane).normal, scene.spacing) : glm::vec3(0.0f);
+    addCode(scene, v.front, normal, towardsEye, t0, t1, acc);
     return;
   }
   const Plane plane = decodePlane(v.plane);

@@ -1,0 +1,241 @@
+"""vtkSplitVoxelVolumeMapper from Python: headless and in an OpenGL window (run under xvfb-run).
+
+A ball of known radius gives analytic silhouettes; a committed baseline image at an odd window
+size guards the whole shaded picture. SVX_WRITE_BASELINES=1 rewrites the baseline instead.
+"""
+
+import os
+import pathlib
+
+import numpy as np
+import pytest
+import vtk
+from vtkmodules.util import numpy_support
+
+import splitvoxel
+
+BASELINES = pathlib.Path(__file__).resolve().parent.parent / "Baselines"
+N = 64
+RADIUS = 20.0
+CENTRE = 31.5  # voxel centres at 0..63
+
+
+def image_from(values):
+    image = vtk.vtkImageData()
+    nz, ny, nx = values.shape
+    image.SetDimensions(nx, ny, nz)
+    array = numpy_support.numpy_to_vtk(values.ravel(), deep=True)
+    array.SetName("values")
+    image.GetPointData().SetScalars(array)
+    return image
+
+
+def ball_labels():
+    z, y, x = np.indices((N, N, N))
+    inside = (x - CENTRE) ** 2 + (y - CENTRE) ** 2 + (z - CENTRE) ** 2 < RADIUS**2
+    return np.where(inside, 200, 0).astype(np.uint8)
+
+
+def shapes_labels():
+    """A ball, a box and a cylinder with labels 1, 2 and 3."""
+    z, y, x = np.indices((N, N, N)) + 0.5
+    labels = np.zeros((N, N, N), np.uint8)
+    labels[(x - 22) ** 2 + (y - 40) ** 2 + (z - 30) ** 2 < 14**2] = 1
+    labels[(abs(x - 44) < 10) & (abs(y - 20) < 8) & (abs(z - 34) < 16)] = 2
+    labels[((x - 42) ** 2 + (y - 46) ** 2 < 6**2) & (abs(z - 24) < 18)] = 3
+    return labels
+
+
+def label_property(colours, shade):
+    colour = vtk.vtkColorTransferFunction()
+    opacity = vtk.vtkPiecewiseFunction()
+    colour.AddRGBPoint(0, 0, 0, 0)
+    opacity.AddPoint(0, 0)
+    for label, rgb in colours.items():
+        colour.AddRGBPoint(label, *rgb)
+        opacity.AddPoint(label, 1.0)
+    prop = vtk.vtkVolumeProperty()
+    prop.SetColor(colour)
+    prop.SetScalarOpacity(opacity)
+    prop.SetShade(shade)
+    return prop
+
+
+def scene(values, prop, kind="labels"):
+    mapper = splitvoxel.vtkSplitVoxelVolumeMapper()
+    mapper.SetInputData(image_from(values))
+    mapper.SetInputKind(splitvoxel.vtkSplitVoxelVolumeMapper.LABELS if kind == "labels" else
+                        splitvoxel.vtkSplitVoxelVolumeMapper.INTENSITY)
+    volume = vtk.vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    renderer = vtk.vtkRenderer()
+    renderer.AddVolume(volume)
+    return mapper, volume, renderer
+
+
+def parallel_view(renderer, scale=30.0):
+    camera = renderer.GetActiveCamera()
+    camera.ParallelProjectionOn()
+    camera.SetParallelScale(scale)
+    camera.SetFocalPoint(CENTRE, CENTRE, CENTRE)
+    camera.SetPosition(CENTRE, CENTRE, CENTRE + 200)
+    camera.SetViewUp(0, 1, 0)
+    renderer.ResetCameraClippingRange(0, N, 0, N, 0, N)
+
+
+def headless(mapper, renderer, volume, width, height):
+    out = vtk.vtkImageData()
+    assert mapper.RenderToImage(renderer, volume, width, height, out)
+    rgba = numpy_support.vtk_to_numpy(out.GetPointData().GetArray("RGBA")).reshape(height, width, 4)
+    hits = numpy_support.vtk_to_numpy(out.GetPointData().GetArray("HitValue")).reshape(height, width)
+    return rgba, hits
+
+
+def disc(width, height, scale=30.0):
+    """Pixels whose centre sees the ball, for parallel_view."""
+    per_pixel = 2 * scale / height
+    px = (np.arange(width) + 0.5 - width / 2) * per_pixel
+    py = (np.arange(height) + 0.5 - height / 2) * per_pixel
+    return px[None, :] ** 2 + py[:, None] ** 2 < RADIUS**2
+
+
+def iou(a, b):
+    return np.logical_and(a, b).sum() / np.logical_or(a, b).sum()
+
+
+def window_pixels(renderer, width, height):
+    window = vtk.vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetMultiSamples(0)
+    window.AddRenderer(renderer)
+    window.SetSize(width, height)
+    window.Render()
+    return window, read_window(window)
+
+
+def read_window(window):
+    grab = vtk.vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.ReadFrontBufferOff()
+    grab.Update()
+    width, height, _ = grab.GetOutput().GetDimensions()
+    rgb = numpy_support.vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())
+    return rgb.reshape(height, width, -1)[:, :, :3].astype(float)
+
+
+def test_silhouette_colour_and_hit_values_headless():
+    mapper, volume, renderer = scene(ball_labels(), label_property({200: (1.0, 0.5, 0.25)}, shade=False))
+    parallel_view(renderer)
+    for mode in ("Split", "Nearest", "Linear"):
+        getattr(mapper, "SetReconstructionModeTo" + mode)()
+        rgba, hits = headless(mapper, renderer, volume, 201, 150)
+        overlap = iou(rgba[:, :, 3] >= 0.5, disc(201, 150))
+        assert overlap > 0.97, (mode, overlap)
+    mapper.SetReconstructionModeToSplit()
+    rgba, hits = headless(mapper, renderer, volume, 201, 150)
+    inner = disc(201, 150) & ~np.isnan(hits)
+    assert inner.sum() > 0.9 * disc(201, 150).sum()
+    # Shading off: an opaque label shows its colour exactly; it is the value the rays hit.
+    assert np.allclose(rgba[75, 100], [1.0, 0.5, 0.25, 1.0], atol=1e-3)
+    assert np.all(hits[inner] == 200)
+    assert np.all(rgba[~disc(201, 150, scale=30.0 * RADIUS / (RADIUS + 3))][:, 3] < 1e-3)
+    assert mapper.GetLastCutBricks() >= 1 and mapper.GetLastCutCells() > 0
+
+
+def test_same_image_for_any_number_of_threads():
+    prop = label_property({1: (0.9, 0.3, 0.2), 2: (0.2, 0.8, 0.3), 3: (0.3, 0.4, 0.9)}, shade=True)
+    prop.GetScalarOpacity().AddPoint(2, 0.05)  # a translucent box
+    mapper, volume, renderer = scene(shapes_labels(), prop)
+    renderer.ResetCamera()
+    renderer.GetActiveCamera().Azimuth(35)
+    renderer.GetActiveCamera().Elevation(25)
+    images = []
+    for threads in (1, 2, 3):
+        mapper.SetNumberOfThreads(threads)
+        images.append(headless(mapper, renderer, volume, 161, 120)[0])
+    assert np.array_equal(images[0], images[1]) and np.array_equal(images[0], images[2])
+
+
+def test_transfer_function_edits_without_reconversion():
+    prop = label_property({200: (1.0, 0.0, 0.0)}, shade=False)
+    mapper, volume, renderer = scene(ball_labels(), prop)
+    parallel_view(renderer)
+    rgba, _ = headless(mapper, renderer, volume, 64, 48)
+    converted = mapper.GetSplitVoxelInput()
+    assert np.allclose(rgba[24, 32], [1, 0, 0, 1], atol=1e-3)
+    prop.GetRGBTransferFunction().AddRGBPoint(200, 0.0, 0.0, 1.0)
+    rgba, _ = headless(mapper, renderer, volume, 64, 48)
+    assert np.allclose(rgba[24, 32], [0, 0, 1, 1], atol=1e-3)
+    assert mapper.GetSplitVoxelInput() is converted
+    # A low opacity per unit distance: the ball turns translucent, 1 - (1 - a)^chord at its centre.
+    prop.GetScalarOpacity().AddPoint(200, 0.02)
+    rgba, _ = headless(mapper, renderer, volume, 64, 48)
+    chord = 2 * RADIUS
+    expected = 1 - np.exp(np.log(1 - 0.02) * chord)
+    assert abs(rgba[24, 32, 3] - expected) < 0.02, (rgba[24, 32, 3], expected)
+
+
+def test_window_shows_the_headless_image():
+    mapper, volume, renderer = scene(ball_labels(), label_property({200: (1.0, 0.5, 0.25)}, shade=False))
+    parallel_view(renderer)
+    _, shown = window_pixels(renderer, 121, 90)
+    rgba, _ = headless(mapper, renderer, volume, 121, 90)
+    inner = disc(121, 90, scale=30.0 * RADIUS / (RADIUS - 2))
+    outer = ~disc(121, 90, scale=30.0 * RADIUS / (RADIUS + 2))
+    assert np.abs(shown[inner] - 255 * rgba[inner][:, :3]).max() <= 2
+    assert np.abs(shown[outer]).max() <= 2
+
+
+def test_baseline_image_at_an_odd_window_size():
+    prop = label_property({1: (0.9, 0.3, 0.2), 2: (0.2, 0.8, 0.3), 3: (0.3, 0.4, 0.9)}, shade=True)
+    prop.GetScalarOpacity().AddPoint(2, 0.05)
+    mapper, volume, renderer = scene(shapes_labels(), prop)
+    renderer.ResetCamera()
+    renderer.GetActiveCamera().Azimuth(35)
+    renderer.GetActiveCamera().Elevation(25)
+    renderer.GetActiveCamera().OrthogonalizeViewUp()
+    renderer.GetActiveCamera().Zoom(1.6)
+    _, shown = window_pixels(renderer, 301, 300)
+    baseline = BASELINES / "mapper_shapes_301x300.png"
+    if os.environ.get("SVX_WRITE_BASELINES"):
+        BASELINES.mkdir(exist_ok=True)
+        write_png(shown, baseline)
+    reader = vtk.vtkPNGReader()
+    reader.SetFileName(str(baseline))
+    reader.Update()
+    expected = numpy_support.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
+    expected = expected.reshape(300, 301, -1)[:, :, :3].astype(float)
+    difference = np.abs(shown - expected).max(axis=2)
+    # The volume covers a good part of the window, and nearly every pixel matches.
+    assert (expected.max(axis=2) > 10).mean() > 0.2
+    assert (difference > 8).mean() < 0.002, (difference > 8).mean()
+    assert difference.mean() < 0.5
+
+
+def write_png(rgb, path):
+    image = vtk.vtkImageData()
+    height, width, _ = rgb.shape
+    image.SetDimensions(width, height, 1)
+    array = numpy_support.numpy_to_vtk(rgb.reshape(-1, 3).astype(np.uint8), deep=True)
+    image.GetPointData().SetScalars(array)
+    writer = vtk.vtkPNGWriter()
+    writer.SetFileName(str(path))
+    writer.SetInputData(image)
+    writer.Write()
+
+
+def test_bad_input_gives_a_clear_error():
+    mapper = splitvoxel.vtkSplitVoxelVolumeMapper()
+    volume = vtk.vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(vtk.vtkVolumeProperty())
+    renderer = vtk.vtkRenderer()
+    renderer.AddVolume(volume)
+    errors = []
+    mapper.AddObserver("ErrorEvent", lambda *args: errors.append(args))
+    assert not mapper.RenderToImage(renderer, volume, 8, 8, vtk.vtkImageData())
+    assert errors
+    errors.clear()
+    assert not mapper.RenderToImage(renderer, volume, 8, 8, None)
+    assert errors
