@@ -16,6 +16,7 @@ set(svx_sources
   svx/Reconstruction.cpp
   svx/render/CpuRenderer.cpp
   svx/render/CutSelection.cpp
+  svx/render/MacroCells.cpp
   svx/Resample.cpp
   svx/ScalarType.cpp
   svx/Sqlite.cpp

@@ -63,34 +63,54 @@ RenderedImage CpuRenderer::render(
   const VolumeInfo& info = Volume->info();
   const glm::vec3 origin(info.origin);
   const glm::vec3 spacing(info.spacing);
-  const Cut cut = selectCut(octree, camera, origin, spacing, VisibleCodes(transfer), settings.cut);
+  const VisibleCodes visible(transfer);
+  const Cut cut = selectCut(octree, camera, origin, spacing, visible, settings.cut);
 
   // The levels the cut uses, loaded (or kept) whole; leaves point into them.
   std::vector<CellGridView> grids;
+  std::vector<std::vector<uint8_t>> macroVisible;
   std::map<int, int> gridOfLevel;
-  std::map<std::pair<Representation, int>, std::shared_ptr<const void>> held;
+  std::map<std::pair<Representation, int>, HeldLevel> held;
   for (const CutLeaf& leaf : cut.leaves)
   {
     if (gridOfLevel.count(leaf.level))
     {
       continue;
     }
+    const std::pair<Representation, int> key{ representation, leaf.level };
+    const auto kept = Held.find(key);
+    HeldLevel level = kept != Held.end() ? kept->second : HeldLevel{};
     CellGridView g;
     g.level = leaf.level;
     if (representation == Representation::Split)
     {
-      auto level = Volume->splitLevel(leaf.level);
-      g.split = level->voxels.data();
-      g.dims = level->dims;
-      held[{ representation, leaf.level }] = level;
+      auto cells =
+        level.cells ? std::static_pointer_cast<const SplitVoxelLevel>(level.cells) : Volume->splitLevel(leaf.level);
+      g.split = cells->voxels.data();
+      g.dims = cells->dims;
+      if (!level.ranges)
+      {
+        level.ranges = std::make_shared<const MacroRanges>(macroRanges(g.split, g.dims));
+      }
+      level.cells = cells;
     }
     else
     {
-      auto level = Volume->valueLevel(representation, leaf.level);
-      g.values = level->codes.data();
-      g.dims = level->dims;
-      held[{ representation, leaf.level }] = level;
+      auto cells = level.cells ? std::static_pointer_cast<const ValueLevel>(level.cells)
+                               : Volume->valueLevel(representation, leaf.level);
+      g.values = cells->codes.data();
+      g.dims = cells->dims;
+      if (!level.ranges)
+      {
+        level.ranges = std::make_shared<const MacroRanges>(
+          macroRanges(g.values, g.dims, representation == Representation::Linear ? 1 : 0));
+      }
+      level.cells = cells;
     }
+    macroVisible.push_back(visibleMacroCells(*level.ranges, visible));
+    g.macroVisible = macroVisible.back().data();
+    g.macroDims = level.ranges->dims;
+    held[key] = level;
     gridOfLevel[leaf.level] = static_cast<int>(grids.size());
     grids.push_back(g);
   }

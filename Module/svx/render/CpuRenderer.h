@@ -10,6 +10,7 @@
 #include "../VolumeSource.h"
 #include "Camera.h"
 #include "CutSelection.h"
+#include "MacroCells.h"
 #include "RenderScene.h"
 
 #include <glm/glm.hpp>
@@ -67,8 +68,13 @@ private:
 
   std::shared_ptr<const VolumeSource> Volume;
   std::map<Representation, std::unique_ptr<OctreeIndex>> Indexes;
-  /// Levels in use keep their cells loaded between frames.
-  std::map<std::pair<Representation, int>, std::shared_ptr<const void>> Held;
+  /// A level in use: its cells, kept loaded between frames, and their macro-cell ranges.
+  struct HeldLevel
+  {
+    std::shared_ptr<const void> cells;
+    std::shared_ptr<const MacroRanges> ranges;
+  };
+  std::map<std::pair<Representation, int>, HeldLevel> Held;
 };
 
 } // namespace svx

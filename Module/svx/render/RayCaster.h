@@ -129,6 +129,10 @@ SVX_HOSTDEV inline void addCode(const RenderScene& scene, uint16_t code, const g
 SVX_HOSTDEV inline void addSplitCell(const RenderScene& scene, const SplitVoxel& v, const glm::vec3& cellLo, float edge,
   const glm::vec3& o, const glm::vec3& d, const glm::vec3& towardsEye, float t0, float t1, Accumulator& acc)
 {
+  if (scene.transfer.lookup(v.front).a <= 0.0f && scene.transfer.lookup(v.back).a <= 0.0f)
+  {
+    return;
+  }
   if (!v.isSplit())
   {
     // A uniform cell next to a boundary shades with that boundary's plane.
@@ -210,19 +214,14 @@ SVX_HOSTDEV inline void addLinearSpan(const RenderScene& scene, const CellGridVi
   }
 }
 
-/// The cells of one leaf crossed on [t0, t1], by a 3-D DDA.
-SVX_HOSTDEV inline void traverseLeaf(const RenderScene& scene, const Leaf& leaf, const glm::vec3& o, const glm::vec3& d,
-  const glm::vec3& towardsEye, float t0, float t1, Accumulator& acc)
+/// A 3-D DDA over the cells [lo, hi) of a grid of `edge`-voxel cells crossed on [t0, t1]:
+/// visit(cell, tIn, tOut) for each, front to back, until it returns false.
+template<class Visit>
+SVX_HOSTDEV inline void walkCells(
+  const glm::vec3& o, const glm::vec3& d, float edge, const Dims& lo, const Dims& hi, float t0, float t1, Visit&& visit)
 {
-  const CellGridView& g = scene.grids[leaf.grid];
-  if (scene.mode == RenderMode::Linear)
-  {
-    addLinearSpan(scene, g, o, d, towardsEye, t0, t1, acc);
-    return;
-  }
-  const float edge = static_cast<float>(g.edge());
   const glm::vec3 entry = o + (t0 + 1e-4f * edge / glm::max(glm::length(d), 1e-12f)) * d;
-  Dims cell = glm::clamp(Dims(glm::floor(entry / edge)), leaf.lo, leaf.hi - 1);
+  Dims cell = glm::clamp(Dims(glm::floor(entry / edge)), lo, hi - 1);
   Dims step;
   glm::vec3 tNext;
   glm::vec3 tDelta;
@@ -240,26 +239,73 @@ SVX_HOSTDEV inline void traverseLeaf(const RenderScene& scene, const Leaf& leaf,
     tDelta[a] = edge / glm::abs(d[a]);
   }
   float t = t0;
-  while (t < t1 && !acc.saturated(scene.earlyTermination))
+  while (t < t1)
   {
     const int axis = tNext.x < tNext.y ? (tNext.x < tNext.z ? 0 : 2) : (tNext.y < tNext.z ? 1 : 2);
     const float tExit = glm::min(tNext[axis], t1);
-    if (scene.mode == RenderMode::Split)
+    if (!visit(cell, t, tExit))
     {
-      addSplitCell(scene, g.split[g.index(cell)], glm::vec3(cell) * edge, edge, o, d, towardsEye, t, tExit, acc);
-    }
-    else
-    {
-      addCode(scene, g.values[g.index(cell)], cellGradient(g, cell, scene.spacing), towardsEye, t, tExit, acc);
+      return;
     }
     t = tExit;
     cell[axis] += step[axis];
     tNext[axis] += tDelta[axis];
-    if (cell[axis] < leaf.lo[axis] || cell[axis] >= leaf.hi[axis])
+    if (cell[axis] < lo[axis] || cell[axis] >= hi[axis])
     {
-      break;
+      return;
     }
   }
+}
+
+/// The cells [lo, hi) of a grid crossed on [t0, t1].
+SVX_HOSTDEV inline void traverseCells(const RenderScene& scene, const CellGridView& g, const Dims& lo, const Dims& hi,
+  const glm::vec3& o, const glm::vec3& d, const glm::vec3& towardsEye, float t0, float t1, Accumulator& acc)
+{
+  if (scene.mode == RenderMode::Linear)
+  {
+    addLinearSpan(scene, g, o, d, towardsEye, t0, t1, acc);
+    return;
+  }
+  const float edge = static_cast<float>(g.edge());
+  walkCells(o, d, edge, lo, hi, t0, t1,
+    [&](const Dims& cell, float tIn, float tOut)
+    {
+      if (scene.mode == RenderMode::Split)
+      {
+        addSplitCell(scene, g.split[g.index(cell)], glm::vec3(cell) * edge, edge, o, d, towardsEye, tIn, tOut, acc);
+      }
+      else
+      {
+        addCode(scene, g.values[g.index(cell)], cellGradient(g, cell, scene.spacing), towardsEye, tIn, tOut, acc);
+      }
+      return !acc.saturated(scene.earlyTermination);
+    });
+}
+
+/// The cells of one leaf crossed on [t0, t1]: a DDA over its macro cells that skips the
+/// invisible ones, and one over the cells of each visible one.
+SVX_HOSTDEV inline void traverseLeaf(const RenderScene& scene, const Leaf& leaf, const glm::vec3& o, const glm::vec3& d,
+  const glm::vec3& towardsEye, float t0, float t1, Accumulator& acc)
+{
+  const CellGridView& g = scene.grids[leaf.grid];
+  if (!g.macroVisible)
+  {
+    traverseCells(scene, g, leaf.lo, leaf.hi, o, d, towardsEye, t0, t1, acc);
+    return;
+  }
+  const Dims macroLo = leaf.lo / MacroCellEdge;
+  const Dims macroHi = (leaf.hi + (MacroCellEdge - 1)) / MacroCellEdge;
+  walkCells(o, d, static_cast<float>(g.edge() * MacroCellEdge), macroLo, macroHi, t0, t1,
+    [&](const Dims& macro, float tIn, float tOut)
+    {
+      if (g.macroVisible[linearIndex(g.macroDims, macro.x, macro.y, macro.z)])
+      {
+        const Dims lo = glm::max(macro * MacroCellEdge, leaf.lo);
+        const Dims hi = glm::min(macro * MacroCellEdge + MacroCellEdge, leaf.hi);
+        traverseCells(scene, g, lo, hi, o, d, towardsEye, tIn, tOut, acc);
+      }
+      return !acc.saturated(scene.earlyTermination);
+    });
 }
 
 } // namespace raycast

@@ -39,6 +39,9 @@ struct Shading
   float specularPower = 10.0f;
 };
 
+/// Cells per macro cell edge, for empty-space skipping inside bricks (MacroCells.h).
+constexpr int MacroCellEdge = 4;
+
 /// The cells of one level, dense, x fastest.
 struct CellGridView
 {
@@ -46,6 +49,10 @@ struct CellGridView
   const uint16_t* values = nullptr;  ///< Nearest and Linear
   Dims dims{ 0 };
   int level = 0; ///< cells of 2^level voxels
+  /// Per macro cell (MacroCells.h), 1 where the transfer function leaves something visible;
+  /// null: no skipping.
+  const uint8_t* macroVisible = nullptr;
+  Dims macroDims{ 0 };
 
   SVX_HOSTDEV int edge() const { return 1 << level; }
   SVX_HOSTDEV size_t index(const Dims& c) const { return linearIndex(dims, c.x, c.y, c.z); }
