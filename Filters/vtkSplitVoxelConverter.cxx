@@ -88,6 +88,7 @@ vtkSplitVoxelConverter::vtkSplitVoxelConverter()
   this->SeparationThreshold = defaults.separationThreshold;
   this->IntensityThreshold = defaults.intensityThreshold;
   this->MaxIterations = defaults.maxIterations;
+  this->FitStatistics = static_cast<int>(defaults.statistics);
   this->BrickSize = svx::DefaultBrickSize;
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
 }
@@ -158,6 +159,7 @@ void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo)
   run->info.fit.separationThreshold = this->SeparationThreshold;
   run->info.fit.intensityThreshold = this->IntensityThreshold;
   run->info.fit.maxIterations = this->MaxIterations;
+  run->info.fit.statistics = static_cast<svx::FitStatistics>(this->FitStatistics);
   if (svx::levelOfBlockSize(this->BlockSize) < 0)
   {
     throw std::invalid_argument(
@@ -477,6 +479,8 @@ void vtkSplitVoxelConverter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SeparationThreshold: " << this->SeparationThreshold << "\n";
   os << indent << "IntensityThreshold: " << this->IntensityThreshold << "\n";
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
+  os << indent << "FitStatistics: " << svx::fitStatisticsName(static_cast<svx::FitStatistics>(this->FitStatistics))
+     << "\n";
   os << indent << "BrickSize: " << this->BrickSize << "\n";
   os << indent << "Baselines: " << this->Baselines << "\n";
   os << indent << "FileName: " << this->FileName << "\n";

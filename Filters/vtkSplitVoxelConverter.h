@@ -66,6 +66,23 @@ public:
   vtkGetMacro(Overlap, int);
   ///@}
 
+  enum FitStatisticsTypes
+  {
+    WINDOW = 0,
+    BLOCK = 1
+  };
+
+  ///@{
+  /// Which voxels choose each split voxel's values and plane: the block's own (BLOCK, the
+  /// default, which keeps thin structures), or the whole window of block and overlap (WINDOW,
+  /// the paper's). With BLOCK the overlap only lends uniform blocks the plane of a boundary
+  /// next to them, for shading.
+  vtkSetClampMacro(FitStatistics, int, WINDOW, BLOCK);
+  vtkGetMacro(FitStatistics, int);
+  void SetFitStatisticsToWindow() { this->SetFitStatistics(WINDOW); }
+  void SetFitStatisticsToBlock() { this->SetFitStatistics(BLOCK); }
+  ///@}
+
   ///@{
   /// Classes whose barycentres are closer than this many cells give a uniform split voxel.
   /// Default 0.25.
@@ -142,6 +159,7 @@ protected:
   double SeparationThreshold;
   double IntensityThreshold;
   int MaxIterations;
+  int FitStatistics;
   int BrickSize;
   bool Baselines = false;
   std::string FileName;

@@ -42,6 +42,14 @@
         <IntRangeDomain name="range" min="0" max="8" />
         <Documentation>M: layers of neighbouring voxels used around each block by the fit.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="FitStatistics" command="SetFitStatistics" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="1" text="Block" />
+          <Entry value="0" text="Window (paper)" />
+        </EnumerationDomain>
+        <Documentation>Which voxels choose each split voxel's values and plane: the block's own (keeps thin
+        structures), or the block and its overlap (the paper's).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="SeparationThreshold" command="SetSeparationThreshold" number_of_elements="1"
         default_values="0.25">
         <DoubleRangeDomain name="range" min="0" />

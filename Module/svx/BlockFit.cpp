@@ -28,6 +28,47 @@ bool planeFromMoments(const ClassMoments& front, const ClassMoments& back, float
   return true;
 }
 
+namespace
+{
+
+/// Moments of the window voxels holding either label of a split voxel.
+void splitClassMoments(const FitWindow& window, uint16_t front, uint16_t back, ClassMoments& f, ClassMoments& b)
+{
+  const std::vector<uint16_t>& codes = window.codes();
+  for (size_t i = 0; i < codes.size(); ++i)
+  {
+    if (codes[i] == front)
+    {
+      f.add(window.position(i));
+    }
+    else if (codes[i] == back)
+    {
+      b.add(window.position(i));
+    }
+  }
+}
+
+/// The block's own plane `place`, turned to the window's `direction` when the window gives one
+/// that faces the same way: through the block's point between its classes, whose shares it keeps.
+Plane steadied(
+  const Plane& place, const Plane& direction, bool hasDirection, const ClassMoments& front, const ClassMoments& back)
+{
+  if (!hasDirection || glm::dot(direction.normal, place.normal) <= 0.0f)
+  {
+    return place;
+  }
+  const glm::vec3 pf = front.barycentre();
+  const glm::vec3 pb = back.barycentre();
+  const float share = static_cast<float>(back.count) / static_cast<float>(front.count + back.count);
+  const glm::vec3 through = pb + (pf - pb) * share;
+  Plane plane;
+  plane.normal = direction.normal;
+  plane.offset = -glm::dot(plane.normal, through - glm::vec3(0.5f));
+  return plane;
+}
+
+} // namespace
+
 BlockFitter::BlockFitter(VolumeKind kind, const FitParameters& params, double intensityThresholdCodes)
   : Kind(kind)
   , Params(params)
@@ -38,6 +79,34 @@ BlockFitter::BlockFitter(VolumeKind kind, const FitParameters& params, double in
 SplitVoxel BlockFitter::fit(const FitWindow& window)
 {
   return Kind == VolumeKind::Labels ? fitLabels(window) : fitIntensity(window);
+}
+
+SplitVoxel BlockFitter::fitBlockInWindow(const FitWindow& block, const FitWindow& window)
+{
+  if (Kind == VolumeKind::Intensity)
+  {
+    return fitIntensityBlockInWindow(window);
+  }
+  const SplitVoxel own = fit(block);
+  if (!own.isSplit())
+  {
+    SplitVoxel uniform = own;
+    const SplitVoxel seen = fit(window);
+    uniform.plane = seen.hasPlane() ? seen.plane : 0u;
+    return uniform;
+  }
+  ClassMoments blockFront, blockBack, windowFront, windowBack;
+  splitClassMoments(block, own.front, own.back, blockFront, blockBack);
+  splitClassMoments(window, own.front, own.back, windowFront, windowBack);
+  const float minSeparation = static_cast<float>(Params.separationThreshold / window.blockSize());
+  Plane direction;
+  Plane place;
+  if (!planeFromMoments(blockFront, blockBack, 0.0f, place))
+  {
+    return own;
+  }
+  const bool windowDirection = planeFromMoments(windowFront, windowBack, minSeparation, direction);
+  return makeSplitVoxel(steadied(place, direction, windowDirection, blockFront, blockBack), own.front, own.back);
 }
 
 SplitVoxel BlockFitter::fitLabels(const FitWindow& window)
@@ -187,20 +256,16 @@ std::pair<uint16_t, uint16_t> BlockFitter::clusterMedians(
   return { BlockCodes[lowRank], HighCodes[inHigh] };
 }
 
-SplitVoxel BlockFitter::fitIntensity(const FitWindow& window)
+bool BlockFitter::clusterIntensities(const FitWindow& window, IntensityClusters& clusters)
 {
   const std::vector<uint16_t>& codes = window.codes();
   const size_t n = codes.size();
-  if (n == 0)
-  {
-    return SplitVoxel{};
-  }
   const kernels::CodeSummary summary = kernels::summarize(codes.data(), n);
   const uint16_t lowest = static_cast<uint16_t>(summary.lowest);
   const uint16_t highest = static_cast<uint16_t>(summary.highest);
   if (lowest == highest || static_cast<double>(highest - lowest) < ThresholdCodes)
   {
-    return makeUniformVoxel(blockMedian(window));
+    return false;
   }
 
   // 1-D 2-means from the min and max. Codes are integers, so "at most the cut" is "at most
@@ -229,28 +294,75 @@ SplitVoxel BlockFitter::fitIntensity(const FitWindow& window)
   }
   if (lowCount == 0 || meanHigh - meanLow < ThresholdCodes)
   {
-    return makeUniformVoxel(blockMedian(window));
+    return false;
   }
-  const auto [back, front] = clusterMedians(codes, lowest, highest, cut, lowCount);
-
+  const auto [low, high] = clusterMedians(codes, lowest, highest, cut, lowCount);
+  clusters.cut = cut;
+  clusters.low = low;
+  clusters.high = high;
   // Barycentres in exact integer sums, without branches: the high class's sums, and the low
   // class's by difference.
   const glm::ivec4 above = kernels::sumsAbove(codes.data(), window.xs(), window.ys(), window.zs(), n, cut);
-  const glm::ivec3 highSum(above);
-  const int highCount = above.w;
-  ClassMoments high;
-  high.sum = glm::vec3(highSum) * window.columnScale();
-  high.count = highCount;
-  ClassMoments low;
-  low.sum = glm::vec3(window.columnSum() - highSum) * window.columnScale();
-  low.count = static_cast<int>(n) - highCount;
+  clusters.highMoments.sum = glm::vec3(glm::ivec3(above)) * window.columnScale();
+  clusters.highMoments.count = above.w;
+  clusters.lowMoments.sum = glm::vec3(window.columnSum() - glm::ivec3(above)) * window.columnScale();
+  clusters.lowMoments.count = static_cast<int>(n) - above.w;
+  return true;
+}
+
+SplitVoxel BlockFitter::fitIntensity(const FitWindow& window)
+{
+  IntensityClusters clusters;
+  if (window.size() == 0)
+  {
+    return SplitVoxel{};
+  }
   Plane plane;
   const float minSeparation = static_cast<float>(Params.separationThreshold / window.blockSize());
-  if (!planeFromMoments(high, low, minSeparation, plane))
+  if (!clusterIntensities(window, clusters) ||
+    !planeFromMoments(clusters.highMoments, clusters.lowMoments, minSeparation, plane))
   {
     return makeUniformVoxel(blockMedian(window));
   }
-  return makeSplitVoxel(plane, front, back);
+  return makeSplitVoxel(plane, clusters.high, clusters.low);
+}
+
+SplitVoxel BlockFitter::fitIntensityBlockInWindow(const FitWindow& window)
+{
+  IntensityClusters clusters;
+  if (window.size() == 0)
+  {
+    return SplitVoxel{};
+  }
+  if (!clusterIntensities(window, clusters))
+  {
+    return makeUniformVoxel(blockMedian(window));
+  }
+  // The window's classes and values, which the noise of a few voxels cannot sway; where the
+  // boundary crosses the block from the block's own voxels of each class.
+  ClassMoments high, low;
+  const std::vector<uint16_t>& codes = window.codes();
+  for (size_t i = 0; i < codes.size(); ++i)
+  {
+    if (window.inBlock(i))
+    {
+      (codes[i] > clusters.cut ? high : low).add(window.position(i));
+    }
+  }
+  const float minSeparation = static_cast<float>(Params.separationThreshold / window.blockSize());
+  Plane direction;
+  const bool windowDirection = planeFromMoments(clusters.highMoments, clusters.lowMoments, minSeparation, direction);
+  if (high.count == 0 || low.count == 0)
+  {
+    const uint16_t value = blockMedian(window);
+    return windowDirection ? makeUniformVoxel(value, direction) : makeUniformVoxel(value);
+  }
+  Plane place;
+  if (!planeFromMoments(high, low, 0.0f, place))
+  {
+    return makeUniformVoxel(blockMedian(window));
+  }
+  return makeSplitVoxel(steadied(place, direction, windowDirection, high, low), clusters.high, clusters.low);
 }
 
 } // namespace svx

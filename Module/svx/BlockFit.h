@@ -51,6 +51,13 @@ public:
   BlockFitter(VolumeKind kind, const FitParameters& params, double intensityThresholdCodes);
 
   SplitVoxel fit(const FitWindow& window);
+  /// FitStatistics::Block: where the boundary crosses the block from the block's own voxels;
+  /// its direction from the same two classes over the window when they stand far enough apart
+  /// there and face the same way, which steadies the normals of a block of 2^3. Labels: the
+  /// block's two labels (`block`, gathered without overlap); a block that comes out uniform
+  /// takes, for shading, the plane the window fit sees. Intensities: the window's clusters and
+  /// values (noise cannot sway them), only `window` is read.
+  SplitVoxel fitBlockInWindow(const FitWindow& block, const FitWindow& window);
   /// The uniform voxel of an intensity block: the median of its own codes (as fitIntensity
   /// gives for a window whose range is under the threshold).
   SplitVoxel uniformBlock(const SlabView<uint16_t>& codes, const Dims& block, int blockSize);
@@ -65,6 +72,15 @@ private:
     ClassMoments moments;
   };
 
+  /// The window's two intensity clusters (1-D 2-means); false when it holds one material.
+  struct IntensityClusters
+  {
+    uint32_t cut = 0;           ///< codes above it are high
+    uint16_t low = 0, high = 0; ///< the clusters' lower medians
+    ClassMoments lowMoments, highMoments;
+  };
+  bool clusterIntensities(const FitWindow& window, IntensityClusters& clusters);
+  SplitVoxel fitIntensityBlockInWindow(const FitWindow& window);
   uint16_t blockMedian(const FitWindow& window);
   /// The lower median of BlockCodes.
   uint16_t blockCodesMedian();

@@ -21,11 +21,12 @@ std::vector<SplitVoxel> fitRows(const SlabView<uint16_t>& codes, const ValueCode
   struct Scratch
   {
     FitWindow window;
+    FitWindow block;
     BlockFitter fitter;
   };
   tbb::enumerable_thread_specific<Scratch> scratch(
     [&] {
-      return Scratch{ FitWindow{}, BlockFitter(codec.kind(), params, threshold) };
+      return Scratch{ FitWindow{}, FitWindow{}, BlockFitter(codec.kind(), params, threshold) };
     });
   // Blocks within `reach` blocks cover the window: when they hold one value, or intensities
   // closer than the threshold, the full fit would give a uniform voxel, and so does this.
@@ -34,6 +35,9 @@ std::vector<SplitVoxel> fitRows(const SlabView<uint16_t>& codes, const ValueCode
   quiet.progress = nullptr;
   const BlockRanges ranges(codes, params.blockSize, rowBegin - reach, rowEnd + reach, quiet);
   const bool labels = codec.kind() == VolumeKind::Labels;
+  const bool blockStatistics = params.statistics == FitStatistics::Block;
+  FitParameters blockOnly = params;
+  blockOnly.overlap = 0;
   parallelForRows(rows.y, rows.z, options,
     [&](int by, int row)
     {
@@ -53,8 +57,18 @@ std::vector<SplitVoxel> fitRows(const SlabView<uint16_t>& codes, const ValueCode
           out = s.fitter.uniformBlock(codes, block, params.blockSize);
           continue;
         }
+        if (!blockStatistics)
+        {
+          s.window.gather(codes, block, params);
+          out = s.fitter.fit(s.window);
+          continue;
+        }
+        if (labels)
+        {
+          s.block.gather(codes, block, blockOnly);
+        }
         s.window.gather(codes, block, params);
-        out = s.fitter.fit(s.window);
+        out = s.fitter.fitBlockInWindow(s.block, s.window);
       }
     });
   return voxels;

@@ -1,9 +1,28 @@
 #include "FitParameters.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace svx
 {
+
+const char* fitStatisticsName(FitStatistics statistics)
+{
+  return statistics == FitStatistics::Window ? "window" : "block";
+}
+
+FitStatistics fitStatisticsFromName(const std::string& name)
+{
+  if (name == "window")
+  {
+    return FitStatistics::Window;
+  }
+  if (name == "block")
+  {
+    return FitStatistics::Block;
+  }
+  throw std::invalid_argument("fit statistics must be \"window\" or \"block\", got \"" + name + "\"");
+}
 
 std::string FitParameters::validate() const
 {
@@ -26,6 +45,10 @@ std::string FitParameters::validate() const
   if (maxIterations < 1)
   {
     return "the 2-means iteration cap must be at least 1, got " + std::to_string(maxIterations);
+  }
+  if (statistics != FitStatistics::Window && statistics != FitStatistics::Block)
+  {
+    return "unknown fit statistics " + std::to_string(static_cast<int>(statistics));
   }
   return {};
 }

@@ -9,6 +9,21 @@
 namespace svx
 {
 
+/// Which voxels choose a split voxel's values and plane.
+enum class FitStatistics : int
+{
+  /// The paper's: the whole window, block and overlap.
+  Window = 0,
+  /// The block's own voxels. The window only lends a block that comes out uniform the plane of
+  /// a boundary next to it, for shading. Thin structures, which a window around them hides
+  /// (their barycentre is the window's), survive; neighbouring planes are not blended.
+  Block = 1
+};
+
+const char* fitStatisticsName(FitStatistics statistics);
+/// "window" or "block"; throws std::invalid_argument for anything else.
+FitStatistics fitStatisticsFromName(const std::string& name);
+
 struct FitParameters
 {
   /// N: edge of the block that one split voxel replaces, in input voxels.
@@ -22,6 +37,7 @@ struct FitParameters
   double intensityThreshold = 10.0;
   /// Intensities: the cap on 2-means iterations.
   int maxIterations = 16;
+  FitStatistics statistics = FitStatistics::Block;
 
   /// An empty string when the parameters are usable, otherwise what is wrong with them.
   std::string validate() const;

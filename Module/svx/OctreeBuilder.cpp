@@ -157,7 +157,7 @@ void OctreeBuilder::addSlab(int slab, const SlabView<uint16_t>& codes)
 void OctreeBuilder::buildCoarserLevels()
 {
   FitParameters coarse = Info.fit;
-  coarse.blockSize = 2;
+  coarse.blockSize = 4;
   const int m = coarse.overlap;
   int totalRows = 0;
   for (int level = FirstLevel + 1; level <= RootLevel; ++level)
@@ -180,13 +180,15 @@ void OctreeBuilder::buildCoarserLevels()
       const int rowBegin = row * BrickSize;
       const int rowEnd = std::min(rowBegin + BrickSize, dims.z);
       std::vector<LevelRows> rows;
-      // Split voxels: fitted to the dominant values of the finer level, with its overlap.
-      const int z0 = std::max(0, 2 * rowBegin - m);
-      const int z1 = std::min(fineDims.z, 2 * rowEnd + m);
+      // Split voxels: fitted, as blocks of 4^3, to the octant values of the finer level's split
+      // voxels, with the overlap in octants.
+      const int reach = (m + 1) / 2;
+      const int z0 = std::max(0, 2 * rowBegin - reach);
+      const int z1 = std::min(fineDims.z, 2 * rowEnd + reach);
       const std::vector<SplitVoxel> finer = Sink.readSplit(level - 1, z0, z1);
-      const std::vector<uint16_t> dominant = dominantCodes(finer.data(), finer.size(), options);
+      const std::vector<uint16_t> octants = octantCodes(finer.data(), Dims(fineDims.x, fineDims.y, z1 - z0), options);
       rows.push_back(splitRows(level, rowBegin, rowEnd,
-        fitRows({ dominant.data(), fineDims, z0, z1 }, Info.codec, coarse, rowBegin, rowEnd, options)));
+        fitRows({ octants.data(), fineDims * 2, 2 * z0, 2 * z1 }, Info.codec, coarse, rowBegin, rowEnd, options)));
       if (Baselines)
       {
         for (Representation r : { Representation::Nearest, Representation::Linear })

@@ -103,27 +103,31 @@ std::vector<uint16_t> halveSlab(
   return out;
 }
 
-std::vector<uint16_t> dominantCodes(const SplitVoxel* voxels, size_t count, const TaskOptions& options)
+std::vector<uint16_t> octantCodes(const SplitVoxel* voxels, const Dims& dims, const TaskOptions& options)
 {
-  std::vector<uint16_t> out(count);
-  parallelFor(count, options,
+  const Dims fine = dims * 2;
+  std::vector<uint16_t> out(voxelCount(fine));
+  parallelFor(static_cast<size_t>(dims.z) * dims.y, options,
     [&](size_t begin, size_t end)
     {
-      for (size_t v = begin; v < end; ++v)
+      for (size_t zy = begin; zy < end; ++zy)
       {
-        const SplitVoxel& voxel = voxels[v];
-        if (!voxel.isSplit())
+        const int y = static_cast<int>(zy % dims.y);
+        const int z = static_cast<int>(zy / dims.y);
+        for (int x = 0; x < dims.x; ++x)
         {
-          out[v] = voxel.front;
-          continue;
+          const SplitVoxel& voxel = voxels[linearIndex(dims, x, y, z)];
+          const Plane plane = voxel.isSplit() ? decodePlane(voxel.plane) : Plane{};
+          for (int k = 0; k < 2; ++k)
+            for (int j = 0; j < 2; ++j)
+              for (int i = 0; i < 2; ++i)
+              {
+                const glm::vec3 centre = (glm::vec3(i, j, k) + 0.5f) * 0.5f;
+                const uint16_t code =
+                  !voxel.isSplit() || planeDistance(plane, centre) > 0.0f ? voxel.front : voxel.back;
+                out[linearIndex(fine, 2 * x + i, 2 * y + j, 2 * z + k)] = code;
+              }
         }
-        const Plane plane = decodePlane(voxel.plane);
-        int front = 0;
-        for (int k = 0; k < 4; ++k)
-          for (int j = 0; j < 4; ++j)
-            for (int i = 0; i < 4; ++i)
-              front += planeDistance(plane, (glm::vec3(i, j, k) + 0.5f) * 0.25f) > 0.0f;
-        out[v] = front >= 32 ? voxel.front : voxel.back;
       }
     });
   return out;

@@ -27,8 +27,9 @@ namespace svx
 std::vector<uint16_t> halveSlab(const VolumeView<uint16_t>& fine, Representation representation,
   const ValueCodec& codec, const TaskOptions& options = {});
 
-/// The dominant code of each split voxel: the value that covers more of its block (4^3
-/// samples; a tie goes to the front value).
-std::vector<uint16_t> dominantCodes(const SplitVoxel* voxels, size_t count, const TaskOptions& options = {});
+/// Each split voxel of a slab (dims cells, x fastest) as 2^3 codes, its value at the centre of
+/// each octant, in a grid of 2 dims: what a coarser level is fitted to, so that it sees where
+/// the finer boundaries run and not only which value dominates each cell.
+std::vector<uint16_t> octantCodes(const SplitVoxel* voxels, const Dims& dims, const TaskOptions& options = {});
 
 } // namespace svx

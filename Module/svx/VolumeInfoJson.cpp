@@ -45,7 +45,8 @@ std::string volumeInfoToJson(const VolumeInfo& info)
     { "fit",
       { { "block", info.fit.blockSize }, { "overlap", info.fit.overlap },
         { "separation_threshold", info.fit.separationThreshold },
-        { "intensity_threshold", info.fit.intensityThreshold }, { "max_iterations", info.fit.maxIterations } } },
+        { "intensity_threshold", info.fit.intensityThreshold }, { "max_iterations", info.fit.maxIterations },
+        { "statistics", fitStatisticsName(info.fit.statistics) } } },
   };
   return j.dump();
 }
@@ -79,6 +80,8 @@ VolumeInfo volumeInfoFromJson(const std::string& text)
     info.fit.separationThreshold = fit.at("separation_threshold").get<double>();
     info.fit.intensityThreshold = fit.at("intensity_threshold").get<double>();
     info.fit.maxIterations = fit.at("max_iterations").get<int>();
+    // Stores written before the choice existed used the window.
+    info.fit.statistics = fitStatisticsFromName(fit.value("statistics", std::string("window")));
     return info;
   }
   catch (const std::exception& e)

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <iostream>
 
 namespace
@@ -154,4 +155,43 @@ TEST(Resample, RateTwoSamplesHalfVoxels)
     EXPECT_EQ(value, ((x / 2) % 2) ? 9.0 : 1.0) << "sample x = " << x;
   }
   EXPECT_THROW(svx::resampleLevel(volume.levels[0], dims, 0, out.data()), std::invalid_argument);
+}
+
+TEST(Conversion, BlockStatisticsKeepThinStructuresTheWindowBlurs)
+{
+  // Oblique sheets one voxel thick (label 2) and thin tubes (label 3) in label 1: structures a
+  // window of 6^3 around a 2^3 block mostly does not see as the block does.
+  const svx::Dims dims(64);
+  const glm::vec3 n = glm::normalize(glm::vec3(0.2f, 0.4f, 0.9f));
+  std::vector<uint8_t> values(svx::voxelCount(dims), 1);
+  for (int z = 0; z < dims.z; ++z)
+    for (int y = 0; y < dims.y; ++y)
+      for (int x = 0; x < dims.x; ++x)
+      {
+        const glm::vec3 p = glm::vec3(x, y, z) + 0.5f;
+        const float d = glm::dot(n, p);
+        uint8_t& v = values[svx::linearIndex(dims, x, y, z)];
+        if (std::abs(std::fmod(d, 12.0f) - 6.0f) < 0.5f)
+          v = 2;
+        if (glm::length(glm::vec2(std::fmod(p.x, 16.0f), std::fmod(p.y, 16.0f)) - glm::vec2(8.0f)) < 1.0f)
+          v = 3;
+      }
+  double wrong[2] = { 0, 0 };
+  for (svx::FitStatistics statistics : { svx::FitStatistics::Window, svx::FitStatistics::Block })
+  {
+    svx::OctreeOptions octree;
+    octree.fit.statistics = statistics;
+    const svx::SplitVoxelVolume volume = svx::buildOctree(values.data(), dims, svx::VolumeKind::Labels, octree);
+    const std::vector<uint16_t> codes = codesOf(volume, values);
+    const double w =
+      1.0 - svx::measureReconstruction(volume.levels[0], { codes.data(), dims }, volume.info.codec).agreement();
+    std::cout << "[ figures  ] thin sheets and tubes, " << svx::fitStatisticsName(statistics)
+              << " statistics: wrong label on " << 100.0 * w << " % of the voxels\n";
+    wrong[static_cast<int>(statistics)] = w;
+  }
+  // One plane cannot hold a sheet that runs through the middle of a block, with background on
+  // both sides, so neither fit is exact (about 4 % stays wrong); the window, which places
+  // every plane by its own counts, loses much more.
+  EXPECT_LT(wrong[1], 0.7 * wrong[0]);
+  EXPECT_LT(wrong[1], 0.05);
 }

@@ -184,7 +184,7 @@ TEST(Octree, HalfSpacePlanesAgreeAcrossLevels)
 
 TEST(Octree, CoarseLabelsComeFromTheirChildren)
 {
-  // At every split level, a voxel's values are among the dominant values of its (up to) 8
+  // At every split level, a voxel's values are among the octant values of its (up to) 8
   // children, so no label appears where the finer level has none.
   const svx::Dims dims(80, 72, 64);
   const std::vector<uint8_t> scene = svx::makeShapesScene(dims);
@@ -201,16 +201,17 @@ TEST(Octree, CoarseLabelsComeFromTheirChildren)
     if (l == 0)
       continue;
     const svx::SplitVoxelLevel& finer = volume.levels[l - 1];
-    const std::vector<uint16_t> dominant = svx::dominantCodes(finer.voxels.data(), finer.voxels.size());
+    const std::vector<uint16_t> octants = svx::octantCodes(finer.voxels.data(), finer.dims);
+    const svx::Dims octantDims = finer.dims * 2;
     for (int z = 0; z < level.dims.z; ++z)
       for (int y = 0; y < level.dims.y; ++y)
         for (int x = 0; x < level.dims.x; ++x)
         {
           std::set<uint16_t> children;
-          for (int k = 2 * z; k < std::min(2 * z + 2, finer.dims.z); ++k)
-            for (int j = 2 * y; j < std::min(2 * y + 2, finer.dims.y); ++j)
-              for (int i = 2 * x; i < std::min(2 * x + 2, finer.dims.x); ++i)
-                children.insert(dominant[svx::linearIndex(finer.dims, i, j, k)]);
+          for (int k = 4 * z; k < std::min(4 * z + 4, octantDims.z); ++k)
+            for (int j = 4 * y; j < std::min(4 * y + 4, octantDims.y); ++j)
+              for (int i = 4 * x; i < std::min(4 * x + 4, octantDims.x); ++i)
+                children.insert(octants[svx::linearIndex(octantDims, i, j, k)]);
           const svx::SplitVoxel& v = level.voxels[svx::linearIndex(level.dims, x, y, z)];
           ASSERT_TRUE(children.count(v.front)) << "level " << level.levelNumber();
           ASSERT_TRUE(children.count(v.back)) << "level " << level.levelNumber();
@@ -218,10 +219,23 @@ TEST(Octree, CoarseLabelsComeFromTheirChildren)
   }
 }
 
-TEST(Octree, DominantCodeIsTheLargerSide)
+TEST(Octree, OctantCodesSampleEachSplitVoxelAtItsOctantCentres)
 {
-  svx::SplitVoxel corner = svx::makeSplitVoxel({ glm::normalize(glm::vec3(1, 1, 1)), -0.6f }, 4, 9);
-  svx::SplitVoxel half = svx::makeSplitVoxel({ glm::vec3(0, 1, 0), 0.1f }, 4, 9);
-  const svx::SplitVoxel voxels[] = { corner, half, svx::makeUniformVoxel(2) };
-  EXPECT_EQ(svx::dominantCodes(voxels, 3), (std::vector<uint16_t>{ 9, 4, 2 }));
+  // A plane x = 0.6 of the cell: the octants at x = 0.25 are behind it, those at 0.75 in front.
+  const svx::SplitVoxel halfX = svx::makeSplitVoxel({ glm::vec3(1, 0, 0), -0.1f }, 4, 9);
+  // A corner cut off at (1,1,1): only the octant nearest that corner is in front.
+  const svx::SplitVoxel corner = svx::makeSplitVoxel({ glm::normalize(glm::vec3(1, 1, 1)), -0.3f }, 4, 9);
+  const svx::SplitVoxel voxels[] = { halfX, corner, svx::makeUniformVoxel(2) };
+  const svx::Dims dims(3, 1, 1);
+  const std::vector<uint16_t> octants = svx::octantCodes(voxels, dims);
+  ASSERT_EQ(octants.size(), 24u);
+  const svx::Dims fine(6, 2, 2);
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i)
+      {
+        EXPECT_EQ(octants[svx::linearIndex(fine, i, j, k)], i == 1 ? 4 : 9);
+        EXPECT_EQ(octants[svx::linearIndex(fine, 2 + i, j, k)], i + j + k == 3 ? 4 : 9);
+        EXPECT_EQ(octants[svx::linearIndex(fine, 4 + i, j, k)], 2);
+      }
 }

@@ -82,6 +82,13 @@ void addConvertCommand(CLI::App& app)
   cmd->add_option("--max-iterations", s.fit.maxIterations, "Intensity: cap on 2-means iterations")
     ->capture_default_str()
     ->check(CLI::Range(1, 1000));
+  cmd
+    ->add_option_function<std::string>(
+      "--fit", [args](const std::string& v) { args->settings.fit.statistics = svx::fitStatisticsFromName(v); },
+      "Which voxels place each split voxel's boundary: block (its own; keeps thin structures) or window "
+      "(block and overlap, the paper's)")
+    ->check(CLI::IsMember({ "block", "window" }))
+    ->default_str("block");
   cmd->add_option("--brick", s.brickSize, "Cells per brick edge: the unit of storage and of the octree")
     ->capture_default_str()
     ->check(CLI::Range(2, 1024));

@@ -82,6 +82,7 @@ nlohmann::json convertToStore(vtkAlgorithm* source, const std::string& output, c
   converter->SetSeparationThreshold(settings.fit.separationThreshold);
   converter->SetIntensityThreshold(settings.fit.intensityThreshold);
   converter->SetMaxIterations(settings.fit.maxIterations);
+  converter->SetFitStatistics(static_cast<int>(settings.fit.statistics));
   converter->SetBrickSize(settings.brickSize);
   converter->SetBaselines(settings.baselines);
   converter->SetNumberOfThreads(settings.threads);
