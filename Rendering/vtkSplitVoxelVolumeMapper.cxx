@@ -19,6 +19,7 @@
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -138,43 +139,58 @@ void vtkSplitVoxelVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const size_t pixels = static_cast<size_t>(width) * static_cast<size_t>(height);
 
   // Rays stop at the opaque geometry drawn before the volume: its depth, back to world distances.
-  in.Depths.resize(pixels);
-  in.RayLimits.assign(pixels, std::numeric_limits<float>::infinity());
-  window->GetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1, in.Depths.data());
+  // As VTK's own ray casters do, the depth buffer is read only when the renderer drew something.
+  const bool geometry = ren->GetNumberOfPropsRendered() > 0;
   double aspect[2];
   ren->GetAspect(aspect);
   vtkNew<vtkMatrix4x4> toWindow;
   toWindow->DeepCopy(ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(aspect[0] / aspect[1], -1, 1));
-  vtkNew<vtkMatrix4x4> fromWindow;
-  vtkMatrix4x4::Invert(toWindow, fromWindow);
-  for (int y = 0; y < height; ++y)
+  if (geometry)
   {
-    for (int x = 0; x < width; ++x)
-    {
-      const size_t p = static_cast<size_t>(y) * width + x;
-      if (in.Depths[p] >= 1.0f)
+    in.Depths.resize(pixels);
+    in.RayLimits.resize(pixels);
+    window->GetZbufferData(x0, y0, x0 + width - 1, y0 + height - 1, in.Depths.data());
+    vtkNew<vtkMatrix4x4> fromWindow;
+    vtkMatrix4x4::Invert(toWindow, fromWindow);
+    vtkSMPTools::For(0, height,
+      [&](vtkIdType yBegin, vtkIdType yEnd)
       {
-        continue;
-      }
-      const glm::dvec3 ndc((x + 0.5) / width * 2.0 - 1.0, (y + 0.5) / height * 2.0 - 1.0, 2.0 * in.Depths[p] - 1.0);
-      const glm::dvec3 world = transformPoint(fromWindow, ndc);
-      const glm::vec3 data(transformPoint(frame.toData, world));
-      const svx::Ray ray = frame.camera.pixelRay(x, y);
-      in.RayLimits[p] = std::max(0.0f, glm::dot(data - ray.origin, ray.direction));
-    }
+        for (int y = static_cast<int>(yBegin); y < static_cast<int>(yEnd); ++y)
+        {
+          for (int x = 0; x < width; ++x)
+          {
+            const size_t p = static_cast<size_t>(y) * width + x;
+            if (in.Depths[p] >= 1.0f)
+            {
+              in.RayLimits[p] = std::numeric_limits<float>::infinity();
+              continue;
+            }
+            const glm::dvec3 ndc(
+              (x + 0.5) / width * 2.0 - 1.0, (y + 0.5) / height * 2.0 - 1.0, 2.0 * in.Depths[p] - 1.0);
+            const glm::dvec3 world = transformPoint(fromWindow, ndc);
+            const glm::vec3 data(transformPoint(frame.toData, world));
+            const svx::Ray ray = frame.camera.pixelRay(x, y);
+            in.RayLimits[p] = std::max(0.0f, glm::dot(data - ray.origin, ray.direction));
+          }
+        }
+      });
   }
-  const svx::RenderedImage image =
-    in.Renderer->render(frame.camera, in.Transfer->GetTable(), frame.settings, in.RayLimits.data());
+  const svx::RenderedImage image = in.Renderer->render(
+    frame.camera, in.Transfer->GetTable(), frame.settings, geometry ? in.RayLimits.data() : nullptr);
   this->RecordFrame(image, tolerance);
 
   in.Pixels.resize(pixels * 4);
-  for (size_t p = 0; p < pixels; ++p)
-  {
-    for (int c = 0; c < 4; ++c)
+  vtkSMPTools::For(0, static_cast<vtkIdType>(pixels),
+    [&](vtkIdType begin, vtkIdType end)
     {
-      in.Pixels[4 * p + c] = static_cast<unsigned char>(std::clamp(image.rgba[p][c] * 255.0f + 0.5f, 0.0f, 255.0f));
-    }
-  }
+      for (vtkIdType p = begin; p < end; ++p)
+      {
+        for (int c = 0; c < 4; ++c)
+        {
+          in.Pixels[4 * p + c] = static_cast<unsigned char>(std::clamp(image.rgba[p][c] * 255.0f + 0.5f, 0.0f, 255.0f));
+        }
+      }
+    });
   // The image is drawn at the volume's nearest depth, so that geometry in front hides it.
   double bounds[6];
   vol->GetBounds(bounds);
