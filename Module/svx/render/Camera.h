@@ -33,19 +33,7 @@ struct Camera
   SVX_HOSTDEV float halfHeightAtUnit() const { return glm::tan(glm::radians(viewAngle) * 0.5f); }
 
   /// The ray through the centre of pixel (x, y); y counts from the bottom row, as VTK's do.
-  SVX_HOSTDEV Ray pixelRay(int x, int y) const
-  {
-    const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    const float sx = ((static_cast<float>(x) + 0.5f) / static_cast<float>(width)) * 2.0f - 1.0f;
-    const float sy = ((static_cast<float>(y) + 0.5f) / static_cast<float>(height)) * 2.0f - 1.0f;
-    if (parallel)
-    {
-      const glm::vec3 offset = right * (sx * parallelScale * aspect) + up * (sy * parallelScale);
-      return { position + offset, forward };
-    }
-    const float h = halfHeightAtUnit();
-    return { position, glm::normalize(forward + right * (sx * h * aspect) + up * (sy * h)) };
-  }
+  SVX_HOSTDEV Ray pixelRay(int x, int y) const;
 
   /// World size of one pixel at a distance along the view direction.
   SVX_HOSTDEV float pixelSizeAt(float depth) const
@@ -54,6 +42,39 @@ struct Camera
     return viewHeight / static_cast<float>(height);
   }
 };
+
+/// The rays of a camera's pixels, with the view's constants computed once per frame.
+struct PixelRays
+{
+  Camera camera;
+  float halfHeight; ///< half the view height at unit distance (perspective)
+  float aspect;
+
+  SVX_HOSTDEV explicit PixelRays(const Camera& c)
+    : camera(c)
+    , halfHeight(c.halfHeightAtUnit())
+    , aspect(static_cast<float>(c.width) / static_cast<float>(c.height))
+  {
+  }
+
+  SVX_HOSTDEV Ray operator()(int x, int y) const
+  {
+    const Camera& c = camera;
+    const float sx = ((static_cast<float>(x) + 0.5f) / static_cast<float>(c.width)) * 2.0f - 1.0f;
+    const float sy = ((static_cast<float>(y) + 0.5f) / static_cast<float>(c.height)) * 2.0f - 1.0f;
+    if (c.parallel)
+    {
+      const glm::vec3 offset = c.right * (sx * c.parallelScale * aspect) + c.up * (sy * c.parallelScale);
+      return { c.position + offset, c.forward };
+    }
+    return { c.position, glm::normalize(c.forward + c.right * (sx * halfHeight * aspect) + c.up * (sy * halfHeight)) };
+  }
+};
+
+SVX_HOSTDEV inline Ray Camera::pixelRay(int x, int y) const
+{
+  return PixelRays(*this)(x, y);
+}
 
 /// A camera from its position, focal point and view up (orthogonalised), as VTK sets one.
 inline Camera lookAt(const glm::vec3& position, const glm::vec3& focalPoint, const glm::vec3& viewUp, float viewAngle,

@@ -148,6 +148,7 @@ RenderedImage CpuRenderer::render(
   const auto renderStart = std::chrono::steady_clock::now();
   // Each thread marks the leaves its rays enter; the marks are merged after the frame.
   tbb::enumerable_thread_specific<std::vector<uint8_t>> touched(std::vector<uint8_t>(leaves.size(), 0));
+  const PixelRays rays(camera);
   if (!leaves.empty())
   {
     parallelForRows(camera.height, 1, settings.task,
@@ -158,7 +159,7 @@ RenderedImage CpuRenderer::render(
         {
           const size_t p = static_cast<size_t>(y) * static_cast<size_t>(camera.width) + static_cast<size_t>(x);
           const float limit = rayLimits ? rayLimits[p] : raycast::Infinity;
-          const RayResult r = castRay(scene, camera.pixelRay(x, y), limit, marks);
+          const RayResult r = castRay(scene, rays(x, y), limit, marks);
           image.rgba[p] = glm::vec4(r.color, r.alpha);
           image.hitDepth[p] = r.hitT;
           image.hitCode[p] = r.hitCode;

@@ -33,17 +33,39 @@ namespace raycast
 
 constexpr float Infinity = 3.0e38f;
 
-/// Entry and exit of the ray p(t) = o + t d through the box [lo, hi]; empty when t0 >= t1.
-SVX_HOSTDEV inline void boxSpan(
-  const glm::vec3& o, const glm::vec3& d, const glm::vec3& lo, const glm::vec3& hi, float& t0, float& t1)
+/// A ray in voxel space, p(t) = o + t d (t stays the world distance), with what the
+/// traversal needs of it computed once.
+struct VoxelRay
+{
+  glm::vec3 o;
+  glm::vec3 d;
+  glm::vec3 inv;        ///< 1 / d per axis; unused where d is 0
+  float nudge;          ///< a step in t of 1e-4 voxel, to land inside the next cell
+  glm::vec3 towardsEye; ///< the world direction back to the eye
+
+  SVX_HOSTDEV VoxelRay(const glm::vec3& origin, const glm::vec3& direction, const glm::vec3& eye)
+    : o(origin)
+    , d(direction)
+    , nudge(1e-4f / glm::max(glm::length(direction), 1e-12f))
+    , towardsEye(eye)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      inv[a] = d[a] != 0.0f ? 1.0f / d[a] : 0.0f;
+    }
+  }
+};
+
+/// Entry and exit of the ray through the box [lo, hi]; empty when t0 >= t1.
+SVX_HOSTDEV inline void boxSpan(const VoxelRay& r, const glm::vec3& lo, const glm::vec3& hi, float& t0, float& t1)
 {
   t0 = -Infinity;
   t1 = Infinity;
   for (int a = 0; a < 3; ++a)
   {
-    if (d[a] == 0.0f)
+    if (r.d[a] == 0.0f)
     {
-      if (o[a] < lo[a] || o[a] > hi[a])
+      if (r.o[a] < lo[a] || r.o[a] > hi[a])
       {
         t0 = Infinity;
         t1 = -Infinity;
@@ -51,9 +73,8 @@ SVX_HOSTDEV inline void boxSpan(
       }
       continue;
     }
-    const float inv = 1.0f / d[a];
-    float n = (lo[a] - o[a]) * inv;
-    float f = (hi[a] - o[a]) * inv;
+    float n = (lo[a] - r.o[a]) * r.inv[a];
+    float f = (hi[a] - r.o[a]) * r.inv[a];
     if (n > f)
     {
       const float s = n;
@@ -125,10 +146,11 @@ SVX_HOSTDEV inline void addCode(const RenderScene& scene, uint16_t code, const g
   }
 }
 
-/// One split cell crossed on [t0, t1]; the ray is o + t d in voxel space.
+/// One split cell crossed on [t0, t1].
 SVX_HOSTDEV inline void addSplitCell(const RenderScene& scene, const SplitVoxel& v, const glm::vec3& cellLo, float edge,
-  const glm::vec3& o, const glm::vec3& d, const glm::vec3& towardsEye, float t0, float t1, Accumulator& acc)
+  const VoxelRay& r, float t0, float t1, Accumulator& acc)
 {
+  const glm::vec3& towardsEye = r.towardsEye;
   if (scene.transfer.lookup(v.front).a <= 0.0f && scene.transfer.lookup(v.back).a <= 0.0f)
   {
     return;
@@ -143,8 +165,8 @@ SVX_HOSTDEV inline void addSplitCell(const RenderScene& scene, const SplitVoxel&
   const Plane plane = decodePlane(v.plane);
   const glm::vec3 normal = worldNormal(plane.normal, scene.spacing);
   // Signed distance along the ray: a at t0, changing by b per unit t.
-  const float a = planeDistance(plane, (o + t0 * d - cellLo) / edge);
-  const float b = glm::dot(plane.normal, d) / edge;
+  const float a = planeDistance(plane, (r.o + t0 * r.d - cellLo) / edge);
+  const float b = glm::dot(plane.normal, r.d) / edge;
   if (b == 0.0f)
   {
     // Parallel to the plane: one side all along.
@@ -192,8 +214,8 @@ SVX_HOSTDEV inline glm::vec3 cellGradient(const CellGridView& g, const Dims& c, 
 }
 
 /// Linear mode: samples half a cell apart over [t0, t1], values and gradients interpolated.
-SVX_HOSTDEV inline void addLinearSpan(const RenderScene& scene, const CellGridView& g, const glm::vec3& o,
-  const glm::vec3& d, const glm::vec3& towardsEye, float t0, float t1, Accumulator& acc)
+SVX_HOSTDEV inline void addLinearSpan(
+  const RenderScene& scene, const CellGridView& g, const VoxelRay& r, float t0, float t1, Accumulator& acc)
 {
   const ValueLevelView view{ g.values, g.dims, g.edge() };
   const float edge = static_cast<float>(g.edge());
@@ -202,7 +224,7 @@ SVX_HOSTDEV inline void addLinearSpan(const RenderScene& scene, const CellGridVi
   for (float t = t0; t < t1 && !acc.saturated(scene.earlyTermination); t += h)
   {
     const float tEnd = glm::min(t + h, t1);
-    const glm::vec3 p = o + 0.5f * (t + tEnd) * d;
+    const glm::vec3 p = r.o + 0.5f * (t + tEnd) * r.d;
     glm::vec3 gradient;
     for (int a = 0; a < 3; ++a)
     {
@@ -210,7 +232,7 @@ SVX_HOSTDEV inline void addLinearSpan(const RenderScene& scene, const CellGridVi
       offset[a] = 0.5f * edge;
       gradient[a] = (view.sampleLinearValue(p + offset) - view.sampleLinearValue(p - offset)) / (2.0f * step[a]);
     }
-    addCode(scene, view.sampleLinear(p), gradient, towardsEye, t, tEnd, acc);
+    addCode(scene, view.sampleLinear(p), gradient, r.towardsEye, t, tEnd, acc);
   }
 }
 
@@ -218,16 +240,16 @@ SVX_HOSTDEV inline void addLinearSpan(const RenderScene& scene, const CellGridVi
 /// visit(cell, tIn, tOut) for each, front to back, until it returns false.
 template<class Visit>
 SVX_HOSTDEV inline void walkCells(
-  const glm::vec3& o, const glm::vec3& d, float edge, const Dims& lo, const Dims& hi, float t0, float t1, Visit&& visit)
+  const VoxelRay& r, float edge, const Dims& lo, const Dims& hi, float t0, float t1, Visit&& visit)
 {
-  const glm::vec3 entry = o + (t0 + 1e-4f * edge / glm::max(glm::length(d), 1e-12f)) * d;
+  const glm::vec3 entry = r.o + (t0 + r.nudge * edge) * r.d;
   Dims cell = glm::clamp(Dims(glm::floor(entry / edge)), lo, hi - 1);
   Dims step;
   glm::vec3 tNext;
   glm::vec3 tDelta;
   for (int a = 0; a < 3; ++a)
   {
-    step[a] = d[a] > 0.0f ? 1 : (d[a] < 0.0f ? -1 : 0);
+    step[a] = r.d[a] > 0.0f ? 1 : (r.d[a] < 0.0f ? -1 : 0);
     if (step[a] == 0)
     {
       tNext[a] = Infinity;
@@ -235,8 +257,8 @@ SVX_HOSTDEV inline void walkCells(
       continue;
     }
     const float boundary = static_cast<float>(cell[a] + (step[a] > 0 ? 1 : 0)) * edge;
-    tNext[a] = (boundary - o[a]) / d[a];
-    tDelta[a] = edge / glm::abs(d[a]);
+    tNext[a] = (boundary - r.o[a]) * r.inv[a];
+    tDelta[a] = edge * glm::abs(r.inv[a]);
   }
   float t = t0;
   while (t < t1)
@@ -259,24 +281,24 @@ SVX_HOSTDEV inline void walkCells(
 
 /// The cells [lo, hi) of a grid crossed on [t0, t1].
 SVX_HOSTDEV inline void traverseCells(const RenderScene& scene, const CellGridView& g, const Dims& lo, const Dims& hi,
-  const glm::vec3& o, const glm::vec3& d, const glm::vec3& towardsEye, float t0, float t1, Accumulator& acc)
+  const VoxelRay& r, float t0, float t1, Accumulator& acc)
 {
   if (scene.mode == RenderMode::Linear)
   {
-    addLinearSpan(scene, g, o, d, towardsEye, t0, t1, acc);
+    addLinearSpan(scene, g, r, t0, t1, acc);
     return;
   }
   const float edge = static_cast<float>(g.edge());
-  walkCells(o, d, edge, lo, hi, t0, t1,
+  walkCells(r, edge, lo, hi, t0, t1,
     [&](const Dims& cell, float tIn, float tOut)
     {
       if (scene.mode == RenderMode::Split)
       {
-        addSplitCell(scene, g.split[g.index(cell)], glm::vec3(cell) * edge, edge, o, d, towardsEye, tIn, tOut, acc);
+        addSplitCell(scene, g.split[g.index(cell)], glm::vec3(cell) * edge, edge, r, tIn, tOut, acc);
       }
       else
       {
-        addCode(scene, g.values[g.index(cell)], cellGradient(g, cell, scene.spacing), towardsEye, tIn, tOut, acc);
+        addCode(scene, g.values[g.index(cell)], cellGradient(g, cell, scene.spacing), r.towardsEye, tIn, tOut, acc);
       }
       return !acc.saturated(scene.earlyTermination);
     });
@@ -284,25 +306,25 @@ SVX_HOSTDEV inline void traverseCells(const RenderScene& scene, const CellGridVi
 
 /// The cells of one leaf crossed on [t0, t1]: a DDA over its macro cells that skips the
 /// invisible ones, and one over the cells of each visible one.
-SVX_HOSTDEV inline void traverseLeaf(const RenderScene& scene, const Leaf& leaf, const glm::vec3& o, const glm::vec3& d,
-  const glm::vec3& towardsEye, float t0, float t1, Accumulator& acc)
+SVX_HOSTDEV inline void traverseLeaf(
+  const RenderScene& scene, const Leaf& leaf, const VoxelRay& r, float t0, float t1, Accumulator& acc)
 {
   const CellGridView& g = scene.grids[leaf.grid];
   if (!g.macroVisible)
   {
-    traverseCells(scene, g, leaf.lo, leaf.hi, o, d, towardsEye, t0, t1, acc);
+    traverseCells(scene, g, leaf.lo, leaf.hi, r, t0, t1, acc);
     return;
   }
   const Dims macroLo = leaf.lo / MacroCellEdge;
   const Dims macroHi = (leaf.hi + (MacroCellEdge - 1)) / MacroCellEdge;
-  walkCells(o, d, static_cast<float>(g.edge() * MacroCellEdge), macroLo, macroHi, t0, t1,
+  walkCells(r, static_cast<float>(g.edge() * MacroCellEdge), macroLo, macroHi, t0, t1,
     [&](const Dims& macro, float tIn, float tOut)
     {
       if (g.macroVisible[linearIndex(g.macroDims, macro.x, macro.y, macro.z)])
       {
         const Dims lo = glm::max(macro * MacroCellEdge, leaf.lo);
         const Dims hi = glm::min(macro * MacroCellEdge + MacroCellEdge, leaf.hi);
-        traverseCells(scene, g, lo, hi, o, d, towardsEye, tIn, tOut, acc);
+        traverseCells(scene, g, lo, hi, r, tIn, tOut, acc);
       }
       return !acc.saturated(scene.earlyTermination);
     });
@@ -318,19 +340,16 @@ SVX_HOSTDEV inline RayResult castRay(
   using namespace raycast;
   Accumulator acc;
   // Voxel space: p_voxel = (p_world - origin) / spacing + 0.5; t stays the world distance.
-  const glm::vec3 o = (ray.origin - scene.origin) / scene.spacing + 0.5f;
-  const glm::vec3 d = ray.direction / scene.spacing;
-  const glm::vec3 towardsEye = -ray.direction;
+  const VoxelRay r((ray.origin - scene.origin) / scene.spacing + 0.5f, ray.direction / scene.spacing, -ray.direction);
   float tEnter, tExit;
-  boxSpan(o, d, glm::vec3(0.0f), glm::vec3(scene.volumeDims), tEnter, tExit);
+  boxSpan(r, glm::vec3(0.0f), glm::vec3(scene.volumeDims), tEnter, tExit);
   tEnter = glm::max(tEnter, 0.0f);
   tExit = glm::min(tExit, tMax);
   const float edge = static_cast<float>(scene.indexEdge);
-  const float nudge = 1e-4f / glm::max(glm::length(d), 1e-12f);
   float t = tEnter;
   while (t < tExit && !acc.saturated(scene.earlyTermination))
   {
-    const glm::vec3 p = o + (t + nudge) * d;
+    const glm::vec3 p = r.o + (t + r.nudge) * r.d;
     const Dims cell = glm::clamp(Dims(glm::floor(p / edge)), Dims(0), scene.indexDims - 1);
     const int32_t id = scene.index[linearIndex(scene.indexDims, cell.x, cell.y, cell.z)];
     glm::vec3 lo = glm::vec3(cell) * edge;
@@ -343,15 +362,15 @@ SVX_HOSTDEV inline RayResult castRay(
       hi = glm::vec3(leaf.hi) * leafEdge;
     }
     float b0, b1;
-    boxSpan(o, d, lo, hi, b0, b1);
-    const float tOut = glm::min(glm::max(b1, t + nudge), tExit);
+    boxSpan(r, lo, hi, b0, b1);
+    const float tOut = glm::min(glm::max(b1, t + r.nudge), tExit);
     if (id >= 0)
     {
       if (touched)
       {
         touched[id] = 1;
       }
-      traverseLeaf(scene, scene.leaves[id], o, d, towardsEye, t, tOut, acc);
+      traverseLeaf(scene, scene.leaves[id], r, t, tOut, acc);
     }
     t = tOut;
   }
