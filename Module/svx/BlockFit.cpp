@@ -31,21 +31,35 @@ bool planeFromMoments(const ClassMoments& front, const ClassMoments& back, float
 namespace
 {
 
+/// A uniform voxel that keeps, for shading, the plane of a boundary the window sees, when the
+/// plane touches the cell (a boundary on its face, typically). Planes further away would shade
+/// little and cost their bytes in every brick near a boundary.
+SplitVoxel uniformNear(uint16_t code, const Plane& plane)
+{
+  return glm::abs(plane.offset) <= cubeSupport(plane.normal) ? makeUniformVoxel(code, plane) : makeUniformVoxel(code);
+}
+
 /// Moments of the window voxels holding either label of a split voxel.
 void splitClassMoments(const FitWindow& window, uint16_t front, uint16_t back, ClassMoments& f, ClassMoments& b)
 {
   const std::vector<uint16_t>& codes = window.codes();
+  const int16_t* xs = window.xs();
+  const int16_t* ys = window.ys();
+  const int16_t* zs = window.zs();
+  glm::ivec3 fs(0), bs(0);
+  int fc = 0, bc = 0;
   for (size_t i = 0; i < codes.size(); ++i)
   {
-    if (codes[i] == front)
-    {
-      f.add(window.position(i));
-    }
-    else if (codes[i] == back)
-    {
-      b.add(window.position(i));
-    }
+    const int isFront = codes[i] == front;
+    const int isBack = codes[i] == back;
+    const glm::ivec3 p(xs[i], ys[i], zs[i]);
+    fs += isFront * p;
+    bs += isBack * p;
+    fc += isFront;
+    bc += isBack;
   }
+  f = { glm::vec3(fs) * window.columnScale(), fc };
+  b = { glm::vec3(bs) * window.columnScale(), bc };
 }
 
 /// The block's own plane `place`, turned to the window's `direction` when the window gives one
@@ -117,16 +131,20 @@ SplitVoxel BlockFitter::fitLabels(const FitWindow& window)
   {
     return makeUniformVoxel(codes.front());
   }
+  const int16_t* xs = window.xs();
+  const int16_t* ys = window.ys();
+  const int16_t* zs = window.zs();
   for (size_t i = 0; i < codes.size(); ++i)
   {
     const uint16_t code = codes[i];
     auto it = std::find_if(Tallies.begin(), Tallies.end(), [&](const LabelTally& t) { return t.code == code; });
     if (it == Tallies.end())
     {
-      Tallies.push_back({ code, 0, {} });
+      Tallies.push_back({ code, 0, 0, glm::ivec3(0) });
       it = Tallies.end() - 1;
     }
-    it->moments.add(window.position(i));
+    it->columns += glm::ivec3(xs[i], ys[i], zs[i]);
+    ++it->count;
     it->inBlock += window.inBlock(i) ? 1 : 0;
   }
   // Only labels the block holds may be kept; among them, the most frequent in the window.
@@ -137,7 +155,7 @@ SplitVoxel BlockFitter::fitLabels(const FitWindow& window)
     {
       return aIn;
     }
-    return a.moments.count != b.moments.count ? a.moments.count > b.moments.count : a.code < b.code;
+    return a.count != b.count ? a.count > b.count : a.code < b.code;
   };
   std::partial_sort(
     Tallies.begin(), Tallies.begin() + std::min<size_t>(2, Tallies.size()), Tallies.end(), moreFrequent);
@@ -147,16 +165,17 @@ SplitVoxel BlockFitter::fitLabels(const FitWindow& window)
     return SplitVoxel{};
   }
   const float minSeparation = static_cast<float>(Params.separationThreshold / window.blockSize());
+  const float scale = window.columnScale();
   Plane plane;
   if (Tallies.size() > 1 && Tallies[1].inBlock == 0)
   {
     // One label in the block, another in the window around it: the block stays uniform and keeps
     // the boundary's plane for shading.
-    return planeFromMoments(first.moments, Tallies[1].moments, minSeparation, plane)
-      ? makeUniformVoxel(first.code, plane)
+    return planeFromMoments(first.moments(scale), Tallies[1].moments(scale), minSeparation, plane)
+      ? uniformNear(first.code, plane)
       : makeUniformVoxel(first.code);
   }
-  if (Tallies.size() == 1 || !planeFromMoments(first.moments, Tallies[1].moments, minSeparation, plane))
+  if (Tallies.size() == 1 || !planeFromMoments(first.moments(scale), Tallies[1].moments(scale), minSeparation, plane))
   {
     return makeUniformVoxel(first.code);
   }
@@ -340,22 +359,33 @@ SplitVoxel BlockFitter::fitIntensityBlockInWindow(const FitWindow& window)
   }
   // The window's classes and values, which the noise of a few voxels cannot sway; where the
   // boundary crosses the block from the block's own voxels of each class.
-  ClassMoments high, low;
   const std::vector<uint16_t>& codes = window.codes();
+  const int16_t* xs = window.xs();
+  const int16_t* ys = window.ys();
+  const int16_t* zs = window.zs();
+  const uint8_t* inBlock = window.inBlockFlags();
+  glm::ivec3 highColumns(0), lowColumns(0);
+  int highCount = 0, lowCount = 0;
   for (size_t i = 0; i < codes.size(); ++i)
   {
-    if (window.inBlock(i))
-    {
-      (codes[i] > clusters.cut ? high : low).add(window.position(i));
-    }
+    const int in = inBlock[i];
+    const int isHigh = in & static_cast<int>(codes[i] > clusters.cut);
+    const int isLow = in - isHigh;
+    const glm::ivec3 p(xs[i], ys[i], zs[i]);
+    highColumns += isHigh * p;
+    lowColumns += isLow * p;
+    highCount += isHigh;
+    lowCount += isLow;
   }
+  const ClassMoments high{ glm::vec3(highColumns) * window.columnScale(), highCount };
+  const ClassMoments low{ glm::vec3(lowColumns) * window.columnScale(), lowCount };
   const float minSeparation = static_cast<float>(Params.separationThreshold / window.blockSize());
   Plane direction;
   const bool windowDirection = planeFromMoments(clusters.highMoments, clusters.lowMoments, minSeparation, direction);
   if (high.count == 0 || low.count == 0)
   {
     const uint16_t value = blockMedian(window);
-    return windowDirection ? makeUniformVoxel(value, direction) : makeUniformVoxel(value);
+    return windowDirection ? uniformNear(value, direction) : makeUniformVoxel(value);
   }
   Plane place;
   if (!planeFromMoments(high, low, 0.0f, place))

@@ -69,7 +69,10 @@ private:
   {
     uint16_t code;
     int inBlock;
-    ClassMoments moments;
+    int count;
+    glm::ivec3 columns; ///< sum of the window's integer position columns (FitWindow.h)
+
+    ClassMoments moments(float columnScale) const { return { glm::vec3(columns) * columnScale, count }; }
   };
 
   /// The window's two intensity clusters (1-D 2-means); false when it holds one material.

@@ -52,6 +52,8 @@ public:
     return glm::vec3(columns().x[i], columns().y[i], columns().z[i]) * columnScale();
   }
   bool inBlock(size_t i) const { return columns().inBlock[i] != 0; }
+  /// 1 for each voxel inside the N^3 block, 0 for the overlap.
+  const uint8_t* inBlockFlags() const { return columns().inBlock.data(); }
   WindowVoxel voxel(size_t i) const { return { position(i), Codes[i], inBlock(i) }; }
   std::vector<WindowVoxel> voxels() const;
   int blockSize() const { return BlockSize; }

@@ -176,19 +176,35 @@ void OctreeBuilder::buildCoarserLevels()
         continue;
       }
       const double begin = Phase1Share + (1.0 - Phase1Share) * rowsSoFar / totalRows;
-      const TaskOptions options = stage(begin, Phase1Share + (1.0 - Phase1Share) * (rowsSoFar + 1) / totalRows);
+      const double end = Phase1Share + (1.0 - Phase1Share) * (rowsSoFar + 1) / totalRows;
+      const TaskOptions options = stage(begin, end);
       const int rowBegin = row * BrickSize;
       const int rowEnd = std::min(rowBegin + BrickSize, dims.z);
       std::vector<LevelRows> rows;
       // Split voxels: fitted, as blocks of 4^3, to the octant values of the finer level's split
-      // voxels, with the overlap in octants.
+      // voxels, with the overlap in octants; the octants (8 codes per finer cell) are made a few
+      // rows at a time, so that they never outweigh the finer rows they come from.
       const int reach = (m + 1) / 2;
       const int z0 = std::max(0, 2 * rowBegin - reach);
       const int z1 = std::min(fineDims.z, 2 * rowEnd + reach);
       const std::vector<SplitVoxel> finer = Sink.readSplit(level - 1, z0, z1);
-      const std::vector<uint16_t> octants = octantCodes(finer.data(), Dims(fineDims.x, fineDims.y, z1 - z0), options);
-      rows.push_back(splitRows(level, rowBegin, rowEnd,
-        fitRows({ octants.data(), fineDims * 2, 2 * z0, 2 * z1 }, Info.codec, coarse, rowBegin, rowEnd, options)));
+      const size_t finePlane = static_cast<size_t>(fineDims.x) * static_cast<size_t>(fineDims.y);
+      constexpr int ChunkRows = 4;
+      std::vector<SplitVoxel> voxels;
+      for (int c0 = rowBegin; c0 < rowEnd; c0 += ChunkRows)
+      {
+        const int c1 = std::min(c0 + ChunkRows, rowEnd);
+        const int f0 = std::max(z0, 2 * c0 - reach);
+        const int f1 = std::min(z1, 2 * c1 + reach);
+        const TaskOptions chunk = stage(begin + (end - begin) * (c0 - rowBegin) / (rowEnd - rowBegin),
+          begin + (end - begin) * (c1 - rowBegin) / (rowEnd - rowBegin));
+        const std::vector<uint16_t> octants =
+          octantCodes(finer.data() + (f0 - z0) * finePlane, Dims(fineDims.x, fineDims.y, f1 - f0), chunk);
+        const std::vector<SplitVoxel> fitted =
+          fitRows({ octants.data(), fineDims * 2, 2 * f0, 2 * f1 }, Info.codec, coarse, c0, c1, chunk);
+        voxels.insert(voxels.end(), fitted.begin(), fitted.end());
+      }
+      rows.push_back(splitRows(level, rowBegin, rowEnd, std::move(voxels)));
       if (Baselines)
       {
         for (Representation r : { Representation::Nearest, Representation::Linear })
