@@ -86,6 +86,7 @@ case "${action}" in
     # shellcheck source=/dev/null
     . "${build}/env.sh"
     /usr/bin/python3 "${here}/Benchmarks/convert_benchmark.py"
+    xvfb-run -a -s "-ac -screen 0 1280x1024x24" /usr/bin/python3 "${here}/Benchmarks/render_benchmark.py"
     ;;
   *)
     echo "usage: ./setup.sh [demo|test|build|bench]" >&2

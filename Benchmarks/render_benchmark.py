@@ -1,0 +1,430 @@
+"""Rendering benchmark and evaluation (issue 4): speed against vtkFixedPointVolumeRayCastMapper,
+image quality of split voxels against the nearest and trilinear pyramids, and a figure like the
+paper's Fig. 6.
+
+Run it with the build's environment under an X server (./setup.sh bench does):
+    . build/env.sh && xvfb-run -a /usr/bin/python3 Benchmarks/render_benchmark.py [--quick]
+It writes docs/benchmarks/rendering.md, rendering.json and the figures next to them.
+
+Speed: an 800x600 window, eight views orbiting the volume; each mapper renders every view in
+the same window, in this process, one after the other, so only ratios between numbers of one
+report mean anything. VTK's mapper samples once per voxel (its default for unit spacing) at
+full image resolution, with the same vtkVolumeProperty.
+
+Quality: headless renders (vtkSplitVoxelVolumeMapper.RenderToImage). The reference is level 0
+of the nearest pyramid, the input itself, whose cells the ray caster integrates exactly. For each
+representation and level: the PSNR of the RGB image over black, the fraction of pixels whose
+first-hit value differs from the reference's (labels), and the IoU of the silhouettes (pixels
+with opacity >= 0.5).
+"""
+
+import argparse
+import json
+import math
+import os
+import platform
+import statistics
+import sys
+import time
+
+import numpy as np
+import vtk
+from vtkmodules.util import numpy_support
+
+import splitvoxel
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+DATA = os.environ.get("SVX_DATA_DIR", os.path.join(ROOT, "..", "shared", "data"))
+OUT = os.path.join(ROOT, "docs", "benchmarks")
+
+WIDTH, HEIGHT = 800, 600
+MODES = ("split", "nearest", "linear")
+TOLERANCES = (1, 2, 4, 8)
+
+# Frog tissues: (label, name, rgb, opacity per unit distance).
+FROG_TISSUES = [
+    (1, "blood", (0.8, 0.1, 0.1), 0.3),
+    (2, "brain", (0.9, 0.7, 0.6), 0.3),
+    (3, "duodenum", (0.7, 0.6, 0.3), 0.3),
+    (4, "eye_retina", (0.3, 0.2, 0.1), 0.5),
+    (5, "eye_white", (0.9, 0.9, 0.9), 0.5),
+    (6, "heart", (0.7, 0.2, 0.2), 0.3),
+    (7, "ileum", (0.8, 0.5, 0.3), 0.3),
+    (8, "kidney", (0.7, 0.3, 0.3), 0.3),
+    (9, "l_intestine", (0.8, 0.6, 0.4), 0.3),
+    (10, "liver", (0.6, 0.3, 0.2), 0.3),
+    (11, "lung", (0.9, 0.6, 0.6), 0.3),
+    (12, "nerve", (0.9, 0.9, 0.3), 0.3),
+    (13, "skeleton", (0.95, 0.92, 0.8), 0.9),
+    (14, "spleen", (0.5, 0.2, 0.4), 0.3),
+    (15, "stomach", (0.8, 0.5, 0.5), 0.3),
+]
+
+DATASETS = {
+    "labels_frog": ("labels_frog/frogtissue.mhd", "labels"),
+    "microct_trabecular_bone_large": ("microct_trabecular_bone_large/trabecular_bone_Ti_2923_D_1.mha", "intensity"),
+}
+
+
+def read(path):
+    reader = vtk.vtkMetaImageReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = vtk.vtkImageData()
+    image.ShallowCopy(reader.GetOutput())
+    return image
+
+
+def volume_property(name, image):
+    """The transfer function of each dataset, as a VTK volume property both mappers use."""
+    prop = vtk.vtkVolumeProperty()
+    prop.ShadeOn()
+    prop.SetScalarOpacityUnitDistance(min(image.GetSpacing()))
+    colour = vtk.vtkColorTransferFunction()
+    opacity = vtk.vtkPiecewiseFunction()
+    if name == "labels_frog":
+        # Steps between labels, so that interpolation can never blend two of them; VTK samples
+        # the labels with nearest interpolation.
+        colour.AddRGBPoint(0, 0, 0, 0)
+        opacity.AddPoint(0, 0)
+        for label, _, rgb, alpha in FROG_TISSUES:
+            for x in (label - 0.49, label + 0.49):
+                colour.AddRGBPoint(x, *rgb)
+                opacity.AddPoint(x, alpha)
+        for x in (FROG_TISSUES[-1][0] + 0.51, 255):
+            colour.AddRGBPoint(x, 0, 0, 0)
+            opacity.AddPoint(x, 0)
+        prop.SetInterpolationTypeToNearest()
+    else:
+        colour.AddRGBPoint(0, 0.3, 0.2, 0.15)
+        colour.AddRGBPoint(90, 0.75, 0.5, 0.35)
+        colour.AddRGBPoint(160, 0.95, 0.85, 0.7)
+        colour.AddRGBPoint(255, 1.0, 1.0, 0.95)
+        opacity.AddPoint(0, 0)
+        opacity.AddPoint(70, 0)
+        opacity.AddPoint(120, 0.4)
+        opacity.AddPoint(255, 0.9)
+        prop.SetInterpolationTypeToLinear()
+    prop.SetColor(colour)
+    prop.SetScalarOpacity(opacity)
+    return prop
+
+
+def set_view(renderer, bounds, azimuth, elevation, zoom):
+    """The svx render camera: VTK's reset for the bounds, looking down -Z, then orbit and zoom."""
+    camera = renderer.GetActiveCamera()
+    camera.SetPosition(0, 0, 1)
+    camera.SetFocalPoint(0, 0, 0)
+    camera.SetViewUp(0, 1, 0)
+    renderer.ResetCamera(bounds)
+    camera.Azimuth(azimuth)
+    camera.Elevation(elevation)
+    camera.OrthogonalizeViewUp()
+    camera.Zoom(zoom)
+    renderer.ResetCameraClippingRange(bounds)
+
+
+def speed_views(count):
+    return [(360.0 * i / count, 20.0, 1.3) for i in range(count)]
+
+
+def time_views(window, renderer, bounds, views):
+    """Milliseconds of each view's window.Render(), after one warm-up frame."""
+    set_view(renderer, bounds, *views[0])
+    window.Render()
+    times = []
+    for view in views:
+        set_view(renderer, bounds, *view)
+        start = time.perf_counter()
+        window.Render()
+        times.append(1000.0 * (time.perf_counter() - start))
+    return times
+
+
+def speed(name, image, data, prop, views):
+    """ms per frame for VTK's fixed-point mapper and ours at each tolerance, in one window."""
+    window = vtk.vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetMultiSamples(0)
+    window.SetSize(WIDTH, HEIGHT)
+    window.SetDesiredUpdateRate(0.0001)  # still frames: no mapper may coarsen for interaction
+    renderer = vtk.vtkRenderer()
+    window.AddRenderer(renderer)
+    volume = vtk.vtkVolume()
+    volume.SetProperty(prop)
+    renderer.AddVolume(volume)
+    bounds = image.GetBounds()
+
+    fixed = vtk.vtkFixedPointVolumeRayCastMapper()
+    fixed.SetInputData(image)
+    fixed.SetAutoAdjustSampleDistances(0)
+    fixed.SetSampleDistance(min(image.GetSpacing()))
+    fixed.SetImageSampleDistance(1.0)
+    volume.SetMapper(fixed)
+    results = {"vtkFixedPointVolumeRayCastMapper": {"frames_ms": time_views(window, renderer, bounds, views)}}
+
+    ours = splitvoxel.vtkSplitVoxelVolumeMapper()
+    ours.SetInputData(data)
+    volume.SetMapper(ours)
+    for tolerance in TOLERANCES:
+        ours.SetPixelTolerance(tolerance)
+        frames = time_views(window, renderer, bounds, views)
+        # The ray casting alone, as RenderToImage does it: the frame less the window's work.
+        headless_ms = []
+        for view in views:
+            set_view(renderer, bounds, *view)
+            out = vtk.vtkImageData()
+            start = time.perf_counter()
+            ours.RenderToImage(renderer, volume, WIDTH, HEIGHT, out)
+            headless_ms.append(1000.0 * (time.perf_counter() - start))
+        results["split tolerance %g" % tolerance] = {
+            "frames_ms": frames, "cut_cells": ours.GetLastCutCells(), "cut_bricks": ours.GetLastCutBricks(),
+            "headless_ms": statistics.median(headless_ms)}
+
+    # What every frame of this window costs with nothing in it (clear, swap; software OpenGL here).
+    volume.SetVisibility(0)
+    results["empty window"] = {"frames_ms": time_views(window, renderer, bounds, views)}
+    volume.SetVisibility(1)
+    reference = statistics.median(results["vtkFixedPointVolumeRayCastMapper"]["frames_ms"])
+    for entry in results.values():
+        entry["median_ms"] = statistics.median(entry["frames_ms"])
+        entry["speedup"] = reference / entry["median_ms"]
+    return results
+
+
+def headless(data, prop, view, mode, level, size):
+    mapper = splitvoxel.vtkSplitVoxelVolumeMapper()
+    mapper.SetInputData(data)
+    getattr(mapper, "SetReconstructionModeTo" + mode.capitalize())()
+    mapper.SetLevel(level)
+    volume = vtk.vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    renderer = vtk.vtkRenderer()
+    renderer.AddVolume(volume)
+    set_view(renderer, data.GetBounds(), *view)
+    out = vtk.vtkImageData()
+    if not mapper.RenderToImage(renderer, volume, size[0], size[1], out):
+        raise RuntimeError("RenderToImage failed for %s level %d" % (mode, level))
+    width, height = size
+    rgba = numpy_support.vtk_to_numpy(out.GetPointData().GetArray("RGBA")).reshape(height, width, 4).copy()
+    hits = numpy_support.vtk_to_numpy(out.GetPointData().GetArray("HitValue")).reshape(height, width).copy()
+    return rgba, hits
+
+
+def psnr(a, b):
+    mse = float(np.mean((np.clip(a[:, :, :3], 0, 1) - np.clip(b[:, :, :3], 0, 1)) ** 2))
+    return float("inf") if mse == 0 else 10.0 * math.log10(1.0 / mse)
+
+
+def silhouette_iou(a, b):
+    sa, sb = a[:, :, 3] >= 0.5, b[:, :, 3] >= 0.5
+    union = np.logical_or(sa, sb).sum()
+    return float(np.logical_and(sa, sb).sum() / union) if union else 1.0
+
+
+def label_disagreement(hits, reference):
+    """Pixels where the image or the reference hit something, and the hit values differ."""
+    either = ~(np.isnan(hits) & np.isnan(reference))
+    differ = either & ~((hits == reference) | (np.isnan(hits) & np.isnan(reference)))
+    return float(differ.sum() / max(either.sum(), 1))
+
+
+def level_bytes(data, mode, level, value_bytes):
+    if mode == "split":
+        return int(data.GetLevelBytes(level))
+    dims = data.GetDimensions()
+    return int(np.prod([-(-d // (1 << level)) for d in dims])) * value_bytes
+
+
+def quality(name, kind, data, prop, views, size):
+    levels = [data.GetLevelNumber(i) for i in range(data.GetNumberOfLevels())]
+    bytes_per_cell = data.GetLevelBytes(levels[0]) / np.prod(level_dims(data, levels[0]))
+    value_bytes = int(round((bytes_per_cell - 4) / 2))  # a split cell: a 4-byte plane and two values
+    rows = []
+    images = {}
+    for v, view in enumerate(views):
+        reference, reference_hits = headless(data, prop, view, "nearest", 0, size)
+        images[(v, "reference", 0)] = reference
+        for mode in MODES:
+            for level in ([0] if mode != "split" else []) + levels:
+                rgba, hits = headless(data, prop, view, mode, level, size)
+                images[(v, mode, level)] = rgba
+                row = {"view": v, "mode": mode, "level": level, "bytes": level_bytes(data, mode, level, value_bytes),
+                       "psnr": psnr(rgba, reference), "silhouette_iou": silhouette_iou(rgba, reference)}
+                if kind == "labels":
+                    row["label_disagreement"] = label_disagreement(hits, reference_hits)
+                rows.append(row)
+    # Mean over the views.
+    table = {}
+    for row in rows:
+        key = (row["mode"], row["level"])
+        table.setdefault(key, []).append(row)
+    summary = []
+    for (mode, level), group in sorted(table.items(), key=lambda kv: (MODES.index(kv[0][0]), kv[0][1])):
+        entry = {"mode": mode, "level": level, "bytes": group[0]["bytes"]}
+        for metric in ("psnr", "silhouette_iou", "label_disagreement"):
+            if metric in group[0]:
+                entry[metric] = statistics.fmean(r[metric] for r in group)
+        summary.append(entry)
+    return summary, images, levels
+
+
+def level_dims(data, level):
+    dims = [0, 0, 0]
+    data.GetLevelDimensions(level, dims)
+    return dims
+
+
+def figure(name, images, levels, path):
+    """Rows split / nearest / linear, columns levels, view 0 (the paper's Fig. 6 layout)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    columns = [0] + levels
+    fig, axes = plt.subplots(3, len(columns), figsize=(2.4 * len(columns), 2.0 * 3 + 0.3))
+    for r, mode in enumerate(MODES):
+        for c, level in enumerate(columns):
+            ax = axes[r][c]
+            ax.set_xticks([])
+            ax.set_yticks([])
+            key = (0, mode, level) if (0, mode, level) in images else None
+            if key is None:
+                ax.set_facecolor("white")
+                ax.text(0.5, 0.5, "(input level:\nnone for split)", ha="center", va="center", fontsize=8)
+            else:
+                ax.imshow(np.clip(images[key][::-1, :, :3], 0, 1))
+            if r == 0:
+                ax.set_title("level %d" % level, fontsize=10)
+            if c == 0:
+                ax.set_ylabel(mode, fontsize=10)
+    fig.suptitle(name, fontsize=11)
+    fig.tight_layout()
+    fig.savefig(path, dpi=80)
+    plt.close(fig)
+
+
+def equal_bytes_pairs(summary):
+    """Split level L beside the pyramids' level L - 1: 6 bytes per 8 cells of the finer level
+    against 8 bytes, so split has 0.75x the bytes."""
+    by = {(e["mode"], e["level"]): e for e in summary}
+    pairs = []
+    for e in summary:
+        if e["mode"] != "split":
+            continue
+        finer = e["level"] - 1
+        if ("nearest", finer) in by:
+            pairs.append((e, by[("nearest", finer)], by[("linear", finer)]))
+    return pairs
+
+
+def fmt(value, digits=3):
+    return "—" if value is None else ("%.*f" % (digits, value))
+
+
+def markdown(report):
+    lines = ["# Rendering benchmark and evaluation", "",
+             "Generated by `Benchmarks/render_benchmark.py` (`./setup.sh bench`) on %s, %d cores, "
+             "%s. Timings are medians over the views of one run; only the ratios between the "
+             "numbers of one run mean anything." % (report["machine"], report["cores"], report["date"]), ""]
+    for name, result in report["datasets"].items():
+        lines += ["## %s" % name, "", "%s, %s; transfer function in `Benchmarks/render_benchmark.py`."
+                  % ("x".join(map(str, result["dims"])), result["kind"]), ""]
+        if result["speed"]:
+            lines += ["### Speed (%dx%d, %d views)" % (
+                WIDTH, HEIGHT, len(result["speed"]["vtkFixedPointVolumeRayCastMapper"]["frames_ms"])), "",
+                "| mapper | ms per frame (median) | speed-up over VTK | ray casting alone, ms (RenderToImage) "
+                "| cells in the cut | bricks |",
+                "|---|---|---|---|---|---|"]
+            for label, entry in result["speed"].items():
+                lines.append("| %s | %.1f | %s | %s | %s | %s |" % (
+                    label, entry["median_ms"], "—" if label == "empty window" else "%.2fx" % entry["speedup"],
+                    fmt(entry.get("headless_ms"), 1), entry.get("cut_cells", "—"), entry.get("cut_bricks", "—")))
+            lines += ["", "The empty window row is the cost of a frame of this window with the volume hidden: "
+                      "every mapper's frame includes it.", ""]
+        lines += ["", "### Quality at equal level (mean over %d views)" % result["quality_views"], ""]
+        labels = result["kind"] == "labels"
+        header = "| level | bytes split / nearest / linear | PSNR dB split / nearest / linear | silhouette IoU split / nearest / linear |"
+        if labels:
+            header += " label disagreement split / nearest / linear |"
+        lines += [header, "|" + "---|" * (header.count("|") - 1)]
+        by = {(e["mode"], e["level"]): e for e in result["quality"]}
+        for level in sorted({e["level"] for e in result["quality"]}):
+            cells = []
+            for metric, digits in (("bytes", 0), ("psnr", 2), ("silhouette_iou", 4)) + ((("label_disagreement", 4),) if labels else ()):
+                values = []
+                for mode in MODES:
+                    e = by.get((mode, level))
+                    values.append("—" if e is None else ("%d" % e[metric] if metric == "bytes" else fmt(e[metric], digits)))
+                cells.append(" / ".join(values))
+            lines.append("| %d | %s |" % (level, " | ".join(cells)))
+        lines += ["", "### Quality at equal bytes (split level L against the pyramids' level L − 1)", "",
+                  "| split level | bytes split / pyramids | PSNR split / nearest / linear | IoU split / nearest / linear |"
+                  + (" label disagreement split / nearest / linear |" if labels else ""),
+                  "|---|---|---|---|" + ("---|" if labels else "")]
+        for s, n, l in equal_bytes_pairs(result["quality"]):
+            row = "| %d | %d / %d | %s / %s / %s | %s / %s / %s |" % (
+                s["level"], s["bytes"], n["bytes"], fmt(s["psnr"], 2), fmt(n["psnr"], 2), fmt(l["psnr"], 2),
+                fmt(s["silhouette_iou"], 4), fmt(n["silhouette_iou"], 4), fmt(l["silhouette_iou"], 4))
+            if labels:
+                row += " %s / %s / %s |" % (fmt(s["label_disagreement"], 4), fmt(n["label_disagreement"], 4),
+                                           fmt(l["label_disagreement"], 4))
+            lines.append(row)
+        lines += ["", "![%s: rows split, nearest, linear; columns levels](%s)" % (name, result["figure"]), ""]
+    return "\n".join(lines) + "\n"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--quick", action="store_true", help="two views and a smaller quality image")
+    parser.add_argument("--data", default=DATA, help="the shared data folder")
+    parser.add_argument("--datasets", nargs="*", default=list(DATASETS))
+    parser.add_argument("--no-speed", action="store_true", help="quality only")
+    parser.add_argument("--fit", choices=("block", "window"), default="block", help="the converter's fit statistics")
+    args = parser.parse_args()
+    views = speed_views(2 if args.quick else 8)
+    quality_views = [(30.0, 20.0, 1.3)] if args.quick else [(30.0, 20.0, 1.3), (120.0, -15.0, 1.6)]
+    quality_size = (400, 300) if args.quick else (WIDTH, HEIGHT)
+    report = {"machine": platform.processor() or platform.machine(), "cores": os.cpu_count(),
+              "date": time.strftime("%Y-%m-%d"), "datasets": {}}
+    os.makedirs(OUT, exist_ok=True)
+    for name in args.datasets:
+        relative, kind = DATASETS[name]
+        path = os.path.join(args.data, relative)
+        if not os.path.exists(path):
+            print("skipping %s: %s is absent" % (name, path), file=sys.stderr)
+            continue
+        image = read(path)
+        prop = volume_property(name, image)
+        converter = splitvoxel.vtkSplitVoxelConverter()
+        converter.SetInputData(image)
+        getattr(converter, "SetKindTo" + kind.capitalize())()
+        converter.SetBaselines(True)
+        getattr(converter, "SetFitStatisticsTo" + args.fit.capitalize())()
+        start = time.perf_counter()
+        converter.Update()
+        data = converter.GetOutput()
+        print("%s: converted in %.1f s" % (name, time.perf_counter() - start), file=sys.stderr)
+        result = {"dims": list(image.GetDimensions()), "kind": kind}
+        result["fit"] = args.fit
+        result["speed"] = {} if args.no_speed else speed(name, image, data, prop, views)
+        for label, entry in result["speed"].items():
+            print("  %-34s %8.1f ms  %.2fx" % (label, entry["median_ms"], entry["speedup"]), file=sys.stderr)
+        summary, images, levels = quality(name, kind, data, prop, quality_views, quality_size)
+        result["quality"] = summary
+        result["quality_views"] = len(quality_views)
+        figure_name = "rendering_levels_%s.png" % name
+        figure(name, images, levels, os.path.join(OUT, figure_name))
+        result["figure"] = figure_name
+        report["datasets"][name] = result
+    with open(os.path.join(OUT, "rendering.json"), "w") as f:
+        json.dump(report, f, indent=1)
+    with open(os.path.join(OUT, "rendering.md"), "w") as f:
+        f.write(markdown(report))
+    print(markdown(report))
+
+
+if __name__ == "__main__":
+    main()
