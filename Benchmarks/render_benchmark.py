@@ -142,6 +142,16 @@ def time_views(window, renderer, bounds, views):
     return times
 
 
+def renderer_name(window):
+    """The OpenGL renderer string, e.g. llvmpipe for Mesa's software one."""
+    window.Render()
+    caps = window.ReportCapabilities() or ""
+    for line in caps.splitlines():
+        if "OpenGL renderer string" in line:
+            return line.split(":", 1)[1].strip().split(" (")[0]
+    return "OpenGL"
+
+
 def speed(name, image, data, prop, views):
     """ms per frame for VTK's fixed-point mapper and ours at each tolerance, in one window."""
     window = vtk.vtkRenderWindow()
@@ -163,6 +173,15 @@ def speed(name, image, data, prop, views):
     fixed.SetImageSampleDistance(1.0)
     volume.SetMapper(fixed)
     results = {"vtkFixedPointVolumeRayCastMapper": {"frames_ms": time_views(window, renderer, bounds, views)}}
+
+    # VTK's OpenGL ray caster, for context: here it runs on Mesa's software rasteriser (llvmpipe).
+    gpu = vtk.vtkGPUVolumeRayCastMapper()
+    gpu.SetInputData(image)
+    gpu.SetAutoAdjustSampleDistances(0)
+    gpu.SetSampleDistance(min(image.GetSpacing()))
+    volume.SetMapper(gpu)
+    results["vtkGPUVolumeRayCastMapper (%s)" % renderer_name(window)] = {
+        "frames_ms": time_views(window, renderer, bounds, views)}
 
     ours = splitvoxel.vtkSplitVoxelVolumeMapper()
     ours.SetInputData(data)

@@ -2,6 +2,6 @@ vtk_module_add_module(SplitVoxel::Rendering
   CLASSES
     vtkSplitVoxelTransferFunction
     vtkSplitVoxelVolumeMapper
-  HEADERS
+  PRIVATE_HEADERS
     vtkSplitVoxelCamera.h)
 vtk_module_link(SplitVoxel::Rendering PUBLIC svxcore)

@@ -25,6 +25,37 @@ Representation representationOf(RenderMode mode)
   }
 }
 
+/// The leaf's box of visible macro cells, in cells.
+void visibleBox(const CellGridView& g, Leaf& leaf)
+{
+  if (!g.macroVisible)
+  {
+    leaf.visibleLo = leaf.lo;
+    leaf.visibleHi = leaf.hi;
+    return;
+  }
+  const Dims macroLo = leaf.lo / MacroCellEdge;
+  const Dims macroHi = (leaf.hi + (MacroCellEdge - 1)) / MacroCellEdge;
+  Dims lo = macroHi, hi = macroLo;
+  for (int z = macroLo.z; z < macroHi.z; ++z)
+    for (int y = macroLo.y; y < macroHi.y; ++y)
+      for (int x = macroLo.x; x < macroHi.x; ++x)
+      {
+        if (g.macroVisible[linearIndex(g.macroDims, x, y, z)])
+        {
+          lo = glm::min(lo, Dims(x, y, z));
+          hi = glm::max(hi, Dims(x, y, z) + 1);
+        }
+      }
+  if (hi.x <= lo.x)
+  {
+    leaf.visibleLo = leaf.visibleHi = leaf.lo; // nothing visible: an empty box
+    return;
+  }
+  leaf.visibleLo = glm::clamp(lo * MacroCellEdge, leaf.lo, leaf.hi);
+  leaf.visibleHi = glm::clamp(hi * MacroCellEdge, leaf.lo, leaf.hi);
+}
+
 double millisecondsSince(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -122,6 +153,7 @@ RenderedImage CpuRenderer::render(
     l.grid = gridOfLevel[leaf.level];
     l.lo = leaf.brick * octree.brickSize();
     l.hi = glm::min(l.lo + octree.brickSize(), grids[static_cast<size_t>(l.grid)].dims);
+    visibleBox(grids[static_cast<size_t>(l.grid)], l);
     leaves.push_back(l);
   }
 

@@ -370,7 +370,17 @@ SVX_HOSTDEV inline RayResult castRay(
       {
         touched[id] = 1;
       }
-      traverseLeaf(scene, scene.leaves[id], r, t, tOut, acc);
+      // Only the part of the leaf that holds something visible.
+      const Leaf& leaf = scene.leaves[id];
+      const float leafEdge = static_cast<float>(scene.grids[leaf.grid].edge());
+      float v0, v1;
+      boxSpan(r, glm::vec3(leaf.visibleLo) * leafEdge, glm::vec3(leaf.visibleHi) * leafEdge, v0, v1);
+      v0 = glm::max(v0, t);
+      v1 = glm::min(v1, tOut);
+      if (v0 < v1)
+      {
+        traverseLeaf(scene, leaf, r, v0, v1, acc);
+      }
     }
     t = tOut;
   }

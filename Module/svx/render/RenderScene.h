@@ -64,6 +64,10 @@ struct Leaf
   int grid = 0; ///< index into RenderScene::grids
   Dims lo{ 0 };
   Dims hi{ 0 };
+  /// The cells [visibleLo, visibleHi) hold everything the transfer function shows of the leaf
+  /// (its visible macro cells); rays walk only that box. Empty when nothing is visible.
+  Dims visibleLo{ 0 };
+  Dims visibleHi{ 0 };
 };
 
 struct RenderScene
