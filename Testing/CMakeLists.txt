@@ -12,8 +12,11 @@ if (SVX_HAVE_VTK)
   # Tests that open an OpenGL window run under a real X server. It runs with -ac: on a loaded
   # machine the client's X authority check fails now and then ("bad X server connection"), and
   # the server only listens on a local socket anyway.
+  # Such tests take the resource lock SVX_XSERVER_LOCK: xvfb-run -a picks the first display
+  # number without a lock file, and two of them starting at once can pick the same one.
   find_program(SVX_XVFB_RUN xvfb-run REQUIRED)
   set(SVX_XVFB "${SVX_XVFB_RUN}" -a -s "-ac -screen 0 1280x1024x24")
+  set(SVX_XSERVER_LOCK xserver)
 
   # svx_add_python_test(NAME FILE LABELS ... [SCRIPT] [WINDOW]): a pytest file, or with SCRIPT a
   # plain script that exits 125 to be reported as skipped; WINDOW runs it under xvfb-run.
@@ -28,6 +31,9 @@ if (SVX_HAVE_VTK)
       set_tests_properties("${name}" PROPERTIES SKIP_RETURN_CODE 125)
     else ()
       add_test(NAME "${name}" COMMAND ${launcher} "${SVX_PYTHON}" -m pytest -q -p no:cacheprovider "${file}")
+    endif ()
+    if (arg_WINDOW)
+      set_tests_properties("${name}" PROPERTIES RESOURCE_LOCK ${SVX_XSERVER_LOCK})
     endif ()
     set_tests_properties("${name}" PROPERTIES LABELS "${arg_LABELS}" TIMEOUT 900
       ENVIRONMENT "PYTHONPATH=${SVX_PYTHON_BUILD_DIR};LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib;SVX_BIN=$<TARGET_FILE:svx>;SVX_DATA_DIR=${SVX_DATA_DIR}")

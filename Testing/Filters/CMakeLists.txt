@@ -19,5 +19,6 @@ endforeach ()
 foreach (test IN LISTS svx_vtk_window_tests)
   get_filename_component(name "${test}" NAME_WE)
   add_test(NAME "vtk.${name}" COMMAND ${SVX_XVFB} $<TARGET_FILE:svxVTKTests> "${name}")
-  set_tests_properties("vtk.${name}" PROPERTIES LABELS "vtk;opengl" SKIP_RETURN_CODE 125)
+  set_tests_properties("vtk.${name}" PROPERTIES LABELS "vtk;opengl" SKIP_RETURN_CODE 125
+    RESOURCE_LOCK ${SVX_XSERVER_LOCK})
 endforeach ()

@@ -6,7 +6,7 @@ if (SVX_PVBATCH)
       "${SVX_PLUGIN_BUILD_DIR}/SplitVoxel.so" "$<TARGET_FILE:svx>")
   set_tests_properties(paraview.plugin PROPERTIES LABELS paraview TIMEOUT 300
     ENVIRONMENT "PV_PLUGIN_PATH=;LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib"
-    FAIL_REGULAR_EXPRESSION "Traceback|ERR\\|")
+    FAIL_REGULAR_EXPRESSION "Traceback|ERR\\|" RESOURCE_LOCK ${SVX_XSERVER_LOCK})
 else ()
   message(WARNING "SplitVoxel: pvbatch not found, the plugin test is not registered")
 endif ()
