@@ -1,5 +1,5 @@
-"""Rendering benchmark and evaluation (issue 4): speed against vtkFixedPointVolumeRayCastMapper,
-image quality of split voxels against the nearest and trilinear pyramids, and a figure like the
+"""Rendering benchmark and evaluation (issue 4): speed against vtkFixedPointVolumeRayCastMapper
+(and vtkGPUVolumeRayCastMapper on whatever OpenGL the X server has), image quality of split voxels against the nearest and trilinear pyramids, and a figure like the
 paper's Fig. 6.
 
 Run it with the build's environment under an X server (./setup.sh bench does):
@@ -8,8 +8,9 @@ It writes docs/benchmarks/rendering.md, rendering.json and the figures next to t
 
 Speed: an 800x600 window, eight views orbiting the volume; each mapper renders every view in
 the same window, in this process, one after the other, so only ratios between numbers of one
-report mean anything. VTK's mapper samples once per voxel (its default for unit spacing) at
-full image resolution, with the same vtkVolumeProperty.
+report mean anything. VTK's mappers sample once per smallest voxel spacing, the fixed-point
+one at full image resolution, with the same vtkVolumeProperty. The empty-window row is a frame
+with the volume hidden, which every mapper's frame includes.
 
 Quality: headless renders (vtkSplitVoxelVolumeMapper.RenderToImage). The reference is level 0
 of the nearest pyramid, the input itself, whose cells the ray caster integrates exactly. For each
