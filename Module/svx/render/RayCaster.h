@@ -86,19 +86,54 @@ SVX_HOSTDEV inline void boxSpan(const VoxelRay& r, const glm::vec3& lo, const gl
   }
 }
 
-/// Blinn-Phong under a headlight (light and eye along -d). A zero normal (a uniform cell, a
-/// flat region of a pyramid) leaves the colour unshaded, as VTK shows a volume with shading off.
-SVX_HOSTDEV inline glm::vec3 shade(
-  const glm::vec3& rgb, const glm::vec3& normal, const glm::vec3& towardsEye, const Shading& s)
+/// cosine^power: integer powers (VTK's default is 10) by squaring, others through pow.
+SVX_HOSTDEV inline float specularTerm(float cosine, float power)
+{
+  const int n = static_cast<int>(power);
+  if (static_cast<float>(n) == power && n >= 0 && n <= 1024)
+  {
+    float result = 1.0f;
+    float base = cosine;
+    for (int e = n; e != 0; e >>= 1)
+    {
+      if (e & 1)
+      {
+        result *= base;
+      }
+      base *= base;
+    }
+    return result;
+  }
+  return glm::pow(cosine, power);
+}
+
+/// What Blinn-Phong under a headlight (light and eye along -d) makes of a colour at a normal:
+/// colour * diffuse + specular. A zero normal (a uniform cell, a flat region of a pyramid)
+/// leaves the colour unshaded, as VTK shows a volume with shading off.
+struct Light
+{
+  float diffuse = 1.0f;
+  float specular = 0.0f;
+
+  SVX_HOSTDEV glm::vec3 on(const glm::vec3& rgb) const { return rgb * diffuse + glm::vec3(specular); }
+};
+
+SVX_HOSTDEV inline Light lightAt(const glm::vec3& normal, const glm::vec3& towardsEye, const Shading& s)
 {
   const float length = glm::length(normal);
   if (!s.enabled || !(length > 0.0f))
   {
-    return rgb;
+    return {};
   }
   // Two-sided: a split voxel's normal points to its front value, not necessarily outwards.
   const float cosine = glm::abs(glm::dot(normal / length, towardsEye));
-  return rgb * (s.ambient + s.diffuse * cosine) + glm::vec3(s.specular * glm::pow(cosine, s.specularPower));
+  return { s.ambient + s.diffuse * cosine, s.specular * specularTerm(cosine, s.specularPower) };
+}
+
+SVX_HOSTDEV inline glm::vec3 shade(
+  const glm::vec3& rgb, const glm::vec3& normal, const glm::vec3& towardsEye, const Shading& s)
+{
+  return lightAt(normal, towardsEye, s).on(rgb);
 }
 
 /// What a ray gathers, front to back.
@@ -146,6 +181,17 @@ SVX_HOSTDEV inline void addCode(const RenderScene& scene, uint16_t code, const g
   }
 }
 
+/// addCode with the light already worked out (both parts of a split cell share it).
+SVX_HOSTDEV inline void addLitCode(
+  const RenderScene& scene, uint16_t code, const Light& light, float t0, float t1, Accumulator& acc)
+{
+  const glm::vec4 entry = scene.transfer.lookup(code);
+  if (entry.a > 0.0f)
+  {
+    acc.add(light.on(glm::vec3(entry)), entry.a, t0, t1, code, scene.hitOpacity);
+  }
+}
+
 /// One split cell crossed on [t0, t1].
 SVX_HOSTDEV inline void addSplitCell(const RenderScene& scene, const SplitVoxel& v, const glm::vec3& cellLo, float edge,
   const VoxelRay& r, float t0, float t1, Accumulator& acc)
@@ -163,14 +209,14 @@ SVX_HOSTDEV inline void addSplitCell(const RenderScene& scene, const SplitVoxel&
     return;
   }
   const Plane plane = decodePlane(v.plane);
-  const glm::vec3 normal = worldNormal(plane.normal, scene.spacing);
+  const Light light = lightAt(worldNormal(plane.normal, scene.spacing), towardsEye, scene.shading);
   // Signed distance along the ray: a at t0, changing by b per unit t.
   const float a = planeDistance(plane, (r.o + t0 * r.d - cellLo) / edge);
   const float b = glm::dot(plane.normal, r.d) / edge;
   if (b == 0.0f)
   {
     // Parallel to the plane: one side all along.
-    addCode(scene, a > 0.0f ? v.front : v.back, normal, towardsEye, t0, t1, acc);
+    addLitCode(scene, a > 0.0f ? v.front : v.back, light, t0, t1, acc);
     return;
   }
   const bool frontFirst = b < 0.0f;
@@ -179,18 +225,18 @@ SVX_HOSTDEV inline void addSplitCell(const RenderScene& scene, const SplitVoxel&
   const float tPlane = t0 - a / b;
   if (tPlane <= t0)
   {
-    addCode(scene, second, normal, towardsEye, t0, t1, acc);
+    addLitCode(scene, second, light, t0, t1, acc);
   }
   else if (tPlane >= t1)
   {
-    addCode(scene, first, normal, towardsEye, t0, t1, acc);
+    addLitCode(scene, first, light, t0, t1, acc);
   }
   else
   {
-    addCode(scene, first, normal, towardsEye, t0, tPlane, acc);
+    addLitCode(scene, first, light, t0, tPlane, acc);
     if (!acc.saturated(scene.earlyTermination))
     {
-      addCode(scene, second, normal, towardsEye, tPlane, t1, acc);
+      addLitCode(scene, second, light, tPlane, t1, acc);
     }
   }
 }
