@@ -186,12 +186,9 @@ uint16_t BlockFitter::blockMedian(const FitWindow& window)
 {
   BlockCodes.clear();
   const std::vector<uint16_t>& codes = window.codes();
-  for (size_t i = 0; i < codes.size(); ++i)
+  for (const uint32_t i : window.blockIndices())
   {
-    if (window.inBlock(i))
-    {
-      BlockCodes.push_back(codes[i]);
-    }
+    BlockCodes.push_back(codes[i]);
   }
   return blockCodesMedian();
 }
@@ -363,19 +360,21 @@ SplitVoxel BlockFitter::fitIntensityBlockInWindow(const FitWindow& window)
   const int16_t* xs = window.xs();
   const int16_t* ys = window.ys();
   const int16_t* zs = window.zs();
-  const uint8_t* inBlock = window.inBlockFlags();
   glm::ivec3 highColumns(0), lowColumns(0);
   int highCount = 0, lowCount = 0;
-  for (size_t i = 0; i < codes.size(); ++i)
+  for (const uint32_t i : window.blockIndices())
   {
-    const int in = inBlock[i];
-    const int isHigh = in & static_cast<int>(codes[i] > clusters.cut);
-    const int isLow = in - isHigh;
     const glm::ivec3 p(xs[i], ys[i], zs[i]);
-    highColumns += isHigh * p;
-    lowColumns += isLow * p;
-    highCount += isHigh;
-    lowCount += isLow;
+    if (codes[i] > clusters.cut)
+    {
+      highColumns += p;
+      ++highCount;
+    }
+    else
+    {
+      lowColumns += p;
+      ++lowCount;
+    }
   }
   const ClassMoments high{ glm::vec3(highColumns) * window.columnScale(), highCount };
   const ClassMoments low{ glm::vec3(lowColumns) * window.columnScale(), lowCount };

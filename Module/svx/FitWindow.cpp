@@ -25,6 +25,7 @@ void FitWindow::PositionColumns::clear()
   y.clear();
   z.clear();
   inBlock.clear();
+  blockIndices.clear();
   sum = glm::ivec3(0);
 }
 
@@ -33,6 +34,10 @@ void FitWindow::PositionColumns::add(const glm::ivec3& c, bool isInBlock)
   x.push_back(static_cast<int16_t>(c.x));
   y.push_back(static_cast<int16_t>(c.y));
   z.push_back(static_cast<int16_t>(c.z));
+  if (isInBlock)
+  {
+    blockIndices.push_back(static_cast<uint32_t>(inBlock.size()));
+  }
   inBlock.push_back(isInBlock);
   sum += c;
 }

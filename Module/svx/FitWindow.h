@@ -52,8 +52,8 @@ public:
     return glm::vec3(columns().x[i], columns().y[i], columns().z[i]) * columnScale();
   }
   bool inBlock(size_t i) const { return columns().inBlock[i] != 0; }
-  /// 1 for each voxel inside the N^3 block, 0 for the overlap.
-  const uint8_t* inBlockFlags() const { return columns().inBlock.data(); }
+  /// The indices of the voxels inside the N^3 block.
+  const std::vector<uint32_t>& blockIndices() const { return columns().blockIndices; }
   WindowVoxel voxel(size_t i) const { return { position(i), Codes[i], inBlock(i) }; }
   std::vector<WindowVoxel> voxels() const;
   int blockSize() const { return BlockSize; }
@@ -63,6 +63,7 @@ private:
   {
     std::vector<int16_t> x, y, z;
     std::vector<uint8_t> inBlock;
+    std::vector<uint32_t> blockIndices;
     glm::ivec3 sum{ 0 };
 
     void clear();
