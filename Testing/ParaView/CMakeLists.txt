@@ -2,7 +2,8 @@
 find_program(SVX_PVBATCH pvbatch)
 if (SVX_PVBATCH)
   add_test(NAME paraview.plugin
-    COMMAND ${SVX_XVFB} "${SVX_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestSplitVoxelPlugin.py"
+    COMMAND ${SVX_XVFB} /bin/sh "${CMAKE_CURRENT_SOURCE_DIR}/pvbatch_retrying.sh" "${SVX_PVBATCH}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestSplitVoxelPlugin.py"
       "${SVX_PLUGIN_BUILD_DIR}/SplitVoxel.so" "$<TARGET_FILE:svx>")
   set_tests_properties(paraview.plugin PROPERTIES LABELS paraview TIMEOUT 300
     ENVIRONMENT "PV_PLUGIN_PATH=;LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib"
