@@ -39,27 +39,66 @@ SplitVoxel uniformNear(uint16_t code, const Plane& plane)
   return glm::abs(plane.offset) <= cubeSupport(plane.normal) ? makeUniformVoxel(code, plane) : makeUniformVoxel(code);
 }
 
-/// Moments of the window voxels holding either label of a split voxel.
-void splitClassMoments(const FitWindow& window, uint16_t front, uint16_t back, ClassMoments& f, ClassMoments& b)
+/// Moments of the voxels holding either label of a split voxel: over the block's own voxels
+/// and over the whole window.
+void splitClassMoments(const FitWindow& window, uint16_t front, uint16_t back, ClassMoments& blockFront,
+  ClassMoments& blockBack, ClassMoments& windowFront, ClassMoments& windowBack)
 {
   const std::vector<uint16_t>& codes = window.codes();
   const int16_t* xs = window.xs();
   const int16_t* ys = window.ys();
   const int16_t* zs = window.zs();
-  glm::ivec3 fs(0), bs(0);
-  int fc = 0, bc = 0;
-  for (size_t i = 0; i < codes.size(); ++i)
+  const auto sums = [&](auto&& indices, ClassMoments& f, ClassMoments& b)
   {
-    const int isFront = codes[i] == front;
-    const int isBack = codes[i] == back;
-    const glm::ivec3 p(xs[i], ys[i], zs[i]);
-    fs += isFront * p;
-    bs += isBack * p;
-    fc += isFront;
-    bc += isBack;
+    glm::ivec3 fs(0), bs(0);
+    int fc = 0, bc = 0;
+    indices(
+      [&](size_t i)
+      {
+        const int isFront = codes[i] == front;
+        const int isBack = codes[i] == back;
+        const glm::ivec3 p(xs[i], ys[i], zs[i]);
+        fs += isFront * p;
+        bs += isBack * p;
+        fc += isFront;
+        bc += isBack;
+      });
+    f = { glm::vec3(fs) * window.columnScale(), fc };
+    b = { glm::vec3(bs) * window.columnScale(), bc };
+  };
+  sums(
+    [&](auto&& visit)
+    {
+      for (const uint32_t i : window.blockIndices())
+      {
+        visit(i);
+      }
+    },
+    blockFront, blockBack);
+  sums(
+    [&](auto&& visit)
+    {
+      for (size_t i = 0; i < codes.size(); ++i)
+      {
+        visit(i);
+      }
+    },
+    windowFront, windowBack);
+}
+
+/// Counts window voxel i for its label.
+void tallyLabel(const FitWindow& window, size_t i, bool inBlock, std::vector<LabelTally>& tallies)
+{
+  const uint16_t code = window.codes()[i];
+  auto it = std::find_if(tallies.begin(), tallies.end(), [&](const LabelTally& t) { return t.code == code; });
+  if (it == tallies.end())
+  {
+    tallies.push_back({ code, 0, 0, glm::ivec3(0) });
+    it = tallies.end() - 1;
   }
-  f = { glm::vec3(fs) * window.columnScale(), fc };
-  b = { glm::vec3(bs) * window.columnScale(), bc };
+  it->columns += glm::ivec3(window.xs()[i], window.ys()[i], window.zs()[i]);
+  ++it->count;
+  it->inBlock += inBlock ? 1 : 0;
 }
 
 /// The block's own plane `place`, turned to the window's `direction` when the window gives one
@@ -95,23 +134,22 @@ SplitVoxel BlockFitter::fit(const FitWindow& window)
   return Kind == VolumeKind::Labels ? fitLabels(window) : fitIntensity(window);
 }
 
-SplitVoxel BlockFitter::fitBlockInWindow(const FitWindow& block, const FitWindow& window)
+SplitVoxel BlockFitter::fitBlockInWindow(const FitWindow& window)
 {
   if (Kind == VolumeKind::Intensity)
   {
     return fitIntensityBlockInWindow(window);
   }
-  const SplitVoxel own = fit(block);
+  const SplitVoxel own = fitBlockLabels(window);
   if (!own.isSplit())
   {
     SplitVoxel uniform = own;
-    const SplitVoxel seen = fit(window);
+    const SplitVoxel seen = fitLabels(window);
     uniform.plane = seen.hasPlane() ? seen.plane : 0u;
     return uniform;
   }
   ClassMoments blockFront, blockBack, windowFront, windowBack;
-  splitClassMoments(block, own.front, own.back, blockFront, blockBack);
-  splitClassMoments(window, own.front, own.back, windowFront, windowBack);
+  splitClassMoments(window, own.front, own.back, blockFront, blockBack, windowFront, windowBack);
   const float minSeparation = static_cast<float>(Params.separationThreshold / window.blockSize());
   Plane direction;
   Plane place;
@@ -131,21 +169,32 @@ SplitVoxel BlockFitter::fitLabels(const FitWindow& window)
   {
     return makeUniformVoxel(codes.front());
   }
-  const int16_t* xs = window.xs();
-  const int16_t* ys = window.ys();
-  const int16_t* zs = window.zs();
   for (size_t i = 0; i < codes.size(); ++i)
   {
-    const uint16_t code = codes[i];
-    auto it = std::find_if(Tallies.begin(), Tallies.end(), [&](const LabelTally& t) { return t.code == code; });
-    if (it == Tallies.end())
-    {
-      Tallies.push_back({ code, 0, 0, glm::ivec3(0) });
-      it = Tallies.end() - 1;
-    }
-    it->columns += glm::ivec3(xs[i], ys[i], zs[i]);
-    ++it->count;
-    it->inBlock += window.inBlock(i) ? 1 : 0;
+    tallyLabel(window, i, window.inBlock(i), Tallies);
+  }
+  return chooseLabels(window);
+}
+
+SplitVoxel BlockFitter::fitBlockLabels(const FitWindow& window)
+{
+  Tallies.clear();
+  for (const uint32_t i : window.blockIndices())
+  {
+    tallyLabel(window, i, true, Tallies);
+  }
+  return chooseLabels(window);
+}
+
+SplitVoxel BlockFitter::chooseLabels(const FitWindow& window)
+{
+  if (Tallies.empty())
+  {
+    return SplitVoxel{};
+  }
+  if (Tallies.size() == 1)
+  {
+    return makeUniformVoxel(Tallies[0].code);
   }
   // Only labels the block holds may be kept; among them, the most frequent in the window.
   const auto moreFrequent = [](const LabelTally& a, const LabelTally& b)
@@ -157,8 +206,7 @@ SplitVoxel BlockFitter::fitLabels(const FitWindow& window)
     }
     return a.count != b.count ? a.count > b.count : a.code < b.code;
   };
-  std::partial_sort(
-    Tallies.begin(), Tallies.begin() + std::min<size_t>(2, Tallies.size()), Tallies.end(), moreFrequent);
+  std::partial_sort(Tallies.begin(), Tallies.begin() + 2, Tallies.end(), moreFrequent);
   const LabelTally& first = Tallies[0];
   if (first.inBlock == 0)
   {
@@ -167,7 +215,7 @@ SplitVoxel BlockFitter::fitLabels(const FitWindow& window)
   const float minSeparation = static_cast<float>(Params.separationThreshold / window.blockSize());
   const float scale = window.columnScale();
   Plane plane;
-  if (Tallies.size() > 1 && Tallies[1].inBlock == 0)
+  if (Tallies[1].inBlock == 0)
   {
     // One label in the block, another in the window around it: the block stays uniform and keeps
     // the boundary's plane for shading.
@@ -175,7 +223,7 @@ SplitVoxel BlockFitter::fitLabels(const FitWindow& window)
       ? uniformNear(first.code, plane)
       : makeUniformVoxel(first.code);
   }
-  if (Tallies.size() == 1 || !planeFromMoments(first.moments(scale), Tallies[1].moments(scale), minSeparation, plane))
+  if (!planeFromMoments(first.moments(scale), Tallies[1].moments(scale), minSeparation, plane))
   {
     return makeUniformVoxel(first.code);
   }

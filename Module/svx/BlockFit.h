@@ -43,6 +43,17 @@ struct ClassMoments
 /// are closer than minSeparation (in the block's local units).
 bool planeFromMoments(const ClassMoments& front, const ClassMoments& back, float minSeparation, Plane& plane);
 
+/// How often one label occurs among some window voxels, and where.
+struct LabelTally
+{
+  uint16_t code;
+  int inBlock;
+  int count;
+  glm::ivec3 columns; ///< sum of the window's integer position columns (FitWindow.h)
+
+  ClassMoments moments(float columnScale) const { return { glm::vec3(columns) * columnScale, count }; }
+};
+
 /// Fits split voxels; holds scratch buffers, so use one per thread.
 class BlockFitter
 {
@@ -54,27 +65,19 @@ public:
   /// FitStatistics::Block: where the boundary crosses the block from the block's own voxels;
   /// its direction from the same two classes over the window when they stand far enough apart
   /// there and face the same way, which steadies the normals of a block of 2^3. Labels: the
-  /// block's two labels (`block`, gathered without overlap); a block that comes out uniform
-  /// takes, for shading, the plane the window fit sees. Intensities: the window's clusters and
-  /// values (noise cannot sway them), only `window` is read.
-  SplitVoxel fitBlockInWindow(const FitWindow& block, const FitWindow& window);
+  /// block's own two most frequent labels; a block that comes out uniform takes, for shading,
+  /// the plane the window fit sees. Intensities: the window's clusters and values (noise cannot
+  /// sway them).
+  SplitVoxel fitBlockInWindow(const FitWindow& window);
   /// The uniform voxel of an intensity block: the median of its own codes (as fitIntensity
   /// gives for a window whose range is under the threshold).
   SplitVoxel uniformBlock(const SlabView<uint16_t>& codes, const Dims& block, int blockSize);
   SplitVoxel fitLabels(const FitWindow& window);
+  /// fitLabels over the block's own voxels only.
+  SplitVoxel fitBlockLabels(const FitWindow& window);
   SplitVoxel fitIntensity(const FitWindow& window);
 
 private:
-  struct LabelTally
-  {
-    uint16_t code;
-    int inBlock;
-    int count;
-    glm::ivec3 columns; ///< sum of the window's integer position columns (FitWindow.h)
-
-    ClassMoments moments(float columnScale) const { return { glm::vec3(columns) * columnScale, count }; }
-  };
-
   /// The window's two intensity clusters (1-D 2-means); false when it holds one material.
   struct IntensityClusters
   {
@@ -85,6 +88,8 @@ private:
   bool clusterIntensities(const FitWindow& window, IntensityClusters& clusters);
   SplitVoxel fitIntensityBlockInWindow(const FitWindow& window);
   uint16_t blockMedian(const FitWindow& window);
+  /// The split or uniform voxel of the labels tallied in Tallies.
+  SplitVoxel chooseLabels(const FitWindow& window);
   /// The lower median of BlockCodes.
   uint16_t blockCodesMedian();
   /// The lower medians of the codes <= cut (lowCount of them) and of the others: a walk over

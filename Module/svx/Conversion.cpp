@@ -21,12 +21,11 @@ std::vector<SplitVoxel> fitRows(const SlabView<uint16_t>& codes, const ValueCode
   struct Scratch
   {
     FitWindow window;
-    FitWindow block;
     BlockFitter fitter;
   };
   tbb::enumerable_thread_specific<Scratch> scratch(
     [&] {
-      return Scratch{ FitWindow{}, FitWindow{}, BlockFitter(codec.kind(), params, threshold) };
+      return Scratch{ FitWindow{}, BlockFitter(codec.kind(), params, threshold) };
     });
   // Blocks within `reach` blocks cover the window: when they hold one value, or intensities
   // closer than the threshold, the full fit would give a uniform voxel, and so does this.
@@ -36,8 +35,6 @@ std::vector<SplitVoxel> fitRows(const SlabView<uint16_t>& codes, const ValueCode
   const BlockRanges ranges(codes, params.blockSize, rowBegin - reach, rowEnd + reach, quiet);
   const bool labels = codec.kind() == VolumeKind::Labels;
   const bool blockStatistics = params.statistics == FitStatistics::Block;
-  FitParameters blockOnly = params;
-  blockOnly.overlap = 0;
   parallelForRows(rows.y, rows.z, options,
     [&](int by, int row)
     {
@@ -63,12 +60,8 @@ std::vector<SplitVoxel> fitRows(const SlabView<uint16_t>& codes, const ValueCode
           out = s.fitter.fit(s.window);
           continue;
         }
-        if (labels)
-        {
-          s.block.gather(codes, block, blockOnly);
-        }
         s.window.gather(codes, block, params);
-        out = s.fitter.fitBlockInWindow(s.block, s.window);
+        out = s.fitter.fitBlockInWindow(s.window);
       }
     });
   return voxels;
