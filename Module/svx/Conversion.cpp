@@ -54,14 +54,8 @@ std::vector<SplitVoxel> fitRows(const SlabView<uint16_t>& codes, const ValueCode
           out = s.fitter.uniformBlock(codes, block, params.blockSize);
           continue;
         }
-        if (!blockStatistics)
-        {
-          s.window.gather(codes, block, params);
-          out = s.fitter.fit(s.window);
-          continue;
-        }
         s.window.gather(codes, block, params);
-        out = s.fitter.fitBlockInWindow(s.window);
+        out = blockStatistics ? s.fitter.fitBlockInWindow(s.window) : s.fitter.fit(s.window);
       }
     });
   return voxels;

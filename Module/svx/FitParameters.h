@@ -9,14 +9,14 @@
 namespace svx
 {
 
-/// Which voxels choose a split voxel's values and plane.
+/// Which voxels choose a split voxel's values and plane (BlockFit.h).
 enum class FitStatistics : int
 {
-  /// The paper's: the whole window, block and overlap.
+  /// The paper's: the whole window, block and overlap, chooses everything.
   Window = 0,
-  /// The block's own voxels. The window only lends a block that comes out uniform the plane of
-  /// a boundary next to it, for shading. Thin structures, which a window around them hides
-  /// (their barycentre is the window's), survive; neighbouring planes are not blended.
+  /// The block's own voxels place the boundary (and, for labels, choose the two labels); the
+  /// window gives its direction when it sees the same two classes apart, and the values of
+  /// intensities. Thin structures, which the window alone puts at its centre, survive.
   Block = 1
 };
 
