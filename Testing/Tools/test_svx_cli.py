@@ -3,18 +3,10 @@
 import json
 import os
 import sqlite3
-import subprocess
 
 import pytest
 
-SVX = os.environ.get("SVX_BIN", "svx")
-
-
-def svx(*args, check=True):
-    result = subprocess.run([SVX, *map(str, args)], capture_output=True, text=True)
-    if check and result.returncode != 0:
-        raise AssertionError("svx %s failed (%d):\n%s%s" % (args, result.returncode, result.stdout, result.stderr))
-    return result
+from svxcli import svx
 
 
 @pytest.fixture(scope="module")

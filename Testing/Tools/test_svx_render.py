@@ -1,21 +1,12 @@
 """svx render: images, the id map, the JSON keys, frames, and clear errors."""
 
 import json
-import os
-import subprocess
 
 import numpy as np
 import pytest
 from PIL import Image
 
-SVX = os.environ.get("SVX_BIN", "svx")
-
-
-def svx(*args, check=True):
-    result = subprocess.run([SVX, *map(str, args)], capture_output=True, text=True)
-    if check and result.returncode != 0:
-        raise AssertionError("svx %s failed (%d):\n%s%s" % (args, result.returncode, result.stdout, result.stderr))
-    return result
+from svxcli import svx
 
 
 @pytest.fixture(scope="module")

@@ -398,35 +398,31 @@ SVX_HOSTDEV inline RayResult castRay(
     const glm::vec3 p = r.o + (t + r.nudge) * r.d;
     const Dims cell = glm::clamp(Dims(glm::floor(p / edge)), Dims(0), scene.indexDims - 1);
     const int32_t id = scene.index[linearIndex(scene.indexDims, cell.x, cell.y, cell.z)];
-    glm::vec3 lo = glm::vec3(cell) * edge;
-    glm::vec3 hi = lo + edge;
-    if (id >= 0)
-    {
-      const Leaf& leaf = scene.leaves[id];
-      const float leafEdge = static_cast<float>(scene.grids[leaf.grid].edge());
-      lo = glm::vec3(leaf.lo) * leafEdge;
-      hi = glm::vec3(leaf.hi) * leafEdge;
-    }
     float b0, b1;
-    boxSpan(r, lo, hi, b0, b1);
-    const float tOut = glm::min(glm::max(b1, t + r.nudge), tExit);
-    if (id >= 0)
+    if (id < 0)
     {
-      if (touched)
-      {
-        touched[id] = 1;
-      }
-      // Only the part of the leaf that holds something visible.
-      const Leaf& leaf = scene.leaves[id];
-      const float leafEdge = static_cast<float>(scene.grids[leaf.grid].edge());
-      float v0, v1;
-      boxSpan(r, glm::vec3(leaf.visibleLo) * leafEdge, glm::vec3(leaf.visibleHi) * leafEdge, v0, v1);
-      v0 = glm::max(v0, t);
-      v1 = glm::min(v1, tOut);
-      if (v0 < v1)
-      {
-        traverseLeaf(scene, leaf, r, v0, v1, acc);
-      }
+      // Nothing visible in this index cell: on to the next.
+      const glm::vec3 lo = glm::vec3(cell) * edge;
+      boxSpan(r, lo, lo + edge, b0, b1);
+      t = glm::min(glm::max(b1, t + r.nudge), tExit);
+      continue;
+    }
+    const Leaf& leaf = scene.leaves[id];
+    const float leafEdge = static_cast<float>(scene.grids[leaf.grid].edge());
+    boxSpan(r, glm::vec3(leaf.lo) * leafEdge, glm::vec3(leaf.hi) * leafEdge, b0, b1);
+    const float tOut = glm::min(glm::max(b1, t + r.nudge), tExit);
+    if (touched)
+    {
+      touched[id] = 1;
+    }
+    // Only the part of the leaf that holds something visible.
+    float v0, v1;
+    boxSpan(r, glm::vec3(leaf.visibleLo) * leafEdge, glm::vec3(leaf.visibleHi) * leafEdge, v0, v1);
+    v0 = glm::max(v0, t);
+    v1 = glm::min(v1, tOut);
+    if (v0 < v1)
+    {
+      traverseLeaf(scene, leaf, r, v0, v1, acc);
     }
     t = tOut;
   }
