@@ -302,6 +302,13 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
   frame.settings.cut.pixelTolerance = static_cast<float>(tolerance);
   frame.settings.cut.forcedLevel = this->Level;
   frame.settings.shading = vtkSplitVoxelTransferFunction::GetShading(property);
+  frame.settings.shading.fullShadingGradient = this->FullShadingGradient < 0.0
+    ? -1.0f
+    : static_cast<float>(in.Source->info().codec.toCodeUnits(this->FullShadingGradient));
+  frame.settings.reconstruction = static_cast<svx::SplitReconstruction>(this->SplitReconstruction);
+  frame.settings.splitShading = static_cast<svx::SplitShading>(this->SplitShading);
+  frame.settings.edgeWidth = static_cast<float>(this->EdgeWidth);
+  frame.settings.samplesPerCell = static_cast<float>(this->SamplesPerCell);
   frame.settings.task.threads = this->NumberOfThreads;
   return true;
 }
@@ -317,6 +324,11 @@ void vtkSplitVoxelVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PixelTolerance: " << this->PixelTolerance << "\n";
   os << indent << "ReconstructionMode: " << this->ReconstructionMode << "\n";
   os << indent << "Level: " << this->Level << "\n";
+  os << indent << "SplitReconstruction: " << this->SplitReconstruction << "\n";
+  os << indent << "SplitShading: " << this->SplitShading << "\n";
+  os << indent << "EdgeWidth: " << this->EdgeWidth << "\n";
+  os << indent << "SamplesPerCell: " << this->SamplesPerCell << "\n";
+  os << indent << "FullShadingGradient: " << this->FullShadingGradient << "\n";
   os << indent << "InputKind: " << this->InputKind << "\n";
   os << indent << "InteractiveUpdateRate: " << this->InteractiveUpdateRate << "\n";
   os << indent << "InteractiveToleranceFactor: " << this->InteractiveToleranceFactor << "\n";

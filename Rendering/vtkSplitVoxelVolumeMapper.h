@@ -62,6 +62,65 @@ public:
   void SetReconstructionModeToLinear() { this->SetReconstructionMode(LINEAR); }
   ///@}
 
+  enum SplitReconstructions
+  {
+    CONSTANT = 0,
+    SMOOTH = 1
+  };
+
+  ///@{
+  /// Split mode, intensities: values blended between neighbouring cells but never across a
+  /// plane (SMOOTH, the default), or each cell constant as in the paper (CONSTANT). Labels are
+  /// always constant.
+  vtkSetClampMacro(SplitReconstruction, int, CONSTANT, SMOOTH);
+  vtkGetMacro(SplitReconstruction, int);
+  void SetSplitReconstructionToConstant() { this->SetSplitReconstruction(CONSTANT); }
+  void SetSplitReconstructionToSmooth() { this->SetSplitReconstruction(SMOOTH); }
+  ///@}
+
+  enum SplitShadings
+  {
+    PAPER_SHADING = 0,
+    PLANE_SHADING = 1,
+    GRADIENT_SHADING = 2
+  };
+
+  ///@{
+  /// Split mode: GRADIENT_SHADING (the default) shades intensities with the gradient of the
+  /// cells' mean values (labels as PLANE_SHADING); PLANE_SHADING shades split cells with their
+  /// plane and uniform cells with the plane of a boundary next to them; PAPER_SHADING leaves
+  /// uniform cells unshaded, as the paper does.
+  vtkSetClampMacro(SplitShading, int, PAPER_SHADING, GRADIENT_SHADING);
+  vtkGetMacro(SplitShading, int);
+  void SetSplitShadingToPaper() { this->SetSplitShading(PAPER_SHADING); }
+  void SetSplitShadingToPlanes() { this->SetSplitShading(PLANE_SHADING); }
+  void SetSplitShadingToGradient() { this->SetSplitShading(GRADIENT_SHADING); }
+  ///@}
+
+  ///@{
+  /// Split mode, intensities: split cells join their two values by a ramp this many input
+  /// voxels wide across their plane, as a scan shows a sharp boundary. 0: a sharp step (the
+  /// paper). Default 2.
+  vtkSetClampMacro(EdgeWidth, double, 0.0, 64.0);
+  vtkGetMacro(EdgeWidth, double);
+  ///@}
+
+  ///@{
+  /// Samples per cell edge where values vary inside a cell (trilinear mode, smooth uniform
+  /// cells, edges). Default 4.
+  vtkSetClampMacro(SamplesPerCell, double, 0.25, 64.0);
+  vtkGetMacro(SamplesPerCell, double);
+  ///@}
+
+  ///@{
+  /// The gradient, in data units per input voxel, from which a sample is fully shaded; weaker
+  /// gradients blend towards the unshaded colour, so homogeneous regions stay unshaded. 0: full
+  /// shading wherever there is a gradient (VTK's mappers); negative (the default): 1/16 of the
+  /// data range for intensities, 0 for labels.
+  vtkSetMacro(FullShadingGradient, double);
+  vtkGetMacro(FullShadingGradient, double);
+  ///@}
+
   ///@{
   /// Render this level everywhere instead of choosing by tolerance; -1 (the default) chooses.
   vtkSetClampMacro(Level, int, -1, 30);
@@ -127,6 +186,11 @@ protected:
   double PixelTolerance = 1.0;
   int ReconstructionMode = SPLIT;
   int Level = -1;
+  int SplitReconstruction = SMOOTH;
+  int SplitShading = GRADIENT_SHADING;
+  double EdgeWidth = 2.0;
+  double SamplesPerCell = 4.0;
+  double FullShadingGradient = -1.0;
   int InputKind = INTENSITY;
   double InteractiveUpdateRate = 1.0;
   double InteractiveToleranceFactor = 4.0;

@@ -128,6 +128,36 @@ std::vector<uint8_t> makeSheppLogan(const Dims& dims, double noiseSigma)
       -sps * cph - cth * sph * cps, -sps * sph + cth * cph * cps, cps * sth, sth * sph, -sth * cph, cth);
     placed.push_back({ e.density, 1.0 / e.semiAxes, e.centre, glm::transpose(rows) });
   }
+  const auto densityAt = [&](const glm::dvec3& p)
+  {
+    double density = 0.0;
+    for (const Placed& e : placed)
+    {
+      const glm::dvec3 q = e.rotation * (p - e.centre) * e.inverseAxes;
+      density += glm::dot(q, q) <= 1.0 ? e.density : 0.0;
+    }
+    return density;
+  };
+  // Half a voxel's diagonal, in the [-1, 1] frame; scaled by an ellipsoid's largest inverse
+  // semi-axis it bounds how far, in that ellipsoid's unit frame, a voxel reaches.
+  const double reach = glm::length(1.0 / glm::dvec3(dims));
+  const auto nearSurface = [&](const glm::dvec3& p)
+  {
+    for (const Placed& e : placed)
+    {
+      const double r = glm::length(e.rotation * (p - e.centre) * e.inverseAxes);
+      const double widest = std::max(e.inverseAxes.x, std::max(e.inverseAxes.y, e.inverseAxes.z));
+      if (std::abs(r - 1.0) <= reach * widest)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  // A scanner integrates over each voxel: voxels that a surface crosses take the mean density
+  // of 4^3 points spread over them (partial volume), so surfaces are smooth, not terraced.
+  constexpr int Sub = 4;
+  const glm::dvec3 voxel = 2.0 / glm::dvec3(dims);
   std::mt19937 random(20101103u);
   std::normal_distribution<double> noise(0.0, noiseSigma > 0.0 ? noiseSigma : 1.0);
   std::vector<uint8_t> values(voxelCount(dims), 0);
@@ -135,13 +165,19 @@ std::vector<uint8_t> makeSheppLogan(const Dims& dims, double noiseSigma)
     [&](size_t i, const glm::dvec3& p)
     {
       double density = 0.0;
-      for (const Placed& e : placed)
+      if (nearSurface(p))
       {
-        const glm::dvec3 q = e.rotation * (p - e.centre) * e.inverseAxes;
-        if (glm::dot(q, q) <= 1.0)
-        {
-          density += e.density;
-        }
+        for (int k = 0; k < Sub; ++k)
+          for (int j = 0; j < Sub; ++j)
+            for (int n = 0; n < Sub; ++n)
+            {
+              density += densityAt(p + ((glm::dvec3(n, j, k) + 0.5) / double(Sub) - 0.5) * voxel);
+            }
+        density /= double(Sub * Sub * Sub);
+      }
+      else
+      {
+        density = densityAt(p);
       }
       double v = density * 255.0;
       if (noiseSigma > 0.0)

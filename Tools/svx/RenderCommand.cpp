@@ -65,6 +65,29 @@ void addRenderCommand(CLI::App& app)
     ->capture_default_str()
     ->check(CLI::IsMember({ "split", "nearest", "linear" }));
   cmd
+    ->add_option("--split-reconstruction", args->request.reconstruction,
+      "Split mode, intensities: smooth (values blended between neighbouring cells, never across a plane) or "
+      "constant (the paper's)")
+    ->capture_default_str()
+    ->check(CLI::IsMember({ "smooth", "constant" }));
+  cmd
+    ->add_option("--split-shading", args->request.shading,
+      "Split mode: gradient (of the cells' mean values; labels: planes), planes (uniform cells too, with a boundary "
+      "plane next to them) or paper (split cells with their plane, uniform cells unshaded)")
+    ->capture_default_str()
+    ->check(CLI::IsMember({ "gradient", "planes", "paper" }));
+  cmd
+    ->add_option("--edge-width", args->request.edgeWidth,
+      "Split mode, intensities: split cells join their two values by a ramp this many input voxels wide across "
+      "their plane (0: a sharp step, the paper's)")
+    ->capture_default_str()
+    ->check(CLI::Range(0.0, 64.0));
+  cmd
+    ->add_option("--samples-per-cell", args->request.samplesPerCell,
+      "Samples per cell edge where values vary inside cells (linear mode, smooth uniform cells)")
+    ->capture_default_str()
+    ->check(CLI::Range(0.25, 64.0));
+  cmd
     ->add_option(
       "--tolerance", args->request.tolerance, "Refine the octree while a cell projects larger than this many pixels")
     ->capture_default_str()

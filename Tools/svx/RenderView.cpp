@@ -116,6 +116,13 @@ nlohmann::json renderToFiles(const RenderRequest& args)
   settings.cut.pixelTolerance = static_cast<float>(args.tolerance);
   settings.cut.forcedLevel = args.level;
   settings.shading = vtkSplitVoxelTransferFunction::GetShading(property);
+  settings.reconstruction =
+    args.reconstruction == "constant" ? svx::SplitReconstruction::Constant : svx::SplitReconstruction::Smooth;
+  settings.splitShading = args.shading == "paper" ? svx::SplitShading::Paper
+    : args.shading == "planes"                    ? svx::SplitShading::Planes
+                                                  : svx::SplitShading::Gradient;
+  settings.samplesPerCell = static_cast<float>(args.samplesPerCell);
+  settings.edgeWidth = static_cast<float>(args.edgeWidth);
   settings.task.threads = args.threads;
   svx::CpuRenderer renderer(volume);
   vtkSmartPointer<vtkCamera> camera = initialCamera(info, width, height, args);

@@ -19,7 +19,11 @@ struct RenderRequest
   std::string output;
   int width = 800;
   int height = 600;
-  std::string mode = "split"; ///< split, nearest or linear
+  std::string mode = "split";            ///< split, nearest or linear
+  std::string reconstruction = "smooth"; ///< split mode: smooth or constant
+  std::string shading = "gradient";      ///< split mode: gradient, planes or paper
+  double edgeWidth = 2.0;
+  double samplesPerCell = 4.0;
   double tolerance = 1.0;
   int level = -1; ///< -1: chosen by tolerance
   double azimuth = 0.0;

@@ -95,6 +95,11 @@ RenderedImage CpuRenderer::render(
   const glm::vec3 origin(info.origin);
   const glm::vec3 spacing(info.spacing);
   const VisibleCodes visible(transfer);
+  const bool labels = info.kind() == VolumeKind::Labels;
+  // Interpolation blends a cell with its neighbours, so their codes count for its macro cell.
+  const bool blends = representation == Representation::Linear ||
+    (representation == Representation::Split && settings.reconstruction == SplitReconstruction::Smooth && !labels);
+  const int apron = blends ? 1 : 0;
   const Cut cut = selectCut(octree, camera, origin, spacing, visible, settings.cut);
 
   // The levels the cut uses, loaded (or kept) whole; leaves point into them.
@@ -119,9 +124,9 @@ RenderedImage CpuRenderer::render(
         level.cells ? std::static_pointer_cast<const SplitVoxelLevel>(level.cells) : Volume->splitLevel(leaf.level);
       g.split = cells->voxels.data();
       g.dims = cells->dims;
-      if (!level.ranges)
+      if (!level.ranges || level.apron != apron)
       {
-        level.ranges = std::make_shared<const MacroRanges>(macroRanges(g.split, g.dims));
+        level.ranges = std::make_shared<const MacroRanges>(macroRanges(g.split, g.dims, apron));
       }
       level.cells = cells;
     }
@@ -131,13 +136,13 @@ RenderedImage CpuRenderer::render(
                                : Volume->valueLevel(representation, leaf.level);
       g.values = cells->codes.data();
       g.dims = cells->dims;
-      if (!level.ranges)
+      if (!level.ranges || level.apron != apron)
       {
-        level.ranges = std::make_shared<const MacroRanges>(
-          macroRanges(g.values, g.dims, representation == Representation::Linear ? 1 : 0));
+        level.ranges = std::make_shared<const MacroRanges>(macroRanges(g.values, g.dims, apron));
       }
       level.cells = cells;
     }
+    level.apron = apron;
     macroVisible.push_back(visibleMacroCells(*level.ranges, visible));
     g.macroVisible = macroVisible.back().data();
     g.macroDims = level.ranges->dims;
@@ -161,6 +166,7 @@ RenderedImage CpuRenderer::render(
   scene.volumeDims = info.dims;
   scene.origin = origin;
   scene.spacing = spacing;
+  scene.minSpacing = glm::min(spacing.x, glm::min(spacing.y, spacing.z));
   scene.mode = settings.mode;
   scene.grids = grids.data();
   scene.gridCount = static_cast<int>(grids.size());
@@ -171,6 +177,15 @@ RenderedImage CpuRenderer::render(
   scene.indexEdge = cut.indexEdge;
   scene.transfer = transfer.view();
   scene.shading = settings.shading;
+  if (scene.shading.fullShadingGradient < 0.0f)
+  {
+    scene.shading.fullShadingGradient = labels ? 0.0f : static_cast<float>(info.codec.codeCount()) / 16.0f;
+  }
+  scene.labels = labels;
+  scene.reconstruction = settings.reconstruction;
+  scene.splitShading = settings.splitShading;
+  scene.samplesPerCell = std::max(settings.samplesPerCell, 0.25f);
+  scene.edgeWidth = std::max(settings.edgeWidth, 0.0f);
   scene.earlyTermination = settings.earlyTermination;
   scene.hitOpacity = settings.hitOpacity;
   image.cutBricks = cut.leaves.size();

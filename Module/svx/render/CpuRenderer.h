@@ -27,7 +27,14 @@ struct RenderSettings
 {
   RenderMode mode = RenderMode::Split;
   CutRequest cut;
+  /// A negative shading.fullShadingGradient becomes 1/16 of the code range per voxel for
+  /// intensities (a homogeneous region's noise stays nearly unshaded, a boundary is fully
+  /// shaded at every level) and 0 for labels (any change of label is a boundary).
   Shading shading;
+  SplitReconstruction reconstruction = SplitReconstruction::Smooth;
+  SplitShading splitShading = SplitShading::Gradient;
+  float edgeWidth = 2.0f;
+  float samplesPerCell = 4.0f;
   float earlyTermination = 0.99f;
   float hitOpacity = 0.5f;
   TaskOptions task;
@@ -73,6 +80,7 @@ private:
   {
     std::shared_ptr<const void> cells;
     std::shared_ptr<const MacroRanges> ranges;
+    int apron = 0; ///< of the ranges
   };
   std::map<std::pair<Representation, int>, HeldLevel> Held;
 };

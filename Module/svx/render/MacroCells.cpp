@@ -41,9 +41,9 @@ MacroRanges rangesOf(const Dims& dims, int apron, Codes codesAt)
 }
 } // namespace
 
-MacroRanges macroRanges(const SplitVoxel* cells, const Dims& dims)
+MacroRanges macroRanges(const SplitVoxel* cells, const Dims& dims, int apron)
 {
-  return rangesOf(dims, 0,
+  return rangesOf(dims, apron,
     [&](size_t i, uint16_t& lo, uint16_t& hi)
     {
       lo = std::min(cells[i].front, cells[i].back);

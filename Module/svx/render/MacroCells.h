@@ -24,8 +24,9 @@ struct MacroRanges
   std::vector<uint16_t> high;
 };
 
-/// Ranges of a split level (both values of every cell).
-MacroRanges macroRanges(const SplitVoxel* cells, const Dims& dims);
+/// Ranges of a split level (both values of every cell); `apron` as below (1 for the smooth
+/// reconstruction of uniform cells).
+MacroRanges macroRanges(const SplitVoxel* cells, const Dims& dims, int apron);
 
 /// Ranges of a value level; `apron` cells around each macro cell count too (1 for trilinear
 /// interpolation, which blends a cell with its neighbours).

@@ -1,248 +1,28 @@
 /**
  * @file RayCaster.h
  * @brief The per-ray code (DESIGN section 2): front to back over the cut's leaves, a 3-D DDA
- * over the cells of each, emission-absorption with alpha = 1 - exp(-tau dt). A uniform cell
- * adds its colour unshaded, or shaded with the plane of a boundary next to it when the fitting
- * kept one (SplitVoxel.h); a split cell orders its two
- * values by the sign of n . d, splits the segment at the plane, and shades both parts with the
- * plane's normal. Nearest and linear cells shade with the gradient of their level's values.
- * Flat regions of the pyramids add their colour unshaded.
+ * over the macro cells and then the cells of each, each cell added by its reconstruction:
+ * split levels as SplitCells.h says, nearest cells constant, linear ones sampled between cell
+ * centres; the pyramids shade with the gradient of their level's values (Lighting.h).
  */
 #pragma once
 
 #include "../HostDevice.h"
 #include "../ValueSampling.h"
 #include "Camera.h"
+#include "RaySegments.h"
 #include "RenderScene.h"
+#include "SplitCells.h"
 
 #include <glm/glm.hpp>
 
 namespace svx
 {
-
-struct RayResult
-{
-  glm::vec3 color{ 0.0f }; ///< premultiplied by alpha
-  float alpha = 0.0f;
-  float hitT = -1.0f;   ///< world distance where alpha reached the hit opacity, or -1
-  uint16_t hitCode = 0; ///< the value code being crossed there
-};
-
 namespace raycast
 {
 
-constexpr float Infinity = 3.0e38f;
-
-/// A ray in voxel space, p(t) = o + t d (t stays the world distance), with what the
-/// traversal needs of it computed once.
-struct VoxelRay
-{
-  glm::vec3 o;
-  glm::vec3 d;
-  glm::vec3 inv;        ///< 1 / d per axis; unused where d is 0
-  float nudge;          ///< a step in t of 1e-4 voxel, to land inside the next cell
-  glm::vec3 towardsEye; ///< the world direction back to the eye
-
-  SVX_HOSTDEV VoxelRay(const glm::vec3& origin, const glm::vec3& direction, const glm::vec3& eye)
-    : o(origin)
-    , d(direction)
-    , nudge(1e-4f / glm::max(glm::length(direction), 1e-12f))
-    , towardsEye(eye)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      inv[a] = d[a] != 0.0f ? 1.0f / d[a] : 0.0f;
-    }
-  }
-};
-
-/// Entry and exit of the ray through the box [lo, hi]; empty when t0 >= t1.
-SVX_HOSTDEV inline void boxSpan(const VoxelRay& r, const glm::vec3& lo, const glm::vec3& hi, float& t0, float& t1)
-{
-  t0 = -Infinity;
-  t1 = Infinity;
-  for (int a = 0; a < 3; ++a)
-  {
-    if (r.d[a] == 0.0f)
-    {
-      if (r.o[a] < lo[a] || r.o[a] > hi[a])
-      {
-        t0 = Infinity;
-        t1 = -Infinity;
-        return;
-      }
-      continue;
-    }
-    float n = (lo[a] - r.o[a]) * r.inv[a];
-    float f = (hi[a] - r.o[a]) * r.inv[a];
-    if (n > f)
-    {
-      const float s = n;
-      n = f;
-      f = s;
-    }
-    t0 = glm::max(t0, n);
-    t1 = glm::min(t1, f);
-  }
-}
-
-/// cosine^power: integer powers (VTK's default is 10) by squaring, others through pow.
-SVX_HOSTDEV inline float specularTerm(float cosine, float power)
-{
-  const int n = static_cast<int>(power);
-  if (static_cast<float>(n) == power && n >= 0 && n <= 1024)
-  {
-    float result = 1.0f;
-    float base = cosine;
-    for (int e = n; e != 0; e >>= 1)
-    {
-      if (e & 1)
-      {
-        result *= base;
-      }
-      base *= base;
-    }
-    return result;
-  }
-  return glm::pow(cosine, power);
-}
-
-/// What Blinn-Phong under a headlight (light and eye along -d) makes of a colour at a normal:
-/// colour * diffuse + specular. A zero normal (a uniform cell, a flat region of a pyramid)
-/// leaves the colour unshaded, as VTK shows a volume with shading off.
-struct Light
-{
-  float diffuse = 1.0f;
-  float specular = 0.0f;
-
-  SVX_HOSTDEV glm::vec3 on(const glm::vec3& rgb) const { return rgb * diffuse + glm::vec3(specular); }
-};
-
-SVX_HOSTDEV inline Light lightAt(const glm::vec3& normal, const glm::vec3& towardsEye, const Shading& s)
-{
-  const float length = glm::length(normal);
-  if (!s.enabled || !(length > 0.0f))
-  {
-    return {};
-  }
-  // Two-sided: a split voxel's normal points to its front value, not necessarily outwards.
-  const float cosine = glm::abs(glm::dot(normal / length, towardsEye));
-  return { s.ambient + s.diffuse * cosine, s.specular * specularTerm(cosine, s.specularPower) };
-}
-
-SVX_HOSTDEV inline glm::vec3 shade(
-  const glm::vec3& rgb, const glm::vec3& normal, const glm::vec3& towardsEye, const Shading& s)
-{
-  return lightAt(normal, towardsEye, s).on(rgb);
-}
-
-/// What a ray gathers, front to back.
-struct Accumulator
-{
-  RayResult result;
-
-  SVX_HOSTDEV bool saturated(float limit) const { return result.alpha >= limit; }
-
-  /// A segment [t0, t1] of constant extinction and colour.
-  SVX_HOSTDEV void add(const glm::vec3& rgb, float tau, float t0, float t1, uint16_t code, float hitOpacity)
-  {
-    const float dt = t1 - t0;
-    if (!(dt > 0.0f) || !(tau > 0.0f))
-    {
-      return;
-    }
-    const float transmitted = 1.0f - result.alpha;
-    const float a = 1.0f - glm::exp(-tau * dt);
-    if (result.hitT < 0.0f && result.alpha + transmitted * a >= hitOpacity)
-    {
-      // Where in the segment 1 - (1 - A) exp(-tau s) reaches the hit opacity.
-      const float s = -glm::log((1.0f - hitOpacity) / transmitted) / tau;
-      result.hitT = t0 + glm::clamp(s, 0.0f, dt);
-      result.hitCode = code;
-    }
-    result.color += transmitted * a * rgb;
-    result.alpha += transmitted * a;
-  }
-};
-
-/// The world normal of a plane given in a cell's frame (cells are cubes in voxel space).
-SVX_HOSTDEV inline glm::vec3 worldNormal(const glm::vec3& voxelNormal, const glm::vec3& spacing)
-{
-  return voxelNormal / spacing;
-}
-
-SVX_HOSTDEV inline void addCode(const RenderScene& scene, uint16_t code, const glm::vec3& normal,
-  const glm::vec3& towardsEye, float t0, float t1, Accumulator& acc)
-{
-  const glm::vec4 entry = scene.transfer.lookup(code);
-  if (entry.a > 0.0f)
-  {
-    acc.add(shade(glm::vec3(entry), normal, towardsEye, scene.shading), entry.a, t0, t1, code, scene.hitOpacity);
-  }
-}
-
-/// addCode with the light already worked out (both parts of a split cell share it).
-SVX_HOSTDEV inline void addLitCode(
-  const RenderScene& scene, uint16_t code, const Light& light, float t0, float t1, Accumulator& acc)
-{
-  const glm::vec4 entry = scene.transfer.lookup(code);
-  if (entry.a > 0.0f)
-  {
-    acc.add(light.on(glm::vec3(entry)), entry.a, t0, t1, code, scene.hitOpacity);
-  }
-}
-
-/// One split cell crossed on [t0, t1].
-SVX_HOSTDEV inline void addSplitCell(const RenderScene& scene, const SplitVoxel& v, const glm::vec3& cellLo, float edge,
-  const VoxelRay& r, float t0, float t1, Accumulator& acc)
-{
-  const glm::vec3& towardsEye = r.towardsEye;
-  if (scene.transfer.lookup(v.front).a <= 0.0f && scene.transfer.lookup(v.back).a <= 0.0f)
-  {
-    return;
-  }
-  if (!v.isSplit())
-  {
-    // A uniform cell next to a boundary shades with that boundary's plane.
-    const glm::vec3 normal = v.hasPlane() ? worldNormal(decodePlane(v.plane).normal, scene.spacing) : glm::vec3(0.0f);
-    addCode(scene, v.front, normal, towardsEye, t0, t1, acc);
-    return;
-  }
-  const Plane plane = decodePlane(v.plane);
-  const Light light = lightAt(worldNormal(plane.normal, scene.spacing), towardsEye, scene.shading);
-  // Signed distance along the ray: a at t0, changing by b per unit t.
-  const float a = planeDistance(plane, (r.o + t0 * r.d - cellLo) / edge);
-  const float b = glm::dot(plane.normal, r.d) / edge;
-  if (b == 0.0f)
-  {
-    // Parallel to the plane: one side all along.
-    addLitCode(scene, a > 0.0f ? v.front : v.back, light, t0, t1, acc);
-    return;
-  }
-  const bool frontFirst = b < 0.0f;
-  const uint16_t first = frontFirst ? v.front : v.back;
-  const uint16_t second = frontFirst ? v.back : v.front;
-  const float tPlane = t0 - a / b;
-  if (tPlane <= t0)
-  {
-    addLitCode(scene, second, light, t0, t1, acc);
-  }
-  else if (tPlane >= t1)
-  {
-    addLitCode(scene, first, light, t0, t1, acc);
-  }
-  else
-  {
-    addLitCode(scene, first, light, t0, tPlane, acc);
-    if (!acc.saturated(scene.earlyTermination))
-    {
-      addLitCode(scene, second, light, tPlane, t1, acc);
-    }
-  }
-}
-
-/// Central differences of a value grid at a cell (clamped at its faces), in world units.
-SVX_HOSTDEV inline glm::vec3 cellGradient(const CellGridView& g, const Dims& c, const glm::vec3& spacing)
+/// Central differences of a value grid at a cell (clamped at its faces), in codes per voxel.
+SVX_HOSTDEV inline glm::vec3 cellGradient(const CellGridView& g, const Dims& c)
 {
   glm::vec3 gradient;
   for (int a = 0; a < 3; ++a)
@@ -251,7 +31,7 @@ SVX_HOSTDEV inline glm::vec3 cellGradient(const CellGridView& g, const Dims& c, 
     Dims hi = c;
     lo[a] = glm::max(c[a] - 1, 0);
     hi[a] = glm::min(c[a] + 1, g.dims[a] - 1);
-    const float span = static_cast<float>(hi[a] - lo[a]) * static_cast<float>(g.edge()) * spacing[a];
+    const float span = static_cast<float>(hi[a] - lo[a]) * static_cast<float>(g.edge());
     gradient[a] = span > 0.0f
       ? (static_cast<float>(g.values[g.index(hi)]) - static_cast<float>(g.values[g.index(lo)])) / span
       : 0.0f;
@@ -259,29 +39,31 @@ SVX_HOSTDEV inline glm::vec3 cellGradient(const CellGridView& g, const Dims& c, 
   return gradient;
 }
 
-/// Linear mode: samples half a cell apart over [t0, t1], values and gradients interpolated.
+/// Linear mode: samples samplesPerCell to a cell over [t0, t1], at fixed places along the ray
+/// (multiples of the step from t = 0, whatever leaf or macro cell the span belongs to), values
+/// and gradients interpolated.
 SVX_HOSTDEV inline void addLinearSpan(
   const RenderScene& scene, const CellGridView& g, const VoxelRay& r, float t0, float t1, Accumulator& acc)
 {
   const ValueLevelView view{ g.values, g.dims, g.edge() };
   const float edge = static_cast<float>(g.edge());
-  const glm::vec3 step = 0.5f * edge * scene.spacing;
-  const float h = 0.5f * edge * glm::min(scene.spacing.x, glm::min(scene.spacing.y, scene.spacing.z));
-  for (float t = t0; t < t1 && !acc.saturated(scene.earlyTermination); t += h)
+  const float h = edge * scene.minSpacing / scene.samplesPerCell;
+  float t = t0;
+  for (float k = glm::floor(t0 / h) + 1.0f; t < t1 && !acc.saturated(scene.earlyTermination); k += 1.0f)
   {
-    const float tEnd = glm::min(t + h, t1);
+    const float tEnd = glm::min(glm::max(k * h, t + r.nudge), t1);
     const glm::vec3 p = r.o + 0.5f * (t + tEnd) * r.d;
     glm::vec3 gradient;
     for (int a = 0; a < 3; ++a)
     {
       glm::vec3 offset(0.0f);
       offset[a] = 0.5f * edge;
-      gradient[a] = (view.sampleLinearValue(p + offset) - view.sampleLinearValue(p - offset)) / (2.0f * step[a]);
+      gradient[a] = (view.sampleLinearValue(p + offset) - view.sampleLinearValue(p - offset)) / edge;
     }
-    addCode(scene, view.sampleLinear(p), gradient, r.towardsEye, t, tEnd, acc);
+    addCode(scene, view.sampleLinear(p), gradient, glm::length(gradient), r.towardsEye, t, tEnd, acc);
+    t = tEnd;
   }
 }
-
 /// A 3-D DDA over the cells [lo, hi) of a grid of `edge`-voxel cells crossed on [t0, t1]:
 /// visit(cell, tIn, tOut) for each, front to back, until it returns false.
 template<class Visit>
@@ -340,11 +122,12 @@ SVX_HOSTDEV inline void traverseCells(const RenderScene& scene, const CellGridVi
     {
       if (scene.mode == RenderMode::Split)
       {
-        addSplitCell(scene, g.split[g.index(cell)], glm::vec3(cell) * edge, edge, r, tIn, tOut, acc);
+        addSplitLevelCell(scene, g, cell, r, tIn, tOut, acc);
       }
       else
       {
-        addCode(scene, g.values[g.index(cell)], cellGradient(g, cell, scene.spacing), r.towardsEye, tIn, tOut, acc);
+        const glm::vec3 gradient = cellGradient(g, cell);
+        addCode(scene, g.values[g.index(cell)], gradient, glm::length(gradient), r.towardsEye, tIn, tOut, acc);
       }
       return !acc.saturated(scene.earlyTermination);
     });

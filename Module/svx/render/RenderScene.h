@@ -29,7 +29,7 @@ enum class RenderMode : int
   Linear = 2   ///< the trilinear pyramid: values interpolated between cell centres
 };
 
-/// Blinn-Phong with a headlight, the volume property's coefficients.
+/// Blinn-Phong with a headlight, the volume property's coefficients (Lighting.h).
 struct Shading
 {
   bool enabled = true;
@@ -37,6 +37,27 @@ struct Shading
   float diffuse = 0.7f;
   float specular = 0.2f;
   float specularPower = 10.0f;
+  /// Gradient strength, in value codes per input voxel, from which a sample is fully shaded;
+  /// weaker gradients blend towards the unshaded colour in proportion. 0: fully shaded
+  /// wherever the field has a direction. Negative: chosen for the volume (CpuRenderer.h).
+  float fullShadingGradient = -1.0f;
+};
+
+/// How the cells of a split level are reconstructed (SplitCells.h).
+enum class SplitReconstruction : int
+{
+  Constant = 0, ///< the paper's: a uniform cell holds its value, a split cell its two values
+  /// Intensities: values blended between neighbouring cells, never across a plane
+  /// (SplitField.h). Labels are always constant.
+  Smooth = 1
+};
+
+/// What the cells of a split level shade with (SplitCells.h).
+enum class SplitShading : int
+{
+  Paper = 0,   ///< split cells their plane, uniform cells unshaded (the paper's)
+  Planes = 1,  ///< uniform cells too, with the plane of a boundary next to them that the fit kept
+  Gradient = 2 ///< intensities: the gradient of the cells' mean values (labels: Planes)
 };
 
 /// Cells per macro cell edge, for empty-space skipping inside bricks (MacroCells.h).
@@ -75,6 +96,7 @@ struct RenderScene
   Dims volumeDims{ 0 };
   glm::vec3 origin{ 0.0f };
   glm::vec3 spacing{ 1.0f };
+  float minSpacing = 1.0f; ///< the smallest of spacing's components
   RenderMode mode = RenderMode::Split;
   const CellGridView* grids = nullptr;
   int gridCount = 0;
@@ -86,6 +108,15 @@ struct RenderScene
   int indexEdge = 1;
   TransferFunctionView transfer;
   Shading shading;
+  /// Label volumes: values are categories, never interpolated nor differentiated.
+  bool labels = false;
+  SplitReconstruction reconstruction = SplitReconstruction::Smooth;
+  SplitShading splitShading = SplitShading::Gradient;
+  /// Samples per cell edge where the field varies inside a cell (trilinear, smooth uniform cells).
+  float samplesPerCell = 4.0f;
+  /// Intensities: split cells join their two values across the plane by a ramp this many input
+  /// voxels wide (the edge a scan of a sharp boundary shows); 0: a sharp step (the paper).
+  float edgeWidth = 2.0f;
   /// Rays stop once this much opacity has gathered.
   float earlyTermination = 0.99f;
   /// The opacity at which a ray records its hit (depth and id map).

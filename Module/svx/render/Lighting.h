@@ -1,0 +1,75 @@
+/**
+ * @file Lighting.h
+ * @brief Blinn-Phong under a headlight (light and eye along the ray), weighted by how strong
+ * the gradient is: a sample whose field barely changes (a homogeneous interior, noise) keeps
+ * its colour unshaded, one on a surface is fully shaded. Shared by every reconstruction.
+ */
+#pragma once
+
+#include "../HostDevice.h"
+#include "RenderScene.h"
+
+#include <glm/glm.hpp>
+
+namespace svx
+{
+namespace raycast
+{
+
+/// cosine^power: integer powers (VTK's default is 10) by squaring, others through pow.
+SVX_HOSTDEV inline float specularTerm(float cosine, float power)
+{
+  const int n = static_cast<int>(power);
+  if (static_cast<float>(n) == power && n >= 0 && n <= 1024)
+  {
+    float result = 1.0f;
+    float base = cosine;
+    for (int e = n; e != 0; e >>= 1)
+    {
+      if (e & 1)
+      {
+        result *= base;
+      }
+      base *= base;
+    }
+    return result;
+  }
+  return glm::pow(cosine, power);
+}
+
+/// What the light makes of a colour: colour * diffuse + specular. The default leaves the
+/// colour unshaded, as VTK shows a volume with shading off.
+struct Light
+{
+  float diffuse = 1.0f;
+  float specular = 0.0f;
+
+  SVX_HOSTDEV glm::vec3 on(const glm::vec3& rgb) const { return rgb * diffuse + glm::vec3(specular); }
+};
+
+/// The weight of shading for a gradient of `strength` codes per input voxel.
+SVX_HOSTDEV inline float shadingWeight(float strength, const Shading& s)
+{
+  return s.fullShadingGradient > 0.0f ? glm::min(strength / s.fullShadingGradient, 1.0f) : 1.0f;
+}
+
+/// The light at a point whose field has `voxelNormal` (a gradient or a plane normal in voxel
+/// space, any length; zero: no direction) and a gradient of `strength` codes per input voxel.
+SVX_HOSTDEV inline Light lightAt(
+  const glm::vec3& voxelNormal, float strength, const glm::vec3& spacing, const glm::vec3& towardsEye, const Shading& s)
+{
+  // A voxel-space normal is covariant: to world space it divides by the spacing.
+  const glm::vec3 normal = voxelNormal / spacing;
+  const float length = glm::length(normal);
+  if (!s.enabled || !(length > 0.0f))
+  {
+    return {};
+  }
+  const float w = shadingWeight(strength, s);
+  // Two-sided: a split voxel's normal points to its front value, not necessarily outwards.
+  const float cosine = glm::abs(glm::dot(normal / length, towardsEye));
+  return { 1.0f - w + w * (s.ambient + s.diffuse * cosine), w * s.specular * specularTerm(cosine, s.specularPower) };
+}
+
+} // namespace raycast
+} // namespace svx

@@ -1,0 +1,170 @@
+/**
+ * @file RaySegments.h
+ * @brief What every reconstruction adds to a ray: the ray in voxel space, its box spans, the
+ * front-to-back accumulation of segments of constant colour and extinction
+ * (alpha = 1 - exp(-tau dt)), and spans cut into samples.
+ */
+#pragma once
+
+#include "../HostDevice.h"
+#include "Lighting.h"
+#include "RenderScene.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+
+namespace svx
+{
+
+struct RayResult
+{
+  glm::vec3 color{ 0.0f }; ///< premultiplied by alpha
+  float alpha = 0.0f;
+  float hitT = -1.0f;   ///< world distance where alpha reached the hit opacity, or -1
+  uint16_t hitCode = 0; ///< the value code being crossed there
+};
+
+namespace raycast
+{
+
+constexpr float Infinity = 3.0e38f;
+
+/// A ray in voxel space, p(t) = o + t d (t stays the world distance), with what the
+/// traversal needs of it computed once.
+struct VoxelRay
+{
+  glm::vec3 o;
+  glm::vec3 d;
+  glm::vec3 inv;        ///< 1 / d per axis; unused where d is 0
+  float nudge;          ///< a step in t of 1e-4 voxel, to land inside the next cell
+  glm::vec3 towardsEye; ///< the world direction back to the eye
+
+  SVX_HOSTDEV VoxelRay(const glm::vec3& origin, const glm::vec3& direction, const glm::vec3& eye)
+    : o(origin)
+    , d(direction)
+    , nudge(1e-4f / glm::max(glm::length(direction), 1e-12f))
+    , towardsEye(eye)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      inv[a] = d[a] != 0.0f ? 1.0f / d[a] : 0.0f;
+    }
+  }
+};
+
+/// Entry and exit of the ray through the box [lo, hi]; empty when t0 >= t1.
+SVX_HOSTDEV inline void boxSpan(const VoxelRay& r, const glm::vec3& lo, const glm::vec3& hi, float& t0, float& t1)
+{
+  t0 = -Infinity;
+  t1 = Infinity;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (r.d[a] == 0.0f)
+    {
+      if (r.o[a] < lo[a] || r.o[a] > hi[a])
+      {
+        t0 = Infinity;
+        t1 = -Infinity;
+        return;
+      }
+      continue;
+    }
+    float n = (lo[a] - r.o[a]) * r.inv[a];
+    float f = (hi[a] - r.o[a]) * r.inv[a];
+    if (n > f)
+    {
+      const float s = n;
+      n = f;
+      f = s;
+    }
+    t0 = glm::max(t0, n);
+    t1 = glm::min(t1, f);
+  }
+}
+
+/// What a ray gathers, front to back.
+struct Accumulator
+{
+  RayResult result;
+
+  SVX_HOSTDEV bool saturated(float limit) const { return result.alpha >= limit; }
+
+  /// A segment [t0, t1] of constant extinction and colour.
+  SVX_HOSTDEV void add(const glm::vec3& rgb, float tau, float t0, float t1, uint16_t code, float hitOpacity)
+  {
+    const float dt = t1 - t0;
+    if (!(dt > 0.0f) || !(tau > 0.0f))
+    {
+      return;
+    }
+    const float transmitted = 1.0f - result.alpha;
+    const float a = 1.0f - glm::exp(-tau * dt);
+    if (result.hitT < 0.0f && result.alpha + transmitted * a >= hitOpacity)
+    {
+      // Where in the segment 1 - (1 - A) exp(-tau s) reaches the hit opacity.
+      const float s = -glm::log((1.0f - hitOpacity) / transmitted) / tau;
+      result.hitT = t0 + glm::clamp(s, 0.0f, dt);
+      result.hitCode = code;
+    }
+    result.color += transmitted * a * rgb;
+    result.alpha += transmitted * a;
+  }
+};
+/// A gradient strength that always shades fully (a plane the fit found is a boundary).
+constexpr float BoundaryStrength = 3.0e38f;
+
+/// A segment of one code, with the light worked out.
+SVX_HOSTDEV inline void addLitCode(
+  const RenderScene& scene, uint16_t code, const Light& light, float t0, float t1, Accumulator& acc)
+{
+  const glm::vec4 entry = scene.transfer.lookup(code);
+  if (entry.a > 0.0f)
+  {
+    acc.add(light.on(glm::vec3(entry)), entry.a, t0, t1, code, scene.hitOpacity);
+  }
+}
+
+/// A segment of one code whose field has a voxel-space gradient (or normal) and strength.
+SVX_HOSTDEV inline void addCode(const RenderScene& scene, uint16_t code, const glm::vec3& voxelGradient, float strength,
+  const glm::vec3& towardsEye, float t0, float t1, Accumulator& acc)
+{
+  const glm::vec4 entry = scene.transfer.lookup(code);
+  if (entry.a > 0.0f)
+  {
+    const Light light = lightAt(voxelGradient, strength, scene.spacing, towardsEye, scene.shading);
+    acc.add(light.on(glm::vec3(entry)), entry.a, t0, t1, code, scene.hitOpacity);
+  }
+}
+
+SVX_HOSTDEV inline bool visibleCode(const RenderScene& scene, uint16_t code)
+{
+  return scene.transfer.lookup(code).a > 0.0f;
+}
+
+SVX_HOSTDEV inline uint16_t roundedCode(float value)
+{
+  return static_cast<uint16_t>(glm::max(value, 0.0f) + 0.5f);
+}
+
+/// [t0, t1] in n equal parts, each taken at its middle: visit(a, b, tMiddle); stops early
+/// once the ray is saturated.
+template<class Visit>
+SVX_HOSTDEV inline void sampleSpan(
+  const RenderScene& scene, const Accumulator& acc, float t0, float t1, float step, Visit&& visit)
+{
+  if (!(t1 > t0))
+  {
+    return;
+  }
+  const int n = glm::max(1, static_cast<int>(glm::ceil((t1 - t0) / step)));
+  const float dt = (t1 - t0) / static_cast<float>(n);
+  for (int i = 0; i < n && !acc.saturated(scene.earlyTermination); ++i)
+  {
+    const float a = t0 + static_cast<float>(i) * dt;
+    visit(a, a + dt, a + 0.5f * dt);
+  }
+}
+
+} // namespace raycast
+} // namespace svx

@@ -1,0 +1,252 @@
+/**
+ * @file SplitCells.h
+ * @brief One cell of a split level crossed by a ray, by the scene's reconstruction and shading
+ * (RenderScene.h).
+ *
+ * Constant (the paper): a uniform cell holds its value throughout; a split cell orders its
+ * two values by the sign of n . d and cuts the segment where the ray crosses the plane.
+ * Smooth (intensities): values are sampled from the field of SplitField.h, blended between
+ * neighbouring cells but never across a plane. In both, an intensity split cell may join its
+ * two values by a ramp EdgeWidth input voxels wide across its plane, as a scan shows a sharp
+ * boundary. Labels are always constant and sharp.
+ *
+ * Shading: Paper, split cells with their plane and uniform cells unshaded; Planes, uniform
+ * cells too with the plane of a boundary next to them that the fit kept; Gradient
+ * (intensities), every sample with the gradient of the cells' mean values, its strength no less
+ * than a split cell's jump (labels fall back to Planes).
+ */
+#pragma once
+
+#include "../HostDevice.h"
+#include "../SplitVoxel.h"
+#include "Lighting.h"
+#include "RaySegments.h"
+#include "RenderScene.h"
+#include "SplitField.h"
+
+#include <glm/glm.hpp>
+
+namespace svx
+{
+namespace raycast
+{
+
+SVX_HOSTDEV inline bool gradientShading(const RenderScene& scene)
+{
+  return scene.splitShading == SplitShading::Gradient && !scene.labels;
+}
+
+SVX_HOSTDEV inline bool smoothField(const RenderScene& scene)
+{
+  return scene.reconstruction == SplitReconstruction::Smooth && !scene.labels;
+}
+
+/// A split cell's jump between its two values, as a gradient in codes per input voxel: spread
+/// over the edge ramp, or over one voxel.
+SVX_HOSTDEV inline float splitJump(const RenderScene& scene, const SplitVoxel& v)
+{
+  return glm::abs(static_cast<float>(v.front) - static_cast<float>(v.back)) / glm::max(scene.edgeWidth, 1.0f);
+}
+
+/// The light at q (cell units) of a cell of a split level. `plane`: the split cell's plane, or
+/// the plane a uniform cell kept, or null; `jump`: splitJump for a split cell, else 0.
+SVX_HOSTDEV inline Light splitLevelLight(const RenderScene& scene, const CellGridView& g, const glm::vec3& q,
+  const glm::vec3& towardsEye, const Plane* plane, bool split, float jump)
+{
+  if (gradientShading(scene))
+  {
+    const glm::vec3 gradient = centreGradient(g, q);
+    const float strength = glm::max(glm::length(gradient) / static_cast<float>(g.edge()), jump);
+    return lightAt(gradient, strength, scene.spacing, towardsEye, scene.shading);
+  }
+  if (plane && (split || scene.splitShading != SplitShading::Paper))
+  {
+    return lightAt(plane->normal, BoundaryStrength, scene.spacing, towardsEye, scene.shading);
+  }
+  return {};
+}
+
+/// True when a smooth uniform cell can show anything: it, or a cell next to it, is visible.
+SVX_HOSTDEV inline bool neighbourhoodVisible(const RenderScene& scene, const CellGridView& g, const Dims& cell)
+{
+  const Dims lo = glm::max(cell - 1, Dims(0));
+  const Dims hi = glm::min(cell + 1, g.dims - 1);
+  for (int z = lo.z; z <= hi.z; ++z)
+    for (int y = lo.y; y <= hi.y; ++y)
+      for (int x = lo.x; x <= hi.x; ++x)
+      {
+        const SplitVoxel& v = g.split[g.index(Dims(x, y, z))];
+        if (visibleCode(scene, v.front) || visibleCode(scene, v.back))
+        {
+          return true;
+        }
+      }
+  return false;
+}
+
+/// A uniform cell crossed on [t0, t1].
+SVX_HOSTDEV inline void addUniformCell(const RenderScene& scene, const CellGridView& g, const Dims& cell,
+  const SplitVoxel& v, const VoxelRay& r, float t0, float t1, Accumulator& acc)
+{
+  const float edge = static_cast<float>(g.edge());
+  const HomeCell home = homeCell(g, cell);
+  const Plane* kept = home.hasPlane ? &home.plane : nullptr;
+  if (!smoothField(scene))
+  {
+    if (visibleCode(scene, v.front))
+    {
+      const glm::vec3 q = (r.o + 0.5f * (t0 + t1) * r.d) / edge;
+      addLitCode(scene, v.front, splitLevelLight(scene, g, q, r.towardsEye, kept, false, 0.0f), t0, t1, acc);
+    }
+    return;
+  }
+  if (!neighbourhoodVisible(scene, g, cell))
+  {
+    return;
+  }
+  sampleSpan(scene, acc, t0, t1, edge * scene.minSpacing / scene.samplesPerCell,
+    [&](float a, float b, float t)
+    {
+      const glm::vec3 q = (r.o + t * r.d) / edge;
+      const uint16_t code = roundedCode(blendedValue(g, q, home));
+      if (visibleCode(scene, code))
+      {
+        addLitCode(scene, code, splitLevelLight(scene, g, q, r.towardsEye, kept, false, 0.0f), a, b, acc);
+      }
+    });
+}
+
+/// Where a split cell's ramp lies along [t0, t1]: the signed distance from the plane is s0
+/// (input voxels) at t0 and changes by ds per unit t; the ramp is |distance| < half.
+SVX_HOSTDEV inline void rampSpan(float s0, float ds, float half, float t0, float t1, float& r0, float& r1)
+{
+  if (ds != 0.0f)
+  {
+    const float ta = t0 + (-half - s0) / ds, tb = t0 + (half - s0) / ds;
+    r0 = glm::clamp(glm::min(ta, tb), t0, t1);
+    r1 = glm::clamp(glm::max(ta, tb), t0, t1);
+  }
+  else
+  {
+    r0 = glm::abs(s0) < half ? t0 : t1;
+    r1 = t1;
+  }
+}
+
+/// The share of the front value at signed distance d from the plane: a step, or the ramp.
+SVX_HOSTDEV inline float frontShare(const RenderScene& scene, float d)
+{
+  return scene.edgeWidth > 0.0f ? glm::clamp(d / scene.edgeWidth + 0.5f, 0.0f, 1.0f) : (d > 0.0f ? 1.0f : 0.0f);
+}
+
+/// A split intensity cell crossed on [t0, t1], sampled: the parts beside the ramp as the cell's
+/// level is, the ramp as level 0 is. valueAt(q, share) gives the value at q (cell units).
+template<class ValueAt>
+SVX_HOSTDEV inline void addSampledSplitCell(const RenderScene& scene, const CellGridView& g, const SplitVoxel& v,
+  const Plane& plane, const VoxelRay& r, float s0, float ds, float t0, float t1, Accumulator& acc, ValueAt&& valueAt)
+{
+  const float edge = static_cast<float>(g.edge());
+  const float jump = splitJump(scene, v);
+  const Light planeLight =
+    gradientShading(scene) ? Light{} : splitLevelLight(scene, g, glm::vec3(0.0f), r.towardsEye, &plane, true, jump);
+  const auto sample = [&](float a, float b, float t)
+  {
+    const glm::vec3 q = (r.o + t * r.d) / edge;
+    const uint16_t code = roundedCode(valueAt(q, frontShare(scene, s0 + ds * (t - t0))));
+    if (visibleCode(scene, code))
+    {
+      addLitCode(scene, code,
+        gradientShading(scene) ? splitLevelLight(scene, g, q, r.towardsEye, &plane, true, jump) : planeLight, a, b,
+        acc);
+    }
+  };
+  float r0, r1;
+  rampSpan(s0, ds, 0.5f * glm::max(scene.edgeWidth, 0.0f), t0, t1, r0, r1);
+  const float coarse = smoothField(scene) ? edge * scene.minSpacing / scene.samplesPerCell : t1 - t0;
+  sampleSpan(scene, acc, t0, r0, coarse, sample);
+  sampleSpan(scene, acc, r0, r1, scene.minSpacing / scene.samplesPerCell, sample);
+  sampleSpan(scene, acc, r1, t1, coarse, sample);
+}
+
+/// A split label cell (or a sharp, constant intensity one) crossed on [t0, t1]: the first
+/// value up to the plane, the second after it. a: the signed distance (cell units) at t0,
+/// changing by b per unit t.
+SVX_HOSTDEV inline void addSharpSplitCell(const RenderScene& scene, const SplitVoxel& v, const Light& light, float a,
+  float b, float t0, float t1, Accumulator& acc)
+{
+  if (b == 0.0f)
+  {
+    // Parallel to the plane: one side all along.
+    addLitCode(scene, a > 0.0f ? v.front : v.back, light, t0, t1, acc);
+    return;
+  }
+  const bool frontFirst = b < 0.0f;
+  const uint16_t first = frontFirst ? v.front : v.back;
+  const uint16_t second = frontFirst ? v.back : v.front;
+  const float tPlane = t0 - a / b;
+  if (tPlane <= t0)
+  {
+    addLitCode(scene, second, light, t0, t1, acc);
+  }
+  else if (tPlane >= t1)
+  {
+    addLitCode(scene, first, light, t0, t1, acc);
+  }
+  else
+  {
+    addLitCode(scene, first, light, t0, tPlane, acc);
+    if (!acc.saturated(scene.earlyTermination))
+    {
+      addLitCode(scene, second, light, tPlane, t1, acc);
+    }
+  }
+}
+
+/// One cell of a split level crossed on [t0, t1].
+SVX_HOSTDEV inline void addSplitLevelCell(const RenderScene& scene, const CellGridView& g, const Dims& cell,
+  const VoxelRay& r, float t0, float t1, Accumulator& acc)
+{
+  const SplitVoxel& v = g.split[g.index(cell)];
+  if (!v.isSplit())
+  {
+    addUniformCell(scene, g, cell, v, r, t0, t1, acc);
+    return;
+  }
+  if (smoothField(scene) ? !neighbourhoodVisible(scene, g, cell)
+                         : !visibleCode(scene, v.front) && !visibleCode(scene, v.back))
+  {
+    return;
+  }
+  const Plane plane = decodePlane(v.plane);
+  const float edge = static_cast<float>(g.edge());
+  // Signed distance from the plane along the ray, in cell units: a at t0, changing by b per unit t.
+  const float a = planeDistance(plane, (r.o + t0 * r.d) / edge - glm::vec3(cell));
+  const float b = glm::dot(plane.normal, r.d) / edge;
+  if (smoothField(scene))
+  {
+    // Each side blends with the neighbours on its side; the ramp joins the two.
+    const HomeCell front = splitSide(v, plane, cell, true);
+    const HomeCell back = splitSide(v, plane, cell, false);
+    addSampledSplitCell(scene, g, v, plane, r, a * edge, b * edge, t0, t1, acc,
+      [&](const glm::vec3& q, float share)
+      {
+        const float vb = share < 1.0f ? blendedValue(g, q, back) : 0.0f;
+        const float vf = share > 0.0f ? blendedValue(g, q, front) : 0.0f;
+        return vb + share * (vf - vb);
+      });
+    return;
+  }
+  if (!scene.labels && scene.edgeWidth > 0.0f)
+  {
+    const float f = static_cast<float>(v.front), k = static_cast<float>(v.back);
+    addSampledSplitCell(scene, g, v, plane, r, a * edge, b * edge, t0, t1, acc,
+      [&](const glm::vec3&, float share) { return k + share * (f - k); });
+    return;
+  }
+  const glm::vec3 middle = (r.o + 0.5f * (t0 + t1) * r.d) / edge;
+  addSharpSplitCell(
+    scene, v, splitLevelLight(scene, g, middle, r.towardsEye, &plane, true, splitJump(scene, v)), a, b, t0, t1, acc);
+}
+
+} // namespace raycast
+} // namespace svx
