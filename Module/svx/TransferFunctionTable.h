@@ -27,6 +27,22 @@ struct TransferFunctionView
   SVX_HOSTDEV glm::vec4 lookup(uint16_t code) const { return entries[code < count ? code : count - 1]; }
 };
 
+/// Which codes are visible, asked for code ranges in constant time: below[c] counts the
+/// visible codes under c (count + 1 entries).
+struct VisibleCodeView
+{
+  const uint32_t* below = nullptr;
+  int count = 0;
+
+  /// True when some code in [low, high] has extinction > 0.
+  SVX_HOSTDEV bool any(uint16_t low, uint16_t high) const
+  {
+    const int lo = low < count ? low : count;
+    const int hi = high + 1 < count ? high + 1 : count;
+    return hi > lo && below[hi] > below[lo];
+  }
+};
+
 class TransferFunctionTable
 {
 public:

@@ -8,6 +8,7 @@ add_executable(svxCoreTests
   TestPhantoms.cpp
   TestPlaneCode.cpp
   TestRayCaster.cpp
+  TestSplitField.cpp
   TestOctree.cpp
   TestStore.cpp
   TestValueCodec.cpp)

@@ -52,9 +52,13 @@ svx::Camera rayCamera(const glm::vec3& from, const glm::vec3& direction)
   return c;
 }
 
+/// The paper's rules (constant cells, sharp planes, uniform cells unshaded), unshaded.
 svx::RenderSettings unshaded()
 {
   svx::RenderSettings s;
+  s.reconstruction = svx::SplitReconstruction::Constant;
+  s.splitShading = svx::SplitShading::Paper;
+  s.edgeWidth = 0.0f;
   s.shading.enabled = false;
   s.earlyTermination = 1.0f;
   return s;

@@ -176,6 +176,7 @@ RenderedImage CpuRenderer::render(
   scene.indexDims = cut.indexDims;
   scene.indexEdge = cut.indexEdge;
   scene.transfer = transfer.view();
+  scene.visible = visible.view();
   scene.shading = settings.shading;
   if (scene.shading.fullShadingGradient < 0.0f)
   {

@@ -17,9 +17,7 @@ VisibleCodes::VisibleCodes(const TransferFunctionTable& table)
 
 bool VisibleCodes::any(uint16_t low, uint16_t high) const
 {
-  const size_t lo = std::min<size_t>(low, Prefix.size() - 1);
-  const size_t hi = std::min<size_t>(static_cast<size_t>(high) + 1, Prefix.size() - 1);
-  return hi > lo && Prefix[hi] > Prefix[lo];
+  return view().any(low, high);
 }
 
 OctreeIndex::OctreeIndex(const VolumeSource& volume, Representation representation)

@@ -26,6 +26,8 @@ public:
   explicit VisibleCodes(const TransferFunctionTable& table);
   /// True when some code in [low, high] has extinction > 0.
   bool any(uint16_t low, uint16_t high) const;
+  /// Visible codes below each code, for per-ray code (VisibleCodeView).
+  VisibleCodeView view() const { return { Prefix.data(), static_cast<int>(Prefix.size()) - 1 }; }
 
 private:
   std::vector<uint32_t> Prefix; ///< visible codes below each code

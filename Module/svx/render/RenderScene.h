@@ -107,6 +107,7 @@ struct RenderScene
   Dims indexDims{ 0 };
   int indexEdge = 1;
   TransferFunctionView transfer;
+  VisibleCodeView visible;
   Shading shading;
   /// Label volumes: values are categories, never interpolated nor differentiated.
   bool labels = false;

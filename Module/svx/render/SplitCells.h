@@ -66,22 +66,22 @@ SVX_HOSTDEV inline Light splitLevelLight(const RenderScene& scene, const CellGri
   return {};
 }
 
-/// True when a smooth uniform cell can show anything: it, or a cell next to it, is visible.
+/// True when the smooth field can show anything in a cell: some code within the range of its
+/// and its neighbours' values is visible (blends take every value in between).
 SVX_HOSTDEV inline bool neighbourhoodVisible(const RenderScene& scene, const CellGridView& g, const Dims& cell)
 {
   const Dims lo = glm::max(cell - 1, Dims(0));
   const Dims hi = glm::min(cell + 1, g.dims - 1);
+  uint16_t low = 0xFFFF, high = 0;
   for (int z = lo.z; z <= hi.z; ++z)
     for (int y = lo.y; y <= hi.y; ++y)
       for (int x = lo.x; x <= hi.x; ++x)
       {
         const SplitVoxel& v = g.split[g.index(Dims(x, y, z))];
-        if (visibleCode(scene, v.front) || visibleCode(scene, v.back))
-        {
-          return true;
-        }
+        low = glm::min(low, glm::min(v.front, v.back));
+        high = glm::max(high, glm::max(v.front, v.back));
       }
-  return false;
+  return scene.visible.any(low, high);
 }
 
 /// A uniform cell crossed on [t0, t1].
