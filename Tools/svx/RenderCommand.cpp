@@ -83,6 +83,11 @@ void addRenderCommand(CLI::App& app)
     ->capture_default_str()
     ->check(CLI::Range(0.0, 64.0));
   cmd
+    ->add_option("--full-shading-gradient", args->request.fullShadingGradient,
+      "Gradient, in data units per voxel, from which samples are fully shaded (weaker ones blend towards "
+      "unshaded); 0: full wherever there is a gradient; negative: 1/16 of the range (intensities)")
+    ->capture_default_str();
+  cmd
     ->add_option("--samples-per-cell", args->request.samplesPerCell,
       "Samples per cell edge where values vary inside cells (linear mode, smooth uniform cells)")
     ->capture_default_str()

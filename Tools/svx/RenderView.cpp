@@ -123,6 +123,8 @@ nlohmann::json renderToFiles(const RenderRequest& args)
                                                   : svx::SplitShading::Gradient;
   settings.samplesPerCell = static_cast<float>(args.samplesPerCell);
   settings.edgeWidth = static_cast<float>(args.edgeWidth);
+  settings.shading.fullShadingGradient =
+    args.fullShadingGradient < 0.0 ? -1.0f : static_cast<float>(info.codec.toCodeUnits(args.fullShadingGradient));
   settings.task.threads = args.threads;
   svx::CpuRenderer renderer(volume);
   vtkSmartPointer<vtkCamera> camera = initialCamera(info, width, height, args);

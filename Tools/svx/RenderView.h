@@ -24,6 +24,7 @@ struct RenderRequest
   std::string shading = "gradient";      ///< split mode: gradient, planes or paper
   double edgeWidth = 2.0;
   double samplesPerCell = 4.0;
+  double fullShadingGradient = -1.0; ///< data units per voxel; negative: chosen for the volume
   double tolerance = 1.0;
   int level = -1; ///< -1: chosen by tolerance
   double azimuth = 0.0;

@@ -41,11 +41,13 @@ SVX_HOSTDEV inline bool smoothField(const RenderScene& scene)
   return scene.reconstruction == SplitReconstruction::Smooth && !scene.labels;
 }
 
-/// A split cell's jump between its two values, as a gradient in codes per input voxel: spread
-/// over the edge ramp, or over one voxel.
-SVX_HOSTDEV inline float splitJump(const RenderScene& scene, const SplitVoxel& v)
+/// A split cell's jump between its two values as a gradient, in codes per input voxel: spread
+/// over the edge ramp or over the cell, whichever is wider (a coarse cell cannot tell how sharp
+/// the boundary it stands for is).
+SVX_HOSTDEV inline float splitJump(const RenderScene& scene, const CellGridView& g, const SplitVoxel& v)
 {
-  return glm::abs(static_cast<float>(v.front) - static_cast<float>(v.back)) / glm::max(scene.edgeWidth, 1.0f);
+  return glm::abs(static_cast<float>(v.front) - static_cast<float>(v.back)) /
+    glm::max(scene.edgeWidth, static_cast<float>(g.edge()));
 }
 
 /// The light at q (cell units) of a cell of a split level. `plane`: the split cell's plane, or
@@ -146,7 +148,7 @@ SVX_HOSTDEV inline void addSampledSplitCell(const RenderScene& scene, const Cell
   const Plane& plane, const VoxelRay& r, float s0, float ds, float t0, float t1, Accumulator& acc, ValueAt&& valueAt)
 {
   const float edge = static_cast<float>(g.edge());
-  const float jump = splitJump(scene, v);
+  const float jump = splitJump(scene, g, v);
   const Light planeLight =
     gradientShading(scene) ? Light{} : splitLevelLight(scene, g, glm::vec3(0.0f), r.towardsEye, &plane, true, jump);
   const auto sample = [&](float a, float b, float t)
@@ -245,7 +247,7 @@ SVX_HOSTDEV inline void addSplitLevelCell(const RenderScene& scene, const CellGr
   }
   const glm::vec3 middle = (r.o + 0.5f * (t0 + t1) * r.d) / edge;
   addSharpSplitCell(
-    scene, v, splitLevelLight(scene, g, middle, r.towardsEye, &plane, true, splitJump(scene, v)), a, b, t0, t1, acc);
+    scene, v, splitLevelLight(scene, g, middle, r.towardsEye, &plane, true, splitJump(scene, g, v)), a, b, t0, t1, acc);
 }
 
 } // namespace raycast
