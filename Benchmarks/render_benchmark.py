@@ -12,15 +12,19 @@ report mean anything. VTK's mappers sample once per smallest voxel spacing, the 
 one at full image resolution, with the same vtkVolumeProperty. The empty-window row is a frame
 with the volume hidden, which every mapper's frame includes.
 
-Quality: headless renders (vtkSplitVoxelVolumeMapper.RenderToImage). The reference is level 0
-of the nearest pyramid, the input itself, whose cells the ray caster integrates exactly. For each
-representation and level: the PSNR of the RGB image over black, the fraction of pixels whose
-first-hit value differs from the reference's (labels), and the IoU of the silhouettes (pixels
-with opacity >= 0.5).
+Quality (issue 8): headless renders (vtkSplitVoxelVolumeMapper.RenderToImage) of every volume
+of ../shared/data, converted by `svx convert --baselines` into stores under build/bench-stores.
+The reference is the input itself: level 0 of the trilinear pyramid for intensities (drawn as
+VTK draws a CT by default) and of the nearest pyramid for labels. For each representation and
+level: the PSNR of the shaded RGB image over black, the IoU of the silhouettes (pixels with
+opacity >= 0.5) and, for labels, the fraction of pixels whose first-hit label differs from the
+reference's. "split" is the default reconstruction (smooth, gradient shading, edge ramp);
+"split constant" the rules before it (constant cells, plane shading, sharp planes).
 """
 
 import argparse
 import json
+import subprocess
 import math
 import os
 import platform
@@ -38,9 +42,19 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 DATA = os.environ.get("SVX_DATA_DIR", os.path.join(ROOT, "..", "shared", "data"))
 OUT = os.path.join(ROOT, "docs", "benchmarks")
+SVX = os.environ.get("SVX_BIN", os.path.join(ROOT, "build", "bin", "svx"))
+STORES = os.path.join(ROOT, "build", "bench-stores")
 
 WIDTH, HEIGHT = 800, 600
-MODES = ("split", "nearest", "linear")
+MODES = ("split", "split constant", "nearest", "linear")
+# The mapper settings of each row of the quality tables.
+MODE_SETTINGS = {
+    "split": {"ReconstructionMode": "Split"},
+    "split constant": {"ReconstructionMode": "Split", "SplitReconstruction": "Constant", "SplitShading": "Planes",
+                       "EdgeWidth": 0.0},
+    "nearest": {"ReconstructionMode": "Nearest"},
+    "linear": {"ReconstructionMode": "Linear"},
+}
 TOLERANCES = (1, 2, 4, 8)
 
 # Frog tissues: (label, name, rgb, opacity per unit distance).
@@ -62,14 +76,37 @@ FROG_TISSUES = [
     (15, "stomach", (0.8, 0.5, 0.5), 0.3),
 ]
 
+# name: (file, kind, opacity points in data units (intensities), speed benchmark too).
 DATASETS = {
-    "labels_frog": ("labels_frog/frogtissue.mhd", "labels"),
-    "microct_trabecular_bone_large": ("microct_trabecular_bone_large/trabecular_bone_Ti_2923_D_1.mha", "intensity"),
+    "labels_frog": ("labels_frog/frogtissue.mhd", "labels", None, True),
+    "labels_digimouse": ("labels_digimouse/digimouse_labels.mha", "labels", None, False),
+    "ct_labels_totalseg_abdomen": ("ct_labels_totalseg_abdomen/labels.nii.gz", "labels", None, False),
+    "mri_labels_brain_freesurfer": ("mri_labels_brain_freesurfer/aparc.a2009s+aseg.nii.gz", "labels", None, False),
+    "microct_trabecular_bone_large": ("microct_trabecular_bone_large/trabecular_bone_Ti_2923_D_1.mha", "intensity",
+                                      [(0, 0), (70, 0), (120, 0.4), (255, 0.9)], True),
+    "microct_trabecular_bone": ("microct_trabecular_bone/trabecular_bone_3155_D_4_bc.mha", "intensity",
+                                [(0, 0), (70, 0), (120, 0.4), (255, 0.9)], False),
+    "ct_engine": ("ct_engine/engine.vti", "intensity", [(0, 0), (90, 0), (150, 0.3), (255, 0.9)], False),
+    "ct_bonsai": ("ct_bonsai/bonsai.vti", "intensity", [(0, 0), (40, 0), (100, 0.3), (255, 0.9)], False),
+    "ct_tooth": ("ct_tooth/tooth.mha", "intensity", [(0, 0), (100, 0), (160, 0.3), (255, 0.9)], False),
+    "ct_chest_lidc": ("ct_chest_lidc/LIDC2.vti", "intensity", [(0, 0), (60, 0), (120, 0.3), (255, 0.9)], False),
+    "ct_headsq": ("ct_headsq/headsq.mha", "intensity", [(0, 0), (900, 0), (1400, 0.3), (3926, 0.9)], False),
+    "angio_aneurism": ("angio_aneurism/aneurism.vti", "intensity", [(0, 0), (40, 0), (100, 0.3), (255, 0.9)], False),
+    "ct_totalseg_abdomen": ("ct_labels_totalseg_abdomen/ct.nii.gz", "intensity",
+                            [(-1207, 0), (150, 0), (400, 0.3), (3382, 0.9)], False),
+    "mri_head_small": ("mri_head_small/HeadMRVolume.mhd", "intensity", [(0, 0), (40, 0), (100, 0.2), (255, 0.8)],
+                       False),
+    "mri_brain_freesurfer": ("mri_labels_brain_freesurfer/norm.nii.gz", "intensity",
+                             [(0, 0), (50, 0), (90, 0.15), (130, 0.8)], False),
 }
+# Datasets whose levels figure the report shows.
+FIGURES = ("labels_frog", "microct_trabecular_bone_large", "mri_brain_freesurfer", "ct_engine")
 
 
 def read(path):
-    reader = vtk.vtkMetaImageReader()
+    """A volume VTK's Python readers open (MetaImage, NIfTI; .vti only through svx, whose
+    parser works around Debian 12's expat)."""
+    reader = vtk.vtkNIFTIImageReader() if path.endswith((".nii", ".nii.gz")) else vtk.vtkMetaImageReader()
     reader.SetFileName(path)
     reader.Update()
     image = vtk.vtkImageData()
@@ -77,35 +114,48 @@ def read(path):
     return image
 
 
-def volume_property(name, image):
-    """The transfer function of each dataset, as a VTK volume property both mappers use."""
+def label_values(path):
+    scalars = read(path).GetPointData().GetScalars()
+    return [int(v) for v in np.unique(numpy_support.vtk_to_numpy(scalars))]
+
+
+def label_colour(i):
+    """A distinct colour per label index (golden-angle hues)."""
+    import colorsys
+    return colorsys.hsv_to_rgb((i * 0.618033988749895) % 1.0, 0.65, 0.95)
+
+
+def volume_property(name, data, labels):
+    """The transfer function of each dataset, as a VTK volume property every mapper uses."""
     prop = vtk.vtkVolumeProperty()
     prop.ShadeOn()
-    prop.SetScalarOpacityUnitDistance(min(image.GetSpacing()))
+    prop.SetScalarOpacityUnitDistance(min(data.GetSpacing()))
     colour = vtk.vtkColorTransferFunction()
     opacity = vtk.vtkPiecewiseFunction()
-    if name == "labels_frog":
+    kind, points = DATASETS[name][1], DATASETS[name][2]
+    if kind == "labels":
         # Steps between labels, so that interpolation can never blend two of them; VTK samples
-        # the labels with nearest interpolation.
+        # the labels with nearest interpolation. The frog keeps its tissue colours.
+        tissues = {label: (rgb, alpha) for label, _, rgb, alpha in FROG_TISSUES} if name == "labels_frog" else {}
         colour.AddRGBPoint(0, 0, 0, 0)
         opacity.AddPoint(0, 0)
-        for label, _, rgb, alpha in FROG_TISSUES:
+        shown = [l for l in labels if l != 0 and (not tissues or l in tissues)]
+        for i, label in enumerate(shown):
+            rgb, alpha = tissues.get(label, (label_colour(i), 0.3 + 0.6 * (i % 3) / 2))
             for x in (label - 0.49, label + 0.49):
                 colour.AddRGBPoint(x, *rgb)
                 opacity.AddPoint(x, alpha)
-        for x in (FROG_TISSUES[-1][0] + 0.51, 255):
-            colour.AddRGBPoint(x, 0, 0, 0)
-            opacity.AddPoint(x, 0)
+            if label + 1 not in shown:
+                colour.AddRGBPoint(label + 0.51, 0, 0, 0)
+                opacity.AddPoint(label + 0.51, 0)
         prop.SetInterpolationTypeToNearest()
     else:
-        colour.AddRGBPoint(0, 0.3, 0.2, 0.15)
-        colour.AddRGBPoint(90, 0.75, 0.5, 0.35)
-        colour.AddRGBPoint(160, 0.95, 0.85, 0.7)
-        colour.AddRGBPoint(255, 1.0, 1.0, 0.95)
-        opacity.AddPoint(0, 0)
-        opacity.AddPoint(70, 0)
-        opacity.AddPoint(120, 0.4)
-        opacity.AddPoint(255, 0.9)
+        lo, hi = points[0][0], points[-1][0]
+        for f, rgb in ((0.0, (0.3, 0.2, 0.15)), (0.35, (0.75, 0.5, 0.35)), (0.63, (0.95, 0.85, 0.7)),
+                       (1.0, (1.0, 1.0, 0.95))):
+            colour.AddRGBPoint(lo + f * (hi - lo), *rgb)
+        for x, a in points:
+            opacity.AddPoint(x, a)
         prop.SetInterpolationTypeToLinear()
     prop.SetColor(colour)
     prop.SetScalarOpacity(opacity)
@@ -216,7 +266,11 @@ def speed(name, image, data, prop, views):
 def headless(data, prop, view, mode, level, size):
     mapper = splitvoxel.vtkSplitVoxelVolumeMapper()
     mapper.SetInputData(data)
-    getattr(mapper, "SetReconstructionModeTo" + mode.capitalize())()
+    for key, value in MODE_SETTINGS[mode].items():
+        if isinstance(value, str):
+            getattr(mapper, "Set%sTo%s" % (key, value))()
+        else:
+            getattr(mapper, "Set" + key)(value)
     mapper.SetLevel(level)
     volume = vtk.vtkVolume()
     volume.SetMapper(mapper)
@@ -252,7 +306,7 @@ def label_disagreement(hits, reference):
 
 
 def level_bytes(data, mode, level, value_bytes):
-    if mode == "split":
+    if mode.startswith("split"):
         return int(data.GetLevelBytes(level))
     dims = data.GetDimensions()
     return int(np.prod([-(-d // (1 << level)) for d in dims])) * value_bytes
@@ -262,14 +316,18 @@ def quality(name, kind, data, prop, views, size):
     levels = [data.GetLevelNumber(i) for i in range(data.GetNumberOfLevels())]
     bytes_per_cell = data.GetLevelBytes(levels[0]) / np.prod(level_dims(data, levels[0]))
     value_bytes = int(round((bytes_per_cell - 4) / 2))  # a split cell: a 4-byte plane and two values
+    reference_mode = "nearest" if kind == "labels" else "linear"
     rows = []
     images = {}
     for v, view in enumerate(views):
-        reference, reference_hits = headless(data, prop, view, "nearest", 0, size)
+        reference, reference_hits = headless(data, prop, view, reference_mode, 0, size)
         images[(v, "reference", 0)] = reference
         for mode in MODES:
-            for level in ([0] if mode != "split" else []) + levels:
-                rgba, hits = headless(data, prop, view, mode, level, size)
+            for level in ([0] if not mode.startswith("split") else []) + levels:
+                if (mode, level) == (reference_mode, 0):
+                    rgba, hits = reference, reference_hits
+                else:
+                    rgba, hits = headless(data, prop, view, mode, level, size)
                 images[(v, mode, level)] = rgba
                 row = {"view": v, "mode": mode, "level": level, "bytes": level_bytes(data, mode, level, value_bytes),
                        "psnr": psnr(rgba, reference), "silhouette_iou": silhouette_iou(rgba, reference)}
@@ -298,13 +356,13 @@ def level_dims(data, level):
 
 
 def figure(name, images, levels, path):
-    """Rows split / nearest / linear, columns levels, view 0 (the paper's Fig. 6 layout)."""
+    """Rows per mode, columns levels, view 0 (the paper's Fig. 6 layout)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     columns = [0] + levels
-    fig, axes = plt.subplots(3, len(columns), figsize=(2.4 * len(columns), 2.0 * 3 + 0.3))
+    fig, axes = plt.subplots(len(MODES), len(columns), figsize=(2.4 * len(columns), 2.0 * len(MODES) + 0.3))
     for r, mode in enumerate(MODES):
         for c, level in enumerate(columns):
             ax = axes[r][c]
@@ -326,32 +384,76 @@ def figure(name, images, levels, path):
     plt.close(fig)
 
 
-def equal_bytes_pairs(summary):
+def equal_bytes_rows(summary):
     """Split level L beside the pyramids' level L - 1: 6 bytes per 8 cells of the finer level
     against 8 bytes, so split has 0.75x the bytes."""
     by = {(e["mode"], e["level"]): e for e in summary}
-    pairs = []
+    rows = []
     for e in summary:
-        if e["mode"] != "split":
+        if e["mode"] == "split" and ("nearest", e["level"] - 1) in by:
+            rows.append([by.get((mode, e["level"] - (0 if mode.startswith("split") else 1))) for mode in MODES])
+    return rows
+
+
+def targets(kind, summary):
+    """Issue 8's targets per level: intensities, split's PSNR at least linear's (within 2 dB at
+    level 1) and its IoU at least linear's from level 2; labels, from level 2, split's label
+    disagreement at most half the better pyramid's and its IoU at least the better one's."""
+    by = {(e["mode"], e["level"]): e for e in summary}
+    checks = []
+    for e in summary:
+        if e["mode"] != "split" or ("linear", e["level"]) not in by:
             continue
-        finer = e["level"] - 1
-        if ("nearest", finer) in by:
-            pairs.append((e, by[("nearest", finer)], by[("linear", finer)]))
-    return pairs
+        level, n, l = e["level"], by[("nearest", e["level"])], by[("linear", e["level"])]
+        if kind == "labels":
+            if level < 2:
+                continue
+            best = min(n["label_disagreement"], l["label_disagreement"])
+            ratio = e["label_disagreement"] / best if best > 0 else float("inf")
+            iou = max(n["silhouette_iou"], l["silhouette_iou"])
+            checks.append({"level": level, "disagreement_ratio": ratio, "iou_margin": e["silhouette_iou"] - iou,
+                           "met": ratio <= 0.5 and e["silhouette_iou"] >= iou})
+        else:
+            margin = e["psnr"] - l["psnr"]
+            iou_margin = e["silhouette_iou"] - l["silhouette_iou"]
+            met = margin >= -2.0 if level == 1 else (margin >= 0.0 and iou_margin >= 0.0)
+            checks.append({"level": level, "psnr_margin": margin, "iou_margin": iou_margin, "met": met})
+    return checks
 
 
 def fmt(value, digits=3):
     return "—" if value is None else ("%.*f" % (digits, value))
 
 
+def summary_table(report):
+    """One line per dataset and level: the targets and how far each is from them."""
+    lines = ["## Targets (issue 8)", "",
+             "Intensities: split PSNR − linear PSNR (at least 0 dB from level 2, −2 dB at level 1) and split IoU − "
+             "linear IoU (at least 0 from level 2). Labels: split label disagreement ÷ the better pyramid's (at most "
+             "0.5 from level 2) and split IoU − the better pyramid's (at least 0).", "",
+             "| dataset | kind | level | PSNR margin dB / disagreement ratio | IoU margin | met |", "|---|---|---|---|---|---|"]
+    for name, result in report["datasets"].items():
+        for c in result["targets"]:
+            first = ("%.3f" % c["disagreement_ratio"]) if result["kind"] == "labels" else ("%+.2f" % c["psnr_margin"])
+            lines.append("| %s | %s | %d | %s | %+.4f | %s |" % (
+                name, result["kind"], c["level"], first, c["iou_margin"], "yes" if c["met"] else "**no**"))
+    return lines + [""]
+
+
 def markdown(report):
     lines = ["# Rendering benchmark and evaluation", "",
              "Generated by `Benchmarks/render_benchmark.py` (`./setup.sh bench`) on %s, %d cores, "
              "%s. Timings are medians over the views of one run; only the ratios between the "
-             "numbers of one run mean anything." % (report["machine"], report["cores"], report["date"]), ""]
+             "numbers of one run mean anything. Quality: %d views at %dx%d; reference: level 0 of the "
+             "trilinear pyramid for intensities, of the nearest pyramid for labels. Rows: %s." % (
+                 report["machine"], report["cores"], report["date"], report["quality_views"],
+                 report["quality_size"][0], report["quality_size"][1], ", ".join(MODES)), ""]
+    lines += summary_table(report)
+    modes = " / ".join(MODES)
     for name, result in report["datasets"].items():
-        lines += ["## %s" % name, "", "%s, %s; transfer function in `Benchmarks/render_benchmark.py`."
-                  % ("x".join(map(str, result["dims"])), result["kind"]), ""]
+        lines += ["## %s" % name, "", "%s, %s; transfer function in `Benchmarks/render_benchmark.py`; store %.1f %% "
+                  "of the raw volume." % ("x".join(map(str, result["dims"])), result["kind"],
+                                          100.0 * result["store_fraction"]), ""]
         if result["speed"]:
             lines += ["### Speed (%dx%d, %d views)" % (
                 WIDTH, HEIGHT, len(result["speed"]["vtkFixedPointVolumeRayCastMapper"]["frames_ms"])), "",
@@ -364,16 +466,17 @@ def markdown(report):
                     fmt(entry.get("headless_ms"), 1), entry.get("cut_cells", "—"), entry.get("cut_bricks", "—")))
             lines += ["", "The empty window row is the cost of a frame of this window with the volume hidden: "
                       "every mapper's frame includes it.", ""]
-        lines += ["", "### Quality at equal level (mean over %d views)" % result["quality_views"], ""]
+        lines += ["### Quality at equal level", ""]
         labels = result["kind"] == "labels"
-        header = "| level | bytes split / nearest / linear | PSNR dB split / nearest / linear | silhouette IoU split / nearest / linear |"
+        metrics = (("bytes", 0), ("psnr", 2), ("silhouette_iou", 4)) + ((("label_disagreement", 4),) if labels else ())
+        header = "| level | bytes %s | PSNR dB %s | silhouette IoU %s |" % (modes, modes, modes)
         if labels:
-            header += " label disagreement split / nearest / linear |"
+            header += " label disagreement %s |" % modes
         lines += [header, "|" + "---|" * (header.count("|") - 1)]
         by = {(e["mode"], e["level"]): e for e in result["quality"]}
         for level in sorted({e["level"] for e in result["quality"]}):
             cells = []
-            for metric, digits in (("bytes", 0), ("psnr", 2), ("silhouette_iou", 4)) + ((("label_disagreement", 4),) if labels else ()):
+            for metric, digits in metrics:
                 values = []
                 for mode in MODES:
                     e = by.get((mode, level))
@@ -381,63 +484,90 @@ def markdown(report):
                 cells.append(" / ".join(values))
             lines.append("| %d | %s |" % (level, " | ".join(cells)))
         lines += ["", "### Quality at equal bytes (split level L against the pyramids' level L − 1)", "",
-                  "| split level | bytes split / pyramids | PSNR split / nearest / linear | IoU split / nearest / linear |"
-                  + (" label disagreement split / nearest / linear |" if labels else ""),
+                  "| split level | bytes %s | PSNR %s | IoU %s |" % (modes, modes, modes)
+                  + (" label disagreement %s |" % modes if labels else ""),
                   "|---|---|---|---|" + ("---|" if labels else "")]
-        for s, n, l in equal_bytes_pairs(result["quality"]):
-            row = "| %d | %d / %d | %s / %s / %s | %s / %s / %s |" % (
-                s["level"], s["bytes"], n["bytes"], fmt(s["psnr"], 2), fmt(n["psnr"], 2), fmt(l["psnr"], 2),
-                fmt(s["silhouette_iou"], 4), fmt(n["silhouette_iou"], 4), fmt(l["silhouette_iou"], 4))
-            if labels:
-                row += " %s / %s / %s |" % (fmt(s["label_disagreement"], 4), fmt(n["label_disagreement"], 4),
-                                           fmt(l["label_disagreement"], 4))
+        for entries in equal_bytes_rows(result["quality"]):
+            row = "| %d |" % entries[0]["level"]
+            for metric, digits in metrics:
+                row += " %s |" % " / ".join(
+                    "—" if e is None else ("%d" % e[metric] if metric == "bytes" else fmt(e[metric], digits))
+                    for e in entries)
             lines.append(row)
-        lines += ["", "![%s: rows split, nearest, linear; columns levels](%s)" % (name, result["figure"]), ""]
+        if result.get("figure"):
+            lines += ["", "![%s: rows %s; columns levels](%s)" % (name, ", ".join(MODES), result["figure"])]
+        lines.append("")
     return "\n".join(lines) + "\n"
+
+
+def convert(path, kind, store):
+    """svx convert --baselines into a store (resumed, or up to date, when it exists)."""
+    os.makedirs(os.path.dirname(store), exist_ok=True)
+    start = time.perf_counter()
+    subprocess.run([SVX, "convert", path, store, "--kind", kind, "--baselines"], check=True,
+                   stdout=subprocess.DEVNULL)
+    return time.perf_counter() - start
+
+
+def open_store(store):
+    reader = splitvoxel.vtkSplitVoxelReader()
+    reader.SetFileName(store)
+    reader.Update()
+    data = splitvoxel.vtkSplitVoxelImageData()
+    data.ShallowCopy(reader.GetOutput())
+    return data
+
+
+def store_info(store):
+    return json.loads(subprocess.run([SVX, "info", store, "--json"], check=True, capture_output=True,
+                                     text=True).stdout)
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--quick", action="store_true", help="two views and a smaller quality image")
+    parser.add_argument("--quick", action="store_true", help="two views and a smaller speed run")
     parser.add_argument("--data", default=DATA, help="the shared data folder")
     parser.add_argument("--datasets", nargs="*", default=list(DATASETS))
     parser.add_argument("--no-speed", action="store_true", help="quality only")
-    parser.add_argument("--fit", choices=("block", "window"), default="block", help="the converter's fit statistics")
     args = parser.parse_args()
     views = speed_views(2 if args.quick else 8)
-    quality_views = [(30.0, 20.0, 1.3)] if args.quick else [(30.0, 20.0, 1.3), (120.0, -15.0, 1.6)]
-    quality_size = (400, 300) if args.quick else (WIDTH, HEIGHT)
+    quality_views = [(30.0, 20.0, 1.3), (210.0, 20.0, 1.3)] if args.quick else [
+        (30.0, 20.0, 1.3), (120.0, -15.0, 1.6), (210.0, 20.0, 1.3), (300.0, 10.0, 1.3)]
+    quality_size = (400, 300)
     report = {"machine": platform.processor() or platform.machine(), "cores": os.cpu_count(),
-              "date": time.strftime("%Y-%m-%d"), "datasets": {}}
+              "date": time.strftime("%Y-%m-%d"), "quality_views": len(quality_views),
+              "quality_size": list(quality_size), "datasets": {}}
     os.makedirs(OUT, exist_ok=True)
     for name in args.datasets:
-        relative, kind = DATASETS[name]
+        relative, kind, _, timed = DATASETS[name]
         path = os.path.join(args.data, relative)
         if not os.path.exists(path):
             print("skipping %s: %s is absent" % (name, path), file=sys.stderr)
             continue
-        image = read(path)
-        prop = volume_property(name, image)
-        converter = splitvoxel.vtkSplitVoxelConverter()
-        converter.SetInputData(image)
-        getattr(converter, "SetKindTo" + kind.capitalize())()
-        converter.SetBaselines(True)
-        getattr(converter, "SetFitStatisticsTo" + args.fit.capitalize())()
-        start = time.perf_counter()
-        converter.Update()
-        data = converter.GetOutput()
-        print("%s: converted in %.1f s" % (name, time.perf_counter() - start), file=sys.stderr)
-        result = {"dims": list(image.GetDimensions()), "kind": kind}
-        result["fit"] = args.fit
-        result["speed"] = {} if args.no_speed else speed(name, image, data, prop, views)
+        store = os.path.join(STORES, name + ".svx")
+        seconds = convert(path, kind, store)
+        info = store_info(store)
+        data = open_store(store)
+        print("%s: store ready in %.1f s" % (name, seconds), file=sys.stderr)
+        octree = info["octree"]
+        result = {"dims": list(data.GetDimensions()), "kind": kind,
+                  "store_fraction": octree["stored_bytes"] / info["raw_bytes"]}
+        prop = volume_property(name, data, label_values(path) if kind == "labels" else [])
+        result["speed"] = {}
+        if timed and not args.no_speed:
+            image = read(path)
+            result["speed"] = speed(name, image, data, prop, views)
         for label, entry in result["speed"].items():
             print("  %-34s %8.1f ms  %.2fx" % (label, entry["median_ms"], entry["speedup"]), file=sys.stderr)
         summary, images, levels = quality(name, kind, data, prop, quality_views, quality_size)
         result["quality"] = summary
-        result["quality_views"] = len(quality_views)
-        figure_name = "rendering_levels_%s.png" % name
-        figure(name, images, levels, os.path.join(OUT, figure_name))
-        result["figure"] = figure_name
+        result["targets"] = targets(kind, summary)
+        for c in result["targets"]:
+            print("  level %d %s" % (c["level"], c), file=sys.stderr)
+        if name in FIGURES:
+            figure_name = "rendering_levels_%s.png" % name
+            figure(name, images, levels, os.path.join(OUT, figure_name))
+            result["figure"] = figure_name
         report["datasets"][name] = result
     with open(os.path.join(OUT, "rendering.json"), "w") as f:
         json.dump(report, f, indent=1)

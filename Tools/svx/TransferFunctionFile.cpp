@@ -78,16 +78,23 @@ vtkSmartPointer<vtkVolumeProperty> defaultProperty(const svx::VolumeInfo& info, 
     setLabels(property, info, given);
     return property;
   }
+  // Intensities: semi-transparent shells, so that what lies inside shows through what
+  // surrounds it: the lowest fifth of the range (air, background) transparent, soft values a
+  // faint blue haze, middle values orange, the top (bone, metal) an ivory shell.
   const double lo = range.first, span = std::max(range.second - range.first, 1e-12);
   vtkNew<vtkColorTransferFunction> colour;
-  colour->AddRGBPoint(lo, 0.25, 0.2, 0.2);
-  colour->AddRGBPoint(lo + 0.5 * span, 0.9, 0.55, 0.35);
+  colour->AddRGBPoint(lo, 0.2, 0.25, 0.45);
+  colour->AddRGBPoint(lo + 0.2 * span, 0.45, 0.5, 0.75);
+  colour->AddRGBPoint(lo + 0.3 * span, 0.95, 0.55, 0.25);
+  colour->AddRGBPoint(lo + 0.6 * span, 0.95, 0.8, 0.6);
   colour->AddRGBPoint(lo + span, 1.0, 1.0, 0.95);
   vtkNew<vtkPiecewiseFunction> opacity;
   opacity->AddPoint(lo, 0.0);
-  opacity->AddPoint(lo + 0.25 * span, 0.0);
-  opacity->AddPoint(lo + 0.6 * span, 0.08);
-  opacity->AddPoint(lo + span, 0.9);
+  opacity->AddPoint(lo + 0.12 * span, 0.0);
+  opacity->AddPoint(lo + 0.2 * span, 0.004);
+  opacity->AddPoint(lo + 0.3 * span, 0.05);
+  opacity->AddPoint(lo + 0.6 * span, 0.12);
+  opacity->AddPoint(lo + span, 0.4);
   property->SetColor(colour);
   property->SetScalarOpacity(opacity);
   return property;

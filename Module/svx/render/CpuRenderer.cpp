@@ -128,6 +128,11 @@ RenderedImage CpuRenderer::render(
       {
         level.ranges = std::make_shared<const MacroRanges>(macroRanges(g.split, g.dims, apron));
       }
+      if (!labels && !level.means)
+      {
+        level.means = std::make_shared<const std::vector<float>>(cellMeans(g.split, g.dims));
+      }
+      g.means = labels ? nullptr : level.means->data();
       level.cells = cells;
     }
     else

@@ -81,6 +81,8 @@ private:
     std::shared_ptr<const void> cells;
     std::shared_ptr<const MacroRanges> ranges;
     int apron = 0; ///< of the ranges
+    /// Split levels of intensities: the cells' mean values, for shading.
+    std::shared_ptr<const std::vector<float>> means;
   };
   std::map<std::pair<Representation, int>, HeldLevel> Held;
 };

@@ -1,5 +1,7 @@
 #include "MacroCells.h"
 
+#include "SplitField.h"
+
 #include <algorithm>
 
 namespace svx
@@ -54,6 +56,16 @@ MacroRanges macroRanges(const SplitVoxel* cells, const Dims& dims, int apron)
 MacroRanges macroRanges(const uint16_t* cells, const Dims& dims, int apron)
 {
   return rangesOf(dims, apron, [&](size_t i, uint16_t& lo, uint16_t& hi) { lo = hi = cells[i]; });
+}
+
+std::vector<float> cellMeans(const SplitVoxel* cells, const Dims& dims)
+{
+  std::vector<float> means(voxelCount(dims));
+  for (size_t i = 0; i < means.size(); ++i)
+  {
+    means[i] = raycast::cellMean(cells[i]);
+  }
+  return means;
 }
 
 std::vector<uint8_t> visibleMacroCells(const MacroRanges& ranges, const VisibleCodes& visible)

@@ -1,8 +1,9 @@
 /**
  * @file MacroCells.h
- * @brief Empty-space skipping inside a brick: the range of value codes in each macro cell of
- * MacroCellEdge^3 cells of a level, computed once per level, and per frame the macro cells that the
- * transfer function leaves visible.
+ * @brief What the renderer computes once per level it loads: for empty-space skipping inside a
+ * brick, the range of value codes in each macro cell of MacroCellEdge^3 cells (per frame, the
+ * macro cells that the transfer function leaves visible); for shading a split level of
+ * intensities, its cells' mean values.
  */
 #pragma once
 
@@ -31,6 +32,9 @@ MacroRanges macroRanges(const SplitVoxel* cells, const Dims& dims, int apron);
 /// Ranges of a value level; `apron` cells around each macro cell count too (1 for trilinear
 /// interpolation, which blends a cell with its neighbours).
 MacroRanges macroRanges(const uint16_t* cells, const Dims& dims, int apron);
+
+/// The mean value of every cell of a split level (cellMean, SplitField.h).
+std::vector<float> cellMeans(const SplitVoxel* cells, const Dims& dims);
 
 /// 1 where some code of the macro cell is visible, else 0.
 std::vector<uint8_t> visibleMacroCells(const MacroRanges& ranges, const VisibleCodes& visible);

@@ -68,6 +68,8 @@ struct CellGridView
 {
   const SplitVoxel* split = nullptr; ///< RenderMode::Split
   const uint16_t* values = nullptr;  ///< Nearest and Linear
+  /// Split levels of intensities: each cell's mean value (cellMean, SplitField.h).
+  const float* means = nullptr;
   Dims dims{ 0 };
   int level = 0; ///< cells of 2^level voxels
   /// Per macro cell (MacroCells.h), 1 where the transfer function leaves something visible;

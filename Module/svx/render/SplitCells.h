@@ -68,13 +68,13 @@ SVX_HOSTDEV inline Light splitLevelLight(const RenderScene& scene, const CellGri
   return {};
 }
 
-/// True when the smooth field can show anything in a cell: some code within the range of its
-/// and its neighbours' values is visible (blends take every value in between).
-SVX_HOSTDEV inline bool neighbourhoodVisible(const RenderScene& scene, const CellGridView& g, const Dims& cell)
+/// The range of the values of a cell and its neighbours: what a blend in the cell can take.
+SVX_HOSTDEV inline void neighbourhoodRange(const CellGridView& g, const Dims& cell, uint16_t& low, uint16_t& high)
 {
   const Dims lo = glm::max(cell - 1, Dims(0));
   const Dims hi = glm::min(cell + 1, g.dims - 1);
-  uint16_t low = 0xFFFF, high = 0;
+  low = 0xFFFF;
+  high = 0;
   for (int z = lo.z; z <= hi.z; ++z)
     for (int y = lo.y; y <= hi.y; ++y)
       for (int x = lo.x; x <= hi.x; ++x)
@@ -83,7 +83,6 @@ SVX_HOSTDEV inline bool neighbourhoodVisible(const RenderScene& scene, const Cel
         low = glm::min(low, glm::min(v.front, v.back));
         high = glm::max(high, glm::max(v.front, v.back));
       }
-  return scene.visible.any(low, high);
 }
 
 /// A uniform cell crossed on [t0, t1].
@@ -102,8 +101,17 @@ SVX_HOSTDEV inline void addUniformCell(const RenderScene& scene, const CellGridV
     }
     return;
   }
-  if (!neighbourhoodVisible(scene, g, cell))
+  uint16_t low, high;
+  neighbourhoodRange(g, cell, low, high);
+  if (!scene.visible.any(low, high))
   {
+    return;
+  }
+  if (low == high)
+  {
+    // A homogeneous neighbourhood: the blend is the cell's value throughout.
+    const glm::vec3 q = (r.o + 0.5f * (t0 + t1) * r.d) / edge;
+    addLitCode(scene, v.front, splitLevelLight(scene, g, q, r.towardsEye, kept, false, 0.0f), t0, t1, acc);
     return;
   }
   sampleSpan(scene, acc, t0, t1, edge * scene.minSpacing / scene.samplesPerCell,
@@ -214,8 +222,12 @@ SVX_HOSTDEV inline void addSplitLevelCell(const RenderScene& scene, const CellGr
     addUniformCell(scene, g, cell, v, r, t0, t1, acc);
     return;
   }
-  if (smoothField(scene) ? !neighbourhoodVisible(scene, g, cell)
-                         : !visibleCode(scene, v.front) && !visibleCode(scene, v.back))
+  uint16_t low = glm::min(v.front, v.back), high = glm::max(v.front, v.back);
+  if (smoothField(scene))
+  {
+    neighbourhoodRange(g, cell, low, high);
+  }
+  if (!scene.visible.any(low, high))
   {
     return;
   }

@@ -7,9 +7,9 @@
  * plane (a boundary on its face) makes a neighbour beyond it contribute the home cell's value
  * instead of its own. Inside a split cell the field stays sharp: its plane and two values.
  *
- * Shading takes its direction from a second blend, of each cell's value at its centre with no
- * plane stopping it: next to a boundary it points across the boundary, as the gradient of the
- * input does, where the plane-aware blend is flat.
+ * Shading takes its direction from the gradient of the cells' mean values, with no plane
+ * stopping it: next to a boundary it points across the boundary, as the gradient of the input
+ * does, where the plane-aware blend is flat.
  */
 #pragma once
 
@@ -70,7 +70,7 @@ SVX_HOSTDEV inline float contribution(const CellGridView& g, const Dims& c, cons
 
 /// A cell's mean value: for a split cell its two values weighted by the share of the cell on
 /// each side of the plane (taken linear in the plane's offset, exact for axis-aligned planes).
-SVX_HOSTDEV inline float centreValue(const SplitVoxel& v)
+SVX_HOSTDEV inline float cellMean(const SplitVoxel& v)
 {
   if (!v.isSplit())
   {
@@ -88,24 +88,6 @@ SVX_HOSTDEV inline float trilinear(const float* v, const glm::vec3& t)
   const float x01 = v[4] + t.x * (v[5] - v[4]), x11 = v[6] + t.x * (v[7] - v[6]);
   const float y0 = x00 + t.y * (x10 - x00), y1 = x01 + t.y * (x11 - x01);
   return y0 + t.z * (y1 - y0);
-}
-
-/// The blend at q of the cells' mean values, no plane stopping it: what shading differentiates.
-SVX_HOSTDEV inline float centreBlend(const CellGridView& g, const glm::vec3& q)
-{
-  const glm::vec3 shifted = q - 0.5f;
-  const glm::vec3 base = glm::floor(shifted);
-  const glm::vec3 t = shifted - base;
-  const Dims c0 = Dims(base);
-  float centres[8];
-  for (int k = 0; k < 2; ++k)
-    for (int j = 0; j < 2; ++j)
-      for (int i = 0; i < 2; ++i)
-      {
-        const Dims c = glm::clamp(c0 + Dims(i, j, k), Dims(0), g.dims - 1);
-        centres[(k * 2 + j) * 2 + i] = centreValue(g.split[g.index(c)]);
-      }
-  return trilinear(centres, t);
 }
 
 /// The plane-aware blend at q of the 8 cells whose centres surround it (clamped at the level's
@@ -126,15 +108,40 @@ SVX_HOSTDEV inline float blendedValue(const CellGridView& g, const glm::vec3& q,
   return trilinear(v, shifted - base);
 }
 
-/// Central differences, half a cell either way, of the centre values' blend (codes per cell).
+/// The gradient of the cells' mean values (g.means) at q, in codes per cell: central
+/// differences half a cell either way of their trilinear blend, as the linear mode takes them.
+/// The six blends share the 3^3 cells around q, read once.
 SVX_HOSTDEV inline glm::vec3 centreGradient(const CellGridView& g, const glm::vec3& q)
 {
+  const Dims c0 = Dims(glm::floor(q - 1.0f)); // the lowest cell any of the six blends reads
+  float m[27];
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i)
+      {
+        const Dims c = glm::clamp(c0 + Dims(i, j, k), Dims(0), g.dims - 1);
+        m[(k * 3 + j) * 3 + i] = g.means[g.index(c)];
+      }
+  const auto blend = [&](const glm::vec3& p)
+  {
+    const glm::vec3 shifted = p - 0.5f;
+    const glm::vec3 base = glm::floor(shifted);
+    const Dims o = Dims(base) - c0; // 0 or 1 per axis
+    float v[8];
+    for (int k = 0; k < 2; ++k)
+      for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i)
+        {
+          v[(k * 2 + j) * 2 + i] = m[((o.z + k) * 3 + (o.y + j)) * 3 + (o.x + i)];
+        }
+    return trilinear(v, shifted - base);
+  };
   glm::vec3 gradient;
   for (int a = 0; a < 3; ++a)
   {
-    glm::vec3 o(0.0f);
-    o[a] = 0.5f;
-    gradient[a] = centreBlend(g, q + o) - centreBlend(g, q - o);
+    glm::vec3 d(0.0f);
+    d[a] = 0.5f;
+    gradient[a] = blend(q + d) - blend(q - d);
   }
   return gradient;
 }
