@@ -100,14 +100,14 @@ public:
   ///@{
   /// Split mode, intensities: split cells join their two values by a ramp this many input
   /// voxels wide across their plane, as a scan shows a sharp boundary. 0: a sharp step (the
-  /// paper). Default 2.
+  /// paper). Default 2.5.
   vtkSetClampMacro(EdgeWidth, double, 0.0, 64.0);
   vtkGetMacro(EdgeWidth, double);
   ///@}
 
   ///@{
   /// Samples per cell edge where values vary inside a cell (trilinear mode, smooth uniform
-  /// cells, edges). Default 4.
+  /// cells, edges). Default 2 (half a cell apart).
   vtkSetClampMacro(SamplesPerCell, double, 0.25, 64.0);
   vtkGetMacro(SamplesPerCell, double);
   ///@}
@@ -188,8 +188,8 @@ protected:
   int Level = -1;
   int SplitReconstruction = SMOOTH;
   int SplitShading = GRADIENT_SHADING;
-  double EdgeWidth = 2.0;
-  double SamplesPerCell = 4.0;
+  double EdgeWidth = 2.5;
+  double SamplesPerCell = 2.0;
   double FullShadingGradient = -1.0;
   int InputKind = INTENSITY;
   double InteractiveUpdateRate = 1.0;

@@ -111,6 +111,8 @@ void addRenderCommand(CLI::App& app)
     "Transfer function JSON: {\"unit_distance\": u, \"shade\": true, \"color\": [[x, r, g, b], ...], \"opacity\": "
     "[[x, a], ...]} or {\"unit_distance\": u, \"labels\": {\"<label>\": [r, g, b, a], ...}} (default: colours per "
     "label, or a ramp over the intensity range)");
+  cmd->add_option("--save-tf", args->request.saveTransferFunction,
+    "Write the transfer function used (the default, or --tf's) to this JSON file, in --tf's format");
   cmd->add_option("--id-map", args->request.idMap,
     "16-bit PNG of the value + 1 where each ray's opacity first reaches 0.5 (0 where it never does)");
   cmd

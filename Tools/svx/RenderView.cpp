@@ -21,6 +21,7 @@
 #include <tbb/info.h>
 
 #include <algorithm>
+#include <fstream>
 #include <memory>
 
 namespace svxtool
@@ -110,6 +111,15 @@ nlohmann::json renderToFiles(const RenderRequest& args)
     loadTransferFunction(args.transferFunction, info, { info.codec.decode(low), info.codec.decode(high) });
   vtkNew<vtkSplitVoxelTransferFunction> transfer;
   transfer->Sample(property, info.codec);
+  if (!args.saveTransferFunction.empty())
+  {
+    std::ofstream out(args.saveTransferFunction);
+    out << transferFunctionJson(property, info).dump(1) << "\n";
+    if (!out)
+    {
+      throw CommandError{ "cannot write " + args.saveTransferFunction };
+    }
+  }
 
   svx::RenderSettings settings;
   settings.mode = mode;

@@ -22,15 +22,16 @@ struct RenderRequest
   std::string mode = "split";            ///< split, nearest or linear
   std::string reconstruction = "smooth"; ///< split mode: smooth or constant
   std::string shading = "gradient";      ///< split mode: gradient, planes or paper
-  double edgeWidth = 2.0;
-  double samplesPerCell = 4.0;
+  double edgeWidth = 2.5;
+  double samplesPerCell = 2.0;
   double fullShadingGradient = -1.0; ///< data units per voxel; negative: chosen for the volume
   double tolerance = 1.0;
   int level = -1; ///< -1: chosen by tolerance
   double azimuth = 0.0;
   double elevation = 0.0;
   double zoom = 1.0;
-  std::string transferFunction; ///< JSON file, or empty for the default
+  std::string transferFunction;     ///< JSON file, or empty for the default
+  std::string saveTransferFunction; ///< where to write the transfer function used, or empty
   std::string idMap;
   int frames = 0;
   int threads = 0;

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <sstream>
 
 namespace svxtool
 {
@@ -92,9 +93,9 @@ vtkSmartPointer<vtkVolumeProperty> defaultProperty(const svx::VolumeInfo& info, 
   opacity->AddPoint(lo, 0.0);
   opacity->AddPoint(lo + 0.12 * span, 0.0);
   opacity->AddPoint(lo + 0.2 * span, 0.004);
-  opacity->AddPoint(lo + 0.3 * span, 0.05);
-  opacity->AddPoint(lo + 0.6 * span, 0.12);
-  opacity->AddPoint(lo + span, 0.4);
+  opacity->AddPoint(lo + 0.3 * span, 0.06);
+  opacity->AddPoint(lo + 0.6 * span, 0.06);
+  opacity->AddPoint(lo + span, 0.12);
   property->SetColor(colour);
   property->SetScalarOpacity(opacity);
   return property;
@@ -184,6 +185,48 @@ vtkSmartPointer<vtkVolumeProperty> loadTransferFunction(
   {
     throw CommandError{ path + ": label names must be numbers" };
   }
+}
+
+json transferFunctionJson(vtkVolumeProperty* property, const svx::VolumeInfo& info)
+{
+  json j = { { "unit_distance", property->GetScalarOpacityUnitDistance() }, { "shade", property->GetShade() != 0 } };
+  vtkColorTransferFunction* colour = property->GetRGBTransferFunction();
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity();
+  if (info.kind() == svx::VolumeKind::Labels)
+  {
+    json labels = json::object();
+    for (double label : info.codec.labelValues())
+    {
+      double rgb[3];
+      colour->GetColor(label, rgb);
+      const double a = opacity->GetValue(label);
+      if (a > 0.0)
+      {
+        std::ostringstream name;
+        name << label;
+        labels[name.str()] = { rgb[0], rgb[1], rgb[2], a };
+      }
+    }
+    j["labels"] = labels;
+    return j;
+  }
+  json colours = json::array();
+  for (int i = 0; i < colour->GetSize(); ++i)
+  {
+    double node[6];
+    colour->GetNodeValue(i, node);
+    colours.push_back({ node[0], node[1], node[2], node[3] });
+  }
+  json opacities = json::array();
+  for (int i = 0; i < opacity->GetSize(); ++i)
+  {
+    double node[4];
+    opacity->GetNodeValue(i, node);
+    opacities.push_back({ node[0], node[1] });
+  }
+  j["color"] = colours;
+  j["opacity"] = opacities;
+  return j;
 }
 
 } // namespace svxtool

@@ -8,8 +8,9 @@
  * Labels:      {"unit_distance": u, "shade": true, "labels": {"<label>": [r, g, b, a], ...}}
  * a is the opacity per unit distance in VTK's sense; labels not listed are transparent.
  * Defaults: unit_distance the smallest voxel spacing, shade true. The default transfer function
- * gives labels other than 0 distinct colours at opacity 0.9, and intensities a ramp that hides
- * the lowest quarter of the value range and makes the top opaque.
+ * gives labels other than 0 distinct colours at opacity 0.9, and intensities semi-transparent
+ * shells: the lowest eighth of the value range hidden, soft values a faint blue haze, middle
+ * values orange, the top an ivory shell. `svx render --save-tf` writes whichever it used.
  */
 #pragma once
 
@@ -17,6 +18,8 @@
 
 #include "vtkSmartPointer.h"
 #include "vtkVolumeProperty.h"
+
+#include <nlohmann/json.hpp>
 
 #include <string>
 #include <utility>
@@ -28,5 +31,9 @@ namespace svxtool
 /// largest data value the volume holds. Throws CommandError naming what is wrong.
 vtkSmartPointer<vtkVolumeProperty> loadTransferFunction(
   const std::string& path, const svx::VolumeInfo& info, const std::pair<double, double>& valueRange);
+
+/// The property in the JSON format above: the colour and opacity points of an intensity
+/// volume's functions, the colour and opacity at each label of a label volume.
+nlohmann::json transferFunctionJson(vtkVolumeProperty* property, const svx::VolumeInfo& info);
 
 } // namespace svxtool
