@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <vector>
 
@@ -175,8 +176,11 @@ void vtkSplitVoxelVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         }
       });
   }
-  const svx::RenderedImage image = in.Renderer->render(
-    frame.camera, in.Transfer->GetTable(), frame.settings, geometry ? in.RayLimits.data() : nullptr);
+  svx::RenderedImage image;
+  if (!this->CastRays(frame, geometry ? in.RayLimits.data() : nullptr, image))
+  {
+    return;
+  }
   this->RecordFrame(image, tolerance);
 
   in.Pixels.resize(pixels * 4);
@@ -220,8 +224,11 @@ bool vtkSplitVoxelVolumeMapper::RenderToImage(
   {
     return false;
   }
-  Internals& in = *this->Internal;
-  const svx::RenderedImage image = in.Renderer->render(frame.camera, in.Transfer->GetTable(), frame.settings);
+  svx::RenderedImage image;
+  if (!this->CastRays(frame, nullptr, image))
+  {
+    return false;
+  }
   this->RecordFrame(image, this->PixelTolerance);
   output->Initialize();
   output->SetDimensions(width, height, 1);
@@ -232,7 +239,7 @@ bool vtkSplitVoxelVolumeMapper::RenderToImage(
   vtkNew<vtkFloatArray> hits;
   hits->SetName("HitValue");
   hits->SetNumberOfTuples(static_cast<vtkIdType>(image.rgba.size()));
-  const svx::ValueCodec& codec = in.Source->info().codec;
+  const svx::ValueCodec& codec = this->Internal->Source->info().codec;
   for (size_t p = 0; p < image.rgba.size(); ++p)
   {
     const glm::vec4& c = image.rgba[p];
@@ -245,6 +252,22 @@ bool vtkSplitVoxelVolumeMapper::RenderToImage(
   output->GetPointData()->SetScalars(rgba);
   output->GetPointData()->AddArray(hits);
   return true;
+}
+
+bool vtkSplitVoxelVolumeMapper::CastRays(const Frame& frame, const float* rayLimits, svx::RenderedImage& image)
+{
+  try
+  {
+    Internals& in = *this->Internal;
+    image = in.Renderer->render(frame.camera, in.Transfer->GetTable(), frame.settings, rayLimits);
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    // A level the volume does not have, a store that cannot be read: said, not thrown into VTK.
+    vtkErrorMacro("cannot render: " << e.what());
+    return false;
+  }
 }
 
 void vtkSplitVoxelVolumeMapper::RecordFrame(const svx::RenderedImage& image, double tolerance)

@@ -213,6 +213,8 @@ private:
   /// The camera, settings and transfer function of a frame of width x height pixels.
   bool PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int width, int height, double tolerance, Frame& frame);
   /// Copies the counters and timings of the frame just rendered.
+  /// Casts the frame's rays; false, with a VTK error, when the renderer throws.
+  bool CastRays(const Frame& frame, const float* rayLimits, svx::RenderedImage& image);
   void RecordFrame(const svx::RenderedImage& image, double tolerance);
 };
 

@@ -239,3 +239,62 @@ def test_bad_input_gives_a_clear_error():
     errors.clear()
     assert not mapper.RenderToImage(renderer, volume, 8, 8, None)
     assert errors
+    # A level the volume does not have: an error, not an abort.
+    mapper.SetInputData(image_from(ball_labels()))
+    mapper.SetLevel(5)
+    errors.clear()
+    assert not mapper.RenderToImage(renderer, volume, 8, 8, vtk.vtkImageData())
+    assert errors
+
+
+def smooth_ball():
+    """An intensity ball whose value falls off smoothly from 220 at the centre (a blurred sphere,
+    as a scan shows one), with a sharp rim at RADIUS onto a background of 10."""
+    z, y, x = np.indices((N, N, N))
+    r = np.sqrt((x - CENTRE) ** 2 + (y - CENTRE) ** 2 + (z - CENTRE) ** 2)
+    values = np.where(r < RADIUS, 220.0 - 120.0 * (r / RADIUS) ** 2, 10.0)
+    return values.round().astype(np.uint8)
+
+
+def intensity_property():
+    colour = vtk.vtkColorTransferFunction()
+    colour.AddRGBPoint(0, 0.2, 0.2, 0.6)
+    colour.AddRGBPoint(120, 0.9, 0.5, 0.2)
+    colour.AddRGBPoint(220, 1.0, 1.0, 0.9)
+    opacity = vtk.vtkPiecewiseFunction()
+    opacity.AddPoint(0, 0.0)
+    opacity.AddPoint(60, 0.0)
+    opacity.AddPoint(220, 0.08)
+    prop = vtk.vtkVolumeProperty()
+    prop.SetColor(colour)
+    prop.SetScalarOpacity(opacity)
+    prop.ShadeOn()
+    return prop
+
+
+def test_smooth_reconstruction_is_closer_to_the_input_than_constant_cells():
+    """The smooth field (interpolated between cells, never across a plane, gradient shading)
+    against the paper's constant cells, both at level 1 (cells of 2^3 voxels), measured against
+    the input itself (level 0 of the trilinear pyramid), and the options each read back."""
+    mapper, volume, renderer = scene(smooth_ball(), intensity_property(), kind="intensity")
+    parallel_view(renderer)
+    mapper.SetReconstructionModeToLinear()
+    mapper.SetLevel(0)
+    reference, _ = headless(mapper, renderer, volume, 120, 90)
+    mapper.SetReconstructionModeToSplit()
+    mapper.SetLevel(1)
+
+    def error():
+        rgba, _ = headless(mapper, renderer, volume, 120, 90)
+        return float(np.sqrt(np.mean((rgba[:, :, :3] - reference[:, :, :3]) ** 2)))
+
+    assert mapper.GetSplitReconstruction() == mapper.SMOOTH
+    assert mapper.GetSplitShading() == mapper.GRADIENT_SHADING
+    smooth = error()
+    mapper.SetSplitReconstructionToConstant()
+    mapper.SetSplitShadingToPaper()
+    mapper.SetEdgeWidth(0.0)
+    paper = error()
+    assert mapper.GetEdgeWidth() == 0.0
+    print("rms error smooth %.4f, paper %.4f" % (smooth, paper))
+    assert smooth < 0.7 * paper, (smooth, paper)
