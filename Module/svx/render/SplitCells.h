@@ -68,57 +68,42 @@ SVX_HOSTDEV inline Light splitLevelLight(const RenderScene& scene, const CellGri
   return {};
 }
 
-/// The range of the values of a cell and its neighbours: what a blend in the cell can take.
-SVX_HOSTDEV inline void neighbourhoodRange(const CellGridView& g, const Dims& cell, uint16_t& low, uint16_t& high)
-{
-  const Dims lo = glm::max(cell - 1, Dims(0));
-  const Dims hi = glm::min(cell + 1, g.dims - 1);
-  low = 0xFFFF;
-  high = 0;
-  for (int z = lo.z; z <= hi.z; ++z)
-    for (int y = lo.y; y <= hi.y; ++y)
-      for (int x = lo.x; x <= hi.x; ++x)
-      {
-        const SplitVoxel& v = g.split[g.index(Dims(x, y, z))];
-        low = glm::min(low, glm::min(v.front, v.back));
-        high = glm::max(high, glm::max(v.front, v.back));
-      }
-}
-
 /// A uniform cell crossed on [t0, t1].
 SVX_HOSTDEV inline void addUniformCell(const RenderScene& scene, const CellGridView& g, const Dims& cell,
   const SplitVoxel& v, const VoxelRay& r, float t0, float t1, Accumulator& acc)
 {
   const float edge = static_cast<float>(g.edge());
-  const HomeCell home = homeCell(g, cell);
-  const Plane* kept = home.hasPlane ? &home.plane : nullptr;
+  const glm::vec3 middle = (r.o + 0.5f * (t0 + t1) * r.d) / edge;
   if (!smoothField(scene))
   {
     if (visibleCode(scene, v.front))
     {
-      const glm::vec3 q = (r.o + 0.5f * (t0 + t1) * r.d) / edge;
-      addLitCode(scene, v.front, splitLevelLight(scene, g, q, r.towardsEye, kept, false, 0.0f), t0, t1, acc);
+      const Plane kept = v.hasPlane() ? decodePlane(v.plane) : Plane{};
+      const Light light = splitLevelLight(scene, g, middle, r.towardsEye, v.hasPlane() ? &kept : nullptr, false, 0.0f);
+      addLitCode(scene, v.front, light, t0, t1, acc);
     }
     return;
   }
+  Neighbourhood nb(g, cell);
   uint16_t low, high;
-  neighbourhoodRange(g, cell, low, high);
+  nb.range(low, high);
   if (!scene.visible.any(low, high))
   {
     return;
   }
+  HomeCell home = homeCell(nb, cell);
+  const Plane* kept = home.hasPlane ? &home.plane : nullptr;
   if (low == high)
   {
     // A homogeneous neighbourhood: the blend is the cell's value throughout.
-    const glm::vec3 q = (r.o + 0.5f * (t0 + t1) * r.d) / edge;
-    addLitCode(scene, v.front, splitLevelLight(scene, g, q, r.towardsEye, kept, false, 0.0f), t0, t1, acc);
+    addLitCode(scene, v.front, splitLevelLight(scene, g, middle, r.towardsEye, kept, false, 0.0f), t0, t1, acc);
     return;
   }
   sampleSpan(scene, acc, t0, t1, edge * scene.minSpacing / scene.samplesPerCell,
     [&](float a, float b, float t)
     {
       const glm::vec3 q = (r.o + t * r.d) / edge;
-      const uint16_t code = roundedCode(blendedValue(g, q, home));
+      const uint16_t code = roundedCode(blendedValue(g, nb, q, home));
       if (visibleCode(scene, code))
       {
         addLitCode(scene, code, splitLevelLight(scene, g, q, r.towardsEye, kept, false, 0.0f), a, b, acc);
@@ -222,15 +207,6 @@ SVX_HOSTDEV inline void addSplitLevelCell(const RenderScene& scene, const CellGr
     addUniformCell(scene, g, cell, v, r, t0, t1, acc);
     return;
   }
-  uint16_t low = glm::min(v.front, v.back), high = glm::max(v.front, v.back);
-  if (smoothField(scene))
-  {
-    neighbourhoodRange(g, cell, low, high);
-  }
-  if (!scene.visible.any(low, high))
-  {
-    return;
-  }
   const Plane plane = decodePlane(v.plane);
   const float edge = static_cast<float>(g.edge());
   // Signed distance from the plane along the ray, in cell units: a at t0, changing by b per unit t.
@@ -238,16 +214,27 @@ SVX_HOSTDEV inline void addSplitLevelCell(const RenderScene& scene, const CellGr
   const float b = glm::dot(plane.normal, r.d) / edge;
   if (smoothField(scene))
   {
+    Neighbourhood nb(g, cell);
+    uint16_t low, high;
+    nb.range(low, high);
+    if (!scene.visible.any(low, high))
+    {
+      return;
+    }
     // Each side blends with the neighbours on its side; the ramp joins the two.
-    const HomeCell front = splitSide(v, plane, cell, true);
-    const HomeCell back = splitSide(v, plane, cell, false);
+    HomeCell front = splitSide(v, plane, cell, true);
+    HomeCell back = splitSide(v, plane, cell, false);
     addSampledSplitCell(scene, g, v, plane, r, a * edge, b * edge, t0, t1, acc,
       [&](const glm::vec3& q, float share)
       {
-        const float vb = share < 1.0f ? blendedValue(g, q, back) : 0.0f;
-        const float vf = share > 0.0f ? blendedValue(g, q, front) : 0.0f;
+        const float vb = share < 1.0f ? blendedValue(g, nb, q, back) : 0.0f;
+        const float vf = share > 0.0f ? blendedValue(g, nb, q, front) : 0.0f;
         return vb + share * (vf - vb);
       });
+    return;
+  }
+  if (!visibleCode(scene, v.front) && !visibleCode(scene, v.back))
+  {
     return;
   }
   if (!scene.labels && scene.edgeWidth > 0.0f)

@@ -24,15 +24,55 @@ namespace svx
 namespace raycast
 {
 
-/// True when a plane (in the frame of the cell at `cell`) has a and b on opposite sides, both
-/// points given in cell units of the level.
-SVX_HOSTDEV inline bool planeSeparates(const Plane& plane, const Dims& cell, const glm::vec3& a, const glm::vec3& b)
+/// The 3^3 cells around a home cell, read once per visit of the home cell; their planes are
+/// decoded when a blend first needs them (a sample's 8 corners always lie among them).
+struct Neighbourhood
 {
-  const glm::vec3 origin(cell);
-  return (planeDistance(plane, a - origin) > 0.0f) != (planeDistance(plane, b - origin) > 0.0f);
-}
+  Dims lo{ 0 }; ///< the home cell - 1
+  SplitVoxel cells[27];
+  Plane planes[27];
+  uint32_t decoded = 0; ///< bit per slot
 
-/// The material whose field is blended: a uniform cell's, or one side of a split cell's.
+  SVX_HOSTDEV Neighbourhood(const CellGridView& g, const Dims& home)
+    : lo(home - 1)
+  {
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i)
+        {
+          cells[(k * 3 + j) * 3 + i] = g.split[g.index(glm::clamp(lo + Dims(i, j, k), Dims(0), g.dims - 1))];
+        }
+  }
+  /// The slot of a cell within one of the home cell.
+  SVX_HOSTDEV int slot(const Dims& c) const
+  {
+    const Dims o = c - lo;
+    return (o.z * 3 + o.y) * 3 + o.x;
+  }
+  SVX_HOSTDEV const Plane& plane(int s)
+  {
+    if (!((decoded >> s) & 1u))
+    {
+      planes[s] = decodePlane(cells[s].plane);
+      decoded |= 1u << s;
+    }
+    return planes[s];
+  }
+  /// The smallest and largest value among the cells: what a blend in the home cell can take.
+  SVX_HOSTDEV void range(uint16_t& low, uint16_t& high) const
+  {
+    low = 0xFFFF;
+    high = 0;
+    for (const SplitVoxel& v : cells)
+    {
+      low = glm::min(low, glm::min(v.front, v.back));
+      high = glm::max(high, glm::max(v.front, v.back));
+    }
+  }
+};
+
+/// The material whose field is blended: a uniform cell's, or one side of a split cell's. It
+/// remembers which neighbours its plane puts on the other side, as it meets them.
 struct HomeCell
 {
   Dims cell;
@@ -40,30 +80,51 @@ struct HomeCell
   bool hasPlane;  ///< a plane bounds the material: nothing beyond it blends in
   Plane plane;    ///< in the home cell's frame
   bool frontSide; ///< the material lies on the plane's front side
+  uint32_t tested = 0, beyond = 0; ///< bits per neighbourhood slot
+
+  SVX_HOSTDEV bool isBeyond(int s, const Dims& c)
+  {
+    if (!hasPlane)
+    {
+      return false;
+    }
+    if (!((tested >> s) & 1u))
+    {
+      const bool far = (planeDistance(plane, glm::vec3(c - cell) + 0.5f) > 0.0f) != frontSide;
+      beyond |= static_cast<uint32_t>(far) << s;
+      tested |= 1u << s;
+    }
+    return (beyond >> s) & 1u;
+  }
 };
 
 /// The value that cell c contributes at point q (cell units) to the blend of `home`.
-SVX_HOSTDEV inline float contribution(const CellGridView& g, const Dims& c, const glm::vec3& q, const HomeCell& home)
+SVX_HOSTDEV inline float contribution(Neighbourhood& nb, const Dims& c, const glm::vec3& q, HomeCell& home)
 {
   if (c == home.cell)
   {
     return home.value;
   }
-  const glm::vec3 centre = glm::vec3(c) + 0.5f;
+  const int s = nb.slot(c);
   // The home material's plane puts this neighbour on the other side.
-  if (home.hasPlane && (planeDistance(home.plane, centre - glm::vec3(home.cell)) > 0.0f) != home.frontSide)
+  if (home.isBeyond(s, c))
   {
     return home.value;
   }
-  const SplitVoxel& v = g.split[g.index(c)];
+  const SplitVoxel& v = nb.cells[s];
   if (v.isSplit())
   {
-    return static_cast<float>(sampleSplitVoxel(v, q - glm::vec3(c)));
+    return static_cast<float>(planeDistance(nb.plane(s), q - glm::vec3(c)) > 0.0f ? v.front : v.back);
   }
-  // The neighbour's own kept boundary lies between its centre and the point.
-  if (v.hasPlane() && planeSeparates(decodePlane(v.plane), c, centre, q))
+  // The neighbour's own kept boundary lies between its centre and the point: a kept plane
+  // misses its cell, whose centre lies on the side of its offset's sign.
+  if (v.hasPlane())
   {
-    return home.value;
+    const Plane& p = nb.plane(s);
+    if ((planeDistance(p, q - glm::vec3(c)) > 0.0f) != (p.offset > 0.0f))
+    {
+      return home.value;
+    }
   }
   return static_cast<float>(v.front);
 }
@@ -91,8 +152,9 @@ SVX_HOSTDEV inline float trilinear(const float* v, const glm::vec3& t)
 }
 
 /// The plane-aware blend at q of the 8 cells whose centres surround it (clamped at the level's
-/// faces).
-SVX_HOSTDEV inline float blendedValue(const CellGridView& g, const glm::vec3& q, const HomeCell& home)
+/// faces), all within the home cell's neighbourhood.
+SVX_HOSTDEV inline float blendedValue(
+  const CellGridView& g, Neighbourhood& nb, const glm::vec3& q, HomeCell& home)
 {
   const glm::vec3 shifted = q - 0.5f;
   const glm::vec3 base = glm::floor(shifted);
@@ -103,7 +165,7 @@ SVX_HOSTDEV inline float blendedValue(const CellGridView& g, const glm::vec3& q,
       for (int i = 0; i < 2; ++i)
       {
         const Dims c = glm::clamp(c0 + Dims(i, j, k), Dims(0), g.dims - 1);
-        v[(k * 2 + j) * 2 + i] = contribution(g, c, q, home);
+        v[(k * 2 + j) * 2 + i] = contribution(nb, c, q, home);
       }
   return trilinear(v, shifted - base);
 }
@@ -146,14 +208,15 @@ SVX_HOSTDEV inline glm::vec3 centreGradient(const CellGridView& g, const glm::ve
   return gradient;
 }
 
-SVX_HOSTDEV inline HomeCell homeCell(const CellGridView& g, const Dims& cell)
+SVX_HOSTDEV inline HomeCell homeCell(Neighbourhood& nb, const Dims& cell)
 {
-  const SplitVoxel& v = g.split[g.index(cell)];
+  const int s = nb.slot(cell);
+  const SplitVoxel& v = nb.cells[s];
   HomeCell h;
   h.cell = cell;
   h.value = static_cast<float>(v.front);
   h.hasPlane = v.hasPlane();
-  h.plane = h.hasPlane ? decodePlane(v.plane) : Plane{};
+  h.plane = h.hasPlane ? nb.plane(s) : Plane{};
   h.frontSide = h.plane.offset > 0.0f; // a kept plane misses the cell: its centre's side
   return h;
 }
@@ -161,7 +224,13 @@ SVX_HOSTDEV inline HomeCell homeCell(const CellGridView& g, const Dims& cell)
 /// One side of a split cell, as the material of a blend.
 SVX_HOSTDEV inline HomeCell splitSide(const SplitVoxel& v, const Plane& plane, const Dims& cell, bool front)
 {
-  return { cell, static_cast<float>(front ? v.front : v.back), true, plane, front };
+  HomeCell h;
+  h.cell = cell;
+  h.value = static_cast<float>(front ? v.front : v.back);
+  h.hasPlane = true;
+  h.plane = plane;
+  h.frontSide = front;
+  return h;
 }
 
 } // namespace raycast
