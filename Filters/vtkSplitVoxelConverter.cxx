@@ -89,6 +89,7 @@ vtkSplitVoxelConverter::vtkSplitVoxelConverter()
   this->IntensityThreshold = defaults.intensityThreshold;
   this->MaxIterations = defaults.maxIterations;
   this->FitStatistics = static_cast<int>(defaults.statistics);
+  this->CoarseFit = static_cast<int>(defaults.coarseFit);
   this->BrickSize = svx::DefaultBrickSize;
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
 }
@@ -166,6 +167,8 @@ void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo)
       "the block size must be a power of two (1, 2, 4, ...), got " + std::to_string(this->BlockSize));
   }
   run->kind = this->Kind == LABELS ? svx::VolumeKind::Labels : svx::VolumeKind::Intensity;
+  run->info.fit.coarseFit = static_cast<svx::CoarseFit>(this->CoarseFit);
+  run->info.fit = run->info.fit.forKind(run->kind);
   // VTK 9.2's vtkMetaImageReader writes past its output when asked for a sub-extent.
   vtkAlgorithm* upstream = this->GetInputAlgorithm();
   run->streamInput = !(upstream && upstream->IsA("vtkMetaImageReader"));
@@ -481,6 +484,7 @@ void vtkSplitVoxelConverter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
   os << indent << "FitStatistics: " << svx::fitStatisticsName(static_cast<svx::FitStatistics>(this->FitStatistics))
      << "\n";
+  os << indent << "CoarseFit: " << svx::coarseFitName(static_cast<svx::CoarseFit>(this->CoarseFit)) << "\n";
   os << indent << "BrickSize: " << this->BrickSize << "\n";
   os << indent << "Baselines: " << this->Baselines << "\n";
   os << indent << "FileName: " << this->FileName << "\n";

@@ -83,6 +83,22 @@ public:
   void SetFitStatisticsToBlock() { this->SetFitStatistics(BLOCK); }
   ///@}
 
+  enum CoarseFitTypes
+  {
+    HIERARCHY = 0,
+    DIRECT = 1
+  };
+
+  ///@{
+  /// What the levels above the first are fitted to, for labels: the input's label statistics
+  /// under each cell (DIRECT, the default, which keeps thin structures), or the split voxels of
+  /// the level below (HIERARCHY, the paper's). Intensities always use the hierarchy.
+  vtkSetClampMacro(CoarseFit, int, HIERARCHY, DIRECT);
+  vtkGetMacro(CoarseFit, int);
+  void SetCoarseFitToHierarchy() { this->SetCoarseFit(HIERARCHY); }
+  void SetCoarseFitToDirect() { this->SetCoarseFit(DIRECT); }
+  ///@}
+
   ///@{
   /// Classes whose barycentres are closer than this many cells give a uniform split voxel.
   /// Default 0.25.
@@ -160,6 +176,7 @@ protected:
   double IntensityThreshold;
   int MaxIterations;
   int FitStatistics;
+  int CoarseFit;
   int BrickSize;
   bool Baselines = false;
   std::string FileName;

@@ -5,8 +5,10 @@ set(svx_sources
   svx/BrickCoding.cpp
   svx/BrickRecords.cpp
   svx/Conversion.cpp
+  svx/DirectLabelFit.cpp
   svx/FitParameters.cpp
   svx/FitWindow.cpp
+  svx/LabelStatistics.cpp
   svx/LevelLayout.cpp
   svx/MemoryLevels.cpp
   svx/OctreeBuilder.cpp

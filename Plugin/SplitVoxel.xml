@@ -50,6 +50,15 @@
         <Documentation>Which voxels choose each split voxel's values and plane: the block's own (keeps thin
         structures), or the block and its overlap (the paper's).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="CoarseFit" command="SetCoarseFit" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="1" text="Direct" />
+          <Entry value="0" text="Hierarchy (paper)" />
+        </EnumerationDomain>
+        <Documentation>Labels: what the levels above the first are fitted to: the input's label statistics under
+        each cell (keeps thin structures), or the split voxels of the level below (the paper's). Intensities always
+        use the hierarchy.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="SeparationThreshold" command="SetSeparationThreshold" number_of_elements="1"
         default_values="0.25">
         <DoubleRangeDomain name="range" min="0" />

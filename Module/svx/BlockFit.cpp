@@ -28,16 +28,13 @@ bool planeFromMoments(const ClassMoments& front, const ClassMoments& back, float
   return true;
 }
 
-namespace
-{
-
-/// A uniform voxel that keeps, for shading, the plane of a boundary the window sees, when the
-/// plane touches the cell (a boundary on its face, typically). Planes further away would shade
-/// little and cost their bytes in every brick near a boundary.
 SplitVoxel uniformNear(uint16_t code, const Plane& plane)
 {
   return glm::abs(plane.offset) <= cubeSupport(plane.normal) ? makeUniformVoxel(code, plane) : makeUniformVoxel(code);
 }
+
+namespace
+{
 
 /// Moments of the voxels holding either label of a split voxel: over the block's own voxels
 /// and over the whole window.

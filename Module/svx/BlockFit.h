@@ -43,6 +43,11 @@ struct ClassMoments
 /// are closer than minSeparation (in the block's local units).
 bool planeFromMoments(const ClassMoments& front, const ClassMoments& back, float minSeparation, Plane& plane);
 
+/// A uniform voxel that keeps, for shading, the plane of a boundary seen around it, when the
+/// plane touches the cell (a boundary on its face, typically). Planes further away would shade
+/// little and cost their bytes in every brick near a boundary.
+SplitVoxel uniformNear(uint16_t code, const Plane& plane);
+
 /// How often one label occurs among some window voxels, and where.
 struct LabelTally
 {

@@ -58,6 +58,21 @@ std::vector<uint8_t> decompress(const std::vector<uint8_t>& bytes, size_t rawSiz
 }
 } // namespace
 
+std::vector<uint8_t> compressBytes(const std::vector<uint8_t>& raw)
+{
+  return compress(raw);
+}
+
+std::vector<uint8_t> decompressBytes(const std::vector<uint8_t>& frame)
+{
+  const unsigned long long size = ZSTD_getFrameContentSize(frame.data(), frame.size());
+  if (size == ZSTD_CONTENTSIZE_ERROR || size == ZSTD_CONTENTSIZE_UNKNOWN || size > (1ull << 32))
+  {
+    throw std::runtime_error("data is corrupted (not a zstd frame)");
+  }
+  return decompress(frame, static_cast<size_t>(size));
+}
+
 std::vector<uint8_t> encodeBrick(const std::vector<SplitVoxel>& voxels, int valueBytes)
 {
   const size_t n = voxels.size();

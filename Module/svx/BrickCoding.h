@@ -18,6 +18,11 @@ namespace svx
 std::vector<uint8_t> encodeBrick(const std::vector<SplitVoxel>& voxels, int valueBytes);
 std::vector<uint8_t> encodeValueBrick(const std::vector<uint16_t>& codes, int valueBytes);
 
+/// A zstd frame of any bytes (the store's other blobs), and back; decompressBytes throws
+/// std::runtime_error on a damaged frame.
+std::vector<uint8_t> compressBytes(const std::vector<uint8_t>& raw);
+std::vector<uint8_t> decompressBytes(const std::vector<uint8_t>& frame);
+
 /// Throw std::runtime_error when the bytes are not a brick of `count` cells.
 std::vector<SplitVoxel> decodeBrick(const std::vector<uint8_t>& bytes, size_t count, int valueBytes);
 std::vector<uint16_t> decodeValueBrick(const std::vector<uint8_t>& bytes, size_t count, int valueBytes);

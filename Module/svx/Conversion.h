@@ -51,7 +51,7 @@ SplitVoxelVolume buildOctree(
   VolumeInfo info;
   info.dims = dims;
   info.scalarType = scalarTypeOf<T>();
-  info.fit = octree.fit;
+  info.fit = octree.fit.forKind(kind);
   info.codec = makeCodec(kind, values, voxelCount(dims));
   std::vector<uint16_t> codes(voxelCount(dims));
   encodeValues(values, codes.size(), info.codec, codes.data());

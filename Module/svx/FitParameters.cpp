@@ -1,5 +1,7 @@
 #include "FitParameters.h"
 
+#include "ValueCodec.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -22,6 +24,34 @@ FitStatistics fitStatisticsFromName(const std::string& name)
     return FitStatistics::Block;
   }
   throw std::invalid_argument("fit statistics must be \"window\" or \"block\", got \"" + name + "\"");
+}
+
+const char* coarseFitName(CoarseFit fit)
+{
+  return fit == CoarseFit::Hierarchy ? "hierarchy" : "direct";
+}
+
+CoarseFit coarseFitFromName(const std::string& name)
+{
+  if (name == "hierarchy")
+  {
+    return CoarseFit::Hierarchy;
+  }
+  if (name == "direct")
+  {
+    return CoarseFit::Direct;
+  }
+  throw std::invalid_argument("the coarse fit must be \"hierarchy\" or \"direct\", got \"" + name + "\"");
+}
+
+FitParameters FitParameters::forKind(VolumeKind kind) const
+{
+  FitParameters used = *this;
+  if (kind != VolumeKind::Labels)
+  {
+    used.coarseFit = CoarseFit::Hierarchy;
+  }
+  return used;
 }
 
 std::string FitParameters::validate() const
@@ -49,6 +79,10 @@ std::string FitParameters::validate() const
   if (statistics != FitStatistics::Window && statistics != FitStatistics::Block)
   {
     return "unknown fit statistics " + std::to_string(static_cast<int>(statistics));
+  }
+  if (coarseFit != CoarseFit::Hierarchy && coarseFit != CoarseFit::Direct)
+  {
+    return "unknown coarse fit " + std::to_string(static_cast<int>(coarseFit));
   }
   return {};
 }

@@ -9,6 +9,8 @@
 namespace svx
 {
 
+enum class VolumeKind; // ValueCodec.h
+
 /// Which voxels choose a split voxel's values and plane (BlockFit.h).
 enum class FitStatistics : int
 {
@@ -24,6 +26,20 @@ const char* fitStatisticsName(FitStatistics statistics);
 /// "window" or "block"; throws std::invalid_argument for anything else.
 FitStatistics fitStatisticsFromName(const std::string& name);
 
+/// What the split voxels of the levels above the first are fitted to (OctreeBuilder.h).
+enum class CoarseFit : int
+{
+  /// The paper's: the octant values of the split voxels of the level below (N = 4, overlap M).
+  Hierarchy = 0,
+  /// Labels only: the input's label statistics under each cell (DirectLabelFit.h), built
+  /// bottom-up without reading the input again. Intensity volumes use the hierarchy.
+  Direct = 1
+};
+
+const char* coarseFitName(CoarseFit fit);
+/// "hierarchy" or "direct"; throws std::invalid_argument for anything else.
+CoarseFit coarseFitFromName(const std::string& name);
+
 struct FitParameters
 {
   /// N: edge of the block that one split voxel replaces, in input voxels.
@@ -38,9 +54,12 @@ struct FitParameters
   /// Intensities: the cap on 2-means iterations.
   int maxIterations = 16;
   FitStatistics statistics = FitStatistics::Block;
+  CoarseFit coarseFit = CoarseFit::Direct;
 
   /// An empty string when the parameters are usable, otherwise what is wrong with them.
   std::string validate() const;
+  /// These parameters as a volume of that kind uses them: intensities have no direct fit.
+  FitParameters forKind(VolumeKind kind) const;
 };
 
 } // namespace svx

@@ -2,9 +2,14 @@
  * @file LevelSink.h
  * @brief Where an octree build puts the rows it makes, and reads finished rows back from to
  * build the next level: memory (MemoryLevels.h) or a store on disk (StoreWriter.h).
+ *
+ * A direct coarse fit of labels (DirectLabelFit.h) also keeps each level's label statistics
+ * there until the level above is built from them; they are a build's scratch, not part of the
+ * result.
  */
 #pragma once
 
+#include "LabelStatistics.h"
 #include "LevelLayout.h"
 #include "SplitVoxel.h"
 
@@ -39,11 +44,17 @@ class LevelSink
 {
 public:
   virtual ~LevelSink() = default;
-  /// Keeps the rows and the progress they complete, both or neither.
-  virtual void commit(const std::vector<LevelRows>& rows, const BuildProgress& progress) = 0;
+  /// Keeps the rows, the label statistics of some cell rows and the progress they complete, all
+  /// or none.
+  virtual void commit(const std::vector<LevelRows>& rows, const std::vector<LabelStatisticsRows>& statistics,
+    const BuildProgress& progress) = 0;
   /// Cells z in [zBegin, zEnd) of a level already committed, dense.
   virtual std::vector<SplitVoxel> readSplit(int level, int zBegin, int zEnd) = 0;
   virtual std::vector<uint16_t> readValues(Representation representation, int level, int zBegin, int zEnd) = 0;
+  /// Label statistics of cell rows z in [zBegin, zEnd) of a level, committed earlier.
+  virtual LabelStatisticsRows readStatistics(int level, int zBegin, int zEnd) = 0;
+  /// Forgets a level's label statistics, once nothing needs them.
+  virtual void dropStatistics(int level) = 0;
   /// What an earlier, interrupted build left (nothing for a new sink).
   virtual BuildProgress progress() = 0;
   /// Called once every level is complete.

@@ -49,8 +49,16 @@ MemoryLevels::MemoryLevels(const VolumeInfo& info, int brickSize, const std::vec
   }
 }
 
-void MemoryLevels::commit(const std::vector<LevelRows>& rows, const BuildProgress& progress)
+void MemoryLevels::commit(
+  const std::vector<LevelRows>& rows, const std::vector<LabelStatisticsRows>& statistics, const BuildProgress& progress)
 {
+  for (const LabelStatisticsRows& s : statistics)
+  {
+    for (int z = s.zBegin; z < s.zBegin + s.dims.z; ++z)
+    {
+      Statistics[{ s.level, z }] = encodeLabelStatistics(s.rows(z, z + 1));
+    }
+  }
   for (const LevelRows& r : rows)
   {
     if (r.representation == Representation::Split)
@@ -99,6 +107,36 @@ std::vector<uint16_t> MemoryLevels::readValues(Representation representation, in
 {
   const ValueLevel& l = values(representation, level);
   return sliceCells(l.codes, l.dims, zBegin, zEnd);
+}
+
+LabelStatisticsRows MemoryLevels::readStatistics(int level, int zBegin, int zEnd)
+{
+  const Dims dims = split(level).dims;
+  LabelStatisticsRows rows;
+  rows.level = level;
+  rows.zBegin = zBegin;
+  rows.dims = Dims(dims.x, dims.y, 0);
+  for (int z = zBegin; z < zEnd; ++z)
+  {
+    const auto it = Statistics.find({ level, z });
+    if (it == Statistics.end())
+    {
+      throw std::logic_error("no label statistics of level " + std::to_string(level) + " row " + std::to_string(z));
+    }
+    rows.append(decodeLabelStatistics(it->second, level, z, Dims(dims.x, dims.y, 1)));
+  }
+  return rows;
+}
+
+void MemoryLevels::dropStatistics(int level)
+{
+  Statistics.erase(Statistics.lower_bound({ level, 0 }), Statistics.lower_bound({ level + 1, 0 }));
+}
+
+void MemoryLevels::finish()
+{
+  Statistics.clear();
+  Progress.complete = true;
 }
 
 SplitVoxelVolume MemoryLevels::release()

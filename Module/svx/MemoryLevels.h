@@ -8,6 +8,11 @@
 #include "LevelSink.h"
 #include "SplitVoxelVolume.h"
 
+#include <cstdint>
+#include <map>
+#include <utility>
+#include <vector>
+
 namespace svx
 {
 
@@ -17,11 +22,14 @@ public:
   /// Allocates every level of `shapes` for a volume described by `info`.
   MemoryLevels(const VolumeInfo& info, int brickSize, const std::vector<LevelShape>& shapes);
 
-  void commit(const std::vector<LevelRows>& rows, const BuildProgress& progress) override;
+  void commit(const std::vector<LevelRows>& rows, const std::vector<LabelStatisticsRows>& statistics,
+    const BuildProgress& progress) override;
   std::vector<SplitVoxel> readSplit(int level, int zBegin, int zEnd) override;
   std::vector<uint16_t> readValues(Representation representation, int level, int zBegin, int zEnd) override;
+  LabelStatisticsRows readStatistics(int level, int zBegin, int zEnd) override;
+  void dropStatistics(int level) override;
   BuildProgress progress() override { return Progress; }
-  void finish() override { Progress.complete = true; }
+  void finish() override;
 
   /// The built volume; the sink is empty afterwards.
   SplitVoxelVolume release();
@@ -31,6 +39,8 @@ private:
   ValueLevel& values(Representation representation, int level);
 
   SplitVoxelVolume Volume;
+  /// Label statistics by (level, cell row z), in their byte form, which is compact.
+  std::map<std::pair<int, int>, std::vector<uint8_t>> Statistics;
   BuildProgress Progress;
 };
 

@@ -1,6 +1,7 @@
 #include "OctreeBuilder.h"
 
 #include "Conversion.h"
+#include "DirectLabelFit.h"
 #include "Pyramid.h"
 
 #include <algorithm>
@@ -13,6 +14,8 @@ namespace
 {
 /// Phase 1 is the bulk of the work: each coarser level has an eighth of the cells of the one below.
 constexpr double Phase1Share = 0.875;
+/// Coarse rows fitted at a time: what they are fitted from stays a small multiple of their size.
+constexpr int ChunkRows = 4;
 } // namespace
 
 OctreeBuilder::OctreeBuilder(
@@ -44,6 +47,7 @@ OctreeBuilder::OctreeBuilder(
     RootLevel = std::max(RootLevel, shape.level);
   }
   SlabCount = rowCount(FirstLevel);
+  DirectFit = info.codec.kind() == VolumeKind::Labels && info.fit.coarseFit == CoarseFit::Direct;
   Progress = Sink.progress();
   Progress.rowsDone.resize(static_cast<size_t>(RootLevel + 1), 0);
 }
@@ -88,7 +92,8 @@ LevelRows OctreeBuilder::splitRows(int level, int rowBegin, int rowEnd, std::vec
   return rows;
 }
 
-void OctreeBuilder::commit(const std::vector<LevelRows>& rows, int level, int rowsDone)
+void OctreeBuilder::commit(
+  const std::vector<LevelRows>& rows, const std::vector<LabelStatisticsRows>& statistics, int level, int rowsDone)
 {
   BuildProgress next = Progress;
   next.rowsDone[static_cast<size_t>(level)] = rowsDone;
@@ -99,7 +104,7 @@ void OctreeBuilder::commit(const std::vector<LevelRows>& rows, int level, int ro
     int& entry = next.rowsDone[static_cast<size_t>(r.level)];
     entry = std::max(entry, done);
   }
-  Sink.commit(rows, next);
+  Sink.commit(rows, statistics, next);
   Progress = next;
 }
 
@@ -147,18 +152,107 @@ void OctreeBuilder::addSlab(int slab, const SlabView<uint16_t>& codes)
       rows.push_back(std::move(fine));
     }
   }
-  commit(rows, FirstLevel, slab + 1);
+  std::vector<LabelStatisticsRows> statistics;
+  if (DirectFit && RootLevel > FirstLevel)
+  {
+    statistics.push_back(blockLabelStatistics(codes, Info.fit.blockSize, rowBegin, rowEnd, options));
+  }
+  commit(rows, statistics, FirstLevel, slab + 1);
   if (Options.progress && !Options.progress(end))
   {
     throw Cancelled();
   }
 }
 
-void OctreeBuilder::buildCoarserLevels()
+std::vector<SplitVoxel> OctreeBuilder::hierarchyRows(int level, int rowBegin, int rowEnd, double begin, double end)
 {
+  // Fitted, as blocks of 4^3, to the octant values of the finer level's split voxels, with the
+  // overlap in octants; the octants (8 codes per finer cell) are made a few rows at a time, so
+  // that they never outweigh the finer rows they come from.
   FitParameters coarse = Info.fit;
   coarse.blockSize = 4;
-  const int m = coarse.overlap;
+  const Dims fineDims = levelDims(Info.dims, level - 1);
+  const int reach = (coarse.overlap + 1) / 2;
+  const int z0 = std::max(0, 2 * rowBegin - reach);
+  const int z1 = std::min(fineDims.z, 2 * rowEnd + reach);
+  const std::vector<SplitVoxel> finer = Sink.readSplit(level - 1, z0, z1);
+  const size_t finePlane = static_cast<size_t>(fineDims.x) * static_cast<size_t>(fineDims.y);
+  std::vector<SplitVoxel> voxels;
+  for (int c0 = rowBegin; c0 < rowEnd; c0 += ChunkRows)
+  {
+    const int c1 = std::min(c0 + ChunkRows, rowEnd);
+    const int f0 = std::max(z0, 2 * c0 - reach);
+    const int f1 = std::min(z1, 2 * c1 + reach);
+    const TaskOptions chunk = stage(begin + (end - begin) * (c0 - rowBegin) / (rowEnd - rowBegin),
+      begin + (end - begin) * (c1 - rowBegin) / (rowEnd - rowBegin));
+    const std::vector<uint16_t> octants =
+      octantCodes(finer.data() + (f0 - z0) * finePlane, Dims(fineDims.x, fineDims.y, f1 - f0), chunk);
+    const std::vector<SplitVoxel> fitted =
+      fitRows({ octants.data(), fineDims * 2, 2 * f0, 2 * f1 }, Info.codec, coarse, c0, c1, chunk);
+    voxels.insert(voxels.end(), fitted.begin(), fitted.end());
+  }
+  return voxels;
+}
+
+std::vector<SplitVoxel> OctreeBuilder::directRows(
+  int level, int rowBegin, int rowEnd, double begin, double end, std::vector<LabelStatisticsRows>& statistics)
+{
+  // The label statistics of a few rows at a time, with a row of neighbours on either side for
+  // the shading planes, merged from those of the level below; kept for the level above.
+  const Dims dims = levelDims(Info.dims, level);
+  const int fineRows = levelDims(Info.dims, level - 1).z;
+  const bool keep = level < RootLevel;
+  if (keep)
+  {
+    LabelStatisticsRows kept;
+    kept.level = level;
+    kept.zBegin = rowBegin;
+    kept.dims = Dims(dims.x, dims.y, 0);
+    statistics.push_back(std::move(kept));
+  }
+  std::vector<SplitVoxel> voxels;
+  for (int c0 = rowBegin; c0 < rowEnd; c0 += ChunkRows)
+  {
+    const int c1 = std::min(c0 + ChunkRows, rowEnd);
+    const int s0 = std::max(0, c0 - 1);
+    const int s1 = std::min(dims.z, c1 + 1);
+    const TaskOptions chunk = stage(begin + (end - begin) * (c0 - rowBegin) / (rowEnd - rowBegin),
+      begin + (end - begin) * (c1 - rowBegin) / (rowEnd - rowBegin));
+    const LabelStatisticsRows merged =
+      mergeLabelStatistics(Sink.readStatistics(level - 1, 2 * s0, std::min(fineRows, 2 * s1)), dims, s0, s1, chunk);
+    const std::vector<SplitVoxel> fitted = fitLabelRows(merged, c0, c1, Info.fit.separationThreshold, chunk);
+    voxels.insert(voxels.end(), fitted.begin(), fitted.end());
+    if (keep)
+    {
+      statistics.back().append(merged.rows(c0, c1));
+    }
+  }
+  return voxels;
+}
+
+std::vector<LevelRows> OctreeBuilder::halvedPyramidRows(int level, int rowBegin, int rowEnd, const TaskOptions& options)
+{
+  const Dims fineDims = levelDims(Info.dims, level - 1);
+  const Dims dims = levelDims(Info.dims, level);
+  std::vector<LevelRows> rows;
+  for (Representation r : { Representation::Nearest, Representation::Linear })
+  {
+    const int f0 = 2 * rowBegin;
+    const int f1 = std::min(fineDims.z, 2 * rowEnd);
+    const std::vector<uint16_t> fine = Sink.readValues(r, level - 1, f0, f1);
+    LevelRows halved;
+    halved.representation = r;
+    halved.level = level;
+    halved.zBegin = rowBegin;
+    halved.dims = Dims(dims.x, dims.y, rowEnd - rowBegin);
+    halved.values = halveSlab({ fine.data(), Dims(fineDims.x, fineDims.y, f1 - f0) }, r, Info.codec, options);
+    rows.push_back(std::move(halved));
+  }
+  return rows;
+}
+
+void OctreeBuilder::buildCoarserLevels()
+{
   int totalRows = 0;
   for (int level = FirstLevel + 1; level <= RootLevel; ++level)
   {
@@ -167,7 +261,6 @@ void OctreeBuilder::buildCoarserLevels()
   int rowsSoFar = 0;
   for (int level = FirstLevel + 1; level <= RootLevel; ++level)
   {
-    const Dims fineDims = levelDims(Info.dims, level - 1);
     const Dims dims = levelDims(Info.dims, level);
     for (int row = 0; row < rowCount(level); ++row, ++rowsSoFar)
     {
@@ -177,55 +270,27 @@ void OctreeBuilder::buildCoarserLevels()
       }
       const double begin = Phase1Share + (1.0 - Phase1Share) * rowsSoFar / totalRows;
       const double end = Phase1Share + (1.0 - Phase1Share) * (rowsSoFar + 1) / totalRows;
-      const TaskOptions options = stage(begin, end);
       const int rowBegin = row * BrickSize;
       const int rowEnd = std::min(rowBegin + BrickSize, dims.z);
       std::vector<LevelRows> rows;
-      // Split voxels: fitted, as blocks of 4^3, to the octant values of the finer level's split
-      // voxels, with the overlap in octants; the octants (8 codes per finer cell) are made a few
-      // rows at a time, so that they never outweigh the finer rows they come from.
-      const int reach = (m + 1) / 2;
-      const int z0 = std::max(0, 2 * rowBegin - reach);
-      const int z1 = std::min(fineDims.z, 2 * rowEnd + reach);
-      const std::vector<SplitVoxel> finer = Sink.readSplit(level - 1, z0, z1);
-      const size_t finePlane = static_cast<size_t>(fineDims.x) * static_cast<size_t>(fineDims.y);
-      constexpr int ChunkRows = 4;
-      std::vector<SplitVoxel> voxels;
-      for (int c0 = rowBegin; c0 < rowEnd; c0 += ChunkRows)
-      {
-        const int c1 = std::min(c0 + ChunkRows, rowEnd);
-        const int f0 = std::max(z0, 2 * c0 - reach);
-        const int f1 = std::min(z1, 2 * c1 + reach);
-        const TaskOptions chunk = stage(begin + (end - begin) * (c0 - rowBegin) / (rowEnd - rowBegin),
-          begin + (end - begin) * (c1 - rowBegin) / (rowEnd - rowBegin));
-        const std::vector<uint16_t> octants =
-          octantCodes(finer.data() + (f0 - z0) * finePlane, Dims(fineDims.x, fineDims.y, f1 - f0), chunk);
-        const std::vector<SplitVoxel> fitted =
-          fitRows({ octants.data(), fineDims * 2, 2 * f0, 2 * f1 }, Info.codec, coarse, c0, c1, chunk);
-        voxels.insert(voxels.end(), fitted.begin(), fitted.end());
-      }
-      rows.push_back(splitRows(level, rowBegin, rowEnd, std::move(voxels)));
+      std::vector<LabelStatisticsRows> statistics;
+      rows.push_back(splitRows(level, rowBegin, rowEnd,
+        DirectFit ? directRows(level, rowBegin, rowEnd, begin, end, statistics)
+                  : hierarchyRows(level, rowBegin, rowEnd, begin, end)));
       if (Baselines)
       {
-        for (Representation r : { Representation::Nearest, Representation::Linear })
-        {
-          const int f0 = 2 * rowBegin;
-          const int f1 = std::min(fineDims.z, 2 * rowEnd);
-          const std::vector<uint16_t> fine = Sink.readValues(r, level - 1, f0, f1);
-          LevelRows halved;
-          halved.representation = r;
-          halved.level = level;
-          halved.zBegin = rowBegin;
-          halved.dims = Dims(dims.x, dims.y, rowEnd - rowBegin);
-          halved.values = halveSlab({ fine.data(), Dims(fineDims.x, fineDims.y, f1 - f0) }, r, Info.codec, options);
-          rows.push_back(std::move(halved));
-        }
+        std::vector<LevelRows> halved = halvedPyramidRows(level, rowBegin, rowEnd, stage(begin, end));
+        rows.insert(rows.end(), std::make_move_iterator(halved.begin()), std::make_move_iterator(halved.end()));
       }
-      commit(rows, level, row + 1);
+      commit(rows, statistics, level, row + 1);
       if (Options.progress && !Options.progress(begin))
       {
         throw Cancelled();
       }
+    }
+    if (DirectFit)
+    {
+      Sink.dropStatistics(level - 1);
     }
   }
   Sink.finish();

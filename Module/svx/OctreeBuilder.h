@@ -6,8 +6,14 @@
  * Phase 1 takes the input in slabs, one brick row of the first split level each (B N input
  * slices, plus the fit's M overlap slices on either side): it fits that split-voxel row and,
  * with baselines, makes the pyramid rows of levels 0 to log2 N. Phase 2 makes every coarser
- * level row by row from the level below, read back from the sink: split voxels are fitted
- * (N = 2, overlap M) to the dominant values of the finer split voxels; the pyramids halve.
+ * level row by row from the level below, read back from the sink; the pyramids halve. Split
+ * voxels (FitParameters::coarseFit):
+ * * Direct (labels): phase 1 also keeps the label statistics of the first level's cells
+ *   (LabelStatistics.h); each coarser level merges those of the level below, fits its cells to
+ *   them (DirectLabelFit.h) and keeps its own for the level above, until the level above is
+ *   done. So every level is fitted to the input's voxels under its cells.
+ * * Hierarchy (the paper's; intensities always): each cell is fitted as a block of 4^3 octant
+ *   values of the finer split voxels, with the overlap M in octants.
  * Each row is committed with the progress it completes, so a build can resume where it
  * stopped, and gives the same result as one that never stopped.
  */
@@ -46,7 +52,17 @@ public:
 
 private:
   LevelRows splitRows(int level, int rowBegin, int rowEnd, std::vector<SplitVoxel> voxels) const;
-  void commit(const std::vector<LevelRows>& rows, int level, int rowsDone);
+  /// The split voxels of rows [rowBegin, rowEnd) of a coarse level, fitted to the level below
+  /// (CoarseFit::Hierarchy), or to the label statistics merged from the level below, which
+  /// are appended to `statistics` for the level above (CoarseFit::Direct). begin and end: the
+  /// progress fractions the rows span.
+  std::vector<SplitVoxel> hierarchyRows(int level, int rowBegin, int rowEnd, double begin, double end);
+  std::vector<SplitVoxel> directRows(
+    int level, int rowBegin, int rowEnd, double begin, double end, std::vector<LabelStatisticsRows>& statistics);
+  /// The nearest and linear pyramids' rows, halved from the level below.
+  std::vector<LevelRows> halvedPyramidRows(int level, int rowBegin, int rowEnd, const TaskOptions& options);
+  void commit(
+    const std::vector<LevelRows>& rows, const std::vector<LabelStatisticsRows>& statistics, int level, int rowsDone);
   TaskOptions stage(double begin, double end) const;
   int rowCount(int level) const;
 
@@ -58,6 +74,7 @@ private:
   int FirstLevel;
   int RootLevel;
   int SlabCount;
+  bool DirectFit;
   std::vector<LevelShape> Levels;
   BuildProgress Progress;
 };

@@ -59,7 +59,7 @@ void writeStore(const std::string& path, const VolumeSource& volume, const TaskO
     {
       rows.values = volume.valueLevel(shape.representation, shape.level)->codes;
     }
-    writer.commit({ rows }, writer.progress());
+    writer.commit({ rows }, {}, writer.progress());
   }
   writer.finish();
 }

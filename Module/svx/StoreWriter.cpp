@@ -1,5 +1,6 @@
 #include "StoreWriter.h"
 
+#include "BrickCoding.h"
 #include "BrickRecords.h"
 #include "StoreSchema.h"
 #include "VolumeInfoJson.h"
@@ -17,6 +18,9 @@ namespace fs = std::filesystem;
 
 namespace
 {
+/// Where a build keeps label statistics (LevelSink.h) until it finishes.
+constexpr const char* StatisticsTable = "label_statistics";
+
 /// The code of the data value 0, which makes a brick "empty", or -1.
 int zeroCodeOf(const ValueCodec& codec)
 {
@@ -138,7 +142,8 @@ void StoreWriter::create(const VolumeInfo& info, const std::vector<LevelShape>& 
   Status = State::New;
 }
 
-void StoreWriter::commit(const std::vector<LevelRows>& rows, const BuildProgress& progress)
+void StoreWriter::commit(
+  const std::vector<LevelRows>& rows, const std::vector<LabelStatisticsRows>& statistics, const BuildProgress& progress)
 {
   const int valueBytes = Info.volume.codec.valueBytes();
   std::vector<BrickRecord> bricks;
@@ -146,6 +151,19 @@ void StoreWriter::commit(const std::vector<LevelRows>& rows, const BuildProgress
   {
     std::vector<BrickRecord> more = encodeRowBricks(r, BrickSize, valueBytes, ZeroCode, Options);
     bricks.insert(bricks.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+  }
+  struct StatisticsBlob
+  {
+    int level, z;
+    std::vector<uint8_t> data;
+  };
+  std::vector<StatisticsBlob> statisticsBlobs;
+  for (const LabelStatisticsRows& s : statistics)
+  {
+    for (int z = s.zBegin; z < s.zBegin + s.dims.z; ++z)
+    {
+      statisticsBlobs.push_back({ s.level, z, compressBytes(encodeLabelStatistics(s.rows(z, z + 1))) });
+    }
   }
   SqliteTransaction transaction(*Db);
   SqliteStatement insert = Db->prepare("INSERT OR REPLACE INTO bricks VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
@@ -164,9 +182,71 @@ void StoreWriter::commit(const std::vector<LevelRows>& rows, const BuildProgress
     }
     insert.bind(10, static_cast<int64_t>(b.splitVoxels)).run();
   }
+  if (!statistics.empty())
+  {
+    Db->execute("CREATE TABLE IF NOT EXISTS " + std::string(StatisticsTable) +
+      "(level INTEGER NOT NULL, z INTEGER NOT NULL, data BLOB NOT NULL, PRIMARY KEY(level, z)) WITHOUT ROWID");
+    SqliteStatement put = Db->prepare("INSERT OR REPLACE INTO " + std::string(StatisticsTable) + " VALUES (?, ?, ?)");
+    for (const StatisticsBlob& b : statisticsBlobs)
+    {
+      put.bind(1, b.level).bind(2, b.z).bind(3, b.data).run();
+    }
+  }
   store::setMeta(*Db, "progress", store::progressToJson(progress));
   transaction.commit();
   Progress = progress;
+}
+
+LabelStatisticsRows StoreWriter::readStatistics(int level, int zBegin, int zEnd)
+{
+  const LevelSummary* shape = Info.find(Representation::Split, level);
+  if (!shape || !Db->hasTable(StatisticsTable))
+  {
+    throw StoreError(Path + ": the store has no label statistics of level " + std::to_string(level));
+  }
+  const Dims slice(shape->dims.x, shape->dims.y, 1);
+  LabelStatisticsRows rows;
+  rows.level = level;
+  rows.zBegin = zBegin;
+  rows.dims = Dims(slice.x, slice.y, 0);
+  SqliteStatement query = Db->prepare(
+    "SELECT z, data FROM " + std::string(StatisticsTable) + " WHERE level = ? AND z >= ? AND z < ? ORDER BY z");
+  query.bind(1, level).bind(2, zBegin).bind(3, zEnd);
+  int expected = zBegin;
+  while (query.step())
+  {
+    const int z = static_cast<int>(query.integer(0));
+    try
+    {
+      if (z != expected)
+      {
+        throw std::runtime_error("a row is missing");
+      }
+      rows.append(decodeLabelStatistics(decompressBytes(query.blob(1)), level, z, slice));
+    }
+    catch (const std::runtime_error& e)
+    {
+      throw StoreError(Path + ": label statistics of level " + std::to_string(level) + " row " +
+        std::to_string(expected) + ": " + e.what());
+    }
+    ++expected;
+  }
+  if (expected != zEnd)
+  {
+    throw StoreError(Path + ": label statistics of level " + std::to_string(level) + " row " +
+      std::to_string(expected) + " are missing");
+  }
+  return rows;
+}
+
+void StoreWriter::dropStatistics(int level)
+{
+  if (Db->hasTable(StatisticsTable))
+  {
+    SqliteTransaction transaction(*Db);
+    Db->prepare("DELETE FROM " + std::string(StatisticsTable) + " WHERE level = ?").bind(1, level).run();
+    transaction.commit();
+  }
 }
 
 std::vector<SplitVoxel> StoreWriter::readSplit(int level, int zBegin, int zEnd)
@@ -183,7 +263,17 @@ void StoreWriter::finish()
 {
   SqliteTransaction transaction(*Db);
   store::setMeta(*Db, "complete", "1");
+  const bool hadStatistics = Db->hasTable(StatisticsTable);
+  if (hadStatistics)
+  {
+    Db->execute("DROP TABLE " + std::string(StatisticsTable));
+  }
   transaction.commit();
+  if (hadStatistics)
+  {
+    // The dropped table's pages would stay in the file as free pages.
+    Db->tryExecute("VACUUM");
+  }
   // Everything into the main file, so that it alone is the whole store; then back to a
   // rollback journal, which fails harmlessly while a reader is still attached.
   for (int attempt = 0; attempt < 100 && !Db->tryExecute("PRAGMA wal_checkpoint(TRUNCATE)"); ++attempt)

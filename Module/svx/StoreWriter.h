@@ -6,7 +6,9 @@
  * error says so); a store left by an unfinished build with the same settings and input is
  * resumed; a complete one with the same settings is up to date; any other store is replaced.
  * Each commit is one transaction holding the rows' bricks and the progress they complete, so
- * a build killed at any moment leaves either the state before a commit or after it.
+ * a build killed at any moment leaves either the state before a commit or after it. Label
+ * statistics live in a table of their own, one zstd blob per cell row, which the finished
+ * store no longer has.
  */
 #pragma once
 
@@ -47,11 +49,15 @@ public:
   /// level table, complete = 0.
   void create(const VolumeInfo& info, const std::vector<LevelShape>& shapes);
 
-  void commit(const std::vector<LevelRows>& rows, const BuildProgress& progress) override;
+  void commit(const std::vector<LevelRows>& rows, const std::vector<LabelStatisticsRows>& statistics,
+    const BuildProgress& progress) override;
   std::vector<SplitVoxel> readSplit(int level, int zBegin, int zEnd) override;
   std::vector<uint16_t> readValues(Representation representation, int level, int zBegin, int zEnd) override;
+  LabelStatisticsRows readStatistics(int level, int zBegin, int zEnd) override;
+  void dropStatistics(int level) override;
   BuildProgress progress() override { return Progress; }
-  /// Marks the store complete and turns it back into a single file (no WAL).
+  /// Marks the store complete, drops the label statistics and turns it back into a single,
+  /// compact file (no WAL).
   void finish() override;
 
 private:

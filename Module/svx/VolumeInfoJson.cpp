@@ -46,7 +46,8 @@ std::string volumeInfoToJson(const VolumeInfo& info)
       { { "block", info.fit.blockSize }, { "overlap", info.fit.overlap },
         { "separation_threshold", info.fit.separationThreshold },
         { "intensity_threshold", info.fit.intensityThreshold }, { "max_iterations", info.fit.maxIterations },
-        { "statistics", fitStatisticsName(info.fit.statistics) } } },
+        { "statistics", fitStatisticsName(info.fit.statistics) },
+        { "coarse_fit", coarseFitName(info.fit.coarseFit) } } },
   };
   return j.dump();
 }
@@ -82,6 +83,8 @@ VolumeInfo volumeInfoFromJson(const std::string& text)
     info.fit.maxIterations = fit.at("max_iterations").get<int>();
     // Stores written before the choice existed used the window.
     info.fit.statistics = fitStatisticsFromName(fit.value("statistics", std::string("window")));
+    // ... and fitted the coarse levels to the hierarchy.
+    info.fit.coarseFit = coarseFitFromName(fit.value("coarse_fit", std::string("hierarchy")));
     return info;
   }
   catch (const std::exception& e)

@@ -20,7 +20,7 @@ inline StoreWriter::State buildStore(const std::string& path, const std::vector<
 {
   VolumeInfo info;
   info.dims = dims;
-  info.fit = octree.fit;
+  info.fit = octree.fit.forKind(kind);
   StoreWriter writer(path, info, kind, octree.brickSize, octree.baselines, "test input", options);
   const StoreWriter::State state = writer.state();
   if (state == StoreWriter::State::UpToDate)

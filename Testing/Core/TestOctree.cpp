@@ -1,5 +1,6 @@
 // The multiresolution octree: levels cover the volume, uniform regions stay uniform, planes agree
-// across levels, coarse values come from the finer level, and the pyramids are what they claim.
+// across levels, coarse values of the hierarchy come from the finer level, and the pyramids are
+// what they claim.
 #include "svx/Conversion.h"
 #include "svx/Phantoms.h"
 #include "svx/Pyramid.h"
@@ -28,6 +29,14 @@ svx::OctreeOptions withBaselines(int brickSize)
   svx::OctreeOptions octree;
   octree.brickSize = brickSize;
   octree.baselines = true;
+  return octree;
+}
+
+/// The paper's coarse levels, fitted to the level below (TestDirectLabelFit has the direct fit's).
+svx::OctreeOptions hierarchyWithBaselines(int brickSize)
+{
+  svx::OctreeOptions octree = withBaselines(brickSize);
+  octree.fit.coarseFit = svx::CoarseFit::Hierarchy;
   return octree;
 }
 } // namespace
@@ -137,7 +146,7 @@ TEST(Octree, HalfSpacePlanesAgreeAcrossLevels)
     makeVolume(dims, [&](const glm::vec3& p) -> uint8_t { return glm::dot(n, p) > 70.0f ? 200 : 40; });
   for (svx::VolumeKind kind : { svx::VolumeKind::Labels, svx::VolumeKind::Intensity })
   {
-    const svx::SplitVoxelVolume volume = svx::buildOctree(values.data(), dims, kind, withBaselines(8));
+    const svx::SplitVoxelVolume volume = svx::buildOctree(values.data(), dims, kind, hierarchyWithBaselines(8));
     for (const svx::SplitVoxelLevel& level : volume.levels)
     {
       double worst = 0.0, total = 0.0;
@@ -188,7 +197,8 @@ TEST(Octree, CoarseLabelsComeFromTheirChildren)
   // children, so no label appears where the finer level has none.
   const svx::Dims dims(80, 72, 64);
   const std::vector<uint8_t> scene = svx::makeShapesScene(dims);
-  const svx::SplitVoxelVolume volume = svx::buildOctree(scene.data(), dims, svx::VolumeKind::Labels, withBaselines(8));
+  const svx::SplitVoxelVolume volume =
+    svx::buildOctree(scene.data(), dims, svx::VolumeKind::Labels, hierarchyWithBaselines(8));
   const std::set<uint8_t> input(scene.begin(), scene.end());
   for (size_t l = 0; l < volume.levels.size(); ++l)
   {

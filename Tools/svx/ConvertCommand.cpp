@@ -89,6 +89,14 @@ void addConvertCommand(CLI::App& app)
       "(block and overlap, the paper's)")
     ->check(CLI::IsMember({ "block", "window" }))
     ->default_str("block");
+  cmd
+    ->add_option_function<std::string>(
+      "--coarse-fit", [args](const std::string& v) { args->settings.fit.coarseFit = svx::coarseFitFromName(v); },
+      "Labels: what the levels above the first are fitted to: direct (the input's label statistics under each "
+      "cell; keeps thin structures) or hierarchy (the split voxels of the level below, the paper's). Intensities "
+      "always use the hierarchy")
+    ->check(CLI::IsMember({ "direct", "hierarchy" }))
+    ->default_str(svx::coarseFitName(svx::FitParameters{}.coarseFit));
   cmd->add_option("--brick", s.brickSize, "Cells per brick edge: the unit of storage and of the octree")
     ->capture_default_str()
     ->check(CLI::Range(2, 1024));

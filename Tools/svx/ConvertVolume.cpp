@@ -83,6 +83,7 @@ nlohmann::json convertToStore(vtkAlgorithm* source, const std::string& output, c
   converter->SetIntensityThreshold(settings.fit.intensityThreshold);
   converter->SetMaxIterations(settings.fit.maxIterations);
   converter->SetFitStatistics(static_cast<int>(settings.fit.statistics));
+  converter->SetCoarseFit(static_cast<int>(settings.fit.coarseFit));
   converter->SetBrickSize(settings.brickSize);
   converter->SetBaselines(settings.baselines);
   converter->SetNumberOfThreads(settings.threads);

@@ -50,7 +50,8 @@ json storeReport(const std::string& path, const svx::StoreInfo& info)
     { "fit",
       { { "block", v.fit.blockSize }, { "overlap", v.fit.overlap },
         { "separation_threshold", v.fit.separationThreshold }, { "intensity_threshold", v.fit.intensityThreshold },
-        { "max_iterations", v.fit.maxIterations }, { "statistics", svx::fitStatisticsName(v.fit.statistics) } } },
+        { "max_iterations", v.fit.maxIterations }, { "statistics", svx::fitStatisticsName(v.fit.statistics) },
+        { "coarse_fit", svx::coarseFitName(v.fit.coarseFit) } } },
     { "brick_size", info.brickSize },
     { "raw_bytes", svx::voxelCount(v.dims) * static_cast<size_t>(svx::scalarTypeBytes(v.scalarType)) },
   };

@@ -1,0 +1,144 @@
+#include "DirectLabelFit.h"
+
+#include "BlockFit.h"
+
+#include <algorithm>
+
+namespace svx
+{
+
+namespace
+{
+/// ClassMoments counts are int: cells of 2^31 voxels and more count in units of 2^k voxels,
+/// which leaves barycentres and shares as they are.
+double countUnit(uint64_t total)
+{
+  double unit = 1.0;
+  while (static_cast<double>(total) / unit > 1e9)
+  {
+    unit *= 2.0;
+  }
+  return unit;
+}
+
+ClassMoments momentsOf(const glm::dvec3& sum, uint64_t count, double unit)
+{
+  const int n = static_cast<int>(static_cast<double>(count) / unit);
+  return { glm::vec3(sum / static_cast<double>(count)) * static_cast<float>(n), n };
+}
+
+/// The labels of the 3^3 cells around `cell` (those the rows hold), in the cell's frame.
+void gatherNeighbourhood(const LabelStatisticsRows& statistics, const Dims& cell, CellLabelSums& sums)
+{
+  const Dims lo = glm::max(cell - 1, Dims(0, 0, statistics.zBegin));
+  const Dims hi = glm::min(cell + 2, Dims(statistics.dims.x, statistics.dims.y, statistics.zBegin + statistics.dims.z));
+  sums.clear();
+  for (int z = lo.z; z < hi.z; ++z)
+    for (int y = lo.y; y < hi.y; ++y)
+      for (int x = lo.x; x < hi.x; ++x)
+      {
+        const size_t c = statistics.cell(x, y, z);
+        const LabelMoment* labels = statistics.labels(c);
+        const glm::dvec3 offset(x - cell.x, y - cell.y, z - cell.z);
+        for (int l = 0; l < statistics.labelCount(c); ++l)
+        {
+          const double n = static_cast<double>(labels[l].count);
+          sums.add(labels[l].code, labels[l].count, (offset + glm::dvec3(labels[l].barycentre())) * n);
+        }
+      }
+}
+
+const CellLabelSums::Sum* find(const CellLabelSums& sums, uint16_t code)
+{
+  for (const CellLabelSums::Sum& s : sums.sums())
+  {
+    if (s.code == code)
+    {
+      return &s;
+    }
+  }
+  return nullptr;
+}
+
+/// The plane between two labels' voxels over the neighbourhood.
+bool neighbourhoodPlane(
+  const CellLabelSums::Sum& front, const CellLabelSums::Sum& back, float minSeparation, Plane& plane)
+{
+  const double unit = countUnit(front.count + back.count);
+  return planeFromMoments(
+    momentsOf(front.sum, front.count, unit), momentsOf(back.sum, back.count, unit), minSeparation, plane);
+}
+
+/// A uniform cell keeps, for shading, the plane between its label and the most frequent other
+/// label around it.
+SplitVoxel uniformWithNeighbours(const CellLabelSums& around, uint16_t code, float minSeparation)
+{
+  const CellLabelSums::Sum* own = find(around, code);
+  const CellLabelSums::Sum* other = nullptr;
+  for (const CellLabelSums::Sum& s : around.sums())
+  {
+    if (s.code != code && (!other || s.count > other->count))
+    {
+      other = &s;
+    }
+  }
+  Plane plane;
+  return own && other && neighbourhoodPlane(*own, *other, minSeparation, plane) ? uniformNear(code, plane)
+                                                                                : makeUniformVoxel(code);
+}
+
+} // namespace
+
+SplitVoxel fitCellLabels(const LabelMoment* labels, int count, float minSeparation)
+{
+  if (count == 0)
+  {
+    return SplitVoxel{};
+  }
+  if (count == 1)
+  {
+    return makeUniformVoxel(labels[0].code);
+  }
+  const LabelMoment& first = labels[0];
+  const LabelMoment& second = labels[1];
+  const double unit = countUnit(first.count + second.count);
+  const auto moments = [unit](const LabelMoment& m)
+  { return momentsOf(glm::dvec3(m.barycentre()) * static_cast<double>(m.count), m.count, unit); };
+  Plane plane;
+  if (!planeFromMoments(moments(first), moments(second), minSeparation, plane))
+  {
+    return makeUniformVoxel(first.code);
+  }
+  return makeSplitVoxel(plane, first.code, second.code);
+}
+
+std::vector<SplitVoxel> fitLabelRows(const LabelStatisticsRows& statistics, int rowBegin, int rowEnd,
+  double separationThreshold, const TaskOptions& options)
+{
+  const Dims rows(statistics.dims.x, statistics.dims.y, rowEnd - rowBegin);
+  std::vector<SplitVoxel> voxels(voxelCount(rows));
+  const float minSeparation = static_cast<float>(separationThreshold / static_cast<double>(1 << statistics.level));
+  parallelForRows(rows.y, rows.z, options,
+    [&](int y, int row)
+    {
+      CellLabelSums around;
+      const int z = rowBegin + row;
+      for (int x = 0; x < rows.x; ++x)
+      {
+        const size_t c = statistics.cell(x, y, z);
+        SplitVoxel voxel = fitCellLabels(statistics.labels(c), statistics.labelCount(c), minSeparation);
+        // Split cells keep their own planes: turning them to the neighbourhood's direction (as
+        // BlockFitter::fitBlockInWindow does) steadies normals but misplaces thin and curved
+        // structures (label disagreement up by a third on labels_frog).
+        if (!voxel.isSplit() && !voxel.hasPlane())
+        {
+          gatherNeighbourhood(statistics, Dims(x, y, z), around);
+          voxel = uniformWithNeighbours(around, voxel.front, minSeparation);
+        }
+        voxels[linearIndex(rows, x, y, row)] = voxel;
+      }
+    });
+  return voxels;
+}
+
+} // namespace svx

@@ -1,0 +1,100 @@
+/**
+ * @file LabelStatistics.h
+ * @brief The most frequent labels under each cell of a level, with their voxel counts and
+ * barycentres: what a direct coarse fit (DirectLabelFit.h) needs to know of the input.
+ *
+ * Counts and first moments add up, so the statistics of a level come from those of the level
+ * below, eight cells to one, without reading the input again. Each cell keeps its TopLabels
+ * most frequent labels: the counts are exact while no cell holds more labels than that, and
+ * otherwise the rarest ones are dropped on the way up.
+ */
+#pragma once
+
+#include "Parallel.h"
+#include "Volume.h"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace svx
+{
+
+/// Labels kept per cell.
+constexpr int TopLabels = 4;
+
+/// One label of a cell: how many input voxels of the cell hold it, and their barycentre in the
+/// cell's local frame (the cell is [0,1]^3), 16 bits per axis.
+struct LabelMoment
+{
+  uint16_t code = 0;
+  uint16_t centroid[3] = { 0, 0, 0 };
+  uint64_t count = 0;
+
+  glm::vec3 barycentre() const { return glm::vec3(centroid[0], centroid[1], centroid[2]) / 65535.0f; }
+  void setBarycentre(const glm::dvec3& local);
+};
+
+/// The statistics of cell rows z in [zBegin, zBegin + dims.z) of one level (dims.x and dims.y
+/// are the level's), cells x fastest: cell i holds moments[first[i]] to moments[first[i + 1]],
+/// most frequent first (ties: lower code first).
+struct LabelStatisticsRows
+{
+  int level = 0;
+  int zBegin = 0;
+  Dims dims{ 0 };
+  std::vector<uint32_t> first{ 0 };
+  std::vector<LabelMoment> moments;
+
+  size_t cellCount() const { return first.size() - 1; }
+  /// The cell of level coordinates (x, y, z), z within the rows.
+  size_t cell(int x, int y, int z) const { return linearIndex(dims, x, y, z - zBegin); }
+  const LabelMoment* labels(size_t cell) const { return moments.data() + first[cell]; }
+  int labelCount(size_t cell) const { return static_cast<int>(first[cell + 1] - first[cell]); }
+  /// Appends the rows that follow these.
+  void append(const LabelStatisticsRows& next);
+  /// A copy of the rows z in [z0, z1), which these hold.
+  LabelStatisticsRows rows(int z0, int z1) const;
+};
+
+/// Sums labels with their positions, then keeps the most frequent: one cell's worth.
+class CellLabelSums
+{
+public:
+  struct Sum
+  {
+    uint16_t code;
+    uint64_t count;
+    glm::dvec3 sum; ///< of the positions, in the cell's frame
+  };
+
+  void clear() { Sums.clear(); }
+  /// count voxels of `code` whose positions (cell frame) sum to positionSum.
+  void add(uint16_t code, uint64_t count, const glm::dvec3& positionSum);
+  const std::vector<Sum>& sums() const { return Sums; }
+  /// Appends the TopLabels most frequent labels to `out`.
+  void keepTop(std::vector<LabelMoment>& out);
+
+private:
+  std::vector<Sum> Sums;
+};
+
+/// The statistics of block rows [rowBegin, rowEnd) of a code volume cut into blocks of
+/// blockSize^3 voxels (those of level log2 blockSize); the slab must hold their voxels.
+LabelStatisticsRows blockLabelStatistics(
+  const SlabView<uint16_t>& codes, int blockSize, int rowBegin, int rowEnd, const TaskOptions& options = {});
+
+/// Cell rows [rowBegin, rowEnd) of the level above `finer`, of `dims`: each cell sums its
+/// eight children (fewer at the level's far edges), which `finer` must hold.
+LabelStatisticsRows mergeLabelStatistics(
+  const LabelStatisticsRows& finer, const Dims& dims, int rowBegin, int rowEnd, const TaskOptions& options = {});
+
+/// The byte form a sink keeps: per cell its label count (one byte), then the labels
+/// (code 2, centroid 3 x 2, count 8 bytes, little-endian).
+std::vector<uint8_t> encodeLabelStatistics(const LabelStatisticsRows& rows);
+/// Inverse of encodeLabelStatistics for rows of `dims`; throws std::runtime_error on bytes that
+/// do not fit them.
+LabelStatisticsRows decodeLabelStatistics(const std::vector<uint8_t>& bytes, int level, int zBegin, const Dims& dims);
+
+} // namespace svx
