@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(svxCoreTests
   TestConversion.cpp
+  TestDirectLabelFit.cpp
   TestIntensityFit.cpp
   TestLabelFit.cpp
   TestPhantoms.cpp

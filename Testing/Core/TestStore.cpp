@@ -206,12 +206,39 @@ TEST_F(StoreTest, CancelledBuildsResumeToTheSameResult)
   expectSameVolumes(Volume, svx::readStore(path));
 }
 
+TEST_F(StoreTest, FinishedStoresKeepNoLabelStatistics)
+{
+  // A direct coarse fit keeps label statistics in the store while it builds; the finished file
+  // has neither them nor the pages they took.
+  ASSERT_EQ(Octree.fit.coarseFit, svx::CoarseFit::Direct);
+  const std::string path = (Dir / "direct.svx").string();
+  svx::test::buildStore(path, Scene, Dims, svx::VolumeKind::Labels, Octree);
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr), SQLITE_OK);
+  const auto count = [&](const char* sql)
+  {
+    sqlite3_stmt* query = nullptr;
+    EXPECT_EQ(sqlite3_prepare_v2(db, sql, -1, &query, nullptr), SQLITE_OK);
+    EXPECT_EQ(sqlite3_step(query), SQLITE_ROW);
+    const int64_t n = sqlite3_column_int64(query, 0);
+    sqlite3_finalize(query);
+    return n;
+  };
+  EXPECT_EQ(count("SELECT COUNT(*) FROM sqlite_master WHERE name = 'label_statistics'"), 0);
+  EXPECT_EQ(count("PRAGMA freelist_count"), 0);
+  sqlite3_close(db);
+  EXPECT_EQ(svx::readStoreInfo(path).volume.fit.coarseFit, svx::CoarseFit::Direct);
+}
+
 TEST_F(StoreTest, OtherSettingsReplaceTheStore)
 {
   svx::OctreeOptions other = Octree;
   other.fit.overlap = 1;
   EXPECT_EQ(svx::test::buildStore(Path, Scene, Dims, svx::VolumeKind::Labels, other), svx::StoreWriter::State::New);
   EXPECT_EQ(svx::readStoreInfo(Path).volume.fit.overlap, 1);
+  other.fit.coarseFit = svx::CoarseFit::Hierarchy;
+  EXPECT_EQ(svx::test::buildStore(Path, Scene, Dims, svx::VolumeKind::Labels, other), svx::StoreWriter::State::New);
+  EXPECT_EQ(svx::readStoreInfo(Path).volume.fit.coarseFit, svx::CoarseFit::Hierarchy);
 }
 
 TEST_F(StoreTest, WriterNeverTouchesAFileThatIsNotAStore)
