@@ -3,6 +3,7 @@
 #include "BlockFit.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace svx
 {
@@ -27,11 +28,34 @@ ClassMoments momentsOf(const glm::dvec3& sum, uint64_t count, double unit)
   return { glm::vec3(sum / static_cast<double>(count)) * static_cast<float>(n), n };
 }
 
+/// The 3^3 cells around `cell` that the rows hold: [lo, hi).
+std::pair<Dims, Dims> neighbourhood(const LabelStatisticsRows& statistics, const Dims& cell)
+{
+  return { glm::max(cell - 1, Dims(0, 0, statistics.zBegin)),
+    glm::min(cell + 2, Dims(statistics.dims.x, statistics.dims.y, statistics.zBegin + statistics.dims.z)) };
+}
+
+/// True when every cell around `cell` holds `code` alone (most cells of a level).
+bool surroundedBy(const LabelStatisticsRows& statistics, const Dims& cell, uint16_t code)
+{
+  const auto [lo, hi] = neighbourhood(statistics, cell);
+  for (int z = lo.z; z < hi.z; ++z)
+    for (int y = lo.y; y < hi.y; ++y)
+      for (int x = lo.x; x < hi.x; ++x)
+      {
+        const size_t c = statistics.cell(x, y, z);
+        if (statistics.labelCount(c) != 1 || statistics.labels(c)[0].code != code)
+        {
+          return false;
+        }
+      }
+  return true;
+}
+
 /// The labels of the 3^3 cells around `cell` (those the rows hold), in the cell's frame.
 void gatherNeighbourhood(const LabelStatisticsRows& statistics, const Dims& cell, CellLabelSums& sums)
 {
-  const Dims lo = glm::max(cell - 1, Dims(0, 0, statistics.zBegin));
-  const Dims hi = glm::min(cell + 2, Dims(statistics.dims.x, statistics.dims.y, statistics.zBegin + statistics.dims.z));
+  const auto [lo, hi] = neighbourhood(statistics, cell);
   sums.clear();
   for (int z = lo.z; z < hi.z; ++z)
     for (int y = lo.y; y < hi.y; ++y)
@@ -130,7 +154,7 @@ std::vector<SplitVoxel> fitLabelRows(const LabelStatisticsRows& statistics, int 
         // Split cells keep their own planes: turning them to the neighbourhood's direction (as
         // BlockFitter::fitBlockInWindow does) steadies normals but misplaces thin and curved
         // structures (label disagreement up by a third on labels_frog).
-        if (!voxel.isSplit() && !voxel.hasPlane())
+        if (!voxel.isSplit() && !voxel.hasPlane() && !surroundedBy(statistics, Dims(x, y, z), voxel.front))
         {
           gatherNeighbourhood(statistics, Dims(x, y, z), around);
           voxel = uniformWithNeighbours(around, voxel.front, minSeparation);

@@ -62,11 +62,11 @@ LabelStatisticsRows makeRows(
   return rows;
 }
 
-void putBytes(std::vector<uint8_t>& out, uint64_t value, int bytes)
+void putBytes(uint8_t*& out, uint64_t value, int bytes)
 {
   for (int b = 0; b < bytes; ++b)
   {
-    out.push_back(static_cast<uint8_t>(value >> (8 * b)));
+    *out++ = static_cast<uint8_t>(value >> (8 * b));
   }
 }
 
@@ -81,13 +81,33 @@ uint64_t getBytes(const uint8_t*& in, int bytes)
 }
 
 constexpr size_t MomentBytes = 2 + 3 * 2 + 8;
+
+bool holdsOneCode(const SlabView<uint16_t>& codes, const Dims& lo, const Dims& hi)
+{
+  const uint16_t first = codes.at(lo.x, lo.y, lo.z);
+  for (int z = lo.z; z < hi.z; ++z)
+  {
+    for (int y = lo.y; y < hi.y; ++y)
+    {
+      const uint16_t* row = &codes.at(0, y, z);
+      for (int x = lo.x; x < hi.x; ++x)
+      {
+        if (row[x] != first)
+        {
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
 } // namespace
 
 void LabelMoment::setBarycentre(const glm::dvec3& local)
 {
   for (int a = 0; a < 3; ++a)
   {
-    centroid[a] = static_cast<uint16_t>(std::lround(std::clamp(local[a], 0.0, 1.0) * 65535.0));
+    centroid[a] = static_cast<uint16_t>(std::clamp(local[a], 0.0, 1.0) * 65535.0 + 0.5);
   }
 }
 
@@ -138,7 +158,10 @@ void CellLabelSums::keepTop(std::vector<LabelMoment>& out)
   const auto moreFrequent = [](const Sum& a, const Sum& b)
   { return a.count != b.count ? a.count > b.count : a.code < b.code; };
   const size_t kept = std::min(Sums.size(), static_cast<size_t>(TopLabels));
-  std::partial_sort(Sums.begin(), Sums.begin() + static_cast<std::ptrdiff_t>(kept), Sums.end(), moreFrequent);
+  if (Sums.size() > 1)
+  {
+    std::partial_sort(Sums.begin(), Sums.begin() + static_cast<std::ptrdiff_t>(kept), Sums.end(), moreFrequent);
+  }
   for (size_t i = 0; i < kept; ++i)
   {
     LabelMoment m;
@@ -164,6 +187,13 @@ LabelStatisticsRows blockLabelStatistics(
     {
       const Dims lo = Dims(bx, by, bz) * blockSize;
       const Dims hi = glm::min(lo + blockSize, codes.dims);
+      if (holdsOneCode(codes, lo, hi))
+      {
+        // Most blocks: one label, whose barycentre is the centre of the part inside the volume.
+        const uint64_t n = voxelCount(hi - lo);
+        sums.add(codes.at(lo.x, lo.y, lo.z), n, glm::dvec3(hi - lo) * (0.5 * step) * static_cast<double>(n));
+        return;
+      }
       for (int z = lo.z; z < hi.z; ++z)
       {
         for (int y = lo.y; y < hi.y; ++y)
@@ -210,11 +240,11 @@ LabelStatisticsRows mergeLabelStatistics(
 
 std::vector<uint8_t> encodeLabelStatistics(const LabelStatisticsRows& rows)
 {
-  std::vector<uint8_t> out;
-  out.reserve(rows.cellCount() + rows.moments.size() * MomentBytes);
+  std::vector<uint8_t> bytes(rows.cellCount() + rows.moments.size() * MomentBytes);
+  uint8_t* out = bytes.data();
   for (size_t c = 0; c < rows.cellCount(); ++c)
   {
-    out.push_back(static_cast<uint8_t>(rows.labelCount(c)));
+    *out++ = static_cast<uint8_t>(rows.labelCount(c));
   }
   for (const LabelMoment& m : rows.moments)
   {
@@ -225,7 +255,7 @@ std::vector<uint8_t> encodeLabelStatistics(const LabelStatisticsRows& rows)
     }
     putBytes(out, m.count, 8);
   }
-  return out;
+  return bytes;
 }
 
 LabelStatisticsRows decodeLabelStatistics(const std::vector<uint8_t>& bytes, int level, int zBegin, const Dims& dims)

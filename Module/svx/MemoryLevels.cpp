@@ -1,5 +1,7 @@
 #include "MemoryLevels.h"
 
+#include "BrickCoding.h"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -56,7 +58,7 @@ void MemoryLevels::commit(
   {
     for (int z = s.zBegin; z < s.zBegin + s.dims.z; ++z)
     {
-      Statistics[{ s.level, z }] = encodeLabelStatistics(s.rows(z, z + 1));
+      Statistics[{ s.level, z }] = compressBytes(encodeLabelStatistics(s.rows(z, z + 1)));
     }
   }
   for (const LevelRows& r : rows)
@@ -123,7 +125,7 @@ LabelStatisticsRows MemoryLevels::readStatistics(int level, int zBegin, int zEnd
     {
       throw std::logic_error("no label statistics of level " + std::to_string(level) + " row " + std::to_string(z));
     }
-    rows.append(decodeLabelStatistics(it->second, level, z, Dims(dims.x, dims.y, 1)));
+    rows.append(decodeLabelStatistics(decompressBytes(it->second), level, z, Dims(dims.x, dims.y, 1)));
   }
   return rows;
 }

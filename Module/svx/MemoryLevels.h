@@ -39,7 +39,7 @@ private:
   ValueLevel& values(Representation representation, int level);
 
   SplitVoxelVolume Volume;
-  /// Label statistics by (level, cell row z), in their byte form, which is compact.
+  /// Label statistics by (level, cell row z), in their compressed byte form.
   std::map<std::pair<int, int>, std::vector<uint8_t>> Statistics;
   BuildProgress Progress;
 };
