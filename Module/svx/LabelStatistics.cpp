@@ -1,5 +1,7 @@
 #include "LabelStatistics.h"
 
+#include "BrickCoding.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -81,6 +83,29 @@ uint64_t getBytes(const uint8_t*& in, int bytes)
 }
 
 constexpr size_t MomentBytes = 2 + 3 * 2 + 8;
+
+/// The byte form of cells [c0, c1) of some rows.
+std::vector<uint8_t> encodeCells(const LabelStatisticsRows& rows, size_t c0, size_t c1)
+{
+  const LabelMoment* first = rows.moments.data() + rows.first[c0];
+  const LabelMoment* last = rows.moments.data() + rows.first[c1];
+  std::vector<uint8_t> bytes((c1 - c0) + static_cast<size_t>(last - first) * MomentBytes);
+  uint8_t* out = bytes.data();
+  for (size_t c = c0; c < c1; ++c)
+  {
+    *out++ = static_cast<uint8_t>(rows.labelCount(c));
+  }
+  for (const LabelMoment* m = first; m != last; ++m)
+  {
+    putBytes(out, m->code, 2);
+    for (const uint16_t c : m->centroid)
+    {
+      putBytes(out, c, 2);
+    }
+    putBytes(out, m->count, 8);
+  }
+  return bytes;
+}
 
 bool holdsOneCode(const SlabView<uint16_t>& codes, const Dims& lo, const Dims& hi)
 {
@@ -240,22 +265,7 @@ LabelStatisticsRows mergeLabelStatistics(
 
 std::vector<uint8_t> encodeLabelStatistics(const LabelStatisticsRows& rows)
 {
-  std::vector<uint8_t> bytes(rows.cellCount() + rows.moments.size() * MomentBytes);
-  uint8_t* out = bytes.data();
-  for (size_t c = 0; c < rows.cellCount(); ++c)
-  {
-    *out++ = static_cast<uint8_t>(rows.labelCount(c));
-  }
-  for (const LabelMoment& m : rows.moments)
-  {
-    putBytes(out, m.code, 2);
-    for (const uint16_t c : m.centroid)
-    {
-      putBytes(out, c, 2);
-    }
-    putBytes(out, m.count, 8);
-  }
-  return bytes;
+  return encodeCells(rows, 0, rows.cellCount());
 }
 
 LabelStatisticsRows decodeLabelStatistics(const std::vector<uint8_t>& bytes, int level, int zBegin, const Dims& dims)
@@ -292,6 +302,36 @@ LabelStatisticsRows decodeLabelStatistics(const std::vector<uint8_t>& bytes, int
       c = static_cast<uint16_t>(getBytes(in, 2));
     }
     m.count = getBytes(in, 8);
+  }
+  return rows;
+}
+
+void packLabelStatistics(const LabelStatisticsRows& rows, int z0, int z1, std::vector<PackedLabelRow>& out)
+{
+  const size_t slice = static_cast<size_t>(rows.dims.x) * static_cast<size_t>(rows.dims.y);
+  for (int z = z0; z < z1; ++z)
+  {
+    const size_t c0 = rows.cell(0, 0, z);
+    out.push_back({ rows.level, z, compressBytes(encodeCells(rows, c0, c0 + slice)) });
+  }
+}
+
+LabelStatisticsRows unpackLabelStatistics(const std::vector<PackedLabelRow>& packed, const Dims& levelDims)
+{
+  LabelStatisticsRows rows;
+  rows.dims = Dims(levelDims.x, levelDims.y, 0);
+  if (!packed.empty())
+  {
+    rows.level = packed.front().level;
+    rows.zBegin = packed.front().z;
+  }
+  for (const PackedLabelRow& p : packed)
+  {
+    if (p.level != rows.level || p.z != rows.zBegin + rows.dims.z)
+    {
+      throw std::runtime_error("label statistics rows do not follow each other");
+    }
+    rows.append(decodeLabelStatistics(decompressBytes(p.bytes), p.level, p.z, Dims(levelDims.x, levelDims.y, 1)));
   }
   return rows;
 }

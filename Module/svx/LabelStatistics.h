@@ -6,7 +6,8 @@
  * Counts and first moments add up, so the statistics of a level come from those of the level
  * below, eight cells to one, without reading the input again. Each cell keeps its TopLabels
  * most frequent labels: the counts are exact while no cell holds more labels than that, and
- * otherwise the rarest ones are dropped on the way up.
+ * otherwise the rarest ones are dropped on the way up. Between the levels of a build they wait
+ * in the sink (LevelSink.h) packed, one compressed cell row at a time.
  */
 #pragma once
 
@@ -96,5 +97,19 @@ std::vector<uint8_t> encodeLabelStatistics(const LabelStatisticsRows& rows);
 /// Inverse of encodeLabelStatistics for rows of `dims`; throws std::runtime_error on bytes that
 /// do not fit them.
 LabelStatisticsRows decodeLabelStatistics(const std::vector<uint8_t>& bytes, int level, int zBegin, const Dims& dims);
+
+/// One cell row of a level's statistics as a sink keeps it: the byte form, zstd-compressed.
+struct PackedLabelRow
+{
+  int level = 0;
+  int z = 0;
+  std::vector<uint8_t> bytes;
+};
+
+/// Packs the cell rows z in [z0, z1) of `rows`, one by one, onto `out`.
+void packLabelStatistics(const LabelStatisticsRows& rows, int z0, int z1, std::vector<PackedLabelRow>& out);
+/// The statistics of consecutive packed rows of one level, whose cells are `levelDims`; throws
+/// std::runtime_error on rows that are damaged or do not follow each other.
+LabelStatisticsRows unpackLabelStatistics(const std::vector<PackedLabelRow>& packed, const Dims& levelDims);
 
 } // namespace svx

@@ -46,13 +46,13 @@ public:
   virtual ~LevelSink() = default;
   /// Keeps the rows, the label statistics of some cell rows and the progress they complete, all
   /// or none.
-  virtual void commit(const std::vector<LevelRows>& rows, const std::vector<LabelStatisticsRows>& statistics,
+  virtual void commit(const std::vector<LevelRows>& rows, const std::vector<PackedLabelRow>& statistics,
     const BuildProgress& progress) = 0;
   /// Cells z in [zBegin, zEnd) of a level already committed, dense.
   virtual std::vector<SplitVoxel> readSplit(int level, int zBegin, int zEnd) = 0;
   virtual std::vector<uint16_t> readValues(Representation representation, int level, int zBegin, int zEnd) = 0;
-  /// Label statistics of cell rows z in [zBegin, zEnd) of a level, committed earlier.
-  virtual LabelStatisticsRows readStatistics(int level, int zBegin, int zEnd) = 0;
+  /// Label statistics of cell rows z in [zBegin, zEnd) of a level, committed earlier, in order.
+  virtual std::vector<PackedLabelRow> readStatistics(int level, int zBegin, int zEnd) = 0;
   /// Forgets a level's label statistics, once nothing needs them.
   virtual void dropStatistics(int level) = 0;
   /// What an earlier, interrupted build left (nothing for a new sink).

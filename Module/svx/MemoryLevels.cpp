@@ -1,7 +1,5 @@
 #include "MemoryLevels.h"
 
-#include "BrickCoding.h"
-
 #include <algorithm>
 #include <stdexcept>
 
@@ -52,14 +50,11 @@ MemoryLevels::MemoryLevels(const VolumeInfo& info, int brickSize, const std::vec
 }
 
 void MemoryLevels::commit(
-  const std::vector<LevelRows>& rows, const std::vector<LabelStatisticsRows>& statistics, const BuildProgress& progress)
+  const std::vector<LevelRows>& rows, const std::vector<PackedLabelRow>& statistics, const BuildProgress& progress)
 {
-  for (const LabelStatisticsRows& s : statistics)
+  for (const PackedLabelRow& s : statistics)
   {
-    for (int z = s.zBegin; z < s.zBegin + s.dims.z; ++z)
-    {
-      Statistics[{ s.level, z }] = compressBytes(encodeLabelStatistics(s.rows(z, z + 1)));
-    }
+    Statistics[{ s.level, s.z }] = s;
   }
   for (const LevelRows& r : rows)
   {
@@ -111,13 +106,9 @@ std::vector<uint16_t> MemoryLevels::readValues(Representation representation, in
   return sliceCells(l.codes, l.dims, zBegin, zEnd);
 }
 
-LabelStatisticsRows MemoryLevels::readStatistics(int level, int zBegin, int zEnd)
+std::vector<PackedLabelRow> MemoryLevels::readStatistics(int level, int zBegin, int zEnd)
 {
-  const Dims dims = split(level).dims;
-  LabelStatisticsRows rows;
-  rows.level = level;
-  rows.zBegin = zBegin;
-  rows.dims = Dims(dims.x, dims.y, 0);
+  std::vector<PackedLabelRow> rows;
   for (int z = zBegin; z < zEnd; ++z)
   {
     const auto it = Statistics.find({ level, z });
@@ -125,7 +116,7 @@ LabelStatisticsRows MemoryLevels::readStatistics(int level, int zBegin, int zEnd
     {
       throw std::logic_error("no label statistics of level " + std::to_string(level) + " row " + std::to_string(z));
     }
-    rows.append(decodeLabelStatistics(decompressBytes(it->second), level, z, Dims(dims.x, dims.y, 1)));
+    rows.push_back(it->second);
   }
   return rows;
 }

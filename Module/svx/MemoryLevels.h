@@ -22,11 +22,11 @@ public:
   /// Allocates every level of `shapes` for a volume described by `info`.
   MemoryLevels(const VolumeInfo& info, int brickSize, const std::vector<LevelShape>& shapes);
 
-  void commit(const std::vector<LevelRows>& rows, const std::vector<LabelStatisticsRows>& statistics,
+  void commit(const std::vector<LevelRows>& rows, const std::vector<PackedLabelRow>& statistics,
     const BuildProgress& progress) override;
   std::vector<SplitVoxel> readSplit(int level, int zBegin, int zEnd) override;
   std::vector<uint16_t> readValues(Representation representation, int level, int zBegin, int zEnd) override;
-  LabelStatisticsRows readStatistics(int level, int zBegin, int zEnd) override;
+  std::vector<PackedLabelRow> readStatistics(int level, int zBegin, int zEnd) override;
   void dropStatistics(int level) override;
   BuildProgress progress() override { return Progress; }
   void finish() override;
@@ -39,8 +39,8 @@ private:
   ValueLevel& values(Representation representation, int level);
 
   SplitVoxelVolume Volume;
-  /// Label statistics by (level, cell row z), in their compressed byte form.
-  std::map<std::pair<int, int>, std::vector<uint8_t>> Statistics;
+  /// Label statistics by (level, cell row z).
+  std::map<std::pair<int, int>, PackedLabelRow> Statistics;
   BuildProgress Progress;
 };
 

@@ -93,7 +93,7 @@ LevelRows OctreeBuilder::splitRows(int level, int rowBegin, int rowEnd, std::vec
 }
 
 void OctreeBuilder::commit(
-  const std::vector<LevelRows>& rows, const std::vector<LabelStatisticsRows>& statistics, int level, int rowsDone)
+  const std::vector<LevelRows>& rows, const std::vector<PackedLabelRow>& statistics, int level, int rowsDone)
 {
   BuildProgress next = Progress;
   next.rowsDone[static_cast<size_t>(level)] = rowsDone;
@@ -152,10 +152,18 @@ void OctreeBuilder::addSlab(int slab, const SlabView<uint16_t>& codes)
       rows.push_back(std::move(fine));
     }
   }
-  std::vector<LabelStatisticsRows> statistics;
+  std::vector<PackedLabelRow> statistics;
   if (DirectFit && RootLevel > FirstLevel)
   {
-    statistics.push_back(blockLabelStatistics(codes, Info.fit.blockSize, rowBegin, rowEnd, options));
+    // A few rows at a time: unpacked, statistics outweigh the codes they come from. A short
+    // pass beside the fit, which reports the progress.
+    TaskOptions quiet = options;
+    quiet.progress = nullptr;
+    for (int c0 = rowBegin; c0 < rowEnd; c0 += ChunkRows)
+    {
+      const int c1 = std::min(c0 + ChunkRows, rowEnd);
+      packLabelStatistics(blockLabelStatistics(codes, Info.fit.blockSize, c0, c1, quiet), c0, c1, statistics);
+    }
   }
   commit(rows, statistics, FirstLevel, slab + 1);
   if (Options.progress && !Options.progress(end))
@@ -195,21 +203,12 @@ std::vector<SplitVoxel> OctreeBuilder::hierarchyRows(int level, int rowBegin, in
 }
 
 std::vector<SplitVoxel> OctreeBuilder::directRows(
-  int level, int rowBegin, int rowEnd, double begin, double end, std::vector<LabelStatisticsRows>& statistics)
+  int level, int rowBegin, int rowEnd, double begin, double end, std::vector<PackedLabelRow>& statistics)
 {
   // The label statistics of a few rows at a time, with a row of neighbours on either side for
   // the shading planes, merged from those of the level below; kept for the level above.
   const Dims dims = levelDims(Info.dims, level);
-  const int fineRows = levelDims(Info.dims, level - 1).z;
-  const bool keep = level < RootLevel;
-  if (keep)
-  {
-    LabelStatisticsRows kept;
-    kept.level = level;
-    kept.zBegin = rowBegin;
-    kept.dims = Dims(dims.x, dims.y, 0);
-    statistics.push_back(std::move(kept));
-  }
+  const Dims fineDims = levelDims(Info.dims, level - 1);
   std::vector<SplitVoxel> voxels;
   for (int c0 = rowBegin; c0 < rowEnd; c0 += ChunkRows)
   {
@@ -218,13 +217,14 @@ std::vector<SplitVoxel> OctreeBuilder::directRows(
     const int s1 = std::min(dims.z, c1 + 1);
     const TaskOptions chunk = stage(begin + (end - begin) * (c0 - rowBegin) / (rowEnd - rowBegin),
       begin + (end - begin) * (c1 - rowBegin) / (rowEnd - rowBegin));
-    const LabelStatisticsRows merged =
-      mergeLabelStatistics(Sink.readStatistics(level - 1, 2 * s0, std::min(fineRows, 2 * s1)), dims, s0, s1, chunk);
+    const LabelStatisticsRows finer =
+      unpackLabelStatistics(Sink.readStatistics(level - 1, 2 * s0, std::min(fineDims.z, 2 * s1)), fineDims);
+    const LabelStatisticsRows merged = mergeLabelStatistics(finer, dims, s0, s1, chunk);
     const std::vector<SplitVoxel> fitted = fitLabelRows(merged, c0, c1, Info.fit.separationThreshold, chunk);
     voxels.insert(voxels.end(), fitted.begin(), fitted.end());
-    if (keep)
+    if (level < RootLevel)
     {
-      statistics.back().append(merged.rows(c0, c1));
+      packLabelStatistics(merged, c0, c1, statistics);
     }
   }
   return voxels;
@@ -273,7 +273,7 @@ void OctreeBuilder::buildCoarserLevels()
       const int rowBegin = row * BrickSize;
       const int rowEnd = std::min(rowBegin + BrickSize, dims.z);
       std::vector<LevelRows> rows;
-      std::vector<LabelStatisticsRows> statistics;
+      std::vector<PackedLabelRow> statistics;
       rows.push_back(splitRows(level, rowBegin, rowEnd,
         DirectFit ? directRows(level, rowBegin, rowEnd, begin, end, statistics)
                   : hierarchyRows(level, rowBegin, rowEnd, begin, end)));

@@ -58,11 +58,11 @@ private:
   /// progress fractions the rows span.
   std::vector<SplitVoxel> hierarchyRows(int level, int rowBegin, int rowEnd, double begin, double end);
   std::vector<SplitVoxel> directRows(
-    int level, int rowBegin, int rowEnd, double begin, double end, std::vector<LabelStatisticsRows>& statistics);
+    int level, int rowBegin, int rowEnd, double begin, double end, std::vector<PackedLabelRow>& statistics);
   /// The nearest and linear pyramids' rows, halved from the level below.
   std::vector<LevelRows> halvedPyramidRows(int level, int rowBegin, int rowEnd, const TaskOptions& options);
   void commit(
-    const std::vector<LevelRows>& rows, const std::vector<LabelStatisticsRows>& statistics, int level, int rowsDone);
+    const std::vector<LevelRows>& rows, const std::vector<PackedLabelRow>& statistics, int level, int rowsDone);
   TaskOptions stage(double begin, double end) const;
   int rowCount(int level) const;
 

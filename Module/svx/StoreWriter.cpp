@@ -1,6 +1,5 @@
 #include "StoreWriter.h"
 
-#include "BrickCoding.h"
 #include "BrickRecords.h"
 #include "StoreSchema.h"
 #include "VolumeInfoJson.h"
@@ -143,7 +142,7 @@ void StoreWriter::create(const VolumeInfo& info, const std::vector<LevelShape>& 
 }
 
 void StoreWriter::commit(
-  const std::vector<LevelRows>& rows, const std::vector<LabelStatisticsRows>& statistics, const BuildProgress& progress)
+  const std::vector<LevelRows>& rows, const std::vector<PackedLabelRow>& statistics, const BuildProgress& progress)
 {
   const int valueBytes = Info.volume.codec.valueBytes();
   std::vector<BrickRecord> bricks;
@@ -151,19 +150,6 @@ void StoreWriter::commit(
   {
     std::vector<BrickRecord> more = encodeRowBricks(r, BrickSize, valueBytes, ZeroCode, Options);
     bricks.insert(bricks.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
-  }
-  struct StatisticsBlob
-  {
-    int level, z;
-    std::vector<uint8_t> data;
-  };
-  std::vector<StatisticsBlob> statisticsBlobs;
-  for (const LabelStatisticsRows& s : statistics)
-  {
-    for (int z = s.zBegin; z < s.zBegin + s.dims.z; ++z)
-    {
-      statisticsBlobs.push_back({ s.level, z, compressBytes(encodeLabelStatistics(s.rows(z, z + 1))) });
-    }
   }
   SqliteTransaction transaction(*Db);
   SqliteStatement insert = Db->prepare("INSERT OR REPLACE INTO bricks VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
@@ -187,9 +173,9 @@ void StoreWriter::commit(
     Db->execute("CREATE TABLE IF NOT EXISTS " + std::string(StatisticsTable) +
       "(level INTEGER NOT NULL, z INTEGER NOT NULL, data BLOB NOT NULL, PRIMARY KEY(level, z)) WITHOUT ROWID");
     SqliteStatement put = Db->prepare("INSERT OR REPLACE INTO " + std::string(StatisticsTable) + " VALUES (?, ?, ?)");
-    for (const StatisticsBlob& b : statisticsBlobs)
+    for (const PackedLabelRow& r : statistics)
     {
-      put.bind(1, b.level).bind(2, b.z).bind(3, b.data).run();
+      put.bind(1, r.level).bind(2, r.z).bind(3, r.bytes).run();
     }
   }
   store::setMeta(*Db, "progress", store::progressToJson(progress));
@@ -197,44 +183,23 @@ void StoreWriter::commit(
   Progress = progress;
 }
 
-LabelStatisticsRows StoreWriter::readStatistics(int level, int zBegin, int zEnd)
+std::vector<PackedLabelRow> StoreWriter::readStatistics(int level, int zBegin, int zEnd)
 {
-  const LevelSummary* shape = Info.find(Representation::Split, level);
-  if (!shape || !Db->hasTable(StatisticsTable))
+  std::vector<PackedLabelRow> rows;
+  if (Db->hasTable(StatisticsTable))
   {
-    throw StoreError(Path + ": the store has no label statistics of level " + std::to_string(level));
-  }
-  const Dims slice(shape->dims.x, shape->dims.y, 1);
-  LabelStatisticsRows rows;
-  rows.level = level;
-  rows.zBegin = zBegin;
-  rows.dims = Dims(slice.x, slice.y, 0);
-  SqliteStatement query = Db->prepare(
-    "SELECT z, data FROM " + std::string(StatisticsTable) + " WHERE level = ? AND z >= ? AND z < ? ORDER BY z");
-  query.bind(1, level).bind(2, zBegin).bind(3, zEnd);
-  int expected = zBegin;
-  while (query.step())
-  {
-    const int z = static_cast<int>(query.integer(0));
-    try
+    SqliteStatement query = Db->prepare(
+      "SELECT z, data FROM " + std::string(StatisticsTable) + " WHERE level = ? AND z >= ? AND z < ? ORDER BY z");
+    query.bind(1, level).bind(2, zBegin).bind(3, zEnd);
+    while (query.step() && query.integer(0) == zBegin + static_cast<int64_t>(rows.size()))
     {
-      if (z != expected)
-      {
-        throw std::runtime_error("a row is missing");
-      }
-      rows.append(decodeLabelStatistics(decompressBytes(query.blob(1)), level, z, slice));
+      rows.push_back({ level, static_cast<int>(query.integer(0)), query.blob(1) });
     }
-    catch (const std::runtime_error& e)
-    {
-      throw StoreError(Path + ": label statistics of level " + std::to_string(level) + " row " +
-        std::to_string(expected) + ": " + e.what());
-    }
-    ++expected;
   }
-  if (expected != zEnd)
+  if (static_cast<int>(rows.size()) != zEnd - zBegin)
   {
-    throw StoreError(Path + ": label statistics of level " + std::to_string(level) + " row " +
-      std::to_string(expected) + " are missing");
+    throw StoreError(Path + ": the label statistics of level " + std::to_string(level) + " row " +
+      std::to_string(zBegin + static_cast<int>(rows.size())) + " are missing");
   }
   return rows;
 }

@@ -49,11 +49,11 @@ public:
   /// level table, complete = 0.
   void create(const VolumeInfo& info, const std::vector<LevelShape>& shapes);
 
-  void commit(const std::vector<LevelRows>& rows, const std::vector<LabelStatisticsRows>& statistics,
+  void commit(const std::vector<LevelRows>& rows, const std::vector<PackedLabelRow>& statistics,
     const BuildProgress& progress) override;
   std::vector<SplitVoxel> readSplit(int level, int zBegin, int zEnd) override;
   std::vector<uint16_t> readValues(Representation representation, int level, int zBegin, int zEnd) override;
-  LabelStatisticsRows readStatistics(int level, int zBegin, int zEnd) override;
+  std::vector<PackedLabelRow> readStatistics(int level, int zBegin, int zEnd) override;
   void dropStatistics(int level) override;
   BuildProgress progress() override { return Progress; }
   /// Marks the store complete, drops the label statistics and turns it back into a single,

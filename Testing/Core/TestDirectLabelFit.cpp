@@ -144,7 +144,7 @@ TEST(LabelStatistics, CellsKeepTheirMostFrequentLabels)
   }
 }
 
-TEST(LabelStatistics, ByteFormAndRowRangesRoundTrip)
+TEST(LabelStatistics, ByteFormPackedRowsAndRowRangesRoundTrip)
 {
   const svx::Dims dims(19, 11, 13);
   const std::vector<uint16_t> codes =
@@ -166,6 +166,19 @@ TEST(LabelStatistics, ByteFormAndRowRangesRoundTrip)
   }
   std::vector<uint8_t> truncated(bytes.begin(), bytes.end() - 3);
   EXPECT_THROW(svx::decodeLabelStatistics(truncated, 1, 0, rows.dims), std::runtime_error);
+
+  // Packed row by row, as sinks keep them, and back.
+  std::vector<svx::PackedLabelRow> packed;
+  svx::packLabelStatistics(rows, 0, 4, packed);
+  svx::packLabelStatistics(rows, 4, rows.dims.z, packed);
+  ASSERT_EQ(packed.size(), static_cast<size_t>(rows.dims.z));
+  EXPECT_EQ(svx::encodeLabelStatistics(svx::unpackLabelStatistics(packed, svx::levelDims(dims, 1))), bytes);
+  const std::vector<svx::PackedLabelRow> middle(packed.begin() + 3, packed.begin() + 6);
+  EXPECT_EQ(svx::encodeLabelStatistics(svx::unpackLabelStatistics(middle, svx::levelDims(dims, 1))),
+    svx::encodeLabelStatistics(rows.rows(3, 6)));
+  std::vector<svx::PackedLabelRow> gap = packed;
+  gap.erase(gap.begin() + 2);
+  EXPECT_THROW(svx::unpackLabelStatistics(gap, svx::levelDims(dims, 1)), std::runtime_error);
 }
 
 TEST(DirectLabelFit, HalfSpacePlanesMatchTheAnalyticPlane)
