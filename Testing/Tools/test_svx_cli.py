@@ -22,7 +22,8 @@ def test_help_documents_every_command_and_option():
         assert command in top
     convert = svx("convert", "--help").stdout
     for option in ("--kind", "--block", "--overlap", "--threads", "--separation", "--intensity-threshold",
-                   "--max-iterations", "--brick", "--baselines", "--array", "--verify", "--force", "--json"):
+                   "--max-iterations", "--fit", "--coarse-fit", "--brick", "--baselines", "--array", "--verify",
+                   "--force", "--json"):
         assert option in convert, option
     assert "--json" in svx("info", "--help").stdout
 
@@ -85,6 +86,28 @@ def test_hierarchy_with_baselines(shapes, tmp_path):
     assert info["file_bytes"] > info["octree"]["stored_bytes"] + info["baselines"]["nearest"]["stored_bytes"]
 
 
+def test_coarse_fit_is_chosen_and_recorded(shapes, tmp_path):
+    fits = {}
+    for fit in ("direct", "hierarchy"):
+        store = tmp_path / (fit + ".svx")
+        svx("convert", shapes, store, "--kind", "labels", "--brick", "4", "--coarse-fit", fit)
+        assert json.loads(svx("info", store, "--json").stdout)["fit"]["coarse_fit"] == fit
+        fits[fit] = bricks_of(store)
+        # The direct fit's label statistics are a build's scratch: the store has none left.
+        with sqlite3.connect(store) as db:
+            assert db.execute("SELECT name FROM sqlite_master WHERE name = 'label_statistics'").fetchall() == []
+    # Level 1 is the same fit; the levels above differ.
+    assert [b for b in fits["direct"] if b[1] == 1] == [b for b in fits["hierarchy"] if b[1] == 1]
+    assert fits["direct"] != fits["hierarchy"]
+    # The default is direct; intensities always use the hierarchy.
+    default = tmp_path / "default.svx"
+    svx("convert", shapes, default, "--kind", "labels", "--brick", "4")
+    assert bricks_of(default) == fits["direct"]
+    svx("convert", shapes, tmp_path / "intensity.svx", "--kind", "intensity", "--brick", "4", "--coarse-fit", "direct")
+    info = json.loads(svx("info", tmp_path / "intensity.svx", "--json").stdout)
+    assert info["fit"]["coarse_fit"] == "hierarchy"
+
+
 def test_streamed_metaimage_equals_the_whole_volume(tmp_path):
     # An uncompressed .mhd streams through vtkImageReader; the .vti is read whole.
     svx("generate", "phantom", tmp_path / "head.mhd", "--size", "48")
@@ -94,6 +117,12 @@ def test_streamed_metaimage_equals_the_whole_volume(tmp_path):
         svx("convert", tmp_path / name, tmp_path / (name + ".svx"), "--kind", "intensity", "--brick", "8",
             "--baselines")
     assert bricks_of(tmp_path / "head.mhd.svx") == bricks_of(tmp_path / "head.vti.svx")
+    # Labels, whose coarse levels come from statistics kept between the slabs.
+    svx("generate", "shapes", tmp_path / "shapes.mhd", "--size", "48")
+    svx("generate", "shapes", tmp_path / "shapes.vti", "--size", "48")
+    for name in ("shapes.mhd", "shapes.vti"):
+        svx("convert", tmp_path / name, tmp_path / (name + ".svx"), "--kind", "labels", "--brick", "4")
+    assert bricks_of(tmp_path / "shapes.mhd.svx") == bricks_of(tmp_path / "shapes.vti.svx")
 
 
 def test_block_size_and_resample(shapes, tmp_path):
