@@ -37,6 +37,7 @@ std::vector<uint8_t> compress(const std::vector<uint8_t>& raw)
     throw std::runtime_error(std::string("zstd compression failed: ") + ZSTD_getErrorName(size));
   }
   packed.resize(size);
+  packed.shrink_to_fit(); // the bound is about the raw size: callers keep many of these
   return packed;
 }
 

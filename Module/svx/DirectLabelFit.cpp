@@ -22,10 +22,12 @@ double countUnit(uint64_t total)
   return unit;
 }
 
-ClassMoments momentsOf(const glm::dvec3& sum, uint64_t count, double unit)
+/// The moments of `count` voxels whose columns at `level` sum to `columns`, in the cell's frame.
+ClassMoments momentsOf(uint64_t count, const PositionColumns& columns, int level, double unit)
 {
   const int n = static_cast<int>(static_cast<double>(count) / unit);
-  return { glm::vec3(sum / static_cast<double>(count)) * static_cast<float>(n), n };
+  const LabelMoment m{ 0, count, columns };
+  return { glm::vec3(m.barycentre(level)) * static_cast<float>(n), n };
 }
 
 /// The 3^3 cells around `cell` that the rows hold: [lo, hi).
@@ -63,11 +65,12 @@ void gatherNeighbourhood(const LabelStatisticsRows& statistics, const Dims& cell
       {
         const size_t c = statistics.cell(x, y, z);
         const LabelMoment* labels = statistics.labels(c);
-        const glm::dvec3 offset(x - cell.x, y - cell.y, z - cell.z);
+        // Columns from the first voxel of `cell`: 2 offset 2^level more per voxel.
+        const PositionColumns shift = (int64_t(2) << statistics.level) * PositionColumns(Dims(x, y, z) - cell);
         for (int l = 0; l < statistics.labelCount(c); ++l)
         {
-          const double n = static_cast<double>(labels[l].count);
-          sums.add(labels[l].code, labels[l].count, (offset + glm::dvec3(labels[l].barycentre())) * n);
+          const int64_t n = static_cast<int64_t>(labels[l].count);
+          sums.add(labels[l].code, labels[l].count, labels[l].columns + shift * n);
         }
       }
 }
@@ -86,16 +89,16 @@ const CellLabelSums::Sum* find(const CellLabelSums& sums, uint16_t code)
 
 /// The plane between two labels' voxels over the neighbourhood.
 bool neighbourhoodPlane(
-  const CellLabelSums::Sum& front, const CellLabelSums::Sum& back, float minSeparation, Plane& plane)
+  const CellLabelSums::Sum& front, const CellLabelSums::Sum& back, int level, float minSeparation, Plane& plane)
 {
   const double unit = countUnit(front.count + back.count);
-  return planeFromMoments(
-    momentsOf(front.sum, front.count, unit), momentsOf(back.sum, back.count, unit), minSeparation, plane);
+  return planeFromMoments(momentsOf(front.count, front.columns, level, unit),
+    momentsOf(back.count, back.columns, level, unit), minSeparation, plane);
 }
 
 /// A uniform cell keeps, for shading, the plane between its label and the most frequent other
 /// label around it.
-SplitVoxel uniformWithNeighbours(const CellLabelSums& around, uint16_t code, float minSeparation)
+SplitVoxel uniformWithNeighbours(const CellLabelSums& around, uint16_t code, int level, float minSeparation)
 {
   const CellLabelSums::Sum* own = find(around, code);
   const CellLabelSums::Sum* other = nullptr;
@@ -107,13 +110,13 @@ SplitVoxel uniformWithNeighbours(const CellLabelSums& around, uint16_t code, flo
     }
   }
   Plane plane;
-  return own && other && neighbourhoodPlane(*own, *other, minSeparation, plane) ? uniformNear(code, plane)
-                                                                                : makeUniformVoxel(code);
+  return own && other && neighbourhoodPlane(*own, *other, level, minSeparation, plane) ? uniformNear(code, plane)
+                                                                                       : makeUniformVoxel(code);
 }
 
 } // namespace
 
-SplitVoxel fitCellLabels(const LabelMoment* labels, int count, float minSeparation)
+SplitVoxel fitCellLabels(const LabelMoment* labels, int count, int level, float minSeparation)
 {
   if (count == 0)
   {
@@ -126,8 +129,7 @@ SplitVoxel fitCellLabels(const LabelMoment* labels, int count, float minSeparati
   const LabelMoment& first = labels[0];
   const LabelMoment& second = labels[1];
   const double unit = countUnit(first.count + second.count);
-  const auto moments = [unit](const LabelMoment& m)
-  { return momentsOf(glm::dvec3(m.barycentre()) * static_cast<double>(m.count), m.count, unit); };
+  const auto moments = [&](const LabelMoment& m) { return momentsOf(m.count, m.columns, level, unit); };
   Plane plane;
   if (!planeFromMoments(moments(first), moments(second), minSeparation, plane))
   {
@@ -150,14 +152,15 @@ std::vector<SplitVoxel> fitLabelRows(const LabelStatisticsRows& statistics, int 
       for (int x = 0; x < rows.x; ++x)
       {
         const size_t c = statistics.cell(x, y, z);
-        SplitVoxel voxel = fitCellLabels(statistics.labels(c), statistics.labelCount(c), minSeparation);
+        SplitVoxel voxel =
+          fitCellLabels(statistics.labels(c), statistics.labelCount(c), statistics.level, minSeparation);
         // Split cells keep their own planes: turning them to the neighbourhood's direction (as
         // BlockFitter::fitBlockInWindow does) steadies normals but misplaces thin and curved
         // structures (label disagreement up by a third on labels_frog).
         if (!voxel.isSplit() && !voxel.hasPlane() && !surroundedBy(statistics, Dims(x, y, z), voxel.front))
         {
           gatherNeighbourhood(statistics, Dims(x, y, z), around);
-          voxel = uniformWithNeighbours(around, voxel.front, minSeparation);
+          voxel = uniformWithNeighbours(around, voxel.front, statistics.level, minSeparation);
         }
         voxels[linearIndex(rows, x, y, row)] = voxel;
       }

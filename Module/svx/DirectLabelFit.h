@@ -21,9 +21,9 @@
 namespace svx
 {
 
-/// The split voxel of one cell from its labels, most frequent first (no shading plane).
-/// minSeparation: in the cell's local units.
-SplitVoxel fitCellLabels(const LabelMoment* labels, int count, float minSeparation);
+/// The split voxel of one cell of `level` from its labels, most frequent first (no shading
+/// plane). minSeparation: in the cell's local units.
+SplitVoxel fitCellLabels(const LabelMoment* labels, int count, int level, float minSeparation);
 
 /// Cell rows [rowBegin, rowEnd) of the level of `statistics`, which holds them and, where the
 /// level has them, the neighbouring rows rowBegin - 1 and rowEnd (for the shading planes).

@@ -3,7 +3,6 @@
 #include "BrickCoding.h"
 
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 
 namespace svx
@@ -82,7 +81,7 @@ uint64_t getBytes(const uint8_t*& in, int bytes)
   return value;
 }
 
-constexpr size_t MomentBytes = 2 + 3 * 2 + 8;
+constexpr size_t MomentBytes = 2 + 8 + 3 * 8;
 
 /// The byte form of cells [c0, c1) of some rows.
 std::vector<uint8_t> encodeCells(const LabelStatisticsRows& rows, size_t c0, size_t c1)
@@ -98,11 +97,11 @@ std::vector<uint8_t> encodeCells(const LabelStatisticsRows& rows, size_t c0, siz
   for (const LabelMoment* m = first; m != last; ++m)
   {
     putBytes(out, m->code, 2);
-    for (const uint16_t c : m->centroid)
-    {
-      putBytes(out, c, 2);
-    }
     putBytes(out, m->count, 8);
+    for (int a = 0; a < 3; ++a)
+    {
+      putBytes(out, static_cast<uint64_t>(m->columns[a]), 8);
+    }
   }
   return bytes;
 }
@@ -127,14 +126,6 @@ bool holdsOneCode(const SlabView<uint16_t>& codes, const Dims& lo, const Dims& h
   return true;
 }
 } // namespace
-
-void LabelMoment::setBarycentre(const glm::dvec3& local)
-{
-  for (int a = 0; a < 3; ++a)
-  {
-    centroid[a] = static_cast<uint16_t>(std::clamp(local[a], 0.0, 1.0) * 65535.0 + 0.5);
-  }
-}
 
 void LabelStatisticsRows::append(const LabelStatisticsRows& next)
 {
@@ -164,18 +155,18 @@ LabelStatisticsRows LabelStatisticsRows::rows(int z0, int z1) const
   return out;
 }
 
-void CellLabelSums::add(uint16_t code, uint64_t count, const glm::dvec3& positionSum)
+void CellLabelSums::add(uint16_t code, uint64_t count, const PositionColumns& columns)
 {
   for (Sum& e : Sums)
   {
     if (e.code == code)
     {
       e.count += count;
-      e.sum += positionSum;
+      e.columns += columns;
       return;
     }
   }
-  Sums.push_back({ code, count, positionSum });
+  Sums.push_back({ code, count, columns });
 }
 
 void CellLabelSums::keepTop(std::vector<LabelMoment>& out)
@@ -189,11 +180,7 @@ void CellLabelSums::keepTop(std::vector<LabelMoment>& out)
   }
   for (size_t i = 0; i < kept; ++i)
   {
-    LabelMoment m;
-    m.code = Sums[i].code;
-    m.count = Sums[i].count;
-    m.setBarycentre(Sums[i].sum / static_cast<double>(Sums[i].count));
-    out.push_back(m);
+    out.push_back({ Sums[i].code, Sums[i].count, Sums[i].columns });
   }
 }
 
@@ -206,17 +193,17 @@ LabelStatisticsRows blockLabelStatistics(
   {
     ++level;
   }
-  const double step = 1.0 / blockSize;
   return makeRows(level, grid, rowBegin, rowEnd, options,
     [&](int bx, int by, int bz, CellLabelSums& sums)
     {
       const Dims lo = Dims(bx, by, bz) * blockSize;
       const Dims hi = glm::min(lo + blockSize, codes.dims);
+      const Dims extent = hi - lo;
       if (holdsOneCode(codes, lo, hi))
       {
-        // Most blocks: one label, whose barycentre is the centre of the part inside the volume.
-        const uint64_t n = voxelCount(hi - lo);
-        sums.add(codes.at(lo.x, lo.y, lo.z), n, glm::dvec3(hi - lo) * (0.5 * step) * static_cast<double>(n));
+        // Most blocks: one label, whose columns average the extent inside the volume.
+        const uint64_t n = voxelCount(extent);
+        sums.add(codes.at(lo.x, lo.y, lo.z), n, PositionColumns(extent) * static_cast<int64_t>(n));
         return;
       }
       for (int z = lo.z; z < hi.z; ++z)
@@ -226,8 +213,7 @@ LabelStatisticsRows blockLabelStatistics(
           const uint16_t* row = &codes.at(0, y, z);
           for (int x = lo.x; x < hi.x; ++x)
           {
-            const glm::dvec3 local = (glm::dvec3(x - lo.x, y - lo.y, z - lo.z) + 0.5) * step;
-            sums.add(row[x], 1, local);
+            sums.add(row[x], 1, int64_t(2) * PositionColumns(x - lo.x, y - lo.y, z - lo.z) + int64_t(1));
           }
         }
       }
@@ -243,6 +229,8 @@ LabelStatisticsRows mergeLabelStatistics(
   {
     throw std::logic_error("mergeLabelStatistics: the finer rows do not cover the cells");
   }
+  // A child's columns, moved from its first voxel to its parent's: 2 octant 2^level per voxel.
+  const int64_t childEdge = int64_t(1) << finer.level;
   return makeRows(finer.level + 1, dims, rowBegin, rowEnd, options,
     [&](int x, int y, int z, CellLabelSums& sums)
     {
@@ -251,13 +239,12 @@ LabelStatisticsRows mergeLabelStatistics(
           for (int i = 2 * x; i < std::min(2 * x + 2, fineEnd.x); ++i)
           {
             const size_t child = finer.cell(i, j, k);
-            const glm::dvec3 octant(i - 2 * x, j - 2 * y, k - 2 * z);
+            const PositionColumns shift = int64_t(2) * childEdge * PositionColumns(i - 2 * x, j - 2 * y, k - 2 * z);
             const LabelMoment* labels = finer.labels(child);
             for (int l = 0; l < finer.labelCount(child); ++l)
             {
-              const double n = static_cast<double>(labels[l].count);
-              const glm::dvec3 local = (octant + glm::dvec3(labels[l].barycentre())) * 0.5;
-              sums.add(labels[l].code, labels[l].count, local * n);
+              const int64_t n = static_cast<int64_t>(labels[l].count);
+              sums.add(labels[l].code, labels[l].count, labels[l].columns + shift * n);
             }
           }
     });
@@ -297,11 +284,11 @@ LabelStatisticsRows decodeLabelStatistics(const std::vector<uint8_t>& bytes, int
   for (LabelMoment& m : rows.moments)
   {
     m.code = static_cast<uint16_t>(getBytes(in, 2));
-    for (uint16_t& c : m.centroid)
-    {
-      c = static_cast<uint16_t>(getBytes(in, 2));
-    }
     m.count = getBytes(in, 8);
+    for (int a = 0; a < 3; ++a)
+    {
+      m.columns[a] = static_cast<int64_t>(getBytes(in, 8));
+    }
   }
   return rows;
 }

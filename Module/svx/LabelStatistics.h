@@ -4,7 +4,8 @@
  * barycentres: what a direct coarse fit (DirectLabelFit.h) needs to know of the input.
  *
  * Counts and first moments add up, so the statistics of a level come from those of the level
- * below, eight cells to one, without reading the input again. Each cell keeps its TopLabels
+ * below, eight cells to one, without reading the input again; both are integers, so a level is
+ * the same however it was reached (from the input or merged). Each cell keeps its TopLabels
  * most frequent labels: the counts are exact while no cell holds more labels than that, and
  * otherwise the rarest ones are dropped on the way up. Between the levels of a build they wait
  * in the sink (LevelSink.h) packed, one compressed cell row at a time.
@@ -25,16 +26,23 @@ namespace svx
 /// Labels kept per cell.
 constexpr int TopLabels = 4;
 
-/// One label of a cell: how many input voxels of the cell hold it, and their barycentre in the
-/// cell's local frame (the cell is [0,1]^3), 16 bits per axis.
+/// Sums of voxel positions as integer columns: a voxel at offset o (in input voxels) from its
+/// cell's first voxel counts 2 o + 1, so that cell of level L has local position column / 2^(L+1)
+/// (as FitWindow.h does for a window). Exact up to level 15.
+using PositionColumns = glm::vec<3, int64_t>;
+
+/// One label of a cell: how many input voxels of the cell hold it and the sum of their columns.
 struct LabelMoment
 {
   uint16_t code = 0;
-  uint16_t centroid[3] = { 0, 0, 0 };
   uint64_t count = 0;
+  PositionColumns columns{ 0 };
 
-  glm::vec3 barycentre() const { return glm::vec3(centroid[0], centroid[1], centroid[2]) / 65535.0f; }
-  void setBarycentre(const glm::dvec3& local);
+  /// In the local frame of the cell (the cell is [0,1]^3) of this level.
+  glm::dvec3 barycentre(int level) const
+  {
+    return glm::dvec3(columns) / (static_cast<double>(count) * static_cast<double>(int64_t(2) << level));
+  }
 };
 
 /// The statistics of cell rows z in [zBegin, zBegin + dims.z) of one level (dims.x and dims.y
@@ -67,12 +75,12 @@ public:
   {
     uint16_t code;
     uint64_t count;
-    glm::dvec3 sum; ///< of the positions, in the cell's frame
+    PositionColumns columns; ///< in the cell's columns
   };
 
   void clear() { Sums.clear(); }
-  /// count voxels of `code` whose positions (cell frame) sum to positionSum.
-  void add(uint16_t code, uint64_t count, const glm::dvec3& positionSum);
+  /// count voxels of `code` whose columns (from the cell's first voxel) sum to `columns`.
+  void add(uint16_t code, uint64_t count, const PositionColumns& columns);
   const std::vector<Sum>& sums() const { return Sums; }
   /// Appends the TopLabels most frequent labels to `out`.
   void keepTop(std::vector<LabelMoment>& out);
@@ -92,7 +100,7 @@ LabelStatisticsRows mergeLabelStatistics(
   const LabelStatisticsRows& finer, const Dims& dims, int rowBegin, int rowEnd, const TaskOptions& options = {});
 
 /// The byte form a sink keeps: per cell its label count (one byte), then the labels
-/// (code 2, centroid 3 x 2, count 8 bytes, little-endian).
+/// (code 2, count 8, columns 3 x 8 bytes, little-endian).
 std::vector<uint8_t> encodeLabelStatistics(const LabelStatisticsRows& rows);
 /// Inverse of encodeLabelStatistics for rows of `dims`; throws std::runtime_error on bytes that
 /// do not fit them.

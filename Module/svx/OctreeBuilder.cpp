@@ -155,14 +155,13 @@ void OctreeBuilder::addSlab(int slab, const SlabView<uint16_t>& codes)
   std::vector<PackedLabelRow> statistics;
   if (DirectFit && RootLevel > FirstLevel)
   {
-    // A few rows at a time: unpacked, statistics outweigh the codes they come from. A short
-    // pass beside the fit, which reports the progress.
+    // A row at a time: unpacked, statistics outweigh the codes they come from. A short pass
+    // beside the fit, which reports the progress.
     TaskOptions quiet = options;
     quiet.progress = nullptr;
-    for (int c0 = rowBegin; c0 < rowEnd; c0 += ChunkRows)
+    for (int z = rowBegin; z < rowEnd; ++z)
     {
-      const int c1 = std::min(c0 + ChunkRows, rowEnd);
-      packLabelStatistics(blockLabelStatistics(codes, Info.fit.blockSize, c0, c1, quiet), c0, c1, statistics);
+      packLabelStatistics(blockLabelStatistics(codes, Info.fit.blockSize, z, z + 1, quiet), z, z + 1, statistics);
     }
   }
   commit(rows, statistics, FirstLevel, slab + 1);
@@ -206,25 +205,39 @@ std::vector<SplitVoxel> OctreeBuilder::directRows(
   int level, int rowBegin, int rowEnd, double begin, double end, std::vector<PackedLabelRow>& statistics)
 {
   // The label statistics of a few rows at a time, with a row of neighbours on either side for
-  // the shading planes, merged from those of the level below; kept for the level above.
+  // the shading planes; each row is merged once, from two rows of the level below, and kept
+  // for the level above.
   const Dims dims = levelDims(Info.dims, level);
   const Dims fineDims = levelDims(Info.dims, level - 1);
+  TaskOptions quiet = Options; // short passes: the fit reports the progress
+  quiet.progress = nullptr;
+  const auto mergedRow = [&](int z)
+  {
+    const std::vector<PackedLabelRow> finer = Sink.readStatistics(level - 1, 2 * z, std::min(fineDims.z, 2 * z + 2));
+    return mergeLabelStatistics(unpackLabelStatistics(finer, fineDims), dims, z, z + 1, quiet);
+  };
+  LabelStatisticsRows window;
+  window.level = level;
+  window.zBegin = std::max(0, rowBegin - 1);
+  window.dims = Dims(dims.x, dims.y, 0);
   std::vector<SplitVoxel> voxels;
   for (int c0 = rowBegin; c0 < rowEnd; c0 += ChunkRows)
   {
     const int c1 = std::min(c0 + ChunkRows, rowEnd);
     const int s0 = std::max(0, c0 - 1);
     const int s1 = std::min(dims.z, c1 + 1);
+    window = window.rows(s0, std::max(s0, window.zBegin + window.dims.z));
+    while (window.zBegin + window.dims.z < s1)
+    {
+      window.append(mergedRow(window.zBegin + window.dims.z));
+    }
     const TaskOptions chunk = stage(begin + (end - begin) * (c0 - rowBegin) / (rowEnd - rowBegin),
       begin + (end - begin) * (c1 - rowBegin) / (rowEnd - rowBegin));
-    const LabelStatisticsRows finer =
-      unpackLabelStatistics(Sink.readStatistics(level - 1, 2 * s0, std::min(fineDims.z, 2 * s1)), fineDims);
-    const LabelStatisticsRows merged = mergeLabelStatistics(finer, dims, s0, s1, chunk);
-    const std::vector<SplitVoxel> fitted = fitLabelRows(merged, c0, c1, Info.fit.separationThreshold, chunk);
+    const std::vector<SplitVoxel> fitted = fitLabelRows(window, c0, c1, Info.fit.separationThreshold, chunk);
     voxels.insert(voxels.end(), fitted.begin(), fitted.end());
     if (level < RootLevel)
     {
-      packLabelStatistics(merged, c0, c1, statistics);
+      packLabelStatistics(window, c0, c1, statistics);
     }
   }
   return voxels;

@@ -3,11 +3,13 @@
 #include "svx/Conversion.h"
 #include "svx/DirectLabelFit.h"
 #include "svx/LabelStatistics.h"
+#include "svx/Phantoms.h"
 #include "svx/Resample.h"
 #include "svx/VolumeInfoJson.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -27,7 +29,7 @@ std::vector<uint16_t> makeCodes(const svx::Dims& dims, const std::function<uint1
 struct BlockCount
 {
   uint64_t count = 0;
-  glm::dvec3 sum{ 0.0 };
+  svx::PositionColumns columns{ 0 };
 };
 
 /// Every label of the block of cell c at level L, counted voxel by voxel.
@@ -44,7 +46,7 @@ std::map<uint16_t, BlockCount> countBlock(
       {
         BlockCount& b = counts[codes[svx::linearIndex(dims, x, y, z)]];
         ++b.count;
-        b.sum += (glm::dvec3(svx::Dims(x, y, z) - lo) + 0.5) / static_cast<double>(edge);
+        b.columns += int64_t(2) * svx::PositionColumns(svx::Dims(x, y, z) - lo) + int64_t(1);
       }
   return counts;
 }
@@ -99,8 +101,7 @@ TEST(LabelStatistics, MergedLevelsEqualACountOverEachBlock)
           {
             const BlockCount& t = truth.at(labels[l].code);
             EXPECT_EQ(labels[l].count, t.count);
-            const glm::dvec3 barycentre = t.sum / static_cast<double>(t.count);
-            EXPECT_LT(glm::length(glm::dvec3(labels[l].barycentre()) - barycentre), 1e-4) << "level " << rows.level;
+            EXPECT_EQ(labels[l].columns, t.columns) << "level " << rows.level;
             if (l > 0)
             {
               EXPECT_GE(labels[l - 1].count, labels[l].count) << "most frequent first";
@@ -162,7 +163,7 @@ TEST(LabelStatistics, ByteFormPackedRowsAndRowRangesRoundTrip)
   {
     EXPECT_EQ(back.moments[i].code, rows.moments[i].code);
     EXPECT_EQ(back.moments[i].count, rows.moments[i].count);
-    EXPECT_EQ(back.moments[i].barycentre(), rows.moments[i].barycentre());
+    EXPECT_EQ(back.moments[i].columns, rows.moments[i].columns);
   }
   std::vector<uint8_t> truncated(bytes.begin(), bytes.end() - 3);
   EXPECT_THROW(svx::decodeLabelStatistics(truncated, 1, 0, rows.dims), std::runtime_error);
@@ -297,6 +298,44 @@ TEST(DirectLabelFit, ThinTubesSurviveTheCoarseLevels)
   EXPECT_GT(direct[1], 0.95);
   EXPECT_GT(direct[2], 0.9);
   EXPECT_LT(hierarchy[2], 0.75);
+}
+
+TEST(DirectLabelFit, CoarseLevelsDependOnTheInputAlone)
+{
+  // Fitted to the input under each cell, a coarse level is the same whatever the first level's
+  // block size, the brick size (odd ones too) and so the slabs the input came in.
+  const svx::Dims dims(70, 45, 33);
+  const std::vector<uint8_t> scene = svx::makeShapesScene(dims);
+  std::vector<svx::SplitVoxelVolume> volumes;
+  for (const auto& [blockSize, brickSize] : { std::pair{ 2, 3 }, std::pair{ 4, 8 }, std::pair{ 1, 5 } })
+  {
+    svx::OctreeOptions octree = withCoarseFit(svx::CoarseFit::Direct);
+    octree.fit.blockSize = blockSize;
+    octree.brickSize = brickSize;
+    volumes.push_back(svx::buildOctree(scene.data(), dims, svx::VolumeKind::Labels, octree));
+  }
+  int compared = 0;
+  for (const svx::SplitVoxelLevel& level : volumes[0].levels)
+  {
+    if (level.levelNumber() < 3)
+      continue; // a first level (2, for N = 4) is fitted to its windows
+    for (const svx::SplitVoxelVolume& other : volumes)
+    {
+      const auto same = std::find_if(other.levels.begin(), other.levels.end(),
+        [&](const svx::SplitVoxelLevel& l) { return l.levelNumber() == level.levelNumber(); });
+      if (same == other.levels.end())
+        continue; // past that build's root
+      ASSERT_EQ(same->voxels.size(), level.voxels.size());
+      for (size_t i = 0; i < level.voxels.size(); ++i)
+      {
+        const svx::SplitVoxel &a = level.voxels[i], &b = same->voxels[i];
+        ASSERT_TRUE(a.plane == b.plane && a.front == b.front && a.back == b.back)
+          << "level " << level.levelNumber() << " cell " << i;
+      }
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, 6);
 }
 
 TEST(DirectLabelFit, IntensityVolumesAndOlderStoresUseTheHierarchy)
