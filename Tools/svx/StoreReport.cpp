@@ -167,6 +167,7 @@ void printReport(std::ostream& out, const json& r)
     out << ", " << r["label_count"].get<int>() << " labels";
   }
   out << "\n  fit: block " << r["fit"]["block"].get<int>() << ", overlap " << r["fit"]["overlap"].get<int>()
+      << ", coarse levels from the " << (r["fit"]["coarse_fit"] == "direct" ? "input's statistics" : "level below")
       << "; split voxels of " << 4 + 2 * r["value_bytes"].get<int>() << " bytes\n";
   out << "  store: " << megabytes(r["file_bytes"].get<double>()) << (r["complete"].get<bool>() ? "" : " (INCOMPLETE)")
       << ", bricks of " << r["brick_size"].get<int>() << "^3\n";
