@@ -27,8 +27,8 @@ namespace svx
 constexpr int TopLabels = 4;
 
 /// Sums of voxel positions as integer columns: a voxel at offset o (in input voxels) from its
-/// cell's first voxel counts 2 o + 1, so that cell of level L has local position column / 2^(L+1)
-/// (as FitWindow.h does for a window). Exact up to level 15.
+/// cell's first voxel counts 2 o + 1, and in a cell of level L lies at column / 2^(L+1) of the
+/// cell's local frame (as FitWindow.h does for a window). Sums stay exact up to level 15.
 using PositionColumns = glm::vec<3, int64_t>;
 
 /// One label of a cell: how many input voxels of the cell hold it and the sum of their columns.
