@@ -37,6 +37,7 @@ std::vector<uint8_t> compress(const std::vector<uint8_t>& raw)
     throw std::runtime_error(std::string("zstd compression failed: ") + ZSTD_getErrorName(size));
   }
   packed.resize(size);
+  packed.shrink_to_fit(); // the bound is about the raw size: callers keep many of these
   return packed;
 }
 
@@ -57,6 +58,21 @@ std::vector<uint8_t> decompress(const std::vector<uint8_t>& bytes, size_t rawSiz
   return raw;
 }
 } // namespace
+
+std::vector<uint8_t> compressBytes(const std::vector<uint8_t>& raw)
+{
+  return compress(raw);
+}
+
+std::vector<uint8_t> decompressBytes(const std::vector<uint8_t>& frame)
+{
+  const unsigned long long size = ZSTD_getFrameContentSize(frame.data(), frame.size());
+  if (size == ZSTD_CONTENTSIZE_ERROR || size == ZSTD_CONTENTSIZE_UNKNOWN || size > (1ull << 32))
+  {
+    throw std::runtime_error("data is corrupted (not a zstd frame)");
+  }
+  return decompress(frame, static_cast<size_t>(size));
+}
 
 std::vector<uint8_t> encodeBrick(const std::vector<SplitVoxel>& voxels, int valueBytes)
 {

@@ -49,8 +49,13 @@ MemoryLevels::MemoryLevels(const VolumeInfo& info, int brickSize, const std::vec
   }
 }
 
-void MemoryLevels::commit(const std::vector<LevelRows>& rows, const BuildProgress& progress)
+void MemoryLevels::commit(
+  const std::vector<LevelRows>& rows, const std::vector<PackedLabelRow>& statistics, const BuildProgress& progress)
 {
+  for (const PackedLabelRow& s : statistics)
+  {
+    Statistics[{ s.level, s.z }] = s;
+  }
   for (const LevelRows& r : rows)
   {
     if (r.representation == Representation::Split)
@@ -99,6 +104,32 @@ std::vector<uint16_t> MemoryLevels::readValues(Representation representation, in
 {
   const ValueLevel& l = values(representation, level);
   return sliceCells(l.codes, l.dims, zBegin, zEnd);
+}
+
+std::vector<PackedLabelRow> MemoryLevels::readStatistics(int level, int zBegin, int zEnd)
+{
+  std::vector<PackedLabelRow> rows;
+  for (int z = zBegin; z < zEnd; ++z)
+  {
+    const auto it = Statistics.find({ level, z });
+    if (it == Statistics.end())
+    {
+      throw std::logic_error("no label statistics of level " + std::to_string(level) + " row " + std::to_string(z));
+    }
+    rows.push_back(it->second);
+  }
+  return rows;
+}
+
+void MemoryLevels::dropStatistics(int level)
+{
+  Statistics.erase(Statistics.lower_bound({ level, 0 }), Statistics.lower_bound({ level + 1, 0 }));
+}
+
+void MemoryLevels::finish()
+{
+  Statistics.clear();
+  Progress.complete = true;
 }
 
 SplitVoxelVolume MemoryLevels::release()

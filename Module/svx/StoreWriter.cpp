@@ -17,6 +17,9 @@ namespace fs = std::filesystem;
 
 namespace
 {
+/// Where a build keeps label statistics (LevelSink.h) until it finishes.
+constexpr const char* StatisticsTable = "label_statistics";
+
 /// The code of the data value 0, which makes a brick "empty", or -1.
 int zeroCodeOf(const ValueCodec& codec)
 {
@@ -138,7 +141,8 @@ void StoreWriter::create(const VolumeInfo& info, const std::vector<LevelShape>& 
   Status = State::New;
 }
 
-void StoreWriter::commit(const std::vector<LevelRows>& rows, const BuildProgress& progress)
+void StoreWriter::commit(
+  const std::vector<LevelRows>& rows, const std::vector<PackedLabelRow>& statistics, const BuildProgress& progress)
 {
   const int valueBytes = Info.volume.codec.valueBytes();
   std::vector<BrickRecord> bricks;
@@ -164,9 +168,50 @@ void StoreWriter::commit(const std::vector<LevelRows>& rows, const BuildProgress
     }
     insert.bind(10, static_cast<int64_t>(b.splitVoxels)).run();
   }
+  if (!statistics.empty())
+  {
+    Db->execute("CREATE TABLE IF NOT EXISTS " + std::string(StatisticsTable) +
+      "(level INTEGER NOT NULL, z INTEGER NOT NULL, data BLOB NOT NULL, PRIMARY KEY(level, z)) WITHOUT ROWID");
+    SqliteStatement put = Db->prepare("INSERT OR REPLACE INTO " + std::string(StatisticsTable) + " VALUES (?, ?, ?)");
+    for (const PackedLabelRow& r : statistics)
+    {
+      put.bind(1, r.level).bind(2, r.z).bind(3, r.bytes).run();
+    }
+  }
   store::setMeta(*Db, "progress", store::progressToJson(progress));
   transaction.commit();
   Progress = progress;
+}
+
+std::vector<PackedLabelRow> StoreWriter::readStatistics(int level, int zBegin, int zEnd)
+{
+  std::vector<PackedLabelRow> rows;
+  if (Db->hasTable(StatisticsTable))
+  {
+    SqliteStatement query = Db->prepare(
+      "SELECT z, data FROM " + std::string(StatisticsTable) + " WHERE level = ? AND z >= ? AND z < ? ORDER BY z");
+    query.bind(1, level).bind(2, zBegin).bind(3, zEnd);
+    while (query.step() && query.integer(0) == zBegin + static_cast<int64_t>(rows.size()))
+    {
+      rows.push_back({ level, static_cast<int>(query.integer(0)), query.blob(1) });
+    }
+  }
+  if (static_cast<int>(rows.size()) != zEnd - zBegin)
+  {
+    throw StoreError(Path + ": the label statistics of level " + std::to_string(level) + " row " +
+      std::to_string(zBegin + static_cast<int>(rows.size())) + " are missing");
+  }
+  return rows;
+}
+
+void StoreWriter::dropStatistics(int level)
+{
+  if (Db->hasTable(StatisticsTable))
+  {
+    SqliteTransaction transaction(*Db);
+    Db->prepare("DELETE FROM " + std::string(StatisticsTable) + " WHERE level = ?").bind(1, level).run();
+    transaction.commit();
+  }
 }
 
 std::vector<SplitVoxel> StoreWriter::readSplit(int level, int zBegin, int zEnd)
@@ -183,7 +228,17 @@ void StoreWriter::finish()
 {
   SqliteTransaction transaction(*Db);
   store::setMeta(*Db, "complete", "1");
+  const bool hadStatistics = Db->hasTable(StatisticsTable);
+  if (hadStatistics)
+  {
+    Db->execute("DROP TABLE " + std::string(StatisticsTable));
+  }
   transaction.commit();
+  if (hadStatistics)
+  {
+    // The dropped table's pages would stay in the file as free pages.
+    Db->tryExecute("VACUUM");
+  }
   // Everything into the main file, so that it alone is the whole store; then back to a
   // rollback journal, which fails harmlessly while a reader is still attached.
   for (int attempt = 0; attempt < 100 && !Db->tryExecute("PRAGMA wal_checkpoint(TRUNCATE)"); ++attempt)
