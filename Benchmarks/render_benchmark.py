@@ -99,6 +99,11 @@ DATASETS = {
     "mri_brain_freesurfer": ("mri_labels_brain_freesurfer/norm.nii.gz", "intensity",
                              [(0, 0), (50, 0), (90, 0.15), (130, 0.8)], False),
 }
+# Bricks smaller than the default 32^3 for the smaller volumes, so that every volume has levels
+# 1 to 4 to evaluate (a level exists while the one below it spans more than one brick).
+BRICKS = {"ct_labels_totalseg_abdomen": 8, "ct_totalseg_abdomen": 8, "ct_headsq": 8, "mri_head_small": 4,
+          "ct_tooth": 16, "mri_labels_brain_freesurfer": 16, "mri_brain_freesurfer": 16, "ct_bonsai": 16,
+          "ct_engine": 16, "ct_chest_lidc": 16, "angio_aneurism": 16, "microct_trabecular_bone": 16}
 # Datasets whose levels figure the report shows.
 FIGURES = ("labels_frog", "microct_trabecular_bone_large", "mri_brain_freesurfer", "ct_engine")
 
@@ -500,11 +505,11 @@ def markdown(report):
     return "\n".join(lines) + "\n"
 
 
-def convert(path, kind, store):
+def convert(path, kind, store, brick):
     """svx convert --baselines into a store (resumed, or up to date, when it exists)."""
     os.makedirs(os.path.dirname(store), exist_ok=True)
     start = time.perf_counter()
-    subprocess.run([SVX, "convert", path, store, "--kind", kind, "--baselines"], check=True,
+    subprocess.run([SVX, "convert", path, store, "--kind", kind, "--baselines", "--brick", str(brick)], check=True,
                    stdout=subprocess.DEVNULL)
     return time.perf_counter() - start
 
@@ -545,7 +550,7 @@ def main():
             print("skipping %s: %s is absent" % (name, path), file=sys.stderr)
             continue
         store = os.path.join(STORES, name + ".svx")
-        seconds = convert(path, kind, store)
+        seconds = convert(path, kind, store, BRICKS.get(name, 32))
         info = store_info(store)
         data = open_store(store)
         print("%s: store ready in %.1f s" % (name, seconds), file=sys.stderr)

@@ -85,13 +85,13 @@ SVX_HOSTDEV inline void addUniformCell(const RenderScene& scene, const CellGridV
     return;
   }
   Neighbourhood nb(g, cell);
+  HomeCell home = homeCell(nb, cell);
   uint16_t low, high;
   nb.range(low, high);
   if (!scene.visible.any(low, high))
   {
     return;
   }
-  HomeCell home = homeCell(nb, cell);
   const Plane* kept = home.hasPlane ? &home.plane : nullptr;
   if (low == high)
   {
@@ -135,32 +135,47 @@ SVX_HOSTDEV inline float frontShare(const RenderScene& scene, float d)
 }
 
 /// A split intensity cell crossed on [t0, t1], sampled: the parts beside the ramp as the cell's
-/// level is, the ramp as level 0 is. valueAt(q, share) gives the value at q (cell units).
-template<class ValueAt>
+/// level is, the ramp as level 0 is. sideAt(q, front) gives the value of one side at q (cell
+/// units); across the ramp, a few voxels long, both sides are taken at its ends and
+/// interpolated, and its light at its middle.
+template<class SideAt>
 SVX_HOSTDEV inline void addSampledSplitCell(const RenderScene& scene, const CellGridView& g, const SplitVoxel& v,
-  const Plane& plane, const VoxelRay& r, float s0, float ds, float t0, float t1, Accumulator& acc, ValueAt&& valueAt)
+  const Plane& plane, const VoxelRay& r, float s0, float ds, float t0, float t1, Accumulator& acc, SideAt&& sideAt)
 {
   const float edge = static_cast<float>(g.edge());
   const float jump = splitJump(scene, g, v);
-  const Light planeLight =
-    gradientShading(scene) ? Light{} : splitLevelLight(scene, g, glm::vec3(0.0f), r.towardsEye, &plane, true, jump);
-  const auto sample = [&](float a, float b, float t)
+  const auto at = [&](float t) { return (r.o + t * r.d) / edge; };
+  const auto lightAtT = [&](float t) { return splitLevelLight(scene, g, at(t), r.towardsEye, &plane, true, jump); };
+  const Light planeLight = gradientShading(scene) ? Light{} : lightAtT(t0);
+  const auto add = [&](float value, const Light& light, float a, float b)
   {
-    const glm::vec3 q = (r.o + t * r.d) / edge;
-    const uint16_t code = roundedCode(valueAt(q, frontShare(scene, s0 + ds * (t - t0))));
+    const uint16_t code = roundedCode(value);
     if (visibleCode(scene, code))
     {
-      addLitCode(scene, code,
-        gradientShading(scene) ? splitLevelLight(scene, g, q, r.towardsEye, &plane, true, jump) : planeLight, a, b,
-        acc);
+      addLitCode(scene, code, light, a, b, acc);
     }
+  };
+  const auto outside = [&](float a, float b, float t)
+  {
+    add(sideAt(at(t), s0 + ds * (t - t0) > 0.0f), gradientShading(scene) ? lightAtT(t) : planeLight, a, b);
   };
   float r0, r1;
   rampSpan(s0, ds, 0.5f * glm::max(scene.edgeWidth, 0.0f), t0, t1, r0, r1);
   const float coarse = smoothField(scene) ? edge * scene.minSpacing / scene.samplesPerCell : t1 - t0;
-  sampleSpan(scene, acc, t0, r0, coarse, sample);
-  sampleSpan(scene, acc, r0, r1, scene.minSpacing / scene.samplesPerCell, sample);
-  sampleSpan(scene, acc, r1, t1, coarse, sample);
+  sampleSpan(scene, acc, t0, r0, coarse, outside);
+  if (r1 > r0 && !acc.saturated(scene.earlyTermination))
+  {
+    const glm::vec2 first(sideAt(at(r0), false), sideAt(at(r0), true));
+    const glm::vec2 last(sideAt(at(r1), false), sideAt(at(r1), true));
+    const Light rampLight = gradientShading(scene) ? lightAtT(0.5f * (r0 + r1)) : planeLight;
+    sampleSpan(scene, acc, r0, r1, scene.minSpacing / scene.samplesPerCell,
+      [&](float a, float b, float t)
+      {
+        const glm::vec2 sides = glm::mix(first, last, (t - r0) / (r1 - r0));
+        add(sides.x + frontShare(scene, s0 + ds * (t - t0)) * (sides.y - sides.x), rampLight, a, b);
+      });
+  }
+  sampleSpan(scene, acc, r1, t1, coarse, outside);
 }
 
 /// A split label cell (or a sharp, constant intensity one) crossed on [t0, t1]: the first
@@ -225,12 +240,7 @@ SVX_HOSTDEV inline void addSplitLevelCell(const RenderScene& scene, const CellGr
     HomeCell front = splitSide(v, plane, cell, true);
     HomeCell back = splitSide(v, plane, cell, false);
     addSampledSplitCell(scene, g, v, plane, r, a * edge, b * edge, t0, t1, acc,
-      [&](const glm::vec3& q, float share)
-      {
-        const float vb = share < 1.0f ? blendedValue(g, nb, q, back) : 0.0f;
-        const float vf = share > 0.0f ? blendedValue(g, nb, q, front) : 0.0f;
-        return vb + share * (vf - vb);
-      });
+      [&](const glm::vec3& q, bool onFront) { return blendedValue(g, nb, q, onFront ? front : back); });
     return;
   }
   if (!visibleCode(scene, v.front) && !visibleCode(scene, v.back))
@@ -241,7 +251,7 @@ SVX_HOSTDEV inline void addSplitLevelCell(const RenderScene& scene, const CellGr
   {
     const float f = static_cast<float>(v.front), k = static_cast<float>(v.back);
     addSampledSplitCell(scene, g, v, plane, r, a * edge, b * edge, t0, t1, acc,
-      [&](const glm::vec3&, float share) { return k + share * (f - k); });
+      [&](const glm::vec3&, bool onFront) { return onFront ? f : k; });
     return;
   }
   const glm::vec3 middle = (r.o + 0.5f * (t0 + t1) * r.d) / edge;
