@@ -108,15 +108,19 @@ BRICKS = {"ct_labels_totalseg_abdomen": 8, "ct_totalseg_abdomen": 8, "ct_headsq"
 FIGURES = ("labels_frog", "microct_trabecular_bone_large", "mri_brain_freesurfer", "ct_engine")
 
 
+def read_with(reader, path, output):
+    """The output of a reader of `path`, shallow-copied into `output`."""
+    reader.SetFileName(path)
+    reader.Update()
+    output.ShallowCopy(reader.GetOutput())
+    return output
+
+
 def read(path):
     """A volume VTK's Python readers open (MetaImage, NIfTI; .vti only through svx, whose
     parser works around Debian 12's expat)."""
     reader = vtk.vtkNIFTIImageReader() if path.endswith((".nii", ".nii.gz")) else vtk.vtkMetaImageReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = vtk.vtkImageData()
-    image.ShallowCopy(reader.GetOutput())
-    return image
+    return read_with(reader, path, vtk.vtkImageData())
 
 
 def label_values(path):
@@ -515,12 +519,7 @@ def convert(path, kind, store, brick):
 
 
 def open_store(store):
-    reader = splitvoxel.vtkSplitVoxelReader()
-    reader.SetFileName(store)
-    reader.Update()
-    data = splitvoxel.vtkSplitVoxelImageData()
-    data.ShallowCopy(reader.GetOutput())
-    return data
+    return read_with(splitvoxel.vtkSplitVoxelReader(), store, splitvoxel.vtkSplitVoxelImageData())
 
 
 def store_info(store):

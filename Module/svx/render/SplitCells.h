@@ -7,8 +7,8 @@
  * two values by the sign of n . d and cuts the segment where the ray crosses the plane.
  * Smooth (intensities): values are sampled from the field of SplitField.h, blended between
  * neighbouring cells but never across a plane. In both, an intensity split cell may join its
- * two values by a ramp EdgeWidth input voxels wide across its plane, as a scan shows a sharp
- * boundary. Labels are always constant and sharp.
+ * two values by a ramp EdgeWidth input voxels wide (or half a cell, if wider) across its plane,
+ * as a scan shows a sharp boundary. Labels are always constant and sharp.
  *
  * Shading: Paper, split cells with their plane and uniform cells unshaded; Planes, uniform
  * cells too with the plane of a boundary next to them that the fit kept; Gradient
@@ -128,10 +128,19 @@ SVX_HOSTDEV inline void rampSpan(float s0, float ds, float half, float t0, float
   }
 }
 
-/// The share of the front value at signed distance d from the plane: a step, or the ramp.
-SVX_HOSTDEV inline float frontShare(const RenderScene& scene, float d)
+/// The share of the front value at signed distance d from the plane: a step, or a ramp of the
+/// given width.
+SVX_HOSTDEV inline float frontShare(float width, float d)
 {
-  return scene.edgeWidth > 0.0f ? glm::clamp(d / scene.edgeWidth + 0.5f, 0.0f, 1.0f) : (d > 0.0f ? 1.0f : 0.0f);
+  return width > 0.0f ? glm::clamp(d / width + 0.5f, 0.0f, 1.0f) : (d > 0.0f ? 1.0f : 0.0f);
+}
+
+/// The edge ramp's width at a level, in input voxels: the scene's, or half a cell where that is
+/// wider (a coarse cell's plane stands for a boundary somewhere within a fraction of the cell;
+/// measured on the micro-CT and the angiography at level 4, +0.7 and +0.8 dB).
+SVX_HOSTDEV inline float edgeWidthAt(const RenderScene& scene, const CellGridView& g)
+{
+  return scene.edgeWidth > 0.0f ? glm::max(scene.edgeWidth, 0.5f * static_cast<float>(g.edge())) : 0.0f;
 }
 
 /// A split intensity cell crossed on [t0, t1], sampled: the parts beside the ramp as the cell's
@@ -156,11 +165,10 @@ SVX_HOSTDEV inline void addSampledSplitCell(const RenderScene& scene, const Cell
     }
   };
   const auto outside = [&](float a, float b, float t)
-  {
-    add(sideAt(at(t), s0 + ds * (t - t0) > 0.0f), gradientShading(scene) ? lightAtT(t) : planeLight, a, b);
-  };
+  { add(sideAt(at(t), s0 + ds * (t - t0) > 0.0f), gradientShading(scene) ? lightAtT(t) : planeLight, a, b); };
   float r0, r1;
-  rampSpan(s0, ds, 0.5f * glm::max(scene.edgeWidth, 0.0f), t0, t1, r0, r1);
+  const float width = edgeWidthAt(scene, g);
+  rampSpan(s0, ds, 0.5f * width, t0, t1, r0, r1);
   const float coarse = smoothField(scene) ? edge * scene.minSpacing / scene.samplesPerCell : t1 - t0;
   sampleSpan(scene, acc, t0, r0, coarse, outside);
   if (r1 > r0 && !acc.saturated(scene.earlyTermination))
@@ -172,7 +180,7 @@ SVX_HOSTDEV inline void addSampledSplitCell(const RenderScene& scene, const Cell
       [&](float a, float b, float t)
       {
         const glm::vec2 sides = glm::mix(first, last, (t - r0) / (r1 - r0));
-        add(sides.x + frontShare(scene, s0 + ds * (t - t0)) * (sides.y - sides.x), rampLight, a, b);
+        add(sides.x + frontShare(width, s0 + ds * (t - t0)) * (sides.y - sides.x), rampLight, a, b);
       });
   }
   sampleSpan(scene, acc, r1, t1, coarse, outside);

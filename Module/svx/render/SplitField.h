@@ -77,9 +77,9 @@ struct HomeCell
 {
   Dims cell;
   float value;
-  bool hasPlane;  ///< a plane bounds the material: nothing beyond it blends in
-  Plane plane;    ///< in the home cell's frame
-  bool frontSide; ///< the material lies on the plane's front side
+  bool hasPlane;                   ///< a plane bounds the material: nothing beyond it blends in
+  Plane plane;                     ///< in the home cell's frame
+  bool frontSide;                  ///< the material lies on the plane's front side
   uint32_t tested = 0, beyond = 0; ///< bits per neighbourhood slot
 
   SVX_HOSTDEV bool isBeyond(int s, const Dims& c)
@@ -153,8 +153,7 @@ SVX_HOSTDEV inline float trilinear(const float* v, const glm::vec3& t)
 
 /// The plane-aware blend at q of the 8 cells whose centres surround it (clamped at the level's
 /// faces), all within the home cell's neighbourhood.
-SVX_HOSTDEV inline float blendedValue(
-  const CellGridView& g, Neighbourhood& nb, const glm::vec3& q, HomeCell& home)
+SVX_HOSTDEV inline float blendedValue(const CellGridView& g, Neighbourhood& nb, const glm::vec3& q, HomeCell& home)
 {
   const glm::vec3 shifted = q - 0.5f;
   const glm::vec3 base = glm::floor(shifted);
