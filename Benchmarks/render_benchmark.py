@@ -261,6 +261,14 @@ def speed(name, image, data, prop, views):
             "frames_ms": frames, "cut_cells": ours.GetLastCutCells(), "cut_bricks": ours.GetLastCutBricks(),
             "headless_ms": statistics.median(headless_ms)}
 
+    # An interactive frame (the window asks for 30 frames per second): tolerance x 4 and, for
+    # split levels, constant cells with plane shading.
+    ours.SetPixelTolerance(1)
+    window.SetDesiredUpdateRate(30.0)
+    results["split interactive (tolerance 1 x 4, constant cells, plane shading)"] = {
+        "frames_ms": time_views(window, renderer, bounds, views), "cut_cells": ours.GetLastCutCells(),
+        "cut_bricks": ours.GetLastCutBricks()}
+    window.SetDesiredUpdateRate(0.0001)
     # What every frame of this window costs with nothing in it (clear, swap; software OpenGL here).
     volume.SetVisibility(0)
     results["empty window"] = {"frames_ms": time_views(window, renderer, bounds, views)}

@@ -127,7 +127,8 @@ void vtkSplitVoxelVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   double tolerance = this->PixelTolerance;
   vtkRenderWindow* window = ren->GetRenderWindow();
-  if (window && window->GetDesiredUpdateRate() > this->InteractiveUpdateRate)
+  const bool interactive = window && window->GetDesiredUpdateRate() > this->InteractiveUpdateRate;
+  if (interactive)
   {
     tolerance *= this->InteractiveToleranceFactor;
   }
@@ -135,6 +136,14 @@ void vtkSplitVoxelVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (!this->PrepareFrame(ren, vol, width, height, tolerance, frame))
   {
     return;
+  }
+  if (interactive && this->InteractiveConstantCells)
+  {
+    // The smooth field costs several times the constant cells with plane shading and sharp
+    // planes: those while the user drags, the smooth field in the still frame after it.
+    frame.settings.reconstruction = svx::SplitReconstruction::Constant;
+    frame.settings.splitShading = svx::SplitShading::Planes;
+    frame.settings.edgeWidth = 0.0f;
   }
   Internals& in = *this->Internal;
   const size_t pixels = static_cast<size_t>(width) * static_cast<size_t>(height);
@@ -355,5 +364,6 @@ void vtkSplitVoxelVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InputKind: " << this->InputKind << "\n";
   os << indent << "InteractiveUpdateRate: " << this->InteractiveUpdateRate << "\n";
   os << indent << "InteractiveToleranceFactor: " << this->InteractiveToleranceFactor << "\n";
+  os << indent << "InteractiveConstantCells: " << this->InteractiveConstantCells << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

@@ -145,6 +145,12 @@ public:
   vtkGetMacro(InteractiveUpdateRate, double);
   vtkSetClampMacro(InteractiveToleranceFactor, double, 1.0, 1e6);
   vtkGetMacro(InteractiveToleranceFactor, double);
+  /// While interacting, draw split levels with constant cells, plane shading and sharp planes
+  /// (several times faster than the smooth field); the still frame after it is smooth again.
+  /// Default on.
+  vtkSetMacro(InteractiveConstantCells, bool);
+  vtkGetMacro(InteractiveConstantCells, bool);
+  vtkBooleanMacro(InteractiveConstantCells, bool);
   ///@}
 
   ///@{
@@ -191,6 +197,7 @@ protected:
   double EdgeWidth = 2.5;
   double SamplesPerCell = 2.0;
   double FullShadingGradient = -1.0;
+  bool InteractiveConstantCells = true;
   int InputKind = INTENSITY;
   double InteractiveUpdateRate = 1.0;
   double InteractiveToleranceFactor = 4.0;

@@ -298,3 +298,28 @@ def test_smooth_reconstruction_is_closer_to_the_input_than_constant_cells():
     assert mapper.GetEdgeWidth() == 0.0
     print("rms error smooth %.4f, paper %.4f" % (smooth, paper))
     assert smooth < 0.7 * paper, (smooth, paper)
+
+
+def test_interactive_frames_use_constant_cells():
+    """While the window asks for interactive rates, split levels are drawn with constant cells,
+    plane shading and sharp planes; the still frame after it is the smooth field again."""
+    mapper, volume, renderer = scene(smooth_ball(), intensity_property(), kind="intensity")
+    parallel_view(renderer)
+    window, still = window_pixels(renderer, 121, 90)
+    window.SetDesiredUpdateRate(30.0)
+    window.Render()
+    moving = read_window(window)
+    window.SetDesiredUpdateRate(0.0001)
+    window.Render()
+    assert np.array_equal(read_window(window), still)
+    smooth, _ = headless(mapper, renderer, volume, 121, 90)
+    mapper.SetSplitReconstructionToConstant()
+    mapper.SetSplitShadingToPlanes()
+    mapper.SetEdgeWidth(0.0)
+    constant, _ = headless(mapper, renderer, volume, 121, 90)
+    rms = lambda shown, rgba: float(np.sqrt(np.mean((shown - 255 * rgba[:, :, :3]) ** 2)))
+    # Each window frame is the headless image of its settings (up to the texture's filtering),
+    # and far from the other's.
+    assert rms(still, smooth) < 2.0 and rms(moving, constant) < 2.0, (rms(still, smooth), rms(moving, constant))
+    assert rms(still, constant) > 3.0 * rms(still, smooth)
+    assert rms(moving, smooth) > 3.0 * rms(moving, constant)
