@@ -55,6 +55,10 @@ SVX_HOSTDEV inline float splitJump(const RenderScene& scene, const CellGridView&
 SVX_HOSTDEV inline Light splitLevelLight(const RenderScene& scene, const CellGridView& g, const glm::vec3& q,
   const glm::vec3& towardsEye, const Plane* plane, bool split, float jump)
 {
+  if (!scene.shading.enabled)
+  {
+    return {};
+  }
   if (gradientShading(scene))
   {
     const glm::vec3 gradient = centreGradient(g, q);
