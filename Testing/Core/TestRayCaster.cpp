@@ -309,3 +309,41 @@ TEST(CutSelection, ToleranceAndTransferFunctionChooseTheLeaves)
   forced.forcedLevel = 0;
   EXPECT_THROW(svx::selectCut(index, camera, origin, spacing, svx::VisibleCodes(all), forced), std::invalid_argument);
 }
+
+TEST(RayCaster, AFarCameraSeesWhatANearOneSees)
+{
+  // Parallel rays are the same lines whether they start 300 or 40000 voxels away; from 40000,
+  // a fixed nudge of 1e-4 is below one unit in the last place of t (0.004), which once stopped
+  // rays from advancing. Both images must be the same, up to rounding.
+  const svx::Dims dims(32);
+  std::vector<uint8_t> labels(svx::voxelCount(dims));
+  for (int z = 0; z < 32; ++z)
+    for (int y = 0; y < 32; ++y)
+      for (int x = 0; x < 32; ++x)
+        labels[svx::linearIndex(dims, x, y, z)] = glm::length(glm::vec3(x, y, z) - glm::vec3(15.5f)) < 10.0f;
+  svx::OctreeOptions octree;
+  octree.brickSize = 4;
+  auto volume =
+    std::make_shared<svx::SplitVoxelVolume>(svx::buildOctree(labels.data(), dims, svx::VolumeKind::Labels, octree));
+  svx::CpuRenderer renderer(svx::memorySource(volume));
+  svx::TransferFunctionTable table;
+  table.resize(2);
+  table.set(1, glm::vec3(1.0f), 0.2f);
+  const glm::vec3 direction = glm::normalize(glm::vec3(1.0f, 0.7f, 0.3f));
+  std::vector<glm::vec4> images[2];
+  int i = 0;
+  for (float distance : { 300.0f, 40000.0f })
+  {
+    svx::Camera camera =
+      svx::lookAt(glm::vec3(15.5f) - distance * direction, glm::vec3(15.5f), { 0, 0, 1 }, 15.0f, 41, 41);
+    camera.parallel = true;
+    camera.parallelScale = 16.0f;
+    images[i++] = renderer.render(camera, table, svx::RenderSettings{}).rgba;
+  }
+  float worst = 0.0f;
+  for (size_t p = 0; p < images[0].size(); ++p)
+  {
+    worst = std::max(worst, std::abs(images[0][p].a - images[1][p].a));
+  }
+  EXPECT_LT(worst, 0.02f);
+}

@@ -51,7 +51,7 @@ SVX_HOSTDEV inline void addLinearSpan(
   float t = t0;
   for (float k = glm::floor(t0 / h) + 1.0f; t < t1 && !acc.saturated(scene.earlyTermination); k += 1.0f)
   {
-    const float tEnd = glm::min(glm::max(k * h, t + r.nudge), t1);
+    const float tEnd = glm::min(glm::max(k * h, nudged(r, t)), t1);
     const glm::vec3 p = r.o + 0.5f * (t + tEnd) * r.d;
     glm::vec3 gradient;
     for (int a = 0; a < 3; ++a)
@@ -70,7 +70,7 @@ template<class Visit>
 SVX_HOSTDEV inline void walkCells(
   const VoxelRay& r, float edge, const Dims& lo, const Dims& hi, float t0, float t1, Visit&& visit)
 {
-  const glm::vec3 entry = r.o + (t0 + r.nudge * edge) * r.d;
+  const glm::vec3 entry = r.o + nudged(r, t0, edge) * r.d;
   Dims cell = glm::clamp(Dims(glm::floor(entry / edge)), lo, hi - 1);
   Dims step;
   glm::vec3 tNext;
@@ -178,7 +178,7 @@ SVX_HOSTDEV inline RayResult castRay(
   float t = tEnter;
   while (t < tExit && !acc.saturated(scene.earlyTermination))
   {
-    const glm::vec3 p = r.o + (t + r.nudge) * r.d;
+    const glm::vec3 p = r.o + nudged(r, t) * r.d;
     const Dims cell = glm::clamp(Dims(glm::floor(p / edge)), Dims(0), scene.indexDims - 1);
     const int32_t id = scene.index[linearIndex(scene.indexDims, cell.x, cell.y, cell.z)];
     float b0, b1;
@@ -187,13 +187,13 @@ SVX_HOSTDEV inline RayResult castRay(
       // Nothing visible in this index cell: on to the next.
       const glm::vec3 lo = glm::vec3(cell) * edge;
       boxSpan(r, lo, lo + edge, b0, b1);
-      t = glm::min(glm::max(b1, t + r.nudge), tExit);
+      t = glm::min(glm::max(b1, nudged(r, t)), tExit);
       continue;
     }
     const Leaf& leaf = scene.leaves[id];
     const float leafEdge = static_cast<float>(scene.grids[leaf.grid].edge());
     boxSpan(r, glm::vec3(leaf.lo) * leafEdge, glm::vec3(leaf.hi) * leafEdge, b0, b1);
-    const float tOut = glm::min(glm::max(b1, t + r.nudge), tExit);
+    const float tOut = glm::min(glm::max(b1, nudged(r, t)), tExit);
     if (touched)
     {
       touched[id] = 1;

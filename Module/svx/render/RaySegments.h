@@ -53,6 +53,13 @@ struct VoxelRay
   }
 };
 
+/// t moved on by the ray's nudge, and by at least a few units in the last place of t: far from
+/// the camera (t in the thousands) the nudge alone rounds back to t and the ray would stop.
+SVX_HOSTDEV inline float nudged(const VoxelRay& r, float t, float scale = 1.0f)
+{
+  return glm::max(t + scale * r.nudge, t + glm::abs(t) * 4.0e-7f);
+}
+
 /// Entry and exit of the ray through the box [lo, hi]; empty when t0 >= t1.
 SVX_HOSTDEV inline void boxSpan(const VoxelRay& r, const glm::vec3& lo, const glm::vec3& hi, float& t0, float& t1)
 {
