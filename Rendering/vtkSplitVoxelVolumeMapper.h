@@ -100,7 +100,7 @@ public:
   ///@{
   /// Split mode, intensities: split cells join their two values by a ramp this many input
   /// voxels wide across their plane, as a scan shows a sharp boundary. 0: a sharp step (the
-  /// paper). Default 2.5.
+  /// paper). Default 3.
   vtkSetClampMacro(EdgeWidth, double, 0.0, 64.0);
   vtkGetMacro(EdgeWidth, double);
   ///@}
@@ -194,7 +194,7 @@ protected:
   int Level = -1;
   int SplitReconstruction = SMOOTH;
   int SplitShading = GRADIENT_SHADING;
-  double EdgeWidth = 2.5;
+  double EdgeWidth = 3.0;
   double SamplesPerCell = 2.0;
   double FullShadingGradient = -1.0;
   bool InteractiveConstantCells = true;

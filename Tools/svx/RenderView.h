@@ -22,7 +22,7 @@ struct RenderRequest
   std::string mode = "split";            ///< split, nearest or linear
   std::string reconstruction = "smooth"; ///< split mode: smooth or constant
   std::string shading = "gradient";      ///< split mode: gradient, planes or paper
-  double edgeWidth = 2.5;
+  double edgeWidth = 3.0;
   double samplesPerCell = 2.0;
   double fullShadingGradient = -1.0; ///< data units per voxel; negative: chosen for the volume
   double tolerance = 1.0;

@@ -33,7 +33,7 @@ struct RenderSettings
   Shading shading;
   SplitReconstruction reconstruction = SplitReconstruction::Smooth;
   SplitShading splitShading = SplitShading::Gradient;
-  float edgeWidth = 2.5f;
+  float edgeWidth = 3.0f;
   float samplesPerCell = 2.0f;
   float earlyTermination = 0.99f;
   float hitOpacity = 0.5f;

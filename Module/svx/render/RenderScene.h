@@ -119,7 +119,7 @@ struct RenderScene
   float samplesPerCell = 2.0f;
   /// Intensities: split cells join their two values across the plane by a ramp this many input
   /// voxels wide (the edge a scan of a sharp boundary shows); 0: a sharp step (the paper).
-  float edgeWidth = 2.5f;
+  float edgeWidth = 3.0f;
   /// Rays stop once this much opacity has gathered.
   float earlyTermination = 0.99f;
   /// The opacity at which a ray records its hit (depth and id map).
