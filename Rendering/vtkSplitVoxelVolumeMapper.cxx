@@ -66,6 +66,12 @@ glm::dvec3 transformPoint(vtkMatrix4x4* m, const glm::dvec3& p, double w = 1.0)
 vtkSplitVoxelVolumeMapper::vtkSplitVoxelVolumeMapper()
   : Internal(new Internals)
 {
+  // The core's defaults.
+  const svx::Reconstruction defaults;
+  this->SplitReconstruction = static_cast<int>(defaults.split);
+  this->SplitShading = static_cast<int>(defaults.shading);
+  this->EdgeWidth = defaults.edgeWidth;
+  this->SamplesPerCell = defaults.samplesPerCell;
 }
 
 vtkSplitVoxelVolumeMapper::~vtkSplitVoxelVolumeMapper() = default;
@@ -141,9 +147,9 @@ void vtkSplitVoxelVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     // The smooth field costs several times the constant cells with plane shading and sharp
     // planes: those while the user drags, the smooth field in the still frame after it.
-    frame.settings.reconstruction = svx::SplitReconstruction::Constant;
-    frame.settings.splitShading = svx::SplitShading::Planes;
-    frame.settings.edgeWidth = 0.0f;
+    frame.settings.reconstruction.split = svx::SplitReconstruction::Constant;
+    frame.settings.reconstruction.shading = svx::SplitShading::Planes;
+    frame.settings.reconstruction.edgeWidth = 0.0f;
   }
   Internals& in = *this->Internal;
   const size_t pixels = static_cast<size_t>(width) * static_cast<size_t>(height);
@@ -337,10 +343,10 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
   frame.settings.shading.fullShadingGradient = this->FullShadingGradient < 0.0
     ? -1.0f
     : static_cast<float>(in.Source->info().codec.toCodeUnits(this->FullShadingGradient));
-  frame.settings.reconstruction = static_cast<svx::SplitReconstruction>(this->SplitReconstruction);
-  frame.settings.splitShading = static_cast<svx::SplitShading>(this->SplitShading);
-  frame.settings.edgeWidth = static_cast<float>(this->EdgeWidth);
-  frame.settings.samplesPerCell = static_cast<float>(this->SamplesPerCell);
+  frame.settings.reconstruction.split = static_cast<svx::SplitReconstruction>(this->SplitReconstruction);
+  frame.settings.reconstruction.shading = static_cast<svx::SplitShading>(this->SplitShading);
+  frame.settings.reconstruction.edgeWidth = static_cast<float>(this->EdgeWidth);
+  frame.settings.reconstruction.samplesPerCell = static_cast<float>(this->SamplesPerCell);
   frame.settings.task.threads = this->NumberOfThreads;
   return true;
 }

@@ -192,10 +192,10 @@ protected:
   double PixelTolerance = 1.0;
   int ReconstructionMode = SPLIT;
   int Level = -1;
-  int SplitReconstruction = SMOOTH;
-  int SplitShading = GRADIENT_SHADING;
-  double EdgeWidth = 3.0;
-  double SamplesPerCell = 2.0;
+  int SplitReconstruction; ///< these four from svx::Reconstruction's defaults
+  int SplitShading;
+  double EdgeWidth;
+  double SamplesPerCell;
   double FullShadingGradient = -1.0;
   bool InteractiveConstantCells = true;
   int InputKind = INTENSITY;

@@ -56,9 +56,9 @@ svx::Camera rayCamera(const glm::vec3& from, const glm::vec3& direction)
 svx::RenderSettings unshaded()
 {
   svx::RenderSettings s;
-  s.reconstruction = svx::SplitReconstruction::Constant;
-  s.splitShading = svx::SplitShading::Paper;
-  s.edgeWidth = 0.0f;
+  s.reconstruction.split = svx::SplitReconstruction::Constant;
+  s.reconstruction.shading = svx::SplitShading::Paper;
+  s.reconstruction.edgeWidth = 0.0f;
   s.shading.enabled = false;
   s.earlyTermination = 1.0f;
   return s;
@@ -75,6 +75,22 @@ glm::vec4 castOne(const svx::Plane& plane, const glm::vec3& from, const glm::vec
 float opacity(float tau, float length)
 {
   return 1.0f - std::exp(-tau * length);
+}
+
+/// An n^3 label volume holding label 1 inside a ball of `radius` voxels about its centre.
+std::shared_ptr<const svx::VolumeSource> labelledBall(int n, float radius, int brickSize)
+{
+  const svx::Dims dims(n);
+  const glm::vec3 centre(0.5f * static_cast<float>(n - 1));
+  std::vector<uint8_t> labels(svx::voxelCount(dims));
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x)
+        labels[svx::linearIndex(dims, x, y, z)] = glm::length(glm::vec3(x, y, z) - centre) < radius;
+  svx::OctreeOptions octree;
+  octree.brickSize = brickSize;
+  return svx::memorySource(
+    std::make_shared<svx::SplitVoxelVolume>(svx::buildOctree(labels.data(), dims, svx::VolumeKind::Labels, octree)));
 }
 } // namespace
 
@@ -177,17 +193,7 @@ TEST(RayCaster, SphereSilhouetteMatchesTheDisk)
 {
   // An opaque labelled ball of radius 20 voxels, seen along -z by parallel and perspective
   // cameras: pixels reaching opacity 0.5 form its disk, within part of a cell.
-  const svx::Dims dims(64);
-  std::vector<uint8_t> labels(svx::voxelCount(dims));
-  for (int z = 0; z < 64; ++z)
-    for (int y = 0; y < 64; ++y)
-      for (int x = 0; x < 64; ++x)
-        labels[svx::linearIndex(dims, x, y, z)] = glm::length(glm::vec3(x, y, z) - glm::vec3(31.5f)) < 20.0f;
-  svx::OctreeOptions octree;
-  octree.brickSize = 8;
-  auto volume =
-    std::make_shared<svx::SplitVoxelVolume>(svx::buildOctree(labels.data(), dims, svx::VolumeKind::Labels, octree));
-  svx::CpuRenderer renderer(svx::memorySource(volume));
+  svx::CpuRenderer renderer(labelledBall(64, 20.0f, 8));
   svx::TransferFunctionTable table;
   table.resize(2);
   table.set(1, glm::vec3(1.0f), 5.0f);
@@ -315,17 +321,7 @@ TEST(RayCaster, AFarCameraSeesWhatANearOneSees)
   // Parallel rays are the same lines whether they start 300 or 40000 voxels away; from 40000,
   // a fixed nudge of 1e-4 is below one unit in the last place of t (0.004), which once stopped
   // rays from advancing. Both images must be the same, up to rounding.
-  const svx::Dims dims(32);
-  std::vector<uint8_t> labels(svx::voxelCount(dims));
-  for (int z = 0; z < 32; ++z)
-    for (int y = 0; y < 32; ++y)
-      for (int x = 0; x < 32; ++x)
-        labels[svx::linearIndex(dims, x, y, z)] = glm::length(glm::vec3(x, y, z) - glm::vec3(15.5f)) < 10.0f;
-  svx::OctreeOptions octree;
-  octree.brickSize = 4;
-  auto volume =
-    std::make_shared<svx::SplitVoxelVolume>(svx::buildOctree(labels.data(), dims, svx::VolumeKind::Labels, octree));
-  svx::CpuRenderer renderer(svx::memorySource(volume));
+  svx::CpuRenderer renderer(labelledBall(32, 10.0f, 4));
   svx::TransferFunctionTable table;
   table.resize(2);
   table.set(1, glm::vec3(1.0f), 0.2f);

@@ -54,8 +54,8 @@ svx::TransferFunctionTable band(int lo, int hi)
 svx::RenderSettings smooth(float edgeWidth = 2.0f)
 {
   svx::RenderSettings s;
-  s.reconstruction = svx::SplitReconstruction::Smooth;
-  s.edgeWidth = edgeWidth;
+  s.reconstruction.split = svx::SplitReconstruction::Smooth;
+  s.reconstruction.edgeWidth = edgeWidth;
   s.shading.enabled = false;
   s.earlyTermination = 1.0f;
   return s;
@@ -91,7 +91,7 @@ TEST(SplitField, UniformCellsBlendLinearlyBetweenCellCentres)
   const float blended = alongX(volume, transfer, smooth()).rgba[0].a;
   EXPECT_NEAR(blended, 1.0f - std::exp(-1.0f), 2e-3f);
   svx::RenderSettings constant = smooth();
-  constant.reconstruction = svx::SplitReconstruction::Constant;
+  constant.reconstruction.split = svx::SplitReconstruction::Constant;
   EXPECT_NEAR(alongX(volume, transfer, constant).rgba[0].a, 1.0f - std::exp(-67200.0f * k), 1e-4f);
 }
 
@@ -135,7 +135,7 @@ TEST(SplitField, TheEdgeRampKeepsTheStepsIntegral)
     for (auto reconstruction : { svx::SplitReconstruction::Constant, svx::SplitReconstruction::Smooth })
     {
       svx::RenderSettings s = smooth(width);
-      s.reconstruction = reconstruction;
+      s.reconstruction.split = reconstruction;
       EXPECT_NEAR(alongX(volume, transfer, s).rgba[0].a, expected, 5e-3f) << "edge width " << width;
     }
   }

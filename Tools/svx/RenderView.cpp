@@ -126,13 +126,13 @@ nlohmann::json renderToFiles(const RenderRequest& args)
   settings.cut.pixelTolerance = static_cast<float>(args.tolerance);
   settings.cut.forcedLevel = args.level;
   settings.shading = vtkSplitVoxelTransferFunction::GetShading(property);
-  settings.reconstruction =
+  settings.reconstruction.split =
     args.reconstruction == "constant" ? svx::SplitReconstruction::Constant : svx::SplitReconstruction::Smooth;
-  settings.splitShading = args.shading == "paper" ? svx::SplitShading::Paper
-    : args.shading == "planes"                    ? svx::SplitShading::Planes
-                                                  : svx::SplitShading::Gradient;
-  settings.samplesPerCell = static_cast<float>(args.samplesPerCell);
-  settings.edgeWidth = static_cast<float>(args.edgeWidth);
+  settings.reconstruction.shading = args.shading == "paper" ? svx::SplitShading::Paper
+    : args.shading == "planes"                              ? svx::SplitShading::Planes
+                                                            : svx::SplitShading::Gradient;
+  settings.reconstruction.samplesPerCell = static_cast<float>(args.samplesPerCell);
+  settings.reconstruction.edgeWidth = static_cast<float>(args.edgeWidth);
   settings.shading.fullShadingGradient =
     args.fullShadingGradient < 0.0 ? -1.0f : static_cast<float>(info.codec.toCodeUnits(args.fullShadingGradient));
   settings.task.threads = args.threads;

@@ -6,6 +6,8 @@
  */
 #pragma once
 
+#include "svx/render/RenderScene.h"
+
 #include <nlohmann/json.hpp>
 
 #include <string>
@@ -22,8 +24,8 @@ struct RenderRequest
   std::string mode = "split";            ///< split, nearest or linear
   std::string reconstruction = "smooth"; ///< split mode: smooth or constant
   std::string shading = "gradient";      ///< split mode: gradient, planes or paper
-  double edgeWidth = 3.0;
-  double samplesPerCell = 2.0;
+  double edgeWidth = svx::Reconstruction{}.edgeWidth;
+  double samplesPerCell = svx::Reconstruction{}.samplesPerCell;
   double fullShadingGradient = -1.0; ///< data units per voxel; negative: chosen for the volume
   double tolerance = 1.0;
   int level = -1; ///< -1: chosen by tolerance

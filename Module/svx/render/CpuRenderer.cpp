@@ -98,7 +98,8 @@ RenderedImage CpuRenderer::render(
   const bool labels = info.kind() == VolumeKind::Labels;
   // Interpolation blends a cell with its neighbours, so their codes count for its macro cell.
   const bool blends = representation == Representation::Linear ||
-    (representation == Representation::Split && settings.reconstruction == SplitReconstruction::Smooth && !labels);
+    (representation == Representation::Split && settings.reconstruction.split == SplitReconstruction::Smooth &&
+      !labels);
   const int apron = blends ? 1 : 0;
   const Cut cut = selectCut(octree, camera, origin, spacing, visible, settings.cut);
 
@@ -189,9 +190,8 @@ RenderedImage CpuRenderer::render(
   }
   scene.labels = labels;
   scene.reconstruction = settings.reconstruction;
-  scene.splitShading = settings.splitShading;
-  scene.samplesPerCell = std::max(settings.samplesPerCell, 0.25f);
-  scene.edgeWidth = std::max(settings.edgeWidth, 0.0f);
+  scene.reconstruction.samplesPerCell = std::max(settings.reconstruction.samplesPerCell, 0.25f);
+  scene.reconstruction.edgeWidth = std::max(settings.reconstruction.edgeWidth, 0.0f);
   scene.earlyTermination = settings.earlyTermination;
   scene.hitOpacity = settings.hitOpacity;
   image.cutBricks = cut.leaves.size();

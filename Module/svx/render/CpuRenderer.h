@@ -31,10 +31,7 @@ struct RenderSettings
   /// intensities (a homogeneous region's noise stays nearly unshaded, a boundary is fully
   /// shaded at every level) and 0 for labels (any change of label is a boundary).
   Shading shading;
-  SplitReconstruction reconstruction = SplitReconstruction::Smooth;
-  SplitShading splitShading = SplitShading::Gradient;
-  float edgeWidth = 3.0f;
-  float samplesPerCell = 2.0f;
+  Reconstruction reconstruction;
   float earlyTermination = 0.99f;
   float hitOpacity = 0.5f;
   TaskOptions task;

@@ -47,7 +47,7 @@ SVX_HOSTDEV inline void addLinearSpan(
 {
   const ValueLevelView view{ g.values, g.dims, g.edge() };
   const float edge = static_cast<float>(g.edge());
-  const float h = edge * scene.minSpacing / scene.samplesPerCell;
+  const float h = edge * scene.minSpacing / scene.reconstruction.samplesPerCell;
   float t = t0;
   for (float k = glm::floor(t0 / h) + 1.0f; t < t1 && !acc.saturated(scene.earlyTermination); k += 1.0f)
   {

@@ -60,6 +60,19 @@ enum class SplitShading : int
   Gradient = 2 ///< intensities: the gradient of the cells' mean values (labels: Planes)
 };
 
+/// How cells are reconstructed between their values: the one place of these defaults, which the
+/// renderer's settings, the scene, svx render and the mapper share.
+struct Reconstruction
+{
+  SplitReconstruction split = SplitReconstruction::Smooth;
+  SplitShading shading = SplitShading::Gradient;
+  /// Intensities: split cells join their two values across the plane by a ramp this many input
+  /// voxels wide (the edge a scan of a sharp boundary shows); 0: a sharp step (the paper).
+  float edgeWidth = 3.0f;
+  /// Samples per cell edge where the field varies inside a cell (trilinear, smooth cells).
+  float samplesPerCell = 2.0f;
+};
+
 /// Cells per macro cell edge, for empty-space skipping inside bricks (MacroCells.h).
 constexpr int MacroCellEdge = 4;
 
@@ -113,13 +126,7 @@ struct RenderScene
   Shading shading;
   /// Label volumes: values are categories, never interpolated nor differentiated.
   bool labels = false;
-  SplitReconstruction reconstruction = SplitReconstruction::Smooth;
-  SplitShading splitShading = SplitShading::Gradient;
-  /// Samples per cell edge where the field varies inside a cell (trilinear, smooth uniform cells).
-  float samplesPerCell = 2.0f;
-  /// Intensities: split cells join their two values across the plane by a ramp this many input
-  /// voxels wide (the edge a scan of a sharp boundary shows); 0: a sharp step (the paper).
-  float edgeWidth = 3.0f;
+  Reconstruction reconstruction;
   /// Rays stop once this much opacity has gathered.
   float earlyTermination = 0.99f;
   /// The opacity at which a ray records its hit (depth and id map).

@@ -33,12 +33,12 @@ namespace raycast
 
 SVX_HOSTDEV inline bool gradientShading(const RenderScene& scene)
 {
-  return scene.splitShading == SplitShading::Gradient && !scene.labels;
+  return scene.reconstruction.shading == SplitShading::Gradient && !scene.labels;
 }
 
 SVX_HOSTDEV inline bool smoothField(const RenderScene& scene)
 {
-  return scene.reconstruction == SplitReconstruction::Smooth && !scene.labels;
+  return scene.reconstruction.split == SplitReconstruction::Smooth && !scene.labels;
 }
 
 /// A split cell's jump between its two values as a gradient, in codes per input voxel: spread
@@ -47,7 +47,7 @@ SVX_HOSTDEV inline bool smoothField(const RenderScene& scene)
 SVX_HOSTDEV inline float splitJump(const RenderScene& scene, const CellGridView& g, const SplitVoxel& v)
 {
   return glm::abs(static_cast<float>(v.front) - static_cast<float>(v.back)) /
-    glm::max(scene.edgeWidth, static_cast<float>(g.edge()));
+    glm::max(scene.reconstruction.edgeWidth, static_cast<float>(g.edge()));
 }
 
 /// The light at q (cell units) of a cell of a split level. `plane`: the split cell's plane, or
@@ -65,7 +65,7 @@ SVX_HOSTDEV inline Light splitLevelLight(const RenderScene& scene, const CellGri
     const float strength = glm::max(glm::length(gradient) / static_cast<float>(g.edge()), jump);
     return lightAt(gradient, strength, scene.spacing, towardsEye, scene.shading);
   }
-  if (plane && (split || scene.splitShading != SplitShading::Paper))
+  if (plane && (split || scene.reconstruction.shading != SplitShading::Paper))
   {
     return lightAt(plane->normal, BoundaryStrength, scene.spacing, towardsEye, scene.shading);
   }
@@ -89,13 +89,13 @@ SVX_HOSTDEV inline void addUniformCell(const RenderScene& scene, const CellGridV
     return;
   }
   Neighbourhood nb(g, cell);
-  HomeCell home = homeCell(nb, cell);
   uint16_t low, high;
   nb.range(low, high);
   if (!scene.visible.any(low, high))
   {
     return;
   }
+  HomeCell home = homeCell(nb, cell);
   const Plane* kept = home.hasPlane ? &home.plane : nullptr;
   if (low == high)
   {
@@ -103,7 +103,7 @@ SVX_HOSTDEV inline void addUniformCell(const RenderScene& scene, const CellGridV
     addLitCode(scene, v.front, splitLevelLight(scene, g, middle, r.towardsEye, kept, false, 0.0f), t0, t1, acc);
     return;
   }
-  sampleSpan(scene, acc, t0, t1, edge * scene.minSpacing / scene.samplesPerCell,
+  sampleSpan(scene, acc, t0, t1, edge * scene.minSpacing / scene.reconstruction.samplesPerCell,
     [&](float a, float b, float t)
     {
       const glm::vec3 q = (r.o + t * r.d) / edge;
@@ -144,7 +144,9 @@ SVX_HOSTDEV inline float frontShare(float width, float d)
 /// measured on the micro-CT and the angiography at level 4, +0.7 and +0.8 dB).
 SVX_HOSTDEV inline float edgeWidthAt(const RenderScene& scene, const CellGridView& g)
 {
-  return scene.edgeWidth > 0.0f ? glm::max(scene.edgeWidth, 0.5f * static_cast<float>(g.edge())) : 0.0f;
+  return scene.reconstruction.edgeWidth > 0.0f
+    ? glm::max(scene.reconstruction.edgeWidth, 0.5f * static_cast<float>(g.edge()))
+    : 0.0f;
 }
 
 /// A split intensity cell crossed on [t0, t1], sampled: the parts beside the ramp as the cell's
@@ -173,14 +175,14 @@ SVX_HOSTDEV inline void addSampledSplitCell(const RenderScene& scene, const Cell
   float r0, r1;
   const float width = edgeWidthAt(scene, g);
   rampSpan(s0, ds, 0.5f * width, t0, t1, r0, r1);
-  const float coarse = smoothField(scene) ? edge * scene.minSpacing / scene.samplesPerCell : t1 - t0;
+  const float coarse = smoothField(scene) ? edge * scene.minSpacing / scene.reconstruction.samplesPerCell : t1 - t0;
   sampleSpan(scene, acc, t0, r0, coarse, outside);
   if (r1 > r0 && !acc.saturated(scene.earlyTermination))
   {
     const glm::vec2 first(sideAt(at(r0), false), sideAt(at(r0), true));
     const glm::vec2 last(sideAt(at(r1), false), sideAt(at(r1), true));
     const Light rampLight = gradientShading(scene) ? lightAtT(0.5f * (r0 + r1)) : planeLight;
-    sampleSpan(scene, acc, r0, r1, scene.minSpacing / scene.samplesPerCell,
+    sampleSpan(scene, acc, r0, r1, scene.minSpacing / scene.reconstruction.samplesPerCell,
       [&](float a, float b, float t)
       {
         const glm::vec2 sides = glm::mix(first, last, (t - r0) / (r1 - r0));
@@ -259,7 +261,7 @@ SVX_HOSTDEV inline void addSplitLevelCell(const RenderScene& scene, const CellGr
   {
     return;
   }
-  if (!scene.labels && scene.edgeWidth > 0.0f)
+  if (!scene.labels && scene.reconstruction.edgeWidth > 0.0f)
   {
     const float f = static_cast<float>(v.front), k = static_cast<float>(v.back);
     addSampledSplitCell(scene, g, v, plane, r, a * edge, b * edge, t0, t1, acc,
