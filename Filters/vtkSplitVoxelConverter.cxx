@@ -335,7 +335,7 @@ void vtkSplitVoxelConverter::ProcessSlab(vtkImageData* input, vtkDataArray* scal
       run.typeKnown = true;
       if (run.phase == Run::Phase::Scan)
       {
-        svx::detail::checkFinite(values, count);
+        svx::detail::checkFinite(values, count, run.info.dims.x, run.info.dims.y, z0);
         if (run.kind == svx::VolumeKind::Labels)
         {
           for (double v : svx::detail::distinctValues(values, count))

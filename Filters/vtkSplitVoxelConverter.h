@@ -120,8 +120,8 @@ public:
   ///@}
 
   ///@{
-  /// Cells per brick edge (the unit of storage and of the octree). Default 32.
-  vtkSetClampMacro(BrickSize, int, 2, 1024);
+  /// Cells per brick edge (the unit of storage and of the octree), 2 to 256. Default 32.
+  vtkSetClampMacro(BrickSize, int, 2, 256);
   vtkGetMacro(BrickSize, int);
   ///@}
 

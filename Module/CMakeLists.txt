@@ -30,6 +30,7 @@ set(svx_sources
   svx/StoreWriter.cpp
   svx/TransferFunctionTable.cpp
   svx/ValueCodec.cpp
+  svx/VolumeHeader.cpp
   svx/VolumeInfoJson.cpp
   svx/VolumeSource.cpp
   svx/WindowKernels.cpp)

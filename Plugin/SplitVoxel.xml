@@ -75,7 +75,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="BrickSize" command="SetBrickSize" number_of_elements="1" default_values="32"
         panel_visibility="advanced">
-        <IntRangeDomain name="range" min="2" max="1024" />
+        <IntRangeDomain name="range" min="2" max="256" />
         <Documentation>Cells per brick edge, the unit of storage and of the octree.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Baselines" command="SetBaselines" number_of_elements="1" default_values="0">

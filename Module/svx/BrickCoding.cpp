@@ -1,7 +1,9 @@
 #include "BrickCoding.h"
 
+#define ZSTD_STATIC_LINKING_ONLY // ZSTD_getFrameHeader
 #include <zstd.h>
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -10,6 +12,9 @@ namespace svx
 
 namespace
 {
+/// What decompressBytes accepts a frame to declare (the store's scratch rows are far smaller).
+constexpr unsigned long long MaxDecompressedBytes = 1ull << 30;
+
 void putLittleEndian(uint8_t* out, uint32_t value, int bytes)
 {
   for (int b = 0; b < bytes; ++b)
@@ -28,10 +33,17 @@ uint32_t getLittleEndian(const uint8_t* in, int bytes)
   return value;
 }
 
+/// Level 3, with the frame's content checksum, which decompress requires and zstd verifies.
 std::vector<uint8_t> compress(const std::vector<uint8_t>& raw)
 {
   std::vector<uint8_t> packed(ZSTD_compressBound(raw.size()));
-  const size_t size = ZSTD_compress(packed.data(), packed.size(), raw.data(), raw.size(), 3);
+  const std::unique_ptr<ZSTD_CCtx, size_t (*)(ZSTD_CCtx*)> context(ZSTD_createCCtx(), ZSTD_freeCCtx);
+  if (!context || ZSTD_isError(ZSTD_CCtx_setParameter(context.get(), ZSTD_c_compressionLevel, 3)) ||
+    ZSTD_isError(ZSTD_CCtx_setParameter(context.get(), ZSTD_c_checksumFlag, 1)))
+  {
+    throw std::runtime_error("zstd compression failed: cannot set up a context");
+  }
+  const size_t size = ZSTD_compress2(context.get(), packed.data(), packed.size(), raw.data(), raw.size());
   if (ZSTD_isError(size))
   {
     throw std::runtime_error(std::string("zstd compression failed: ") + ZSTD_getErrorName(size));
@@ -43,10 +55,15 @@ std::vector<uint8_t> compress(const std::vector<uint8_t>& raw)
 
 std::vector<uint8_t> decompress(const std::vector<uint8_t>& bytes, size_t rawSize)
 {
-  const unsigned long long declared = ZSTD_getFrameContentSize(bytes.data(), bytes.size());
-  if (declared != rawSize)
+  ZSTD_frameHeader header{};
+  if (ZSTD_getFrameHeader(&header, bytes.data(), bytes.size()) != 0 || header.frameType != ZSTD_frame ||
+    header.frameContentSize != rawSize)
   {
     throw std::runtime_error("brick data is corrupted (not a zstd frame of the expected size)");
+  }
+  if (!header.checksumFlag)
+  {
+    throw std::runtime_error("brick data is corrupted (its zstd frame has no checksum)");
   }
   std::vector<uint8_t> raw(rawSize);
   const size_t size = ZSTD_decompress(raw.data(), raw.size(), bytes.data(), bytes.size());
@@ -67,7 +84,7 @@ std::vector<uint8_t> compressBytes(const std::vector<uint8_t>& raw)
 std::vector<uint8_t> decompressBytes(const std::vector<uint8_t>& frame)
 {
   const unsigned long long size = ZSTD_getFrameContentSize(frame.data(), frame.size());
-  if (size == ZSTD_CONTENTSIZE_ERROR || size == ZSTD_CONTENTSIZE_UNKNOWN || size > (1ull << 32))
+  if (size == ZSTD_CONTENTSIZE_ERROR || size == ZSTD_CONTENTSIZE_UNKNOWN || size > MaxDecompressedBytes)
   {
     throw std::runtime_error("data is corrupted (not a zstd frame)");
   }

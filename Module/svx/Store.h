@@ -2,16 +2,17 @@
  * @file Store.h
  * @brief The on-disk store: one SQLite file per dataset (DESIGN section 5), and what it holds.
  *
- * Schema version 2 (docs/FORMAT.md):
+ * Schema version 3 (docs/FORMAT.md):
  *  - meta(key, value): format = "splitvoxel", schema_version, complete (0/1), brick_size,
  *    baselines (0/1), volume (JSON: dims, spacing, origin, scalar type, kind, value codec,
  *    fit parameters), input (what the build was made from), progress (JSON: brick rows done
- *    per level, for resuming);
+ *    per level, for resuming), checksum (of the other entries and the level table);
  *  - levels(representation, level, dim_x, dim_y, dim_z): every level of the octree;
  *  - bricks(representation, level, bx, by, bz, min_code, max_code, empty, uniform_code,
- *    split_voxels, data): a brick is a cube of brick_size^3 cells of a level, clipped at its
- *    end; its data is a zstd blob (BrickCoding.h), absent when uniform_code says that every
- *    cell holds one value.
+ *    split_voxels, data, checksum): a brick is a cube of brick_size^3 cells of a level, clipped
+ *    at its end; its data is a zstd blob (BrickCoding.h), absent when uniform_code says that
+ *    every cell holds one value; checksum is a hash of the row's other columns, and the zstd
+ *    frame carries its own checksum, so that a damaged brick is an error, never a wrong picture.
  * A build writes rows of bricks in transactions (WAL journal, so readers can read meanwhile)
  * and can be killed at any moment: the file then says it is incomplete, and the same build
  * resumes it (StoreWriter.h).
@@ -32,7 +33,9 @@ namespace svx
 
 class VolumeSource;
 
-constexpr int StoreSchemaVersion = 2;
+constexpr int StoreSchemaVersion = 3;
+/// The largest brick edge a store may have: a brick of split voxels is then 128 MiB decoded.
+constexpr int MaxBrickSize = 256;
 
 struct LevelSummary
 {

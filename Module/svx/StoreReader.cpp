@@ -77,20 +77,28 @@ std::vector<std::pair<uint16_t, uint16_t>> StoreReader::readBrickRanges(Represen
   }
   const Dims grid = blockGridDims(shape->dims, Info.brickSize);
   std::vector<std::pair<uint16_t, uint16_t>> ranges(voxelCount(grid), { 0xFFFF, 0 });
-  SqliteStatement query =
-    Db->prepare("SELECT bx, by, bz, min_code, max_code FROM bricks WHERE representation = ? AND level = ?");
+  SqliteStatement query = Db->prepare(
+    "SELECT " + std::string(store::BrickColumns) + " FROM bricks WHERE representation = ? AND level = ?");
   query.bind(1, std::string(representationName(representation))).bind(2, level);
   while (query.step())
   {
-    const Dims b(query.integer(0), query.integer(1), query.integer(2));
-    if (glm::any(glm::lessThan(b, Dims(0))) || glm::any(glm::greaterThanEqual(b, grid)))
-    {
-      throw StoreError(Path + ": a brick lies outside its level");
-    }
-    ranges[linearIndex(grid, b.x, b.y, b.z)] = { static_cast<uint16_t>(query.integer(3)),
-      static_cast<uint16_t>(query.integer(4)) };
+    const store::StoredBrick b = store::readBrickRow(query, Path, representation, level, grid, false);
+    ranges[linearIndex(grid, b.coord.x, b.coord.y, b.coord.z)] = { static_cast<uint16_t>(b.minCode),
+      static_cast<uint16_t>(b.maxCode) };
   }
   return ranges;
+}
+
+size_t StoreReader::check(const TaskOptions& options)
+{
+  const std::lock_guard<std::mutex> lock(Mutex);
+  store::checkBricks(*Db, Info, options.progress);
+  size_t bricks = 0;
+  for (const LevelSummary& level : Info.levels)
+  {
+    bricks += level.bricks;
+  }
+  return bricks;
 }
 
 } // namespace svx

@@ -6,6 +6,7 @@
 
 #include "SplitVoxelLevel.h"
 #include "Sqlite.h"
+#include "Parallel.h"
 #include "Store.h"
 #include "ValueLevel.h"
 
@@ -32,6 +33,10 @@ public:
   /// Smallest and largest code of every brick of a level (x-fastest), from the statistics
   /// stored with the bricks.
   std::vector<std::pair<uint16_t, uint16_t>> readBrickRanges(Representation representation, int level);
+  /// Decodes every brick of the store one at a time, verifying its checksums and value codes;
+  /// throws StoreError naming the first damaged brick (its level and position). Works on
+  /// incomplete stores too (it checks the bricks they hold). Returns the bricks checked.
+  size_t check(const TaskOptions& options = {});
 
 private:
   void requireComplete() const;

@@ -2,11 +2,15 @@
 
 #include "BrickCoding.h"
 #include "BrickRecords.h"
+#include "Checksum.h"
 #include "VolumeInfoJson.h"
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cmath>
 
 namespace svx::store
 {
@@ -21,7 +25,7 @@ CREATE TABLE levels(representation TEXT NOT NULL, level INTEGER NOT NULL,
 CREATE TABLE bricks(representation TEXT NOT NULL, level INTEGER NOT NULL,
   bx INTEGER NOT NULL, by INTEGER NOT NULL, bz INTEGER NOT NULL,
   min_code INTEGER NOT NULL, max_code INTEGER NOT NULL, empty INTEGER NOT NULL,
-  uniform_code INTEGER, split_voxels INTEGER NOT NULL, data BLOB,
+  uniform_code INTEGER, split_voxels INTEGER NOT NULL, data BLOB, checksum INTEGER NOT NULL,
   PRIMARY KEY(representation, level, bx, by, bz)) WITHOUT ROWID;
 )sql";
 
@@ -48,6 +52,72 @@ std::string brickName(const std::string& path, Representation r, int level, cons
     ", " + std::to_string(b.y) + ", " + std::to_string(b.z) + ")";
 }
 
+/// Physical memory: no store may make a reader allocate more than this at once.
+uint64_t physicalMemory()
+{
+  const long pages = sysconf(_SC_PHYS_PAGES);
+  const long pageSize = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && pageSize > 0 ? static_cast<uint64_t>(pages) * static_cast<uint64_t>(pageSize) : (1ull << 34);
+}
+
+std::string gib(uint64_t bytes)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.1f GiB", static_cast<double>(bytes) / (1u << 30));
+  return text;
+}
+
+/// The cells of one brick, T being SplitVoxel or uint16_t; every code checked against the codec.
+template<class T>
+std::vector<T> brickCells(const StoredBrick& brick, size_t count, const ValueCodec& codec, const std::string& where)
+{
+  const int codeCount = codec.codeCount();
+  if (brick.uniformCode)
+  {
+    if (*brick.uniformCode < 0 || *brick.uniformCode >= codeCount)
+    {
+      throw StoreError(where + " has an out-of-range value code");
+    }
+    const auto code = static_cast<uint16_t>(*brick.uniformCode);
+    if constexpr (std::is_same_v<T, SplitVoxel>)
+    {
+      return std::vector<T>(count, makeUniformVoxel(code));
+    }
+    else
+    {
+      return std::vector<T>(count, code);
+    }
+  }
+  try
+  {
+    std::vector<T> cells;
+    if constexpr (std::is_same_v<T, SplitVoxel>)
+    {
+      cells = decodeBrick(brick.data, count, codec.valueBytes());
+      for (const SplitVoxel& v : cells)
+      {
+        if (v.front >= codeCount || v.back >= codeCount)
+        {
+          throw std::runtime_error("it has an out-of-range value code");
+        }
+      }
+    }
+    else
+    {
+      cells = decodeValueBrick(brick.data, count, codec.valueBytes());
+      if (*std::max_element(cells.begin(), cells.end()) >= codeCount)
+      {
+        throw std::runtime_error("it has an out-of-range value code");
+      }
+    }
+    return cells;
+  }
+  catch (const std::runtime_error& e)
+  {
+    throw StoreError(where + ": " + e.what());
+  }
+}
+
 /// Decodes the bricks of rows covering [zBegin, zEnd) into dense cells, T being SplitVoxel or
 /// uint16_t.
 template<class T>
@@ -60,79 +130,38 @@ std::vector<T> readCells(SqliteDatabase& db, const StoreInfo& info, Representati
       db.path() + ": the store has no " + std::string(representationName(r)) + " level " + std::to_string(level));
   }
   const Dims dims = shape->dims;
+  if (zBegin < 0 || zEnd > dims.z || zBegin > zEnd)
+  {
+    throw StoreError(db.path() + ": rows outside " + representationName(r) + " level " + std::to_string(level));
+  }
   const int b = info.brickSize;
   const int rowBegin = zBegin / b;
   const int rowEnd = (zEnd + b - 1) / b;
   const Dims grid = blockGridDims(dims, b);
-  const int valueBytes = info.volume.codec.valueBytes();
-  const int codeCount = info.volume.codec.codeCount();
+  const uint64_t bytes = static_cast<uint64_t>(dims.x) * static_cast<uint64_t>(dims.y) *
+    static_cast<uint64_t>(zEnd - zBegin) * sizeof(T);
+  if (bytes > physicalMemory())
+  {
+    throw StoreError(db.path() + ": " + representationName(r) + " level " + std::to_string(level) + " would take " +
+      gib(bytes) + " in memory, more than this machine's " + gib(physicalMemory()));
+  }
   std::vector<T> out(static_cast<size_t>(dims.x) * dims.y * (zEnd - zBegin));
-  SqliteStatement query = db.prepare("SELECT bx, by, bz, uniform_code, data FROM bricks WHERE representation = ? "
-                                     "AND level = ? AND bz >= ? AND bz < ?");
+  SqliteStatement query = db.prepare("SELECT " + std::string(BrickColumns) +
+    ", data FROM bricks WHERE representation = ? AND level = ? AND bz >= ? AND bz < ?");
   query.bind(1, std::string(representationName(r))).bind(2, level).bind(3, rowBegin).bind(4, rowEnd);
   std::vector<uint8_t> seen(static_cast<size_t>(grid.x) * grid.y * (rowEnd - rowBegin), 0);
   while (query.step())
   {
-    const Dims coord(query.integer(0), query.integer(1), query.integer(2));
-    const std::string where = brickName(db.path(), r, level, coord);
-    if (glm::any(glm::lessThan(coord, Dims(0))) || coord.x >= grid.x || coord.y >= grid.y)
-    {
-      throw StoreError(where + " lies outside its level");
-    }
-    uint8_t& mark = seen[(static_cast<size_t>(coord.z - rowBegin) * grid.y + coord.y) * grid.x + coord.x];
+    const StoredBrick brick = readBrickRow(query, db.path(), r, level, grid, true);
+    uint8_t& mark = seen[(static_cast<size_t>(brick.coord.z - rowBegin) * grid.y + brick.coord.y) * grid.x + brick.coord.x];
     if (mark)
     {
-      throw StoreError(where + " repeats");
+      throw StoreError(brickName(db.path(), r, level, brick.coord) + " repeats");
     }
     mark = 1;
-    const BrickBox box = brickBox(dims, b, coord);
-    std::vector<T> cells;
-    if (!query.isNull(3))
-    {
-      const int64_t code = query.integer(3);
-      if (code < 0 || code >= codeCount)
-      {
-        throw StoreError(where + " has an out-of-range value code");
-      }
-      if constexpr (std::is_same_v<T, SplitVoxel>)
-      {
-        cells.assign(box.count(), makeUniformVoxel(static_cast<uint16_t>(code)));
-      }
-      else
-      {
-        cells.assign(box.count(), static_cast<uint16_t>(code));
-      }
-    }
-    else
-    {
-      try
-      {
-        if constexpr (std::is_same_v<T, SplitVoxel>)
-        {
-          cells = decodeBrick(query.blob(4), box.count(), valueBytes);
-          for (const SplitVoxel& v : cells)
-          {
-            if (v.front >= codeCount || v.back >= codeCount)
-            {
-              throw std::runtime_error("it has an out-of-range value code");
-            }
-          }
-        }
-        else
-        {
-          cells = decodeValueBrick(query.blob(4), box.count(), valueBytes);
-          if (*std::max_element(cells.begin(), cells.end()) >= codeCount)
-          {
-            throw std::runtime_error("it has an out-of-range value code");
-          }
-        }
-      }
-      catch (const std::runtime_error& e)
-      {
-        throw StoreError(where + ": " + e.what());
-      }
-    }
-    placeBrick(cells, box, dims, zBegin, zEnd, out);
+    const BrickBox box = brickBox(dims, b, brick.coord);
+    placeBrick(brickCells<T>(brick, box.count(), info.volume.codec, brickName(db.path(), r, level, brick.coord)), box,
+      dims, zBegin, zEnd, out);
   }
   if (std::find(seen.begin(), seen.end(), 0) != seen.end())
   {
@@ -141,11 +170,118 @@ std::vector<T> readCells(SqliteDatabase& db, const StoreInfo& info, Representati
   }
   return out;
 }
+
+/// Hash of the metadata (but its checksum entry) and of the level table.
+int64_t metaChecksum(SqliteDatabase& db)
+{
+  Checksum sum;
+  SqliteStatement meta = db.prepare("SELECT key, value FROM meta WHERE key <> 'checksum' ORDER BY key");
+  while (meta.step())
+  {
+    sum.add(meta.text(0)).add(meta.text(1));
+  }
+  SqliteStatement levels =
+    db.prepare("SELECT representation, level, dim_x, dim_y, dim_z FROM levels ORDER BY representation, level");
+  while (levels.step())
+  {
+    sum.add(levels.text(0));
+    for (int c = 1; c < 5; ++c)
+    {
+      sum.add(levels.integer(c));
+    }
+  }
+  return sum.value();
+}
 } // namespace
 
 void createSchema(SqliteDatabase& db)
 {
   db.execute(Schema);
+}
+
+int64_t brickChecksum(Representation representation, int level, const Dims& coord, int64_t minCode, int64_t maxCode,
+  int64_t empty, std::optional<int64_t> uniformCode, int64_t splitVoxels, int64_t dataBytes)
+{
+  Checksum sum;
+  sum.add(std::string(representationName(representation))).add(level);
+  sum.add(coord.x).add(coord.y).add(coord.z).add(minCode).add(maxCode).add(empty);
+  sum.add(uniformCode ? 1 : 0).add(uniformCode.value_or(0)).add(splitVoxels).add(dataBytes);
+  return sum.value();
+}
+
+StoredBrick readBrickRow(const SqliteStatement& row, const std::string& path, Representation representation,
+  int level, const Dims& grid, bool withData)
+{
+  StoredBrick b;
+  b.coord = Dims(static_cast<int>(row.integer(0)), static_cast<int>(row.integer(1)), static_cast<int>(row.integer(2)));
+  b.minCode = row.integer(3);
+  b.maxCode = row.integer(4);
+  b.empty = row.integer(5);
+  if (!row.isNull(6))
+  {
+    b.uniformCode = row.integer(6);
+  }
+  b.splitVoxels = row.integer(7);
+  const int64_t dataBytes = row.isNull(8) ? -1 : row.integer(8);
+  const std::string where = brickName(path, representation, level, b.coord);
+  if (row.integer(9) != brickChecksum(representation, level, b.coord, b.minCode, b.maxCode, b.empty, b.uniformCode,
+                         b.splitVoxels, dataBytes))
+  {
+    throw StoreError(where + " is damaged (its checksum does not match)");
+  }
+  if (glm::any(glm::lessThan(b.coord, Dims(0))) || glm::any(glm::greaterThanEqual(b.coord, grid)))
+  {
+    throw StoreError(where + " lies outside its level");
+  }
+  if (b.uniformCode.has_value() == (dataBytes >= 0))
+  {
+    throw StoreError(where + " has both a uniform value and data, or neither");
+  }
+  if (dataBytes >= 0 && withData)
+  {
+    b.data = row.blob(10);
+  }
+  return b;
+}
+
+void sealMeta(SqliteDatabase& db)
+{
+  setMeta(db, "checksum", std::to_string(metaChecksum(db)));
+}
+
+void checkBricks(SqliteDatabase& db, const StoreInfo& info, const std::function<bool(double)>& progress)
+{
+  size_t total = 0;
+  for (const LevelSummary& level : info.levels)
+  {
+    total += level.bricks;
+  }
+  size_t done = 0;
+  for (const LevelSummary& level : info.levels)
+  {
+    const Dims grid = blockGridDims(level.dims, info.brickSize);
+    SqliteStatement query = db.prepare(
+      "SELECT " + std::string(BrickColumns) + ", data FROM bricks WHERE representation = ? AND level = ?");
+    query.bind(1, std::string(representationName(level.representation))).bind(2, level.level);
+    while (query.step())
+    {
+      const StoredBrick brick = readBrickRow(query, db.path(), level.representation, level.level, grid, true);
+      const std::string where = brickName(db.path(), level.representation, level.level, brick.coord);
+      const size_t count = brickBox(level.dims, info.brickSize, brick.coord).count();
+      if (level.representation == Representation::Split)
+      {
+        brickCells<SplitVoxel>(brick, count, info.volume.codec, where);
+      }
+      else
+      {
+        brickCells<uint16_t>(brick, count, info.volume.codec, where);
+      }
+      if (progress && !progress(static_cast<double>(++done) / std::max<size_t>(total, 1)))
+      {
+        throw Cancelled();
+      }
+    }
+  }
 }
 
 std::string metaValue(SqliteDatabase& db, const std::string& key)
@@ -211,9 +347,14 @@ StoreInfo readInfo(SqliteDatabase& db)
     throw StoreError(db.path() + ": store schema version " + std::to_string(info.schemaVersion) +
       " is not supported (this build reads version " + std::to_string(StoreSchemaVersion) + ")");
   }
+  const std::string checksum = metaValue(db, "checksum");
+  if (checksum != std::to_string(metaChecksum(db)))
+  {
+    throw StoreError(db.path() + ": the store's metadata is damaged (its checksum does not match)");
+  }
   info.complete = metaValue(db, "complete") == "1";
   info.brickSize = parseInt(db, "brick_size", metaValue(db, "brick_size"));
-  if (info.brickSize < 2 || info.brickSize > 1024)
+  if (info.brickSize < 2 || info.brickSize > MaxBrickSize)
   {
     throw StoreError(db.path() + ": malformed brick size");
   }
@@ -273,6 +414,16 @@ StoreInfo readInfo(SqliteDatabase& db)
     level->emptyBricks = static_cast<size_t>(bricks.integer(4));
     level->splitVoxels = static_cast<size_t>(bricks.integer(5));
     level->storedBytes = static_cast<size_t>(bricks.integer(6));
+  }
+  for (const LevelSummary& level : info.levels)
+  {
+    const size_t expected = voxelCount(blockGridDims(level.dims, info.brickSize));
+    if (level.bricks > expected || (info.complete && level.bricks < expected))
+    {
+      throw StoreError(db.path() + ": " + representationName(level.representation) + " level " +
+        std::to_string(level.level) + " has " + std::to_string(level.bricks) + " bricks instead of " +
+        std::to_string(expected) + (level.bricks < expected ? " (it is missing bricks)" : ""));
+    }
   }
   return info;
 }

@@ -7,6 +7,8 @@
 
 #include "Store.h"
 
+#include <functional>
+#include <optional>
 #include <string>
 
 namespace svx::store
@@ -14,6 +16,38 @@ namespace svx::store
 
 /// Creates the tables of schema version StoreSchemaVersion.
 void createSchema(SqliteDatabase& db);
+
+/// The checksum column of a brick row: a hash of every other column, and of its data's length
+/// (-1: no data); the data is a zstd frame with its own checksum.
+int64_t brickChecksum(Representation representation, int level, const Dims& coord, int64_t minCode, int64_t maxCode,
+  int64_t empty, std::optional<int64_t> uniformCode, int64_t splitVoxels, int64_t dataBytes);
+
+/// A brick row as read, its checksum verified.
+struct StoredBrick
+{
+  Dims coord{ 0 };
+  int64_t minCode = 0;
+  int64_t maxCode = 0;
+  int64_t empty = 0;
+  std::optional<int64_t> uniformCode;
+  int64_t splitVoxels = 0;
+  std::vector<uint8_t> data;
+};
+/// The columns readBrickRow takes, in its order; `data` follows them when it is wanted.
+constexpr const char* BrickColumns =
+  "bx, by, bz, min_code, max_code, empty, uniform_code, split_voxels, LENGTH(data), checksum";
+/// The current row of a query of BrickColumns (withData: then data); throws StoreError naming
+/// the brick when the row is damaged or lies outside a level of `grid` bricks.
+StoredBrick readBrickRow(const SqliteStatement& row, const std::string& path, Representation representation,
+  int level, const Dims& grid, bool withData);
+
+/// Writes the metadata's checksum entry (a hash of the other entries and of the level table);
+/// called in every transaction that changes them. readInfo verifies it.
+void sealMeta(SqliteDatabase& db);
+
+/// Decodes every brick of every level, checking checksums and value codes; throws StoreError
+/// naming the first damaged brick. progress(fraction) returning false cancels (Cancelled).
+void checkBricks(SqliteDatabase& db, const StoreInfo& info, const std::function<bool(double)>& progress);
 
 std::string metaValue(SqliteDatabase& db, const std::string& key);
 void setMeta(SqliteDatabase& db, const std::string& key, const std::string& value);

@@ -134,6 +134,7 @@ void StoreWriter::create(const VolumeInfo& info, const std::vector<LevelShape>& 
     level.bind(1, std::string(representationName(shape.representation))).bind(2, shape.level);
     level.bind(3, shape.dims.x).bind(4, shape.dims.y).bind(5, shape.dims.z).run();
   }
+  store::sealMeta(*Db);
   transaction.commit();
   Info = store::readInfo(*Db);
   Resumed = info;
@@ -152,9 +153,14 @@ void StoreWriter::commit(
     bricks.insert(bricks.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
   }
   SqliteTransaction transaction(*Db);
-  SqliteStatement insert = Db->prepare("INSERT OR REPLACE INTO bricks VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  SqliteStatement insert = Db->prepare("INSERT OR REPLACE INTO bricks VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   for (const BrickRecord& b : bricks)
   {
+    const std::optional<int64_t> uniform =
+      b.uniformCode ? std::optional<int64_t>(*b.uniformCode) : std::optional<int64_t>();
+    insert.bind(12,
+      store::brickChecksum(b.representation, b.level, b.coord, b.minCode, b.maxCode, b.empty ? 1 : 0, uniform,
+        static_cast<int64_t>(b.splitVoxels), b.uniformCode ? -1 : static_cast<int64_t>(b.data.size())));
     insert.bind(1, std::string(representationName(b.representation))).bind(2, b.level);
     insert.bind(3, b.coord.x).bind(4, b.coord.y).bind(5, b.coord.z);
     insert.bind(6, b.minCode).bind(7, b.maxCode).bind(8, b.empty ? 1 : 0);
@@ -179,6 +185,7 @@ void StoreWriter::commit(
     }
   }
   store::setMeta(*Db, "progress", store::progressToJson(progress));
+  store::sealMeta(*Db);
   transaction.commit();
   Progress = progress;
 }
@@ -228,6 +235,7 @@ void StoreWriter::finish()
 {
   SqliteTransaction transaction(*Db);
   store::setMeta(*Db, "complete", "1");
+  store::sealMeta(*Db);
   const bool hadStatistics = Db->hasTable(StatisticsTable);
   if (hadStatistics)
   {

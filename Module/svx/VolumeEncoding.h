@@ -29,8 +29,10 @@ size_t tableIndex(T v)
   return static_cast<size_t>(static_cast<int64_t>(v) - static_cast<int64_t>(std::numeric_limits<T>::min()));
 }
 
+/// Throws std::invalid_argument naming the first NaN or infinity; with the volume's x and y
+/// dimensions and the slice values[0] lies in, the message gives the voxel's (x, y, z).
 template<class T>
-void checkFinite(const T* values, size_t n)
+void checkFinite(const T* values, size_t n, int dimX = 0, int dimY = 0, int firstZ = 0)
 {
   if constexpr (std::is_floating_point_v<T>)
   {
@@ -38,7 +40,15 @@ void checkFinite(const T* values, size_t n)
     {
       if (!std::isfinite(values[i]))
       {
-        throw std::invalid_argument("the volume holds a NaN or infinite value at index " + std::to_string(i));
+        const std::string what = std::isnan(values[i]) ? "a NaN" : "an infinite value";
+        if (dimX > 0 && dimY > 0)
+        {
+          const size_t slice = static_cast<size_t>(dimX) * static_cast<size_t>(dimY);
+          throw std::invalid_argument("the volume holds " + what + " at voxel (" + std::to_string(i % dimX) +
+            ", " + std::to_string(i % slice / dimX) + ", " + std::to_string(firstZ + i / slice) +
+            "); replace such values before converting");
+        }
+        throw std::invalid_argument("the volume holds " + what + " at index " + std::to_string(i));
       }
     }
   }

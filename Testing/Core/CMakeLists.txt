@@ -12,6 +12,7 @@ add_executable(svxCoreTests
   TestSplitField.cpp
   TestOctree.cpp
   TestStore.cpp
+  TestStoreIntegrity.cpp
   TestValueCodec.cpp)
 target_link_libraries(svxCoreTests PRIVATE svxcore GTest::gtest_main SQLite::SQLite3)
 gtest_discover_tests(svxCoreTests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS core)

@@ -5,6 +5,7 @@
 #include "svx/Conversion.h"
 #include "svx/Phantoms.h"
 #include "svx/Store.h"
+#include "svx/StoreSchema.h"
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
@@ -66,6 +67,31 @@ protected:
     ASSERT_EQ(sqlite3_open(Path.c_str(), &db), SQLITE_OK);
     ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
     sqlite3_close(db);
+  }
+
+  /// Changes the store as someone who knows the format would, checksums recomputed: what the
+  /// readers' other checks must then catch.
+  void forge(const std::string& sql)
+  {
+    execute(sql);
+    svx::SqliteDatabase db(Path, svx::SqliteDatabase::Mode::Create);
+    svx::SqliteTransaction transaction(db);
+    svx::SqliteStatement rows = db.prepare(
+      "SELECT representation, level, bx, by, bz, min_code, max_code, empty, uniform_code, split_voxels, "
+      "COALESCE(LENGTH(data), -1) FROM bricks");
+    svx::SqliteStatement update = db.prepare(
+      "UPDATE bricks SET checksum = ? WHERE representation = ? AND level = ? AND bx = ? AND by = ? AND bz = ?");
+    while (rows.step())
+    {
+      const svx::Representation r = svx::representationFromName(rows.text(0));
+      const std::optional<int64_t> uniform = rows.isNull(8) ? std::nullopt : std::optional<int64_t>(rows.integer(8));
+      const svx::Dims b(rows.integer(2), rows.integer(3), rows.integer(4));
+      const int64_t sum = svx::store::brickChecksum(r, static_cast<int>(rows.integer(1)), b, rows.integer(5),
+        rows.integer(6), rows.integer(7), uniform, rows.integer(9), rows.integer(10));
+      update.bind(1, sum).bind(2, rows.text(0)).bind(3, rows.integer(1)).bind(4, b.x).bind(5, b.y).bind(6, b.z).run();
+    }
+    svx::store::sealMeta(db);
+    transaction.commit();
   }
 
   void expectError(const std::string& fragment)
@@ -290,12 +316,28 @@ TEST_F(StoreTest, WrongSchemaVersion)
 TEST_F(StoreTest, CorruptedBlob)
 {
   execute("UPDATE bricks SET data = zeroblob(40) WHERE data IS NOT NULL");
+  expectError("is damaged (its checksum does not match)");
+  forge("UPDATE bricks SET data = zeroblob(40) WHERE data IS NOT NULL");
   expectError("corrupted");
+}
+
+TEST_F(StoreTest, ChangedStatisticsAreDamage)
+{
+  execute("UPDATE bricks SET max_code = max_code + 1 WHERE bx = 1 AND by = 0 AND bz = 0 AND level = 1");
+  expectError("split brick (level 1; 1, 0, 0) is damaged");
+}
+
+TEST_F(StoreTest, ChangedMetadataIsDamage)
+{
+  execute("UPDATE meta SET value = '4' WHERE key = 'brick_size'");
+  expectError("metadata is damaged");
+  execute("UPDATE levels SET dim_x = 3 WHERE level = 1");
+  expectError("metadata is damaged");
 }
 
 TEST_F(StoreTest, OutOfRangeCode)
 {
-  execute("UPDATE bricks SET uniform_code = 999 WHERE uniform_code IS NOT NULL");
+  forge("UPDATE bricks SET uniform_code = 999 WHERE uniform_code IS NOT NULL");
   expectError("out-of-range value code");
 }
 
@@ -305,9 +347,26 @@ TEST_F(StoreTest, MissingBrick)
   expectError("missing bricks");
 }
 
+TEST_F(StoreTest, BrickBombIsRefused)
+{
+  // 4096 uniform brick rows of 256^3 cells, a few kilobytes, claiming a 4096^3 level (512 GiB
+  // decoded): the reader must refuse before it allocates.
+  forge(R"sql(
+    UPDATE meta SET value = '256' WHERE key = 'brick_size';
+    UPDATE meta SET value = replace(value, '"dims":[40,36,20]', '"dims":[8192,8192,8192]') WHERE key = 'volume';
+    DELETE FROM levels; DELETE FROM bricks;
+    INSERT INTO levels VALUES ('split', 1, 4096, 4096, 4096);
+    WITH RECURSIVE i(n) AS (SELECT 0 UNION ALL SELECT n + 1 FROM i WHERE n < 4095)
+      INSERT INTO bricks SELECT 'split', 1, n % 16, (n / 16) % 16, n / 256, 0, 0, 1, 0, 0, NULL, 0 FROM i;
+  )sql");
+  EXPECT_LT(fs::file_size(Path), 1u << 20);
+  EXPECT_TRUE(svx::readStoreInfo(Path).complete);
+  expectError("more than this machine's");
+}
+
 TEST_F(StoreTest, Incomplete)
 {
-  execute("UPDATE meta SET value = '0' WHERE key = 'complete'");
+  forge("UPDATE meta SET value = '0' WHERE key = 'complete'");
   expectError("incomplete");
   EXPECT_FALSE(svx::readStoreInfo(Path).complete);
 }

@@ -4,6 +4,8 @@
 #include "StoreReport.h"
 #include "VolumeFiles.h"
 
+#include "svx/Store.h"
+
 #include <CLI/CLI.hpp>
 
 #include <iostream>
@@ -26,6 +28,7 @@ void runConvert(ConvertArguments& args)
 {
   const vtkSmartPointer<vtkAlgorithm> reader = openVolume(args.input);
   args.settings.progress = !args.json;
+  args.settings.inputName = args.input;
   args.settings.inputDescription = describeFile(args.input);
   const nlohmann::json report = convertToStore(reader, args.output, args.settings);
   if (args.json)
@@ -99,7 +102,7 @@ void addConvertCommand(CLI::App& app)
     ->default_str(svx::coarseFitName(svx::FitParameters{}.coarseFit));
   cmd->add_option("--brick", s.brickSize, "Cells per brick edge: the unit of storage and of the octree")
     ->capture_default_str()
-    ->check(CLI::Range(2, 1024));
+    ->check(CLI::Range(2, svx::MaxBrickSize));
   cmd->add_flag("--baselines", s.baselines,
     "Also build the nearest (median / most frequent) and trilinear (mean) pyramids, level 0 being the input");
   cmd->add_option("--threads", s.threads, "Worker threads (0: every core)")

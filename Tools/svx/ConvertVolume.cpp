@@ -95,7 +95,7 @@ nlohmann::json convertToStore(vtkAlgorithm* source, const std::string& output, c
   }
   const auto start = std::chrono::steady_clock::now();
   converter->Update();
-  throwIfVtkFailed("conversion failed");
+  throwIfVtkFailed("cannot convert " + settings.inputName + " to " + output);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   vtkSplitVoxelImageData* result = converter->GetOutput();
   if (!result || !result->HasSplitVoxels())

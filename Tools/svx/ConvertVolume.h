@@ -28,6 +28,7 @@ struct ConversionSettings
   bool force = false; ///< replace an output that is not a split-voxel store
   bool verify = false;
   bool progress = true;
+  std::string inputName;        ///< names the input in messages
   std::string inputDescription; ///< tells inputs apart when resuming
 };
 

@@ -39,6 +39,7 @@ void runDemo(const DemoArguments& args)
     settings.threads = args.threads;
     settings.verify = true;
     settings.progress = false;
+    settings.inputName = "the generated " + name;
     settings.inputDescription = "svx demo " + name + " " + std::to_string(args.size);
     const std::string store = (std::filesystem::path(args.outputDir) / (name + ".svx")).string();
     vtkNew<vtkTrivialProducer> volume;

@@ -1,12 +1,16 @@
-// svx info FILE [--json]
+// svx info FILE [--json] [--check]
 #include "Commands.h"
 #include "StoreReport.h"
 #include "VolumeFiles.h"
 
+#include "Progress.h"
+
 #include "svx/Store.h"
+#include "svx/StoreReader.h"
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <iostream>
 #include <memory>
 
@@ -19,6 +23,7 @@ struct InfoArguments
 {
   std::string file;
   bool json = false;
+  bool check = false;
 };
 
 void runInfo(const InfoArguments& args)
@@ -28,12 +33,29 @@ void runInfo(const InfoArguments& args)
   {
     try
     {
-      report = storeReport(args.file, svx::readStoreInfo(args.file));
+      svx::StoreReader reader(args.file);
+      report = storeReport(args.file, reader.info());
+      if (args.check)
+      {
+        svx::TaskOptions options;
+        if (!args.json)
+        {
+          options.progress = progressPrinter("checking");
+        }
+        const auto start = std::chrono::steady_clock::now();
+        const size_t bricks = reader.check(options);
+        report["check"] = { { "bricks", bricks }, { "intact", true },
+          { "seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() } };
+      }
     }
     catch (const svx::StoreError& e)
     {
       throw CommandError{ e.what() };
     }
+  }
+  else if (args.check)
+  {
+    throw CommandError{ args.file + ": --check verifies stores, and this is not one (not an SQLite file)" };
   }
   else
   {
@@ -46,6 +68,11 @@ void runInfo(const InfoArguments& args)
   else
   {
     printReport(std::cout, report);
+    if (report.contains("check"))
+    {
+      std::cout << "  check: all " << report["check"]["bricks"].get<size_t>()
+                << " bricks intact (checksums and value codes verified)\n";
+    }
   }
 }
 } // namespace
@@ -62,6 +89,9 @@ void addInfoCommand(CLI::App& app)
   cmd->add_flag("--json", args->json,
     "Print JSON: dims, kind, complete, file_bytes, and levels (finest first) with split_fraction, bytes, bricks, "
     "uniform_bricks");
+  cmd->add_flag("--check", args->check,
+    "Decode every brick of a store and verify its checksums and values; a damaged brick is an error naming its "
+    "level and position (exit status 1)");
   cmd->callback([args] { runInfo(*args); });
 }
 

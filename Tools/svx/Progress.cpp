@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <memory>
 
 namespace svxtool
 {
@@ -20,16 +21,20 @@ struct ProgressLine
   int shown = -1;
 };
 
-void onProgress(vtkObject*, unsigned long, void* clientData, void* callData)
+void show(ProgressLine& line, double fraction)
 {
-  auto* line = static_cast<ProgressLine*>(clientData);
-  const int percent = static_cast<int>(*static_cast<double*>(callData) * 100.0);
-  if (percent != line->shown)
+  const int percent = static_cast<int>(fraction * 100.0);
+  if (percent != line.shown)
   {
-    line->shown = percent;
-    std::fprintf(stderr, "\r%s: %3d %%%s", line->label.c_str(), percent, percent >= 100 ? "\n" : "");
+    line.shown = percent;
+    std::fprintf(stderr, "\r%s: %3d %%%s", line.label.c_str(), percent, percent >= 100 ? "\n" : "");
     std::fflush(stderr);
   }
+}
+
+void onProgress(vtkObject*, unsigned long, void* clientData, void* callData)
+{
+  show(*static_cast<ProgressLine*>(clientData), *static_cast<double*>(callData));
 }
 
 void deleteLine(void* clientData)
@@ -49,6 +54,20 @@ void showProgress(vtkAlgorithm* algorithm, const std::string& label)
   command->SetClientData(new ProgressLine{ label });
   command->SetClientDataDeleteCallback(deleteLine);
   algorithm->AddObserver(vtkCommand::ProgressEvent, command);
+}
+
+std::function<bool(double)> progressPrinter(const std::string& label)
+{
+  if (!isatty(STDERR_FILENO))
+  {
+    return nullptr;
+  }
+  auto line = std::make_shared<ProgressLine>(ProgressLine{ label });
+  return [line](double fraction)
+  {
+    show(*line, fraction);
+    return true;
+  };
 }
 
 } // namespace svxtool

@@ -125,9 +125,17 @@ const char* volumeExtensions()
 vtkSmartPointer<vtkAlgorithm> openVolume(const std::string& path)
 {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
+  if (!std::filesystem::exists(path, ec))
   {
     throw CommandError{ "cannot read " + path + ": no such file" };
+  }
+  if (!std::filesystem::is_regular_file(path, ec))
+  {
+    throw CommandError{ "cannot read " + path + ": not a regular file" };
+  }
+  if (std::filesystem::file_size(path, ec) == 0)
+  {
+    throw CommandError{ "cannot read " + path + ": the file is empty" };
   }
   const std::string ext = lowerExtension(path);
   if (ext == ".vti")
@@ -147,12 +155,27 @@ vtkSmartPointer<vtkAlgorithm> openVolume(const std::string& path)
     return prepared(reader, path);
   }
   vtkSmartPointer<vtkImageReader2> reader;
-  if (ext == ".mha" || ext == ".mhd")
+  const bool metaImage = ext == ".mha" || ext == ".mhd";
+  const bool nrrd = ext == ".nrrd" || ext == ".nhdr";
+  svx::VolumeHeader header;
+  if (metaImage || nrrd)
+  {
+    // Checked before any VTK reader trusts it (sizes against the data present, types).
+    try
+    {
+      header = svx::readVolumeHeader(path, nrrd);
+    }
+    catch (const svx::VolumeHeaderError& e)
+    {
+      throw CommandError{ "cannot read " + std::string(e.what()) };
+    }
+  }
+  if (metaImage)
   {
     // Uncompressed MetaImage streams through vtkImageReader; the rest is read whole.
-    if (vtkSmartPointer<vtkImageReader> raw = streamingMetaImageReader(path))
+    if (header.streamable)
     {
-      return prepared(raw, path);
+      return prepared(streamingMetaImageReader(header), path);
     }
     reader = vtkSmartPointer<vtkMetaImageReader>::New();
   }
@@ -160,7 +183,7 @@ vtkSmartPointer<vtkAlgorithm> openVolume(const std::string& path)
   {
     reader = vtkSmartPointer<vtkNIFTIImageReader>::New();
   }
-  else if (ext == ".nrrd" || ext == ".nhdr")
+  else if (nrrd)
   {
     reader = vtkSmartPointer<vtkNrrdReader>::New();
   }
