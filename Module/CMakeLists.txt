@@ -33,7 +33,8 @@ set(svx_sources
   svx/VolumeHeader.cpp
   svx/VolumeInfoJson.cpp
   svx/VolumeSource.cpp
-  svx/WindowKernels.cpp)
+  svx/WindowKernels.cpp
+  svx/WriteLock.cpp)
 
 # Shared: the VTK modules, the tool and the tests all use one copy.
 add_library(svxcore SHARED ${svx_sources})

@@ -1,7 +1,35 @@
 #include "Sqlite.h"
 
+#include <cstring>
+
 namespace svx
 {
+
+namespace
+{
+/// SQLite's message, with the system's reason when a file could not be opened, and what to do
+/// when a write failed (a full disk, a file-size limit, ...).
+std::string reasonOf(sqlite3* db, const char* message)
+{
+  std::string reason = message ? message : "unknown error";
+  if (!db)
+  {
+    return reason;
+  }
+  const int code = sqlite3_extended_errcode(db);
+  if ((code & 0xff) == SQLITE_CANTOPEN && sqlite3_system_errno(db) != 0)
+  {
+    reason += std::string(": ") + std::strerror(sqlite3_system_errno(db));
+  }
+  if (code == SQLITE_FULL || code == SQLITE_IOERR_WRITE || code == SQLITE_IOERR_FSYNC ||
+    code == SQLITE_IOERR_TRUNCATE || code == SQLITE_IOERR_SHMSIZE)
+  {
+    reason += " while writing: the disk may be full or a file-size limit reached; the store keeps what was "
+              "committed, and the same conversion resumes once there is room";
+  }
+  return reason;
+}
+} // namespace
 
 SqliteDatabase::SqliteDatabase(const std::string& path, Mode mode)
   : Path(path)
@@ -9,7 +37,7 @@ SqliteDatabase::SqliteDatabase(const std::string& path, Mode mode)
   const int flags = mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY : (SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
   if (sqlite3_open_v2(path.c_str(), &Db, flags, nullptr) != SQLITE_OK)
   {
-    const std::string message = Db ? sqlite3_errmsg(Db) : "out of memory";
+    const std::string message = Db ? reasonOf(Db, sqlite3_errmsg(Db)) : "out of memory";
     sqlite3_close(Db);
     Db = nullptr;
     throw StoreError(path + ": cannot open (" + message + ")");
@@ -24,7 +52,7 @@ SqliteDatabase::~SqliteDatabase()
 
 void SqliteDatabase::fail(const std::string& what) const
 {
-  throw StoreError(Path + ": " + what + " (" + sqlite3_errmsg(Db) + ")");
+  throw StoreError(Path + ": " + what + " (" + reasonOf(Db, sqlite3_errmsg(Db)) + ")");
 }
 
 void SqliteDatabase::execute(const std::string& sql)
@@ -32,7 +60,7 @@ void SqliteDatabase::execute(const std::string& sql)
   char* error = nullptr;
   if (sqlite3_exec(Db, sql.c_str(), nullptr, nullptr, &error) != SQLITE_OK)
   {
-    const std::string message = error ? error : "unknown error";
+    const std::string message = reasonOf(Db, error);
     sqlite3_free(error);
     throw StoreError(Path + ": " + message);
   }

@@ -29,6 +29,12 @@ bool looksLikeSqlite(const std::string& path)
   return in.gcount() == 16 && std::string(header, 16) == std::string("SQLite format 3\0", 16);
 }
 
+bool isStorePath(const std::string& path)
+{
+  const size_t n = path.size();
+  return looksLikeSqlite(path) || (n > 4 && path.compare(n - 4, 4, ".svx") == 0);
+}
+
 StoreInfo readStoreInfo(const std::string& path)
 {
   return StoreReader(path).info();

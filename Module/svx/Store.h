@@ -74,6 +74,9 @@ struct StoreInfo
 
 /// True when the file exists and starts with SQLite's header (it may still not be a store).
 bool looksLikeSqlite(const std::string& path);
+/// What the tools open as a store, to report on it as one: an SQLite file, or a name ending
+/// in .svx (whatever the file is, or whether it exists).
+bool isStorePath(const std::string& path);
 
 /// Reads the metadata and per-level statistics without decoding bricks. Throws StoreError.
 StoreInfo readStoreInfo(const std::string& path);

@@ -11,17 +11,36 @@ StoreReader::StoreReader(const std::string& path)
   : Path(path)
 {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
+  if (!std::filesystem::exists(path, ec))
   {
     throw StoreError(path + ": no such file");
+  }
+  if (!std::filesystem::is_regular_file(path, ec))
+  {
+    throw StoreError(path + ": not a regular file, so not a split-voxel store");
+  }
+  Info.fileBytes = static_cast<size_t>(std::filesystem::file_size(path, ec));
+  if (Info.fileBytes == 0)
+  {
+    throw StoreError(path + ": the file is empty, not a split-voxel store");
   }
   if (!looksLikeSqlite(path))
   {
     throw StoreError(path + ": not a split-voxel store (not an SQLite file)");
   }
   Db = std::make_unique<SqliteDatabase>(path, SqliteDatabase::Mode::ReadOnly);
+  // SQLite reads only the pages it needs: a file cut short can look whole until a reader
+  // reaches its end. Its header knows how long it is (pages still in a WAL are beside it).
+  SqliteStatement pages = Db->prepare("SELECT page_count * page_size FROM pragma_page_count, pragma_page_size");
+  const uint64_t expected = pages.step() ? static_cast<uint64_t>(pages.integer(0)) : 0;
+  if (Info.fileBytes < expected && !std::filesystem::exists(path + "-wal", ec))
+  {
+    throw StoreError(path + ": the file is truncated (" + std::to_string(Info.fileBytes) + " of " +
+      std::to_string(expected) + " bytes)");
+  }
+  const size_t fileBytes = Info.fileBytes;
   Info = store::readInfo(*Db);
-  Info.fileBytes = static_cast<size_t>(std::filesystem::file_size(path));
+  Info.fileBytes = fileBytes;
 }
 
 void StoreReader::requireComplete() const

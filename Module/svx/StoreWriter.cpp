@@ -4,8 +4,12 @@
 #include "StoreSchema.h"
 #include "VolumeInfoJson.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <cmath>
 #include <filesystem>
 #include <thread>
@@ -46,12 +50,27 @@ StoreWriter::StoreWriter(const std::string& path, const VolumeInfo& info, Volume
   // The writer's own loops only use the threads; progress is the builder's to report.
   Options.progress = nullptr;
   std::error_code ec;
-  if (fs::exists(path, ec))
+  const fs::path folder = fs::absolute(path, ec).parent_path();
+  if (!fs::is_directory(folder, ec))
   {
-    if (!looksLikeSqlite(path))
-    {
-      throw StoreError(path + " exists and is not a split-voxel store; not overwriting it");
-    }
+    throw StoreError(path + ": cannot write there: the folder " + folder.string() + " does not exist");
+  }
+  if (::access(folder.c_str(), W_OK) != 0)
+  {
+    throw StoreError(path + ": cannot write there: the folder " + folder.string() + " is not writable (" +
+      std::strerror(errno) + ")");
+  }
+  if (fs::is_directory(path, ec))
+  {
+    throw StoreError(path + " is a folder, not a store; not overwriting it");
+  }
+  if (fs::exists(path, ec) && fs::file_size(path, ec) > 0 && !looksLikeSqlite(path))
+  {
+    throw StoreError(path + " exists and is not a split-voxel store; not overwriting it");
+  }
+  Lock = std::make_unique<WriteLock>(path);
+  if (fs::file_size(path, ec) > 0)
+  {
     openExisting(store::buildSettings(info, kind, brickSize, baselines, input));
   }
 }
@@ -105,10 +124,12 @@ void StoreWriter::removeFiles()
 {
   Db.reset();
   std::error_code ec;
-  for (const char* suffix : { "", "-wal", "-shm", "-journal" })
+  for (const char* suffix : { "-wal", "-shm", "-journal" })
   {
     fs::remove(Path + suffix, ec);
   }
+  // The file itself stays, emptied: its lock is this writer's.
+  Lock->truncate();
 }
 
 void StoreWriter::create(const VolumeInfo& info, const std::vector<LevelShape>& shapes)

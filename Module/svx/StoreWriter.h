@@ -8,7 +8,8 @@
  * Each commit is one transaction holding the rows' bricks and the progress they complete, so
  * a build killed at any moment leaves either the state before a commit or after it. Label
  * statistics live in a table of their own, one zstd blob per cell row, which the finished
- * store no longer has.
+ * store no longer has. A writer holds the store's WriteLock from construction to destruction:
+ * a second writer of the same path throws.
  */
 #pragma once
 
@@ -17,6 +18,7 @@
 #include "SplitVoxelVolume.h"
 #include "Sqlite.h"
 #include "Store.h"
+#include "WriteLock.h"
 
 #include <memory>
 #include <optional>
@@ -65,6 +67,8 @@ private:
   void removeFiles();
 
   std::string Path;
+  /// Before Db, so that it is released after the database is closed.
+  std::unique_ptr<WriteLock> Lock;
   int BrickSize;
   bool Baselines;
   std::string Input;

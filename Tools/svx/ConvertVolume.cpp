@@ -9,6 +9,7 @@
 #include "svx/Store.h"
 #include "svx/VolumeEncoding.h"
 #include "svx/VolumeSource.h"
+#include "svx/WriteLock.h"
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -33,12 +34,18 @@ namespace
 void prepareOutput(const std::string& output, bool force)
 {
   std::error_code ec;
-  if (force)
+  if (force && std::filesystem::is_regular_file(output, ec))
   {
+    // Not from under another conversion writing it.
+    const svx::WriteLock lock(output);
     for (const char* suffix : { "", "-wal", "-shm", "-journal" })
     {
       std::filesystem::remove(output + suffix, ec);
     }
+  }
+  else if (force)
+  {
+    std::filesystem::remove(output, ec);
   }
 }
 

@@ -29,7 +29,7 @@ struct InfoArguments
 void runInfo(const InfoArguments& args)
 {
   nlohmann::json report;
-  if (svx::looksLikeSqlite(args.file))
+  if (svx::isStorePath(args.file) || args.check)
   {
     try
     {
@@ -52,10 +52,6 @@ void runInfo(const InfoArguments& args)
     {
       throw CommandError{ e.what() };
     }
-  }
-  else if (args.check)
-  {
-    throw CommandError{ args.file + ": --check verifies stores, and this is not one (not an SQLite file)" };
   }
   else
   {

@@ -34,7 +34,7 @@ namespace
 /// needs them).
 std::shared_ptr<const svx::VolumeSource> openInput(const RenderRequest& args, bool baselines)
 {
-  if (svx::looksLikeSqlite(args.input))
+  if (svx::isStorePath(args.input))
   {
     try
     {

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <iostream>
 
 int main(int argc, char** argv)
@@ -20,6 +21,9 @@ int main(int argc, char** argv)
   svxtool::addGenerateCommand(app);
   svxtool::addDemoCommand(app);
   svxtool::captureVtkMessages();
+  // A file-size limit (ulimit -f) would kill the process mid-write; ignored, the write fails
+  // with EFBIG instead, which the store reports as a full disk and rolls back.
+  std::signal(SIGXFSZ, SIG_IGN);
   try
   {
     app.parse(argc, argv);
