@@ -348,3 +348,31 @@ def test_a_second_writer_refuses(tmp_path):
     expect_error(second, "busy.svx", "another conversion is writing")
     expect_error(forced, "busy.svx", "another conversion is writing")
     assert "all" in svx("info", store, "--check").stdout
+
+
+# --- transfer functions -------------------------------------------------------------------
+
+TF_CASES = {
+    "not JSON": ("{color: [", "malformed transfer function"),
+    "not an object": ("[1, 2]", "a JSON object"),
+    "no color": ('{"opacity": [[0, 0]]}', 'no "color"'),
+    "empty opacity": ('{"color": [[0, 1, 1, 1]], "opacity": []}', "non-empty array"),
+    "short point": ('{"color": [[0, 1, 1]], "opacity": [[0, 1]]}', "[x, r, g, b]"),
+    "colour above 1": ('{"color": [[0, 2, 1, 1]], "opacity": [[0, 1]]}', "outside [0.0, 1.0]"),
+    "negative opacity": ('{"color": [[0, 1, 1, 1]], "opacity": [[0, -1]]}', "outside"),
+    "infinite position": ('{"color": [[1e999, 1, 1, 1]], "opacity": [[0, 1]]}', "number overflow"),
+    "string number": ('{"color": [["0", 1, 1, 1]], "opacity": [[0, 1]]}', "finite numbers"),
+    "zero unit distance": ('{"unit_distance": 0, "color": [[0, 1, 1, 1]], "opacity": [[0, 1]]}', "positive"),
+    "label not a number": ('{"labels": {"bone": [1, 1, 1, 1]}}', 'label "bone" is not a number'),
+    "label beyond double": ('{"labels": {"1e999": [1, 1, 1, 1]}}', "is not a number"),
+    "shade not boolean": ('{"shade": "yes", "labels": {"1": [1, 1, 1, 1]}}', "true or false"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(TF_CASES))
+def test_bad_transfer_functions_are_clear_errors(case, good_store, tmp_path):
+    text, fragment = TF_CASES[case]
+    tf = put(tmp_path / "tf.json", text)
+    expect_error(run("render", good_store, "-o", tmp_path / "out.png", "--size", "32x24", "--tf", tf), "tf.json",
+                 fragment)
+    assert not (tmp_path / "out.png").exists()

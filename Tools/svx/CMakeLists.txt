@@ -20,6 +20,7 @@ add_executable(svx
   Progress.cpp
   StoreReport.cpp
   TransferFunctionFile.cpp
+  TransferFunctionSpec.cpp
   VolumeFiles.cpp)
 target_link_libraries(svx PRIVATE
   -Wl,--no-as-needed svxexpatfix -Wl,--as-needed

@@ -1,6 +1,7 @@
 #include "TransferFunctionFile.h"
 
 #include "Commands.h"
+#include "TransferFunctionSpec.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkNew.h"
@@ -10,7 +11,9 @@
 
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -101,14 +104,6 @@ vtkSmartPointer<vtkVolumeProperty> defaultProperty(const svx::VolumeInfo& info, 
   return property;
 }
 
-const json& require(const json& j, const char* key, const std::string& path)
-{
-  if (!j.contains(key))
-  {
-    throw CommandError{ path + ": the transfer function has no \"" + key + "\"" };
-  }
-  return j.at(key);
-}
 } // namespace
 
 vtkSmartPointer<vtkVolumeProperty> loadTransferFunction(
@@ -118,73 +113,52 @@ vtkSmartPointer<vtkVolumeProperty> loadTransferFunction(
   {
     return defaultProperty(info, valueRange);
   }
-  std::ifstream in(path);
-  if (!in)
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
   {
-    throw CommandError{ "cannot read " + path + ": no such file" };
+    throw CommandError{ "cannot read " + path + (std::filesystem::exists(path, ec) ? ": not a regular file"
+                                                                                    : ": no such file") };
   }
+  if (std::filesystem::file_size(path, ec) > (64u << 20))
+  {
+    throw CommandError{ "cannot read " + path + ": larger than 64 MiB, not a transfer function" };
+  }
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  TransferFunctionSpec spec;
   try
   {
-    const json j = json::parse(in);
-    auto property = vtkSmartPointer<vtkVolumeProperty>::New();
-    const double unit = j.value("unit_distance", smallestSpacing(info));
-    if (!(unit > 0.0))
+    spec = parseTransferFunction(text, path);
+  }
+  catch (const TransferFunctionError& e)
+  {
+    throw CommandError{ e.what() };
+  }
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  property->SetScalarOpacityUnitDistance(spec.unitDistance.value_or(smallestSpacing(info)));
+  property->SetShade(spec.shade ? 1 : 0);
+  if (spec.labels)
+  {
+    if (info.kind() != svx::VolumeKind::Labels)
     {
-      throw CommandError{ path + ": unit_distance must be positive" };
+      throw CommandError{ path + ": a \"labels\" transfer function needs a label volume" };
     }
-    property->SetScalarOpacityUnitDistance(unit);
-    property->SetShade(j.value("shade", true) ? 1 : 0);
-    if (j.contains("labels"))
-    {
-      if (info.kind() != svx::VolumeKind::Labels)
-      {
-        throw CommandError{ path + ": a \"labels\" transfer function needs a label volume" };
-      }
-      std::map<double, std::array<double, 4>> given;
-      for (const auto& [label, rgba] : j.at("labels").items())
-      {
-        const std::vector<double> v = rgba.get<std::vector<double>>();
-        if (v.size() != 4)
-        {
-          throw CommandError{ path + ": label " + label + " needs [r, g, b, a]" };
-        }
-        given[std::stod(label)] = { v[0], v[1], v[2], v[3] };
-      }
-      setLabels(property, info, given);
-      return property;
-    }
-    vtkNew<vtkColorTransferFunction> colour;
-    for (const json& point : require(j, "color", path))
-    {
-      const std::vector<double> v = point.get<std::vector<double>>();
-      if (v.size() != 4)
-      {
-        throw CommandError{ path + ": each color point is [x, r, g, b]" };
-      }
-      colour->AddRGBPoint(v[0], v[1], v[2], v[3]);
-    }
-    vtkNew<vtkPiecewiseFunction> opacity;
-    for (const json& point : require(j, "opacity", path))
-    {
-      const std::vector<double> v = point.get<std::vector<double>>();
-      if (v.size() != 2)
-      {
-        throw CommandError{ path + ": each opacity point is [x, a]" };
-      }
-      opacity->AddPoint(v[0], v[1]);
-    }
-    property->SetColor(colour);
-    property->SetScalarOpacity(opacity);
+    setLabels(property, info, spec.labelColours);
     return property;
   }
-  catch (const json::exception& e)
+  vtkNew<vtkColorTransferFunction> colour;
+  for (const auto& p : spec.colour)
   {
-    throw CommandError{ path + ": malformed transfer function (" + std::string(e.what()) + ")" };
+    colour->AddRGBPoint(p[0], p[1], p[2], p[3]);
   }
-  catch (const std::invalid_argument&)
+  vtkNew<vtkPiecewiseFunction> opacity;
+  for (const auto& p : spec.opacity)
   {
-    throw CommandError{ path + ": label names must be numbers" };
+    opacity->AddPoint(p[0], p[1]);
   }
+  property->SetColor(colour);
+  property->SetScalarOpacity(opacity);
+  return property;
 }
 
 json transferFunctionJson(vtkVolumeProperty* property, const svx::VolumeInfo& info)
