@@ -1,3 +1,4 @@
 # Python tests of the splitvoxel package, with Debian's /usr/bin/python3 (it sees python3-paraview).
 svx_add_python_test(python.splitvoxel "${CMAKE_CURRENT_SOURCE_DIR}/test_splitvoxel_python.py" LABELS python)
 svx_add_python_test(python.mapper "${CMAKE_CURRENT_SOURCE_DIR}/test_splitvoxel_mapper.py" LABELS "python;opengl" WINDOW)
+svx_add_python_test(python.bad_inputs "${CMAKE_CURRENT_SOURCE_DIR}/test_splitvoxel_bad_inputs.py" LABELS python)
