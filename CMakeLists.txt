@@ -25,12 +25,14 @@ option(SVX_ENABLE_TESTING "Build the tests" ON)
 
 include(cmake/SvxCuda.cmake)
 include(cmake/SvxDependencies.cmake)
+include(cmake/SvxSanitizers.cmake)
 
 if (SVX_ENABLE_TESTING)
   enable_testing()
 endif ()
 
 add_subdirectory(Module)
+svx_instrument_for_fuzzing(svxcore)
 if (SVX_HAVE_VTK)
   include(cmake/SvxVTKModules.cmake)
   add_subdirectory(Tools/svx)

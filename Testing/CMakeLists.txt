@@ -1,6 +1,9 @@
 set(SVX_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "The shared real volumes (tests skip what is absent)")
 
 add_subdirectory(Core)
+if (SVX_ENABLE_FUZZING)
+  add_subdirectory(Fuzz)
+endif ()
 
 if (SVX_HAVE_VTK)
   # Debian's /usr/bin/python3 sees python3-paraview's VTK; the first python3 on PATH may not.
