@@ -1,15 +1,20 @@
 #!/usr/bin/env bash
 # Set-up, build and run on Debian 12, as root (or a user with sudo), with nothing prepared:
 #   ./setup.sh demo   install the Debian packages, configure, build, run the main job
-#   ./setup.sh test   the same, then run every test
+#   ./setup.sh test   the same, then run every test; then the core's tests under ASan and UBSan
+#                     and a short run of every fuzz target, in a second build folder
 #   ./setup.sh build  install and build only
 #   ./setup.sh bench  install, build, run the benchmarks (docs/benchmarks/)
+#   ./setup.sh fuzz [SECONDS]  install, build the sanitizer build only, run every fuzz target for
+#                     SECONDS each (default 600) on its corpus in that build's fuzz-corpus/
 # Idempotent: packages already installed are not fetched again, and the build is incremental.
-# SVX_BUILD_DIR chooses the build folder (default: build, beside this script).
+# SVX_BUILD_DIR chooses the build folder (default: build, beside this script); the sanitizer build
+# is beside it, with -sanitize appended.
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 build="${SVX_BUILD_DIR:-${here}/build}"
+sanitize_build="${build}-sanitize"
 action="${1:-demo}"
 
 packages=(
@@ -26,6 +31,8 @@ packages=(
   libopenvdb-dev libopenimageio-dev
   # tests
   libgtest-dev xvfb xauth python3-pytest python3-numpy python3-pil python3-matplotlib
+  # the sanitizer build: clang, its sanitizer and libFuzzer runtimes, llvm-symbolizer for the stacks
+  clang libclang-rt-14-dev llvm
 )
 
 as_root() {
@@ -65,6 +72,21 @@ configure_and_build() {
   cmake --build "${build}" --parallel "$(nproc)"
 }
 
+# The core alone, with ASan and UBSan, and the fuzz targets (Testing/Fuzz).
+configure_and_build_sanitized() {
+  cmake -S "${here}" -B "${sanitize_build}" -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSVX_ENABLE_VTK=OFF -DSVX_ENABLE_PARAVIEW=OFF -DSVX_ENABLE_CUDA=OFF \
+    -DSVX_ENABLE_SANITIZERS=ON -DSVX_ENABLE_FUZZING=ON
+  cmake --build "${sanitize_build}" --parallel "$(nproc)"
+}
+
+# Any sanitizer report (a leak included) fails the program that makes it; options the caller set
+# come after these, so they win.
+make_sanitizer_reports_fatal() {
+  export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1${ASAN_OPTIONS:+:${ASAN_OPTIONS}}"
+  export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1${UBSAN_OPTIONS:+:${UBSAN_OPTIONS}}"
+}
+
 case "${action}" in
   demo)
     install_packages
@@ -75,6 +97,10 @@ case "${action}" in
     install_packages
     configure_and_build
     ctest --test-dir "${build}" --output-on-failure --parallel "$(nproc)"
+    configure_and_build_sanitized
+    make_sanitizer_reports_fatal
+    ctest --test-dir "${sanitize_build}" --output-on-failure --parallel "$(nproc)"
+    "${here}/Testing/Fuzz/run_fuzzers.sh" "${sanitize_build}" 20
     ;;
   build)
     install_packages
@@ -88,8 +114,14 @@ case "${action}" in
     /usr/bin/python3 "${here}/Benchmarks/convert_benchmark.py"
     xvfb-run -a -s "-ac -screen 0 1280x1024x24" /usr/bin/python3 "${here}/Benchmarks/render_benchmark.py"
     ;;
+  fuzz)
+    install_packages
+    configure_and_build_sanitized
+    make_sanitizer_reports_fatal
+    "${here}/Testing/Fuzz/run_fuzzers.sh" "${sanitize_build}" "${2:-600}" "${sanitize_build}/fuzz-corpus"
+    ;;
   *)
-    echo "usage: ./setup.sh [demo|test|build|bench]" >&2
+    echo "usage: ./setup.sh [demo|test|build|bench|fuzz [SECONDS]]" >&2
     exit 2
     ;;
 esac
