@@ -3,6 +3,7 @@
 #include "vtkSplitVoxelImageData.h"
 
 #include "svx/Store.h"
+#include "svx/StoreReader.h"
 #include "svx/VolumeSource.h"
 
 #include "vtkDemandDrivenPipeline.h"
@@ -62,7 +63,8 @@ int vtkSplitVoxelReader::RequestInformation(vtkInformation*, vtkInformationVecto
   try
   {
     const svx::StoreInfo info = svx::readStoreInfo(this->FileName);
-    if (!info.complete)
+    this->StoreComplete = info.complete;
+    if (!info.complete && !this->ReadIncomplete)
     {
       vtkErrorMacro(<< this->FileName
                     << ": the store is incomplete (its conversion did not finish; run it again "
@@ -91,7 +93,8 @@ int vtkSplitVoxelReader::RequestData(vtkInformation*, vtkInformationVector**, vt
   vtkSplitVoxelImageData* output = vtkSplitVoxelImageData::GetData(outputVector);
   try
   {
-    output->SetVolumeSource(svx::storeSource(this->FileName));
+    output->SetVolumeSource(svx::storeSource(this->FileName,
+      this->ReadIncomplete ? svx::StoreReader::Incomplete::ReadWhatIsThere : svx::StoreReader::Incomplete::Refuse));
     return 1;
   }
   catch (const std::exception& e)
@@ -106,4 +109,6 @@ void vtkSplitVoxelReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";
+  os << indent << "ReadIncomplete: " << this->ReadIncomplete << "\n";
+  os << indent << "StoreComplete: " << this->StoreComplete << "\n";
 }

@@ -4,8 +4,11 @@
  * `svx convert`) as a vtkSplitVoxelImageData.
  *
  * Only the metadata is read at once; each level is read from the file when first used (by the
- * resampler, say), so that a store larger than memory can be explored a level at a time. An
- * incomplete, damaged or foreign file gives an error naming the problem.
+ * resampler, say), so that a store larger than memory can be explored a level at a time. A
+ * damaged or foreign file gives an error naming the problem, and so does an incomplete one
+ * unless ReadIncomplete is on: then a store that a conversion is still writing reads as what
+ * it holds so far (each read a consistent state; bricks not yet written are empty), and every
+ * re-execution (Modified(), ParaView's Reload Files) shows what has arrived since.
  */
 #ifndef vtkSplitVoxelReader_h
 #define vtkSplitVoxelReader_h
@@ -30,6 +33,16 @@ public:
   vtkGetCharFromStdStringMacro(FileName);
   ///@}
 
+  ///@{
+  /// Read a store whose conversion has not finished (yet) instead of refusing it. Default off.
+  vtkSetMacro(ReadIncomplete, bool);
+  vtkGetMacro(ReadIncomplete, bool);
+  vtkBooleanMacro(ReadIncomplete, bool);
+  ///@}
+
+  /// Whether the store was complete when last read (false before the first read).
+  vtkGetMacro(StoreComplete, bool);
+
   /// True when the file is an SQLite file with the store's format tag (ParaView asks this).
   int CanReadFile(const char* fileName);
 
@@ -45,6 +58,8 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   std::string FileName;
+  bool ReadIncomplete = false;
+  bool StoreComplete = false;
 
 private:
   vtkSplitVoxelReader(const vtkSplitVoxelReader&) = delete;

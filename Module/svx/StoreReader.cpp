@@ -7,8 +7,9 @@
 namespace svx
 {
 
-StoreReader::StoreReader(const std::string& path)
+StoreReader::StoreReader(const std::string& path, Incomplete incomplete)
   : Path(path)
+  , WhenIncomplete(incomplete)
 {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
@@ -45,7 +46,7 @@ StoreReader::StoreReader(const std::string& path)
 
 void StoreReader::requireComplete() const
 {
-  if (!Info.complete)
+  if (!Info.complete && WhenIncomplete == Incomplete::Refuse)
   {
     throw StoreError(Path + ": the store is incomplete (its conversion did not finish; run it again to resume)");
   }
@@ -63,7 +64,7 @@ SplitVoxelLevel StoreReader::readSplitLevel(int level)
   SplitVoxelLevel out;
   out.blockSize = 1 << level;
   out.dims = shape->dims;
-  out.voxels = store::readSplitCells(*Db, Info, level, 0, shape->dims.z);
+  out.voxels = store::readSplitCells(*Db, Info, level, 0, shape->dims.z, missingCode());
   return out;
 }
 
@@ -80,7 +81,7 @@ ValueLevel StoreReader::readValueLevel(Representation representation, int level)
   ValueLevel out;
   out.level = level;
   out.dims = shape->dims;
-  out.codes = store::readValueCells(*Db, Info, representation, level, 0, shape->dims.z);
+  out.codes = store::readValueCells(*Db, Info, representation, level, 0, shape->dims.z, missingCode());
   return out;
 }
 
@@ -106,6 +107,16 @@ std::vector<std::pair<uint16_t, uint16_t>> StoreReader::readBrickRanges(Represen
       static_cast<uint16_t>(b.maxCode) };
   }
   return ranges;
+}
+
+std::optional<uint16_t> StoreReader::missingCode() const
+{
+  if (Info.complete || WhenIncomplete == Incomplete::Refuse)
+  {
+    return std::nullopt;
+  }
+  const int zero = Info.volume.codec.zeroCode();
+  return static_cast<uint16_t>(zero >= 0 ? zero : 0);
 }
 
 size_t StoreReader::check(const TaskOptions& options)

@@ -121,7 +121,8 @@ std::vector<T> brickCells(const StoredBrick& brick, size_t count, const ValueCod
 /// Decodes the bricks of rows covering [zBegin, zEnd) into dense cells, T being SplitVoxel or
 /// uint16_t.
 template<class T>
-std::vector<T> readCells(SqliteDatabase& db, const StoreInfo& info, Representation r, int level, int zBegin, int zEnd)
+std::vector<T> readCells(SqliteDatabase& db, const StoreInfo& info, Representation r, int level, int zBegin, int zEnd,
+  std::optional<uint16_t> missing)
 {
   const LevelSummary* shape = info.find(r, level);
   if (!shape)
@@ -163,10 +164,23 @@ std::vector<T> readCells(SqliteDatabase& db, const StoreInfo& info, Representati
     placeBrick(brickCells<T>(brick, box.count(), info.volume.codec, brickName(db.path(), r, level, brick.coord)), box,
       dims, zBegin, zEnd, out);
   }
-  if (std::find(seen.begin(), seen.end(), 0) != seen.end())
+  for (size_t i = 0; i < seen.size(); ++i)
   {
-    throw StoreError(
-      db.path() + ": " + representationName(r) + " level " + std::to_string(level) + " is missing bricks");
+    if (seen[i])
+    {
+      continue;
+    }
+    if (!missing)
+    {
+      throw StoreError(
+        db.path() + ": " + representationName(r) + " level " + std::to_string(level) + " is missing bricks");
+    }
+    StoredBrick absent;
+    absent.coord = Dims(static_cast<int>(i % grid.x), static_cast<int>(i / grid.x % grid.y),
+      rowBegin + static_cast<int>(i / grid.x / grid.y));
+    absent.uniformCode = *missing;
+    const BrickBox box = brickBox(dims, b, absent.coord);
+    placeBrick(brickCells<T>(absent, box.count(), info.volume.codec, "a missing brick"), box, dims, zBegin, zEnd, out);
   }
   return out;
 }
@@ -428,15 +442,16 @@ StoreInfo readInfo(SqliteDatabase& db)
   return info;
 }
 
-std::vector<SplitVoxel> readSplitCells(SqliteDatabase& db, const StoreInfo& info, int level, int zBegin, int zEnd)
+std::vector<SplitVoxel> readSplitCells(
+  SqliteDatabase& db, const StoreInfo& info, int level, int zBegin, int zEnd, std::optional<uint16_t> missing)
 {
-  return readCells<SplitVoxel>(db, info, Representation::Split, level, zBegin, zEnd);
+  return readCells<SplitVoxel>(db, info, Representation::Split, level, zBegin, zEnd, missing);
 }
 
-std::vector<uint16_t> readValueCells(
-  SqliteDatabase& db, const StoreInfo& info, Representation representation, int level, int zBegin, int zEnd)
+std::vector<uint16_t> readValueCells(SqliteDatabase& db, const StoreInfo& info, Representation representation,
+  int level, int zBegin, int zEnd, std::optional<uint16_t> missing)
 {
-  return readCells<uint16_t>(db, info, representation, level, zBegin, zEnd);
+  return readCells<uint16_t>(db, info, representation, level, zBegin, zEnd, missing);
 }
 
 } // namespace svx::store

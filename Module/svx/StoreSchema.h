@@ -64,9 +64,10 @@ BuildProgress progressFromJson(const SqliteDatabase& db, const std::string& text
 StoreInfo readInfo(SqliteDatabase& db);
 
 /// Cells z in [zBegin, zEnd) of a level, decoded from its bricks; throws StoreError when a
-/// brick is missing or corrupted.
-std::vector<SplitVoxel> readSplitCells(SqliteDatabase& db, const StoreInfo& info, int level, int zBegin, int zEnd);
-std::vector<uint16_t> readValueCells(
-  SqliteDatabase& db, const StoreInfo& info, Representation representation, int level, int zBegin, int zEnd);
+/// brick is corrupted, or missing unless `missing` gives the code that its cells then hold.
+std::vector<SplitVoxel> readSplitCells(SqliteDatabase& db, const StoreInfo& info, int level, int zBegin, int zEnd,
+  std::optional<uint16_t> missing = std::nullopt);
+std::vector<uint16_t> readValueCells(SqliteDatabase& db, const StoreInfo& info, Representation representation,
+  int level, int zBegin, int zEnd, std::optional<uint16_t> missing = std::nullopt);
 
 } // namespace svx::store

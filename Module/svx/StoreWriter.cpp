@@ -24,18 +24,6 @@ namespace
 /// Where a build keeps label statistics (LevelSink.h) until it finishes.
 constexpr const char* StatisticsTable = "label_statistics";
 
-/// The code of the data value 0, which makes a brick "empty", or -1.
-int zeroCodeOf(const ValueCodec& codec)
-{
-  if (codec.kind() == VolumeKind::Labels)
-  {
-    const std::vector<double>& labels = codec.labelValues();
-    const auto it = std::find(labels.begin(), labels.end(), 0.0);
-    return it == labels.end() ? -1 : static_cast<int>(it - labels.begin());
-  }
-  const double code = -codec.offset() / codec.scale();
-  return code >= 0.0 && code == std::floor(code) && code < codec.codeCount() ? static_cast<int>(code) : -1;
-}
 } // namespace
 
 StoreWriter::StoreWriter(const std::string& path, const VolumeInfo& info, VolumeKind kind, int brickSize,
@@ -107,7 +95,7 @@ void StoreWriter::openExisting(const std::string& settings)
       Status = existing.complete ? State::UpToDate : State::Resumable;
       Info = existing;
       Progress = existing.progress;
-      ZeroCode = zeroCodeOf(existing.volume.codec);
+      ZeroCode = existing.volume.codec.zeroCode();
       db->execute("PRAGMA journal_mode = WAL");
       db->execute("PRAGMA synchronous = NORMAL");
       Db = std::move(db);
@@ -159,7 +147,7 @@ void StoreWriter::create(const VolumeInfo& info, const std::vector<LevelShape>& 
   transaction.commit();
   Info = store::readInfo(*Db);
   Resumed = info;
-  ZeroCode = zeroCodeOf(info.codec);
+  ZeroCode = info.codec.zeroCode();
   Status = State::New;
 }
 

@@ -127,4 +127,15 @@ bool ValueCodec::operator==(const ValueCodec& o) const
     Scale == o.Scale;
 }
 
+int ValueCodec::zeroCode() const
+{
+  if (Kind == VolumeKind::Labels)
+  {
+    const auto it = std::find(Labels.begin(), Labels.end(), 0.0);
+    return it == Labels.end() ? -1 : static_cast<int>(it - Labels.begin());
+  }
+  const double code = -Offset / Scale;
+  return code >= 0.0 && code == std::floor(code) && code < codeCount() ? static_cast<int>(code) : -1;
+}
+
 } // namespace svx

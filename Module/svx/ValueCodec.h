@@ -55,6 +55,8 @@ public:
   /// Labels: the code of the palette entry equal to value (throws if absent).
   /// Intensities: the nearest code, clamped to the range.
   uint16_t encode(double value) const;
+  /// The code that holds exactly the data value 0 (air, background), or -1 when none does.
+  int zeroCode() const;
 
   const std::vector<double>& labelValues() const { return Labels; }
   double offset() const { return Offset; }

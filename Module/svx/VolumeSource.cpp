@@ -127,11 +127,11 @@ private:
 class StoreSource : public VolumeSource
 {
 public:
-  explicit StoreSource(const std::string& path)
-    : Reader(std::make_unique<StoreReader>(path))
+  StoreSource(const std::string& path, StoreReader::Incomplete incomplete)
+    : Reader(std::make_unique<StoreReader>(path, incomplete))
     , Path(path)
   {
-    if (!Reader->info().complete)
+    if (!Reader->info().complete && incomplete == StoreReader::Incomplete::Refuse)
     {
       throw StoreError(path + ": the store is incomplete (its conversion did not finish; run it again to resume)");
     }
@@ -191,9 +191,9 @@ std::shared_ptr<const VolumeSource> memorySource(std::shared_ptr<const SplitVoxe
   return std::make_shared<MemorySource>(std::move(volume));
 }
 
-std::shared_ptr<const VolumeSource> storeSource(const std::string& path)
+std::shared_ptr<const VolumeSource> storeSource(const std::string& path, StoreReader::Incomplete incomplete)
 {
-  return std::make_shared<StoreSource>(path);
+  return std::make_shared<StoreSource>(path, incomplete);
 }
 
 } // namespace svx

@@ -7,6 +7,7 @@
 
 #include "SplitVoxelVolume.h"
 #include "Store.h"
+#include "StoreReader.h"
 
 #include <memory>
 #include <string>
@@ -42,7 +43,8 @@ public:
 
 std::shared_ptr<const VolumeSource> memorySource(std::shared_ptr<const SplitVoxelVolume> volume);
 
-/// Opens a complete store; throws StoreError when it cannot be read.
-std::shared_ptr<const VolumeSource> storeSource(const std::string& path);
+/// Opens a store (an incomplete one only when asked); throws StoreError when it cannot be read.
+std::shared_ptr<const VolumeSource> storeSource(
+  const std::string& path, StoreReader::Incomplete incomplete = StoreReader::Incomplete::Refuse);
 
 } // namespace svx

@@ -2,3 +2,4 @@
 svx_add_python_test(python.splitvoxel "${CMAKE_CURRENT_SOURCE_DIR}/test_splitvoxel_python.py" LABELS python)
 svx_add_python_test(python.mapper "${CMAKE_CURRENT_SOURCE_DIR}/test_splitvoxel_mapper.py" LABELS "python;opengl" WINDOW)
 svx_add_python_test(python.bad_inputs "${CMAKE_CURRENT_SOURCE_DIR}/test_splitvoxel_bad_inputs.py" LABELS python)
+svx_add_python_test(python.concurrency "${CMAKE_CURRENT_SOURCE_DIR}/test_splitvoxel_concurrency.py" LABELS python)
