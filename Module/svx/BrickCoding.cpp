@@ -12,9 +12,6 @@ namespace svx
 
 namespace
 {
-/// What decompressBytes accepts a frame to declare (the store's scratch rows are far smaller).
-constexpr unsigned long long MaxDecompressedBytes = 1ull << 30;
-
 void putLittleEndian(uint8_t* out, uint32_t value, int bytes)
 {
   for (int b = 0; b < bytes; ++b)
@@ -81,10 +78,10 @@ std::vector<uint8_t> compressBytes(const std::vector<uint8_t>& raw)
   return compress(raw);
 }
 
-std::vector<uint8_t> decompressBytes(const std::vector<uint8_t>& frame)
+std::vector<uint8_t> decompressBytes(const std::vector<uint8_t>& frame, size_t maxBytes)
 {
   const unsigned long long size = ZSTD_getFrameContentSize(frame.data(), frame.size());
-  if (size == ZSTD_CONTENTSIZE_ERROR || size == ZSTD_CONTENTSIZE_UNKNOWN || size > MaxDecompressedBytes)
+  if (size == ZSTD_CONTENTSIZE_ERROR || size == ZSTD_CONTENTSIZE_UNKNOWN || size > maxBytes)
   {
     throw std::runtime_error("data is corrupted (not a zstd frame)");
   }

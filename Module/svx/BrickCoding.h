@@ -19,9 +19,10 @@ std::vector<uint8_t> encodeBrick(const std::vector<SplitVoxel>& voxels, int valu
 std::vector<uint8_t> encodeValueBrick(const std::vector<uint16_t>& codes, int valueBytes);
 
 /// A zstd frame of any bytes (the store's other blobs), and back; decompressBytes throws
-/// std::runtime_error on a damaged frame.
+/// std::runtime_error on a damaged frame, or one that declares more than maxBytes (which the
+/// caller knows its data cannot exceed: a small damaged frame must not cost a large allocation).
 std::vector<uint8_t> compressBytes(const std::vector<uint8_t>& raw);
-std::vector<uint8_t> decompressBytes(const std::vector<uint8_t>& frame);
+std::vector<uint8_t> decompressBytes(const std::vector<uint8_t>& frame, size_t maxBytes);
 
 /// Throw std::runtime_error when the bytes are not a brick of `count` cells.
 std::vector<SplitVoxel> decodeBrick(const std::vector<uint8_t>& bytes, size_t count, int valueBytes);

@@ -318,7 +318,9 @@ LabelStatisticsRows unpackLabelStatistics(const std::vector<PackedLabelRow>& pac
     {
       throw std::runtime_error("label statistics rows do not follow each other");
     }
-    rows.append(decodeLabelStatistics(decompressBytes(p.bytes), p.level, p.z, Dims(levelDims.x, levelDims.y, 1)));
+    const size_t cells = static_cast<size_t>(levelDims.x) * static_cast<size_t>(levelDims.y);
+    rows.append(decodeLabelStatistics(decompressBytes(p.bytes, cells * (1 + TopLabels * MomentBytes)), p.level, p.z,
+      Dims(levelDims.x, levelDims.y, 1)));
   }
   return rows;
 }

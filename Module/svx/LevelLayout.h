@@ -16,6 +16,9 @@ namespace svx
 
 /// Split voxels (or pyramid cells) per brick edge, unless chosen otherwise (the paper's 32).
 constexpr int DefaultBrickSize = 32;
+/// The largest brick edge: a brick of split voxels is then 128 MiB decoded, which a store
+/// reader must be able to hold at once.
+constexpr int MaxBrickSize = 256;
 
 enum class Representation
 {

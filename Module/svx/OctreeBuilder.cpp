@@ -31,9 +31,10 @@ OctreeBuilder::OctreeBuilder(
   {
     throw std::invalid_argument(problem);
   }
-  if (brickSize < 2 || brickSize > 1024)
+  if (brickSize < 2 || brickSize > MaxBrickSize)
   {
-    throw std::invalid_argument("the brick size must be between 2 and 1024, got " + std::to_string(brickSize));
+    throw std::invalid_argument("the brick size must be between 2 and " + std::to_string(MaxBrickSize) + ", got " +
+      std::to_string(brickSize));
   }
   if (glm::any(glm::lessThan(info.dims, Dims(1))))
   {

@@ -19,6 +19,7 @@
  */
 #pragma once
 
+#include "LevelLayout.h"
 #include "LevelSink.h"
 #include "Parallel.h"
 #include "SplitVoxelVolume.h"
@@ -34,8 +35,6 @@ namespace svx
 class VolumeSource;
 
 constexpr int StoreSchemaVersion = 3;
-/// The largest brick edge a store may have: a brick of split voxels is then 128 MiB decoded.
-constexpr int MaxBrickSize = 256;
 
 struct LevelSummary
 {

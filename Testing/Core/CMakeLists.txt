@@ -13,7 +13,8 @@ add_executable(svxCoreTests
   TestOctree.cpp
   TestStore.cpp
   TestStoreIntegrity.cpp
-  TestValueCodec.cpp)
+  TestValueCodec.cpp
+  TestVolumeHeader.cpp)
 target_link_libraries(svxCoreTests PRIVATE svxcore GTest::gtest_main SQLite::SQLite3)
 gtest_discover_tests(svxCoreTests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS core)
 

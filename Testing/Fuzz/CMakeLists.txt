@@ -15,6 +15,11 @@ endfunction ()
 
 svx_add_fuzzer(svxFuzzBrickDecoder FuzzBrickDecoder.cpp)
 svx_add_fuzzer(svxFuzzStoreReader FuzzStoreReader.cpp)
+svx_add_fuzzer(svxFuzzVolumeHeader FuzzVolumeHeader.cpp)
+# The transfer-function parser is the command-line tool's, VTK-free on purpose.
+svx_add_fuzzer(svxFuzzTransferFunction FuzzTransferFunction.cpp "${PROJECT_SOURCE_DIR}/Tools/svx/TransferFunctionSpec.cpp")
+target_include_directories(svxFuzzTransferFunction PRIVATE "${PROJECT_SOURCE_DIR}/Tools/svx")
+target_link_libraries(svxFuzzTransferFunction PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(svxMakeFuzzSeeds MakeFuzzSeeds.cpp)
 target_link_libraries(svxMakeFuzzSeeds PRIVATE svxcore)

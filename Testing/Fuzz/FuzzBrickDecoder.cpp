@@ -42,6 +42,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     [&] { require(svx::decodeBrick(input->bytes, input->count, input->valueBytes).size() == input->count); });
   decodeOrReject(
     [&] { require(svx::decodeValueBrick(input->bytes, input->count, input->valueBytes).size() == input->count); });
-  decodeOrReject([&] { svx::decompressBytes(input->bytes); });
+  decodeOrReject([&] { require(svx::decompressBytes(input->bytes, 64 * input->count).size() <= 64 * input->count); });
   return 0;
 }

@@ -1,6 +1,8 @@
 // svxMakeFuzzSeeds OUT_DIR: the seed inputs of the fuzz targets, made with the core's own API:
 //   OUT_DIR/svxFuzzStoreReader/  small real stores (labels and intensities, 1 and 2 value bytes);
-//   OUT_DIR/svxFuzzBrickDecoder/ real bricks of those volumes, with the prefix of BrickFuzzInput.h.
+//   OUT_DIR/svxFuzzBrickDecoder/ real bricks of those volumes, with the prefix of BrickFuzzInput.h;
+//   OUT_DIR/svxFuzzVolumeHeader/ MetaImage and NRRD headers (first byte: 0 MetaImage, 1 NRRD);
+//   OUT_DIR/svxFuzzTransferFunction/ transfer functions of both forms.
 #include "BrickFuzzInput.h"
 
 #include "svx/BrickCoding.h"
@@ -74,6 +76,15 @@ void writeFile(const fs::path& path, const std::vector<uint8_t>& bytes)
   }
 }
 
+void writeTexts(const fs::path& dir, const std::vector<std::pair<std::string, std::string>>& texts)
+{
+  fs::create_directories(dir);
+  for (const auto& [name, text] : texts)
+  {
+    writeFile(dir / name, std::vector<uint8_t>(text.begin(), text.end()));
+  }
+}
+
 /// The first cells of a volume's finest split level and of its nearest pyramid's level 0, as bricks.
 void writeBricks(const fs::path& dir, const Seed& seed)
 {
@@ -110,5 +121,23 @@ int main(int argc, char* argv[])
     writeBricks(bricks, seed);
   }
   writeFile(bricks / "empty-brick", svx::fuzz::makeBrickInput(0, 1, svx::encodeBrick({}, 1)));
+  writeTexts(out / "svxFuzzVolumeHeader",
+    { { "metaimage-raw", std::string(1, '\0') + "ObjectType = Image\nNDims = 3\nDimSize = 64 32 16\n"
+                                                 "ElementSpacing = 0.5 0.5 1\nOffset = 1 2 3\n"
+                                                 "ElementType = MET_SHORT\nElementByteOrderMSB = False\n"
+                                                 "HeaderSize = -1\nElementDataFile = volume.raw\n" },
+      { "metaimage-local", std::string(1, '\0') + "NDims = 3\nDimSize = 2 2 2\nElementNumberOfChannels = 1\n"
+                                                   "ElementType = MET_UCHAR\nCompressedData = False\n"
+                                                   "ElementDataFile = LOCAL\n" + std::string(8, '\7') },
+      { "nrrd-attached", std::string(1, '\1') + "NRRD0004\n# comment\ntype: unsigned short\ndimension: 3\n"
+                                                 "sizes: 4 3 2\nspacings: 1 1 2\nencoding: raw\n"
+                                                 "endian: big\nspace origin: (0,0,0)\nkey:=value\n\n" +
+          std::string(48, '\1') },
+      { "nrrd-detached", std::string(1, '\1') + "NRRD0005\ntype: float\ndimension: 4\nsizes: 3 8 8 8\n"
+                                                 "encoding: gzip\ndata file: volume.raw.gz\nbyte skip: -1\n" } });
+  writeTexts(out / "svxFuzzTransferFunction",
+    { { "intensity", R"({"unit_distance": 0.5, "shade": true, "color": [[0, 0, 0, 0], [255, 1, 0.5, 0.25]],
+                        "opacity": [[0, 0], [100, 0.2], [255, 1]]})" },
+      { "labels", R"({"shade": false, "labels": {"1": [1, 0, 0, 0.9], "2.5": [0, 1, 0, 1], "-3": [0, 0, 1, 0.5]}})" } });
   return 0;
 }

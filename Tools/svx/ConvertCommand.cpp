@@ -4,8 +4,6 @@
 #include "StoreReport.h"
 #include "VolumeFiles.h"
 
-#include "svx/Store.h"
-
 #include <CLI/CLI.hpp>
 
 #include <iostream>
