@@ -149,6 +149,13 @@
         <FileListDomain name="files" />
         <Documentation>The store to read.</Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="ReadIncomplete" command="SetReadIncomplete" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Read a store whose conversion is still running (or was interrupted): the bricks written so far,
+          the others empty. Reload Files shows what has arrived since. Off: such a store is an error.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ReaderFactory extensions="svx" file_description="Split-voxel store" />
       </Hints>

@@ -108,6 +108,11 @@ bool SqliteDatabase::hasTable(const std::string& name)
   return query.step();
 }
 
+bool SqliteDatabase::isEmpty()
+{
+  return !prepare("SELECT 1 FROM sqlite_master").step();
+}
+
 SqliteStatement::SqliteStatement(SqliteDatabase& db, sqlite3_stmt* statement)
   : Db(&db)
   , Statement(statement)

@@ -41,6 +41,9 @@ public:
   bool tryExecute(const std::string& sql);
   SqliteStatement prepare(const std::string& sql);
   bool hasTable(const std::string& name);
+  /// True when the database has no tables at all (a new file, or one whose first transaction
+  /// never committed).
+  bool isEmpty();
   /// Throws StoreError with the path, what was being done and SQLite's message.
   [[noreturn]] void fail(const std::string& what) const;
 

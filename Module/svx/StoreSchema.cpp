@@ -346,6 +346,11 @@ BuildProgress progressFromJson(const SqliteDatabase& db, const std::string& text
 
 StoreInfo readInfo(SqliteDatabase& db)
 {
+  if (db.isEmpty())
+  {
+    throw StoreError(db.path() + ": the store is empty: its conversion stopped before it committed anything (run it "
+                                 "again to start it over)");
+  }
   if (!db.hasTable("meta"))
   {
     throw StoreError(db.path() + ": not a split-voxel store (no meta table)");

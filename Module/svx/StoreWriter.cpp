@@ -68,6 +68,10 @@ StoreWriter::~StoreWriter() = default;
 void StoreWriter::openExisting(const std::string& settings)
 {
   auto db = std::make_unique<SqliteDatabase>(Path, SqliteDatabase::Mode::Create);
+  if (db->isEmpty())
+  {
+    return; // a build that stopped before its first commit: nothing to lose, create() starts over
+  }
   if (!db->hasTable("meta"))
   {
     throw StoreError(Path + " exists and is not a split-voxel store; not overwriting it");

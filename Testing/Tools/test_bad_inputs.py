@@ -310,10 +310,14 @@ def test_a_full_disk_stops_cleanly_and_resumes(phantom, tmp_path):
     svx(*[reference if a is None else a for a in convert])
     store = tmp_path / "limited.svx"
     args = [store if a is None else a for a in convert]
-    for limit in (200_000, 600_000):
+    # The first limit stops it before its first commit: an empty store, which the next run takes over.
+    for limit in (20_000, 200_000, 600_000):
         expect_error(run(*args, limit_file_bytes=limit), "limited.svx", "file-size limit")
-        state = json.loads(svx("info", store, "--json").stdout)
-        assert state["complete"] is False
+        info = run("info", store, "--json")
+        if limit == 20_000:
+            expect_error(info, "the store is empty")
+        else:
+            assert json.loads(info.stdout)["complete"] is False
     resumed = json.loads(svx(*args).stdout)
     assert resumed["conversion"]["outcome"] == "resumed"
     assert "all" in svx("info", store, "--check").stdout
