@@ -145,6 +145,16 @@ uint64_t VolumeHeader::dataBytes() const
     static_cast<uint64_t>(components) * static_cast<uint64_t>(scalarTypeBytes(type));
 }
 
+uint64_t VolumeHeader::minimumDataBytes() const
+{
+  if (raw)
+  {
+    return dataBytes();
+  }
+  // Two bytes a value, less the last separator; dataBytes() / typeBytes values, which fits.
+  return text ? 2 * (dataBytes() / static_cast<uint64_t>(scalarTypeBytes(type))) - 1 : 0;
+}
+
 VolumeHeader parseMetaImageHeader(const std::string& text, const std::string& path)
 {
   std::map<std::string, std::string> fields;
@@ -342,6 +352,7 @@ VolumeHeader parseNrrdHeader(const std::string& text, const std::string& path)
     fail(path, "the header has no encoding field");
   }
   h.raw = encoding == "raw";
+  h.text = encoding == "ascii" || encoding == "text" || encoding == "txt";
   h.bigEndian = get("endian") == "big";
   const std::vector<double> spacings = reals(get("spacings"));
   h.spacing = triple(spacings, h.spacing);
@@ -385,7 +396,155 @@ VolumeHeader parseNrrdHeader(const std::string& text, const std::string& path)
   return h;
 }
 
-VolumeHeader readVolumeHeader(const std::string& path, bool nrrd)
+namespace
+{
+/// A legacy header's point data, whose values start at `offset`: checked against DIMENSIONS.
+VolumeHeader pointData(VolumeHeader h, const std::string& path, bool haveDims, int64_t points, size_t offset,
+  bool binary)
+{
+  if (!haveDims || points < 0)
+  {
+    fail(path, "DIMENSIONS and POINT_DATA must come before the scalars");
+  }
+  if (static_cast<uint64_t>(points) !=
+    static_cast<uint64_t>(h.dims[0]) * static_cast<uint64_t>(h.dims[1]) * static_cast<uint64_t>(h.dims[2]))
+  {
+    fail(path, "POINT_DATA " + std::to_string(points) + " is not the number of points of DIMENSIONS " +
+        std::to_string(h.dims[0]) + " " + std::to_string(h.dims[1]) + " " + std::to_string(h.dims[2]));
+  }
+  (void)dimensions(path, "DIMENSIONS",
+    { std::to_string(h.dims[0]), std::to_string(h.dims[1]), std::to_string(h.dims[2]) }, h.components, h.type);
+  h.dataFile = path;
+  h.dataOffset = static_cast<int64_t>(offset);
+  h.raw = binary;
+  h.text = !binary;
+  h.bigEndian = true; // legacy binary files are big-endian
+  return h;
+}
+} // namespace
+
+VolumeHeader parseLegacyVtkHeader(const std::string& text, const std::string& path)
+{
+  if (text.rfind("# vtk DataFile Version", 0) != 0)
+  {
+    fail(path, "not a legacy VTK file (it does not start with '# vtk DataFile Version')");
+  }
+  VolumeHeader h;
+  h.streamable = false;
+  bool binary = false;
+  bool haveDims = false;
+  int64_t points = -1;
+  size_t at = 0;
+  int line = 0;
+  while (at < text.size())
+  {
+    const size_t newline = text.find('\n', at);
+    if (newline == std::string::npos)
+    {
+      break;
+    }
+    const std::string content = trim(text.substr(at, newline - at));
+    at = newline + 1;
+    ++line;
+    if (line <= 2)
+    {
+      continue; // the version line, the title
+    }
+    const std::vector<std::string> w = words(content);
+    if (w.empty())
+    {
+      continue;
+    }
+    std::string key = w[0];
+    for (char& c : key)
+    {
+      c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    }
+    if (line == 3)
+    {
+      if (key != "ASCII" && key != "BINARY")
+      {
+        fail(path, "the third line must say ASCII or BINARY, not '" + content.substr(0, 40) + "'");
+      }
+      binary = key == "BINARY";
+    }
+    else if (key == "DATASET" && (w.size() != 2 || w[1] != "STRUCTURED_POINTS"))
+    {
+      fail(path, "only DATASET STRUCTURED_POINTS is a volume, not '" + content.substr(0, 40) + "'");
+    }
+    else if (key == "DIMENSIONS")
+    {
+      if (w.size() != 4)
+      {
+        fail(path, "DIMENSIONS needs three numbers");
+      }
+      h.dims = dimensions(path, "DIMENSIONS", { w[1], w[2], w[3] }, 1, ScalarType::Float64);
+      haveDims = true;
+    }
+    else if ((key == "SPACING" || key == "ASPECT_RATIO") && w.size() == 4)
+    {
+      h.spacing = triple(reals(w[1] + " " + w[2] + " " + w[3]), h.spacing);
+    }
+    else if (key == "ORIGIN" && w.size() == 4)
+    {
+      h.origin = triple(reals(w[1] + " " + w[2] + " " + w[3]), h.origin);
+    }
+    else if (key == "POINT_DATA" && w.size() == 2)
+    {
+      points = integer(path, "POINT_DATA", w[1]);
+    }
+    else if (key == "COLOR_SCALARS")
+    {
+      // Bytes (as numbers in [0, 1] in text), the voxels right after this line.
+      if (w.size() != 3)
+      {
+        fail(path, "COLOR_SCALARS needs a name and a number of components");
+      }
+      h.type = ScalarType::UInt8;
+      const int64_t c = integer(path, "COLOR_SCALARS components", w[2]);
+      if (c < 1 || c > 4)
+      {
+        fail(path, "COLOR_SCALARS with " + w[2] + " components (legacy VTK allows 1 to 4)");
+      }
+      h.components = static_cast<int>(c);
+      return pointData(h, path, haveDims, points, at, binary);
+    }
+    else if (key == "SCALARS")
+    {
+      static const std::map<std::string, ScalarType> types = { { "unsigned_char", ScalarType::UInt8 },
+        { "char", ScalarType::Int8 }, { "signed_char", ScalarType::Int8 }, { "unsigned_short", ScalarType::UInt16 },
+        { "short", ScalarType::Int16 }, { "unsigned_int", ScalarType::UInt32 }, { "int", ScalarType::Int32 },
+        { "float", ScalarType::Float32 }, { "double", ScalarType::Float64 } };
+      const auto type = w.size() >= 3 ? types.find(w[2]) : types.end();
+      if (type == types.end())
+      {
+        fail(path, "SCALARS type '" + (w.size() >= 3 ? w[2] : std::string()) +
+            "' is not supported (supported: " + supportedTypes(types) + ")");
+      }
+      h.type = type->second;
+      if (w.size() >= 4)
+      {
+        const int64_t c = integer(path, "SCALARS components", w[3]);
+        if (c < 1 || c > 4)
+        {
+          fail(path, "SCALARS with " + w[3] + " components (legacy VTK allows 1 to 4)");
+        }
+        h.components = static_cast<int>(c);
+      }
+      // The LOOKUP_TABLE line, then the voxels.
+      const size_t next = text.find('\n', at);
+      if (next == std::string::npos || words(text.substr(at, next - at)).empty() ||
+        words(text.substr(at, next - at))[0] != "LOOKUP_TABLE")
+      {
+        fail(path, "SCALARS must be followed by a LOOKUP_TABLE line");
+      }
+      return pointData(h, path, haveDims, points, next + 1, binary);
+    }
+  }
+  fail(path, "no SCALARS of POINT_DATA found in the header (a structured-points volume has them)");
+}
+
+VolumeHeader readVolumeHeader(const std::string& path, VolumeFormat format)
 {
   std::error_code ec;
   if (!fs::exists(path, ec))
@@ -404,7 +563,9 @@ VolumeHeader readVolumeHeader(const std::string& path, bool nrrd)
   {
     fail(path, "the file is empty");
   }
-  const VolumeHeader h = nrrd ? parseNrrdHeader(text, path) : parseMetaImageHeader(text, path);
+  const VolumeHeader h = format == VolumeFormat::Nrrd ? parseNrrdHeader(text, path)
+    : format == VolumeFormat::LegacyVtk                ? parseLegacyVtkHeader(text, path)
+                                                       : parseMetaImageHeader(text, path);
   if (h.dataFile.empty())
   {
     return h;
@@ -417,17 +578,15 @@ VolumeHeader readVolumeHeader(const std::string& path, bool nrrd)
   {
     fail(path, "its data file " + h.dataFile + " is not a regular file");
   }
-  if (h.raw)
+  const uint64_t size = fs::file_size(h.dataFile, ec);
+  const uint64_t skip = h.dataOffset > 0 ? static_cast<uint64_t>(h.dataOffset) : 0;
+  if (ec || size < skip || size - skip < h.minimumDataBytes())
   {
-    const uint64_t size = fs::file_size(h.dataFile, ec);
-    const uint64_t skip = h.dataOffset > 0 ? static_cast<uint64_t>(h.dataOffset) : 0;
-    if (ec || size < skip || size - skip < h.dataBytes())
-    {
-      fail(path, "the header promises " + std::to_string(h.dims[0]) + " x " + std::to_string(h.dims[1]) + " x " +
-          std::to_string(h.dims[2]) + " voxels of " + std::to_string(h.components) + " " + scalarTypeName(h.type) +
-          " (" + std::to_string(h.dataBytes()) + " bytes after " + std::to_string(skip) + " bytes of header), but " +
-          h.dataFile + " holds " + std::to_string(size) + " bytes: it is truncated, or the header is wrong");
-    }
+    fail(path, "the header promises " + std::to_string(h.dims[0]) + " x " + std::to_string(h.dims[1]) + " x " +
+        std::to_string(h.dims[2]) + " voxels of " + std::to_string(h.components) + " " + scalarTypeName(h.type) +
+        " (" + (h.raw ? std::to_string(h.dataBytes()) + " bytes" : "as text, " + std::to_string(h.minimumDataBytes()) +
+        " bytes at least") + " after " + std::to_string(skip) + " bytes of header), but " + h.dataFile + " holds " +
+        std::to_string(size) + " bytes: it is truncated, or the header is wrong");
   }
   return h;
 }

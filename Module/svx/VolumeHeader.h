@@ -1,6 +1,7 @@
 /**
  * @file VolumeHeader.h
- * @brief The headers of MetaImage (.mha/.mhd) and NRRD (.nrrd/.nhdr) volumes, parsed and checked
+ * @brief The headers of MetaImage (.mha/.mhd), NRRD (.nrrd/.nhdr) and legacy VTK structured
+ * points (.vtk) volumes, parsed and checked
  * before any reader trusts them: dimensions positive and within what VTK can index, a scalar
  * type the core takes, and (for raw data) a data file that holds every voxel the header
  * promises. A header that lies is an error naming the file, never a short read or an
@@ -37,6 +38,8 @@ struct VolumeHeader
   int64_t dataOffset = 0;
   /// False when the voxels are compressed or in text (only a full reader can check them).
   bool raw = true;
+  /// The voxels are numbers in text: each takes two bytes at least (a digit, a separator).
+  bool text = false;
   bool bigEndian = false;
   std::array<double, 3> spacing{ 1, 1, 1 };
   std::array<double, 3> origin{ 0, 0, 0 };
@@ -46,15 +49,28 @@ struct VolumeHeader
 
   /// Bytes of the voxels, raw.
   uint64_t dataBytes() const;
+  /// The fewest bytes the data file must hold after dataOffset: every raw voxel, or for text
+  /// one digit and one separator a value; 0 when compressed.
+  uint64_t minimumDataBytes() const;
 };
 
 /// Parses header text (the start of the file, voxels may follow). `path` names the file in
 /// messages and locates a separate data file. Throws VolumeHeaderError.
 VolumeHeader parseMetaImageHeader(const std::string& text, const std::string& path);
 VolumeHeader parseNrrdHeader(const std::string& text, const std::string& path);
+/// Legacy VTK: DATASET STRUCTURED_POINTS with DIMENSIONS and POINT_DATA that agree, and SCALARS
+/// of a supported type; the voxels follow the LOOKUP_TABLE line.
+VolumeHeader parseLegacyVtkHeader(const std::string& text, const std::string& path);
 
-/// Reads the header of a .mha/.mhd/.nrrd/.nhdr file (chosen by `nrrd`) and checks it against
-/// its data file: present, a regular file, and as large as the voxels need when raw.
-VolumeHeader readVolumeHeader(const std::string& path, bool nrrd);
+enum class VolumeFormat
+{
+  MetaImage,
+  Nrrd,
+  LegacyVtk
+};
+
+/// Reads the header of a volume file and checks it against its data file: present, a regular
+/// file, and at least as large as minimumDataBytes says.
+VolumeHeader readVolumeHeader(const std::string& path, VolumeFormat format);
 
 } // namespace svx

@@ -123,7 +123,7 @@ TEST(VolumeHeader, DataFilesAreCheckedAgainstTheHeader)
   {
     try
     {
-      svx::readVolumeHeader((dir / name).string(), false);
+      svx::readVolumeHeader((dir / name).string(), svx::VolumeFormat::MetaImage);
       FAIL() << name << " was accepted";
     }
     catch (const svx::VolumeHeaderError& e)
@@ -135,6 +135,43 @@ TEST(VolumeHeader, DataFilesAreCheckedAgainstTheHeader)
   expectFileError("folder.mhd", "is not a regular file");
   expectFileError("lost.mhd", "does not exist");
   expectFileError("missing.mhd", "no such file");
-  EXPECT_EQ(svx::readVolumeHeader((dir / "fits.mhd").string(), false).dims[2], 4);
+  EXPECT_EQ(svx::readVolumeHeader((dir / "fits.mhd").string(), svx::VolumeFormat::MetaImage).dims[2], 4);
   fs::remove_all(dir);
+}
+
+TEST(VolumeHeader, LegacyVtk)
+{
+  const auto legacy = [](const std::string& mode, const std::string& dims, const std::string& points,
+                        const std::string& type = "unsigned_char")
+  {
+    return "# vtk DataFile Version 3.0\ntitle\n" + mode + "\nDATASET STRUCTURED_POINTS\nDIMENSIONS " + dims +
+      "\nSPACING 1 2 3\nORIGIN 0 0 0\nPOINT_DATA " + points + "\nSCALARS s " + type + " 1\nLOOKUP_TABLE default\n";
+  };
+  const std::string header = legacy("BINARY", "4 3 2", "24", "short");
+  const svx::VolumeHeader h = svx::parseLegacyVtkHeader(header + std::string(48, '\0'), "v.vtk");
+  EXPECT_EQ(h.dims, (std::array<int64_t, 3>{ 4, 3, 2 }));
+  EXPECT_EQ(h.type, svx::ScalarType::Int16);
+  EXPECT_EQ(h.dataOffset, static_cast<int64_t>(header.size()));
+  EXPECT_EQ(h.spacing, (std::array<double, 3>{ 1, 2, 3 }));
+  EXPECT_TRUE(h.raw && h.bigEndian);
+  EXPECT_EQ(svx::parseLegacyVtkHeader(legacy("ASCII", "4 3 2", "24"), "v.vtk").minimumDataBytes(), 47u);
+  const auto expectLegacyError = [](const std::string& text, const std::string& fragment)
+  {
+    try
+    {
+      svx::parseLegacyVtkHeader(text, "dir/bad.vtk");
+      FAIL() << "accepted: " << text;
+    }
+    catch (const svx::VolumeHeaderError& e)
+    {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    }
+  };
+  expectLegacyError(legacy("ASCII", "2000000 2000000 2000000", "8000000000000000000"), "2^63");
+  expectLegacyError(legacy("ASCII", "4 3 2", "25"), "is not the number of points");
+  expectLegacyError(legacy("ASCII", "4 -3 2", "24"), "at least 1");
+  expectLegacyError(legacy("ASCII", "4 3 2", "24", "vtkIdType"), "not supported");
+  expectLegacyError(legacy("TEXT", "4 3 2", "24"), "ASCII or BINARY");
+  expectLegacyError("# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\n", "STRUCTURED_POINTS");
+  expectLegacyError("hello", "not a legacy VTK file");
 }

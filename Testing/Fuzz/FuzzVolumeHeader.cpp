@@ -1,4 +1,4 @@
-// libFuzzer target: the MetaImage and NRRD header parsers (svx/VolumeHeader.h) on any text. A
+// libFuzzer target: the MetaImage, NRRD and legacy VTK header parsers (svx/VolumeHeader.h) on any text. A
 // VolumeHeaderError is their answer to a bad header; a crash, a sanitizer report, another
 // exception or an accepted header that breaks the parsers' promises is a finding.
 #include "svx/VolumeHeader.h"
@@ -31,6 +31,7 @@ void checkPromises(const svx::VolumeHeader& h)
   require(h.dataBytes() == static_cast<uint64_t>(bytes));
   require(h.components >= 1 && h.components <= 256);
   require(h.dataOffset >= -1);
+  require(h.minimumDataBytes() <= h.dataBytes());
 }
 } // namespace
 
@@ -44,8 +45,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
   try
   {
-    checkPromises((data[0] & 1) ? svx::parseNrrdHeader(text, "fuzz/volume.nrrd")
-                                : svx::parseMetaImageHeader(text, "fuzz/volume.mhd"));
+    switch (data[0] % 3)
+    {
+      case 0:
+        checkPromises(svx::parseMetaImageHeader(text, "fuzz/volume.mhd"));
+        break;
+      case 1:
+        checkPromises(svx::parseNrrdHeader(text, "fuzz/volume.nrrd"));
+        break;
+      default:
+        checkPromises(svx::parseLegacyVtkHeader(text, "fuzz/volume.vtk"));
+        break;
+    }
   }
   catch (const svx::VolumeHeaderError&)
   {

@@ -1,7 +1,7 @@
 // svxMakeFuzzSeeds OUT_DIR: the seed inputs of the fuzz targets, made with the core's own API:
 //   OUT_DIR/svxFuzzStoreReader/  small real stores (labels and intensities, 1 and 2 value bytes);
 //   OUT_DIR/svxFuzzBrickDecoder/ real bricks of those volumes, with the prefix of BrickFuzzInput.h;
-//   OUT_DIR/svxFuzzVolumeHeader/ MetaImage and NRRD headers (first byte: 0 MetaImage, 1 NRRD);
+//   OUT_DIR/svxFuzzVolumeHeader/ MetaImage, NRRD and legacy VTK headers (first byte: 0, 1, 2);
 //   OUT_DIR/svxFuzzTransferFunction/ transfer functions of both forms.
 #include "BrickFuzzInput.h"
 
@@ -134,7 +134,11 @@ int main(int argc, char* argv[])
                                                  "endian: big\nspace origin: (0,0,0)\nkey:=value\n\n" +
           std::string(48, '\1') },
       { "nrrd-detached", std::string(1, '\1') + "NRRD0005\ntype: float\ndimension: 4\nsizes: 3 8 8 8\n"
-                                                 "encoding: gzip\ndata file: volume.raw.gz\nbyte skip: -1\n" } });
+                                                 "encoding: gzip\ndata file: volume.raw.gz\nbyte skip: -1\n" },
+      { "legacy-binary", std::string(1, '\2') + "# vtk DataFile Version 3.0\nseed\nBINARY\n"
+                                                 "DATASET STRUCTURED_POINTS\nDIMENSIONS 3 2 2\nSPACING 1 1 1\n"
+                                                 "ORIGIN 0 0 0\nPOINT_DATA 12\nSCALARS s short 1\n"
+                                                 "LOOKUP_TABLE default\n" + std::string(24, '\3') } });
   writeTexts(out / "svxFuzzTransferFunction",
     { { "intensity", R"({"unit_distance": 0.5, "shade": true, "color": [[0, 0, 0, 0], [255, 1, 0.5, 0.25]],
                         "opacity": [[0, 0], [100, 0.2], [255, 1]]})" },

@@ -67,6 +67,14 @@ def folder_at(path):
     return path
 
 
+def legacy(folder, name, mode, dims, points, data):
+    """A legacy VTK structured-points file."""
+    return put(folder / (name + ".vtk"), ("# vtk DataFile Version 3.0\n%s\n%s\nDATASET STRUCTURED_POINTS\n"
+                                          "DIMENSIONS %s\nSPACING 1 1 1\nORIGIN 0 0 0\nPOINT_DATA %s\n"
+                                          "SCALARS s unsigned_char 1\nLOOKUP_TABLE default\n"
+                                          % (name, mode, dims, points)).encode() + data)
+
+
 BALL = np.fromfunction(lambda z, y, x: ((x - 4) ** 2 + (y - 4) ** 2 + (z - 4) ** 2 < 9), (8, 8, 8)).astype(np.uint8)
 
 
@@ -118,6 +126,14 @@ VOLUME_CASES = {
     "NRRD bad magic": (lambda f: put(f / "bad.nrrd", b"NRRX0004\n"),
                        ["bad.nrrd", "not a NRRD file"]),
     "NRRD truncated": (lambda f: nrrd(f, "cut", "8 8 8", BALL.tobytes()[:100]), ["cut.nrrd", "truncated"]),
+    "legacy VTK text shorter than declared": (lambda f: legacy(f, "few", "ASCII", "1000 1000 1000", 10 ** 9,
+                                                               b"1 2 3\n"), ["few.vtk", "as text", "truncated"]),
+    "legacy VTK binary truncated": (lambda f: legacy(f, "cut", "BINARY", "8 8 8", 512, BALL.tobytes()[:100]),
+                                    ["cut.vtk", "holds"]),
+    "legacy VTK beyond 64 bits": (lambda f: legacy(f, "vast", "ASCII", "2000000 2000000 2000000", 8 * 10 ** 18,
+                                                   b"1\n"), ["vast.vtk", "2^63"]),
+    "legacy VTK points disagree": (lambda f: legacy(f, "odd", "ASCII", "8 8 8", 500, b"1 " * 512),
+                                   ["odd.vtk", "is not the number of points"]),
     "a folder as input": (lambda f: folder_at(f / "folder.mha"), ["folder.mha", "not a regular file"]),
     "a device as input": (lambda f: pathlib.Path("/dev/null"), ["/dev/null", "not a regular file"]),
     "unknown extension": (lambda f: put(f / "scan.xyz", b"x"),
@@ -156,6 +172,15 @@ def test_vtk_xml_multicomponent_and_wide_types_are_refused(tmp_path):
         writer.SetDataModeToBinary()
         writer.Write()
         expect_error(run("convert", tmp_path / name, tmp_path / "out.svx", "--kind", "labels"), name, fragment)
+
+
+def test_legacy_vtk_text_and_binary_convert(tmp_path):
+    for mode, data in (("ASCII", " ".join(str(v) for v in BALL.ravel()).encode() + b"\n"),
+                       ("BINARY", BALL.tobytes())):
+        volume = legacy(tmp_path, "ball" + mode, mode, "8 8 8", 512, data)
+        report = json.loads(svx("convert", volume, tmp_path / "ball.svx", "--kind", "labels", "--block", "1",
+                                "--verify", "--force", "--json").stdout)
+        assert report["dims"] == [8, 8, 8] and report["conversion"]["agreement"] == 1.0
 
 
 @pytest.mark.parametrize("dims", ["1 1 1", "8 8 1", "1 1 9", "7 9 13", "33 1 35"])

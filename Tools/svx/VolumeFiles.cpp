@@ -16,7 +16,9 @@
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
 #include "vtkPointData.h"
+#include "vtkStructuredPoints.h"
 #include "vtkStructuredPointsReader.h"
+#include "vtkTrivialProducer.h"
 #include "vtkXMLImageDataReader.h"
 #include "vtkXMLImageDataWriter.h"
 
@@ -42,7 +44,18 @@ public:
       this->Errors = messageOf(text);
     }
   }
-  void DisplayWarningText(const char* text) override { std::cerr << "svx: warning: " << messageOf(text) << "\n"; }
+  void DisplayWarningText(const char* text) override
+  {
+    const std::string message = messageOf(text);
+    // VTK's legacy reader reports data it could not read (fewer values than declared, a file
+    // that ends early) as warnings, then goes on with zeros: here that is an error.
+    if (message.find("Error reading") != std::string::npos || message.find("ends prematurely") != std::string::npos)
+    {
+      this->DisplayErrorText(text);
+      return;
+    }
+    std::cerr << "svx: warning: " << message << "\n";
+  }
   void DisplayGenericWarningText(const char* text) override { this->DisplayWarningText(text); }
   void DisplayText(const char* text) override { std::cerr << text; }
 
@@ -57,6 +70,10 @@ private:
     if (header != std::string::npos)
     {
       s = s.substr(header + 3);
+    }
+    else if (s.rfind("Generic", 0) == 0 && s.find('\n') != std::string::npos)
+    {
+      s = s.substr(s.find('\n') + 1); // "Generic Warning: In file, line N\nmessage"
     }
     while (!s.empty() && (s.back() == '\n' || s.back() == ' '))
     {
@@ -150,9 +167,26 @@ vtkSmartPointer<vtkAlgorithm> openVolume(const std::string& path)
   }
   if (ext == ".vtk")
   {
+    try
+    {
+      svx::readVolumeHeader(path, svx::VolumeFormat::LegacyVtk);
+    }
+    catch (const svx::VolumeHeaderError& e)
+    {
+      throw CommandError{ "cannot read " + std::string(e.what()) };
+    }
+    // The legacy reader reads the whole file whatever is asked (and, asked again, can change
+    // its scalar type: text COLOR_SCALARS come as floats first), and finds out only then that
+    // text holds fewer values than declared: read it once, now, and hand on the image.
     vtkNew<vtkStructuredPointsReader> reader;
     reader->SetFileName(path.c_str());
-    return prepared(reader, path);
+    reader->Update();
+    throwIfVtkFailed("cannot read " + path);
+    vtkNew<vtkImageData> image;
+    image->ShallowCopy(reader->GetOutput());
+    vtkNew<vtkTrivialProducer> producer;
+    producer->SetOutput(image);
+    return prepared(producer, path);
   }
   vtkSmartPointer<vtkImageReader2> reader;
   const bool metaImage = ext == ".mha" || ext == ".mhd";
@@ -163,7 +197,7 @@ vtkSmartPointer<vtkAlgorithm> openVolume(const std::string& path)
     // Checked before any VTK reader trusts it (sizes against the data present, types).
     try
     {
-      header = svx::readVolumeHeader(path, nrrd);
+      header = svx::readVolumeHeader(path, nrrd ? svx::VolumeFormat::Nrrd : svx::VolumeFormat::MetaImage);
     }
     catch (const svx::VolumeHeaderError& e)
     {
