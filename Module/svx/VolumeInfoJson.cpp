@@ -1,7 +1,10 @@
 #include "VolumeInfoJson.h"
 
+#include "LevelLayout.h"
+
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace svx
@@ -85,6 +88,23 @@ VolumeInfo volumeInfoFromJson(const std::string& text)
     info.fit.statistics = fitStatisticsFromName(fit.value("statistics", std::string("window")));
     // ... and fitted the coarse levels to the hierarchy.
     info.fit.coarseFit = coarseFitFromName(fit.value("coarse_fit", std::string("hierarchy")));
+    // What a reader then trusts: a grid it can draw, a fit it can name.
+    if (glm::any(glm::lessThan(info.dims, Dims(1))))
+    {
+      throw std::invalid_argument("dims must be at least 1");
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      if (!(info.spacing[a] > 0.0) || !std::isfinite(info.spacing[a]) || !std::isfinite(info.origin[a]))
+      {
+        throw std::invalid_argument("spacing must be finite and positive, origin finite");
+      }
+    }
+    const std::string problem = info.fit.validate();
+    if (!problem.empty() || levelOfBlockSize(info.fit.blockSize) < 0)
+    {
+      throw std::invalid_argument(problem.empty() ? "the block size is not a power of two" : problem);
+    }
     return info;
   }
   catch (const std::exception& e)

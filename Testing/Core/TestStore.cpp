@@ -335,6 +335,17 @@ TEST_F(StoreTest, ChangedMetadataIsDamage)
   expectError("metadata is damaged");
 }
 
+TEST_F(StoreTest, ForgedGeometryIsRefused)
+{
+  for (const char* forged : { R"("spacing":[0.0,0.5,1.5])", R"("spacing":[-0.5,0.5,1.5])" })
+  {
+    SetUp(); // a fresh store each time
+    forge(std::string("UPDATE meta SET value = replace(value, '\"spacing\":[0.5,0.5,1.5]', '") + forged +
+      "') WHERE key = 'volume'");
+    expectError("spacing must be finite and positive");
+  }
+}
+
 TEST_F(StoreTest, OutOfRangeCode)
 {
   forge("UPDATE bricks SET uniform_code = 999 WHERE uniform_code IS NOT NULL");
