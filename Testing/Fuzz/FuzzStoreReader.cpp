@@ -1,5 +1,5 @@
-// libFuzzer target: a file of any bytes opened as a store and read wholly (StoreReader.h): every
-// level its info lists, and every level's brick ranges. svx::StoreError is the reader's answer to
+// libFuzzer target: a file of any bytes opened as a store and read wholly (StoreReader.h): its
+// check, every level its info lists, and every level's brick ranges. svx::StoreError is the reader's answer to
 // a bad file; a crash, a sanitizer report or any other exception is a finding.
 #include "svx/StoreReader.h"
 
@@ -45,9 +45,18 @@ void readLevel(svx::StoreReader& reader, const svx::LevelSummary& level)
   reader.readBrickRanges(level.representation, level.level);
 }
 
+/// Incomplete stores are read as they are (what the ReadIncomplete reader does), so that the
+/// filling of missing bricks is fuzzed too; then every brick is checked.
 void readStore(const std::string& path)
 {
-  svx::StoreReader reader(path);
+  svx::StoreReader reader(path, svx::StoreReader::Incomplete::ReadWhatIsThere);
+  try
+  {
+    reader.check();
+  }
+  catch (const svx::StoreError&)
+  {
+  }
   for (const svx::LevelSummary& level : reader.info().levels)
   {
     try
