@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 
 namespace svx::store
 {
@@ -52,9 +53,23 @@ std::string brickName(const std::string& path, Representation r, int level, cons
     ", " + std::to_string(b.y) + ", " + std::to_string(b.z) + ")";
 }
 
-/// Physical memory: no store may make a reader allocate more than this at once.
-uint64_t physicalMemory()
+/// The memory a reader may take at once: what the system says is available (MemAvailable), or
+/// the physical memory where it does not say. A store that needs more is refused before its
+/// reader allocates, rather than letting a small hostile file (or a level too large for the
+/// machine) exhaust it.
+uint64_t availableMemory()
 {
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  uint64_t kib = 0;
+  while (meminfo >> key >> kib)
+  {
+    if (key == "MemAvailable:")
+    {
+      return kib * 1024;
+    }
+    meminfo.ignore(256, '\n');
+  }
   const long pages = sysconf(_SC_PHYS_PAGES);
   const long pageSize = sysconf(_SC_PAGE_SIZE);
   return pages > 0 && pageSize > 0 ? static_cast<uint64_t>(pages) * static_cast<uint64_t>(pageSize) : (1ull << 34);
@@ -141,10 +156,10 @@ std::vector<T> readCells(SqliteDatabase& db, const StoreInfo& info, Representati
   const Dims grid = blockGridDims(dims, b);
   const uint64_t bytes = static_cast<uint64_t>(dims.x) * static_cast<uint64_t>(dims.y) *
     static_cast<uint64_t>(zEnd - zBegin) * sizeof(T);
-  if (bytes > physicalMemory())
+  if (const uint64_t available = availableMemory(); bytes > available)
   {
     throw StoreError(db.path() + ": " + representationName(r) + " level " + std::to_string(level) + " would take " +
-      gib(bytes) + " in memory, more than this machine's " + gib(physicalMemory()));
+      gib(bytes) + " in memory, more than this machine's " + gib(available) + " available");
   }
   std::vector<T> out(static_cast<size_t>(dims.x) * dims.y * (zEnd - zBegin));
   SqliteStatement query = db.prepare("SELECT " + std::string(BrickColumns) +
