@@ -21,9 +21,19 @@ constexpr int64_t LargestDimension = std::numeric_limits<int32_t>::max();
 /// A header is text at the start of its file; anything longer is not a header.
 constexpr size_t LargestHeader = 1 << 20;
 
+/// Throws; what a header said is quoted with its control characters (a NUL, a terminal's escape
+/// sequences) shown as '?'.
 [[noreturn]] void fail(const std::string& path, const std::string& what)
 {
-  throw VolumeHeaderError(path + ": " + what);
+  std::string shown = what;
+  for (char& c : shown)
+  {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+    {
+      c = '?';
+    }
+  }
+  throw VolumeHeaderError(path + ": " + shown);
 }
 
 std::string trim(const std::string& s)
@@ -51,7 +61,7 @@ int64_t integer(const std::string& path, const std::string& field, const std::st
   errno = 0;
   char* end = nullptr;
   const long long value = std::strtoll(word.c_str(), &end, 10);
-  if (word.empty() || *end != '\0' || errno == ERANGE)
+  if (word.empty() || end != word.c_str() + word.size() || errno == ERANGE)
   {
     fail(path, field + " '" + word + "' is not an integer");
   }
@@ -451,11 +461,7 @@ VolumeHeader parseLegacyVtkHeader(const std::string& text, const std::string& pa
       continue; // the version line, the title
     }
     const std::vector<std::string> w = words(content);
-    if (w.empty())
-    {
-      continue;
-    }
-    std::string key = w[0];
+    std::string key = w.empty() ? std::string() : w[0];
     for (char& c : key)
     {
       c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
@@ -467,6 +473,10 @@ VolumeHeader parseLegacyVtkHeader(const std::string& text, const std::string& pa
         fail(path, "the third line must say ASCII or BINARY, not '" + content.substr(0, 40) + "'");
       }
       binary = key == "BINARY";
+    }
+    else if (w.empty())
+    {
+      continue;
     }
     else if (key == "DATASET" && (w.size() != 2 || w[1] != "STRUCTURED_POINTS"))
     {

@@ -174,4 +174,8 @@ TEST(VolumeHeader, LegacyVtk)
   expectLegacyError(legacy("TEXT", "4 3 2", "24"), "ASCII or BINARY");
   expectLegacyError("# vtk DataFile Version 3.0\nt\nASCII\nDATASET POLYDATA\n", "STRUCTURED_POINTS");
   expectLegacyError("hello", "not a legacy VTK file");
+  // Found by the fuzzer: a blank third line skipped the ASCII/BINARY check.
+  expectLegacyError("# vtk DataFile Version 3.0\nt\n\nDATASET STRUCTURED_POINTS\n", "ASCII or BINARY");
+  // A number with a NUL inside is not a number.
+  expectLegacyError(legacy("ASCII", std::string("4 3 2\0" "7", 6), "24"), "not an integer");
 }

@@ -31,7 +31,9 @@ void checkPromises(const svx::VolumeHeader& h)
   require(h.dataBytes() == static_cast<uint64_t>(bytes));
   require(h.components >= 1 && h.components <= 256);
   require(h.dataOffset >= -1);
-  require(h.minimumDataBytes() <= h.dataBytes());
+  // Raw: every byte; text: two a value but the last; compressed or elsewhere: nothing known.
+  const uint64_t values = h.dataBytes() / static_cast<uint64_t>(svx::scalarTypeBytes(h.type));
+  require(h.minimumDataBytes() == (h.raw ? h.dataBytes() : h.text ? 2 * values - 1 : 0));
 }
 } // namespace
 

@@ -34,6 +34,7 @@ def run(*args, limit_file_bytes=None, user=None):
 def expect_error(result, *fragments):
     """Exit status 1 (never a signal or a crash), and a message with every fragment."""
     assert result.returncode == 1, "exit status %d\n%s%s" % (result.returncode, result.stdout, result.stderr)
+    assert "\x1b" not in result.stderr, "a file's escape sequence reached the terminal"
     for fragment in fragments:
         assert str(fragment) in result.stderr, "'%s' not in: %s" % (fragment, result.stderr)
 
@@ -93,6 +94,8 @@ VOLUME_CASES = {
                                                  data=BALL.tobytes()), ["vast.mhd", "2^63"]),
     "voxel bytes beyond memory": (lambda f: mhd(f, "huge", "100000 100000 100000", data=BALL.tobytes()),
                                   ["huge.mhd", "holds 512 bytes"]),
+    "terminal escapes in a header": (lambda f: mhd(f, "esc", "8 8 8", "MET_\x1b[2J", data=BALL.tobytes()),
+                                     ["esc.mhd", "'MET_?[2J' is not supported"]),
     "not an integer dimension": (lambda f: mhd(f, "half", "8 8.5 8", data=BALL.tobytes()),
                                  ["half.mhd", "not an integer"]),
     "unsupported scalar type": (lambda f: mhd(f, "long", "8 8 8", "MET_LONG_LONG", data=BALL.tobytes()),
