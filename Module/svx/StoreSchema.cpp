@@ -379,7 +379,8 @@ StoreInfo readInfo(SqliteDatabase& db)
   if (info.schemaVersion != StoreSchemaVersion)
   {
     throw StoreError(db.path() + ": store schema version " + std::to_string(info.schemaVersion) +
-      " is not supported (this build reads version " + std::to_string(StoreSchemaVersion) + ")");
+      " is not supported (this build reads version " + std::to_string(StoreSchemaVersion) +
+      "): convert its input again");
   }
   const std::string checksum = metaValue(db, "checksum");
   if (checksum != std::to_string(metaChecksum(db)))
