@@ -4,11 +4,11 @@
 #include "vtkSplitVoxelPipeline.h"
 #include "vtkSplitVoxelScalarTypes.h"
 
-#include "svx/MemoryLevels.h"
-#include "svx/OctreeBuilder.h"
-#include "svx/StoreWriter.h"
-#include "svx/VolumeEncoding.h"
-#include "svx/VolumeSource.h"
+#include "svx/octree/MemoryLevels.h"
+#include "svx/octree/OctreeBuilder.h"
+#include "svx/store/StoreWriter.h"
+#include "svx/encoding/VolumeEncoding.h"
+#include "svx/octree/VolumeSource.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"

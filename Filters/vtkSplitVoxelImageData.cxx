@@ -1,6 +1,6 @@
 #include "vtkSplitVoxelImageData.h"
 
-#include "svx/VolumeSource.h"
+#include "svx/octree/VolumeSource.h"
 
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"

@@ -2,9 +2,9 @@
 
 #include "vtkSplitVoxelImageData.h"
 
-#include "svx/Store.h"
-#include "svx/StoreReader.h"
-#include "svx/VolumeSource.h"
+#include "svx/store/Store.h"
+#include "svx/store/StoreReader.h"
+#include "svx/octree/VolumeSource.h"
 
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkInformation.h"

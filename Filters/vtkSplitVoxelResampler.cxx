@@ -4,9 +4,9 @@
 #include "vtkSplitVoxelPipeline.h"
 #include "vtkSplitVoxelScalarTypes.h"
 
-#include "svx/Resample.h"
-#include "svx/VolumeEncoding.h"
-#include "svx/VolumeSource.h"
+#include "svx/resample/Resample.h"
+#include "svx/encoding/VolumeEncoding.h"
+#include "svx/octree/VolumeSource.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"

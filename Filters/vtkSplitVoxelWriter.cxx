@@ -2,8 +2,8 @@
 
 #include "vtkSplitVoxelImageData.h"
 
-#include "svx/Store.h"
-#include "svx/VolumeSource.h"
+#include "svx/store/Store.h"
+#include "svx/octree/VolumeSource.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkInformation.h"

@@ -1,40 +1,43 @@
-# The VTK-free core: namespace svx.
+# The VTK-free core: namespace svx. Its folders: the basic types at the top; encoding (value
+# codes, plane words, brick bytes, checksums), fit (split voxels from voxels), octree (levels,
+# their building, where they come from), store (the SQLite file), input (volume headers,
+# generated volumes), resample (reconstruction on a grid), render (the ray caster), cuda.
 set(svx_sources
-  svx/BlockFit.cpp
-  svx/BlockRanges.cpp
-  svx/BrickCoding.cpp
-  svx/BrickRecords.cpp
-  svx/Conversion.cpp
-  svx/DirectLabelFit.cpp
-  svx/FitParameters.cpp
-  svx/FitWindow.cpp
-  svx/LabelStatistics.cpp
-  svx/LevelLayout.cpp
-  svx/MemoryLevels.cpp
-  svx/OctreeBuilder.cpp
   svx/Parallel.cpp
-  svx/Phantoms.cpp
-  svx/Pyramid.cpp
-  svx/Reconstruction.cpp
+  svx/ScalarType.cpp
+  svx/encoding/BrickCoding.cpp
+  svx/encoding/ValueCodec.cpp
+  svx/fit/BlockFit.cpp
+  svx/fit/BlockRanges.cpp
+  svx/fit/DirectLabelFit.cpp
+  svx/fit/FitParameters.cpp
+  svx/fit/FitWindow.cpp
+  svx/fit/LabelStatistics.cpp
+  svx/fit/WindowKernels.cpp
+  svx/input/Phantoms.cpp
+  svx/input/VolumeHeader.cpp
+  svx/octree/Conversion.cpp
+  svx/octree/LevelLayout.cpp
+  svx/octree/MemoryLevels.cpp
+  svx/octree/OctreeBuilder.cpp
+  svx/octree/Pyramid.cpp
+  svx/octree/SplitVoxelLevel.cpp
+  svx/octree/SplitVoxelVolume.cpp
+  svx/octree/VolumeSource.cpp
   svx/render/CpuRenderer.cpp
   svx/render/CutSelection.cpp
   svx/render/MacroCells.cpp
-  svx/Resample.cpp
-  svx/ScalarType.cpp
-  svx/Sqlite.cpp
-  svx/SplitVoxelLevel.cpp
-  svx/SplitVoxelVolume.cpp
-  svx/Store.cpp
-  svx/StoreReader.cpp
-  svx/StoreSchema.cpp
-  svx/StoreWriter.cpp
-  svx/TransferFunctionTable.cpp
-  svx/ValueCodec.cpp
-  svx/VolumeHeader.cpp
-  svx/VolumeInfoJson.cpp
-  svx/VolumeSource.cpp
-  svx/WindowKernels.cpp
-  svx/WriteLock.cpp)
+  svx/render/TransferFunctionTable.cpp
+  svx/resample/Reconstruction.cpp
+  svx/resample/Resample.cpp
+  svx/store/BrickRecords.cpp
+  svx/store/Sqlite.cpp
+  svx/store/Store.cpp
+  svx/store/StoreReader.cpp
+  svx/store/StoreSchema.cpp
+  svx/store/StoreWriter.cpp
+  svx/store/VolumeInfoJson.cpp
+  svx/store/WriteLock.cpp)
 
 # Shared: the VTK modules, the tool and the tests all use one copy.
 add_library(svxcore SHARED ${svx_sources})

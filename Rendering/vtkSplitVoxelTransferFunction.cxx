@@ -2,8 +2,8 @@
 
 #include "vtkSplitVoxelImageData.h"
 
-#include "svx/TransferFunctionTable.h"
-#include "svx/VolumeSource.h"
+#include "svx/render/TransferFunctionTable.h"
+#include "svx/octree/VolumeSource.h"
 #include "svx/render/RenderScene.h"
 
 #include "vtkColorTransferFunction.h"

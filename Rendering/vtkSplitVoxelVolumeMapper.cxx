@@ -5,7 +5,7 @@
 #include "vtkSplitVoxelImageData.h"
 #include "vtkSplitVoxelTransferFunction.h"
 
-#include "svx/VolumeSource.h"
+#include "svx/octree/VolumeSource.h"
 #include "svx/render/CpuRenderer.h"
 
 #include "vtkCamera.h"

@@ -12,7 +12,7 @@
 #pragma once
 
 #include "HostDevice.h"
-#include "PlaneCode.h"
+#include "encoding/PlaneCode.h"
 
 #include <glm/glm.hpp>
 

@@ -5,9 +5,9 @@
  */
 #pragma once
 
-#include "svx/Conversion.h"
-#include "svx/OctreeBuilder.h"
-#include "svx/StoreWriter.h"
+#include "svx/octree/Conversion.h"
+#include "svx/octree/OctreeBuilder.h"
+#include "svx/store/StoreWriter.h"
 
 #include <string>
 

@@ -1,8 +1,8 @@
 // Whole-volume conversion: grid shape, agreement with analytic volumes, thread determinism.
-#include "svx/Conversion.h"
-#include "svx/Phantoms.h"
-#include "svx/Reconstruction.h"
-#include "svx/Resample.h"
+#include "svx/octree/Conversion.h"
+#include "svx/input/Phantoms.h"
+#include "svx/resample/Reconstruction.h"
+#include "svx/resample/Resample.h"
 
 #include <gtest/gtest.h>
 

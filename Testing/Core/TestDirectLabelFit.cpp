@@ -1,11 +1,11 @@
 // The direct coarse fit of labels: label statistics merged level by level equal a count over each
 // cell's input block, and the planes fitted to them follow the input (a half-space, thin tubes).
-#include "svx/Conversion.h"
-#include "svx/DirectLabelFit.h"
-#include "svx/LabelStatistics.h"
-#include "svx/Phantoms.h"
-#include "svx/Resample.h"
-#include "svx/VolumeInfoJson.h"
+#include "svx/octree/Conversion.h"
+#include "svx/fit/DirectLabelFit.h"
+#include "svx/fit/LabelStatistics.h"
+#include "svx/input/Phantoms.h"
+#include "svx/resample/Resample.h"
+#include "svx/store/VolumeInfoJson.h"
 
 #include <gtest/gtest.h>
 

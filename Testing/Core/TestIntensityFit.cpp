@@ -1,7 +1,7 @@
 // Fitting split voxels to intensity blocks (2-means), against known materials.
 #include "WindowBuilder.h"
 
-#include "svx/BlockFit.h"
+#include "svx/fit/BlockFit.h"
 
 #include <gtest/gtest.h>
 

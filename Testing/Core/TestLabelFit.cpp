@@ -1,7 +1,7 @@
 // Fitting split voxels to label blocks, against analytic truth.
 #include "WindowBuilder.h"
 
-#include "svx/BlockFit.h"
+#include "svx/fit/BlockFit.h"
 
 #include <gtest/gtest.h>
 

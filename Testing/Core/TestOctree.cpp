@@ -1,9 +1,9 @@
 // The multiresolution octree: levels cover the volume, uniform regions stay uniform, planes agree
 // across levels, coarse values of the hierarchy come from the finer level, and the pyramids are
 // what they claim.
-#include "svx/Conversion.h"
-#include "svx/Phantoms.h"
-#include "svx/Pyramid.h"
+#include "svx/octree/Conversion.h"
+#include "svx/input/Phantoms.h"
+#include "svx/octree/Pyramid.h"
 
 #include <gtest/gtest.h>
 

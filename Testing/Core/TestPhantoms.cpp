@@ -1,5 +1,5 @@
 // The embedded default volumes: the shapes and the phantom hold what they are said to hold.
-#include "svx/Phantoms.h"
+#include "svx/input/Phantoms.h"
 
 #include <gtest/gtest.h>
 

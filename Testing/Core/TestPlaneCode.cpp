@@ -1,6 +1,6 @@
 // The plane quantisation error over random planes crossing the block: the encoding must keep
 // the normal within 1 degree and the offset within 1/64 of the block width.
-#include "svx/PlaneCode.h"
+#include "svx/encoding/PlaneCode.h"
 #include "svx/SplitVoxel.h"
 
 #include <gtest/gtest.h>

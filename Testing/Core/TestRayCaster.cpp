@@ -1,9 +1,9 @@
 // The reference ray caster against analytic answers: a single split voxel seen face-on and
 // edge-on, the order of its two values, planes crossed outside the cell, the silhouette of a
 // sphere, and the same image for any thread count.
-#include "svx/Conversion.h"
-#include "svx/Phantoms.h"
-#include "svx/VolumeSource.h"
+#include "svx/octree/Conversion.h"
+#include "svx/input/Phantoms.h"
+#include "svx/octree/VolumeSource.h"
 #include "svx/render/CpuRenderer.h"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // The CUDA resampler gives exactly the CPU result; skipped where no CUDA device is usable.
-#include "svx/Conversion.h"
-#include "svx/Phantoms.h"
-#include "svx/Resample.h"
+#include "svx/octree/Conversion.h"
+#include "svx/input/Phantoms.h"
+#include "svx/resample/Resample.h"
 #include "svx/cuda/CudaDevice.h"
 #include "svx/cuda/ResampleCuda.h"
 

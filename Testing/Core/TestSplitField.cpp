@@ -2,7 +2,7 @@
 // linearly between cell centres, a kept plane or a split neighbour stops the blend, the edge
 // ramp keeps the step's integral, labels are never blended, and shading follows the gradient's
 // strength.
-#include "svx/VolumeSource.h"
+#include "svx/octree/VolumeSource.h"
 #include "svx/render/CpuRenderer.h"
 #include "svx/render/Lighting.h"
 

@@ -2,10 +2,10 @@
 // stores.
 #include "StoreBuild.h"
 
-#include "svx/Conversion.h"
-#include "svx/Phantoms.h"
-#include "svx/Store.h"
-#include "svx/StoreSchema.h"
+#include "svx/octree/Conversion.h"
+#include "svx/input/Phantoms.h"
+#include "svx/store/Store.h"
+#include "svx/store/StoreSchema.h"
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>

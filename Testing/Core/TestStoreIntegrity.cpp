@@ -1,9 +1,9 @@
 // Damaged stores: every bit flip and every truncation gives either an error naming the file or
 // exactly the store's content, never something else.
-#include "svx/Conversion.h"
-#include "svx/Phantoms.h"
-#include "svx/Store.h"
-#include "svx/StoreReader.h"
+#include "svx/octree/Conversion.h"
+#include "svx/input/Phantoms.h"
+#include "svx/store/Store.h"
+#include "svx/store/StoreReader.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Value codes: label palettes and intensity mappings, with their byte widths.
-#include "svx/ValueCodec.h"
-#include "svx/VolumeEncoding.h"
+#include "svx/encoding/ValueCodec.h"
+#include "svx/encoding/VolumeEncoding.h"
 
 #include <gtest/gtest.h>
 

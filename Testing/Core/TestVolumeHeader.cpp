@@ -1,6 +1,6 @@
 // MetaImage and NRRD headers: what a good one says, and a clear VolumeHeaderError naming the
 // file for each way a header can lie or be malformed.
-#include "svx/VolumeHeader.h"
+#include "svx/input/VolumeHeader.h"
 
 #include <gtest/gtest.h>
 

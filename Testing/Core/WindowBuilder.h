@@ -5,7 +5,7 @@
  */
 #pragma once
 
-#include "svx/FitWindow.h"
+#include "svx/fit/FitWindow.h"
 
 #include <functional>
 #include <vector>

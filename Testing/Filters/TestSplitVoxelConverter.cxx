@@ -4,7 +4,7 @@
 #include "vtkSplitVoxelConverter.h"
 #include "vtkSplitVoxelImageData.h"
 
-#include "svx/VolumeSource.h"
+#include "svx/octree/VolumeSource.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkDoubleArray.h"

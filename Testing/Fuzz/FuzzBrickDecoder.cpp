@@ -3,7 +3,7 @@
 // exception or a decoded brick of the wrong size is a finding.
 #include "BrickFuzzInput.h"
 
-#include "svx/BrickCoding.h"
+#include "svx/encoding/BrickCoding.h"
 
 #include <cstdlib>
 #include <stdexcept>

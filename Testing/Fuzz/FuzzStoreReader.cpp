@@ -1,7 +1,7 @@
 // libFuzzer target: a file of any bytes opened as a store and read wholly (StoreReader.h): its
 // check, every level its info lists, and every level's brick ranges. svx::StoreError is the reader's answer to
 // a bad file; a crash, a sanitizer report or any other exception is a finding.
-#include "svx/StoreReader.h"
+#include "svx/store/StoreReader.h"
 
 #include <unistd.h>
 

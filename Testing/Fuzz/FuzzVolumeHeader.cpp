@@ -1,7 +1,7 @@
 // libFuzzer target: the MetaImage, NRRD and legacy VTK header parsers (svx/VolumeHeader.h) on any text. A
 // VolumeHeaderError is their answer to a bad header; a crash, a sanitizer report, another
 // exception or an accepted header that breaks the parsers' promises is a finding.
-#include "svx/VolumeHeader.h"
+#include "svx/input/VolumeHeader.h"
 
 #include <cstdlib>
 #include <limits>

@@ -5,10 +5,10 @@
 //   OUT_DIR/svxFuzzTransferFunction/ transfer functions of both forms.
 #include "BrickFuzzInput.h"
 
-#include "svx/BrickCoding.h"
-#include "svx/Conversion.h"
-#include "svx/Phantoms.h"
-#include "svx/Store.h"
+#include "svx/encoding/BrickCoding.h"
+#include "svx/octree/Conversion.h"
+#include "svx/input/Phantoms.h"
+#include "svx/store/Store.h"
 
 #include <algorithm>
 #include <cstdio>

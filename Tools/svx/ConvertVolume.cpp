@@ -5,11 +5,11 @@
 #include "StoreReport.h"
 #include "VolumeFiles.h"
 
-#include "svx/Reconstruction.h"
-#include "svx/Store.h"
-#include "svx/VolumeEncoding.h"
-#include "svx/VolumeSource.h"
-#include "svx/WriteLock.h"
+#include "svx/resample/Reconstruction.h"
+#include "svx/store/Store.h"
+#include "svx/encoding/VolumeEncoding.h"
+#include "svx/octree/VolumeSource.h"
+#include "svx/store/WriteLock.h"
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"

@@ -5,8 +5,8 @@
  */
 #pragma once
 
-#include "svx/FitParameters.h"
-#include "svx/LevelLayout.h"
+#include "svx/fit/FitParameters.h"
+#include "svx/octree/LevelLayout.h"
 
 #include "vtkAlgorithm.h"
 

@@ -2,7 +2,7 @@
 
 #include "Commands.h"
 
-#include "svx/Phantoms.h"
+#include "svx/input/Phantoms.h"
 
 #include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"

@@ -5,7 +5,7 @@
  */
 #pragma once
 
-#include "svx/ValueCodec.h"
+#include "svx/encoding/ValueCodec.h"
 #include "svx/render/CpuRenderer.h"
 
 #include <string>

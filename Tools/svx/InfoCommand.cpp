@@ -5,8 +5,8 @@
 
 #include "Progress.h"
 
-#include "svx/Store.h"
-#include "svx/StoreReader.h"
+#include "svx/store/Store.h"
+#include "svx/store/StoreReader.h"
 
 #include <CLI/CLI.hpp>
 

@@ -6,7 +6,7 @@
  */
 #pragma once
 
-#include "svx/VolumeHeader.h"
+#include "svx/input/VolumeHeader.h"
 
 #include "vtkImageReader.h"
 #include "vtkSmartPointer.h"

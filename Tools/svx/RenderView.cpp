@@ -5,8 +5,8 @@
 #include "TransferFunctionFile.h"
 #include "VolumeFiles.h"
 
-#include "svx/Store.h"
-#include "svx/VolumeSource.h"
+#include "svx/store/Store.h"
+#include "svx/octree/VolumeSource.h"
 #include "svx/render/CpuRenderer.h"
 
 #include "vtkCamera.h"

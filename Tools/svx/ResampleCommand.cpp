@@ -3,7 +3,7 @@
 #include "Progress.h"
 #include "VolumeFiles.h"
 
-#include "svx/LevelLayout.h"
+#include "svx/octree/LevelLayout.h"
 
 #include "vtkNew.h"
 #include "vtkSplitVoxelReader.h"

@@ -5,7 +5,7 @@
  */
 #pragma once
 
-#include "svx/Store.h"
+#include "svx/store/Store.h"
 
 #include <nlohmann/json.hpp>
 

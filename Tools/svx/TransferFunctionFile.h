@@ -14,7 +14,7 @@
  */
 #pragma once
 
-#include "svx/SplitVoxelVolume.h"
+#include "svx/octree/SplitVoxelVolume.h"
 
 #include "vtkSmartPointer.h"
 #include "vtkVolumeProperty.h"

@@ -1,7 +1,7 @@
 #include "ResampleCuda.h"
 
-#include "../Resample.h"
-#include "../ResampleKernel.h"
+#include "../resample/Resample.h"
+#include "../resample/ResampleKernel.h"
 
 #include <cuda_runtime.h>
 

@@ -4,7 +4,7 @@
  */
 #pragma once
 
-#include "../SplitVoxelLevel.h"
+#include "../octree/SplitVoxelLevel.h"
 
 #include <cstdint>
 

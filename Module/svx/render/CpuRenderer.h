@@ -6,8 +6,8 @@
 #pragma once
 
 #include "../Parallel.h"
-#include "../TransferFunctionTable.h"
-#include "../VolumeSource.h"
+#include "TransferFunctionTable.h"
+#include "../octree/VolumeSource.h"
 #include "Camera.h"
 #include "CutSelection.h"
 #include "MacroCells.h"

@@ -7,9 +7,9 @@
  */
 #pragma once
 
-#include "../LevelLayout.h"
-#include "../TransferFunctionTable.h"
-#include "../VolumeSource.h"
+#include "../octree/LevelLayout.h"
+#include "TransferFunctionTable.h"
+#include "../octree/VolumeSource.h"
 #include "Camera.h"
 
 #include <cstdint>

@@ -8,7 +8,7 @@
 #pragma once
 
 #include "../HostDevice.h"
-#include "../ValueSampling.h"
+#include "../resample/ValueSampling.h"
 #include "Camera.h"
 #include "RaySegments.h"
 #include "RenderScene.h"

@@ -12,7 +12,7 @@
 
 #include "../HostDevice.h"
 #include "../SplitVoxel.h"
-#include "../TransferFunctionTable.h"
+#include "TransferFunctionTable.h"
 #include "../Volume.h"
 
 #include <glm/glm.hpp>

@@ -1,0 +1,82 @@
+/**
+ * @file OctreeBuilder.h
+ * @brief Builds the multiresolution octree bottom-up (DESIGN section 2) from input slabs, so
+ * that memory is bounded by a slab rather than the volume.
+ *
+ * Phase 1 takes the input in slabs, one brick row of the first split level each (B N input
+ * slices, plus the fit's M overlap slices on either side): it fits that split-voxel row and,
+ * with baselines, makes the pyramid rows of levels 0 to log2 N. Phase 2 makes every coarser
+ * level row by row from the level below, read back from the sink; the pyramids halve. Split
+ * voxels (FitParameters::coarseFit):
+ * * Direct (labels): phase 1 also keeps the label statistics of the first level's cells
+ *   (LabelStatistics.h); each coarser level merges those of the level below, fits its cells to
+ *   them (DirectLabelFit.h) and keeps its own for the level above, until the level above is
+ *   done. So every level is fitted to the input's voxels under its cells.
+ * * Hierarchy (the paper's; intensities always): each cell is fitted as a block of 4^3 octant
+ *   values of the finer split voxels, with the overlap M in octants.
+ * Each row is committed with the progress it completes, so a build can resume where it
+ * stopped, and gives the same result as one that never stopped.
+ */
+#pragma once
+
+#include "../fit/FitParameters.h"
+#include "LevelSink.h"
+#include "../Parallel.h"
+#include "SplitVoxelVolume.h"
+
+#include <utility>
+#include <vector>
+
+namespace svx
+{
+
+class OctreeBuilder
+{
+public:
+  /// info: dims, codec and fit parameters (N must be a power of two). Throws
+  /// std::invalid_argument for parameters an octree cannot have.
+  OctreeBuilder(const VolumeInfo& info, int brickSize, bool baselines, LevelSink& sink, const TaskOptions& options);
+
+  int slabCount() const { return SlabCount; }
+  /// The first slab an earlier build did not finish (0 for a new build).
+  int firstPendingSlab() const;
+  /// Input slices [first, second) that slab k needs: its own plus the fit's overlap.
+  std::pair<int, int> slabInput(int slab) const;
+  /// Processes slab k; `codes` must cover slabInput(k).
+  void addSlab(int slab, const SlabView<uint16_t>& codes);
+  /// Phase 2: every level above the first, resuming where an earlier build stopped; then
+  /// marks the sink complete.
+  void buildCoarserLevels();
+
+  const std::vector<LevelShape>& levels() const { return Levels; }
+
+private:
+  LevelRows splitRows(int level, int rowBegin, int rowEnd, std::vector<SplitVoxel> voxels) const;
+  /// The split voxels of rows [rowBegin, rowEnd) of a coarse level, fitted to the level below
+  /// (CoarseFit::Hierarchy), or to the label statistics merged from the level below, which
+  /// are appended to `statistics` for the level above (CoarseFit::Direct). begin and end: the
+  /// progress fractions the rows span.
+  std::vector<SplitVoxel> hierarchyRows(int level, int rowBegin, int rowEnd, double begin, double end);
+  std::vector<SplitVoxel> directRows(
+    int level, int rowBegin, int rowEnd, double begin, double end, std::vector<PackedLabelRow>& statistics);
+  /// The nearest and linear pyramids' rows, halved from the level below.
+  std::vector<LevelRows> halvedPyramidRows(int level, int rowBegin, int rowEnd, const TaskOptions& options);
+  void commit(
+    const std::vector<LevelRows>& rows, const std::vector<PackedLabelRow>& statistics, int level, int rowsDone);
+  TaskOptions stage(double begin, double end) const;
+  int rowCount(int level) const;
+
+  VolumeInfo Info;
+  int BrickSize;
+  bool Baselines;
+  LevelSink& Sink;
+  TaskOptions Options;
+  int FirstLevel;
+  int RootLevel;
+  int SlabCount;
+  bool DirectFit;
+  std::vector<LevelShape> Levels;
+  BuildProgress Progress;
+};
+
+} // namespace svx
