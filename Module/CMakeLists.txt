@@ -1,10 +1,12 @@
 # The VTK-free core: namespace svx. Its folders: the basic types at the top; encoding (value
 # codes, plane words, brick bytes, checksums), fit (split voxels from voxels), octree (levels,
-# their building, where they come from), store (the SQLite file), input (volume headers,
-# generated volumes), resample (reconstruction on a grid), render (the ray caster), cuda.
+# their building, where they come from), store (the SQLite file), cache (the brick pool of
+# out-of-core rendering), input (volume headers, generated volumes), resample (reconstruction
+# on a grid), render (the ray caster), cuda.
 set(svx_sources
   svx/Parallel.cpp
   svx/ScalarType.cpp
+  svx/cache/BrickPool.cpp
   svx/encoding/BrickCoding.cpp
   svx/encoding/ValueCodec.cpp
   svx/fit/BlockFit.cpp

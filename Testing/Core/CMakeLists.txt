@@ -2,6 +2,7 @@
 include(GoogleTest)
 
 add_executable(svxCoreTests
+  TestBrickPool.cpp
   TestConversion.cpp
   TestDirectLabelFit.cpp
   TestIntensityFit.cpp
