@@ -4,7 +4,9 @@
 
 #include "svx/octree/Conversion.h"
 #include "svx/input/Phantoms.h"
+#include "svx/store/BrickRecords.h"
 #include "svx/store/Store.h"
+#include "svx/store/StoreReader.h"
 #include "svx/store/StoreSchema.h"
 
 #include <gtest/gtest.h>
@@ -125,6 +127,53 @@ TEST_F(StoreTest, RoundTripIsIdentical)
   EXPECT_TRUE(back.info.codec == Volume.info.codec);
   EXPECT_EQ(back.info.fit.blockSize, Volume.info.fit.blockSize);
   expectSameVolumes(Volume, back);
+}
+
+TEST_F(StoreTest, EachBrickReadAloneIsItsPartOfTheLevel)
+{
+  svx::StoreReader reader(Path);
+  size_t bricks = 0;
+  for (const svx::LevelSummary& level : reader.info().levels)
+  {
+    const svx::Dims grid = svx::blockGridDims(level.dims, reader.info().brickSize);
+    const bool split = level.representation == svx::Representation::Split;
+    const svx::SplitVoxelLevel whole = split ? reader.readSplitLevel(level.level) : svx::SplitVoxelLevel{};
+    const svx::ValueLevel values = split ? svx::ValueLevel{} : reader.readValueLevel(level.representation, level.level);
+    for (int bz = 0; bz < grid.z; ++bz)
+      for (int by = 0; by < grid.y; ++by)
+        for (int bx = 0; bx < grid.x; ++bx, ++bricks)
+        {
+          const svx::Dims b(bx, by, bz);
+          const svx::BrickBox box = svx::brickBox(level.dims, reader.info().brickSize, b);
+          const std::vector<svx::SplitVoxel> cells = split ? reader.readSplitBrick(level.level, b)
+                                                           : std::vector<svx::SplitVoxel>{};
+          const std::vector<uint16_t> codes =
+            split ? std::vector<uint16_t>{} : reader.readValueBrick(level.representation, level.level, b);
+          ASSERT_EQ(split ? cells.size() : codes.size(), box.count());
+          size_t i = 0;
+          for (int z = box.lo.z; z < box.hi.z; ++z)
+            for (int y = box.lo.y; y < box.hi.y; ++y)
+              for (int x = box.lo.x; x < box.hi.x; ++x, ++i)
+              {
+                const size_t at = svx::linearIndex(level.dims, x, y, z);
+                if (split)
+                {
+                  const svx::SplitVoxel &u = cells[i], &v = whole.voxels[at];
+                  ASSERT_TRUE(u.plane == v.plane && u.front == v.front && u.back == v.back);
+                }
+                else
+                {
+                  ASSERT_EQ(codes[i], values.codes[at]);
+                }
+              }
+        }
+    EXPECT_THROW(split ? (void)reader.readSplitBrick(level.level, grid)
+                       : (void)reader.readValueBrick(level.representation, level.level, grid),
+      svx::StoreError);
+  }
+  EXPECT_GT(bricks, 30u);
+  execute("DELETE FROM bricks WHERE representation = 'split' AND level = 1 AND bx = 0 AND by = 0 AND bz = 0");
+  EXPECT_THROW(svx::StoreReader(Path).readSplitBrick(1, svx::Dims(0)), svx::StoreError);
 }
 
 TEST_F(StoreTest, InfoCountsBricksAndSplitVoxels)

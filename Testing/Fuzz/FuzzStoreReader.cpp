@@ -43,6 +43,15 @@ void readLevel(svx::StoreReader& reader, const svx::LevelSummary& level)
     reader.readValueLevel(level.representation, level.level);
   }
   reader.readBrickRanges(level.representation, level.level);
+  // One brick alone, as the brick cache reads them.
+  if (level.representation == svx::Representation::Split)
+  {
+    reader.readSplitBrick(level.level, svx::Dims(0));
+  }
+  else
+  {
+    reader.readValueBrick(level.representation, level.level, svx::Dims(0));
+  }
 }
 
 /// Incomplete stores are read as they are (what the ReadIncomplete reader does), so that the

@@ -109,6 +109,24 @@ std::vector<std::pair<uint16_t, uint16_t>> StoreReader::readBrickRanges(Represen
   return ranges;
 }
 
+std::vector<SplitVoxel> StoreReader::readSplitBrick(int level, const Dims& coord)
+{
+  requireComplete();
+  const std::lock_guard<std::mutex> lock(Mutex);
+  return store::readSplitBrick(*Db, Info, level, coord, missingCode());
+}
+
+std::vector<uint16_t> StoreReader::readValueBrick(Representation representation, int level, const Dims& coord)
+{
+  requireComplete();
+  const std::lock_guard<std::mutex> lock(Mutex);
+  if (representation == Representation::Split)
+  {
+    throw StoreError(Path + ": split bricks are read with readSplitBrick");
+  }
+  return store::readValueBrick(*Db, Info, representation, level, coord, missingCode());
+}
+
 std::optional<uint16_t> StoreReader::missingCode() const
 {
   if (Info.complete || WhenIncomplete == Incomplete::Refuse)

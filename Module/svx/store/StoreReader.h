@@ -40,6 +40,11 @@ public:
   /// another process is writing.
   SplitVoxelLevel readSplitLevel(int level);
   ValueLevel readValueLevel(Representation representation, int level);
+  /// One brick of a level, its cells x fastest over brickBox(level dims, brickSize, coord):
+  /// what the brick cache loads. The same checks, and the same rules for incomplete stores, as
+  /// whole levels.
+  std::vector<SplitVoxel> readSplitBrick(int level, const Dims& coord);
+  std::vector<uint16_t> readValueBrick(Representation representation, int level, const Dims& coord);
   /// Smallest and largest code of every brick of a level (x-fastest), from the statistics
   /// stored with the bricks.
   std::vector<std::pair<uint16_t, uint16_t>> readBrickRanges(Representation representation, int level);

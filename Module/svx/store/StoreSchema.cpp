@@ -200,6 +200,41 @@ std::vector<T> readCells(SqliteDatabase& db, const StoreInfo& info, Representati
   return out;
 }
 
+/// One brick's cells (x fastest over its box), T being SplitVoxel or uint16_t.
+template<class T>
+std::vector<T> readOneBrick(SqliteDatabase& db, const StoreInfo& info, Representation r, int level, const Dims& coord,
+  std::optional<uint16_t> missing)
+{
+  const LevelSummary* shape = info.find(r, level);
+  if (!shape)
+  {
+    throw StoreError(
+      db.path() + ": the store has no " + std::string(representationName(r)) + " level " + std::to_string(level));
+  }
+  const Dims grid = blockGridDims(shape->dims, info.brickSize);
+  const std::string where = brickName(db.path(), r, level, coord);
+  if (glm::any(glm::lessThan(coord, Dims(0))) || glm::any(glm::greaterThanEqual(coord, grid)))
+  {
+    throw StoreError(where + " lies outside its level");
+  }
+  const BrickBox box = brickBox(shape->dims, info.brickSize, coord);
+  SqliteStatement query = db.prepare("SELECT " + std::string(BrickColumns) +
+    ", data FROM bricks WHERE representation = ? AND level = ? AND bx = ? AND by = ? AND bz = ?");
+  query.bind(1, std::string(representationName(r))).bind(2, level).bind(3, coord.x).bind(4, coord.y).bind(5, coord.z);
+  if (!query.step())
+  {
+    if (!missing)
+    {
+      throw StoreError(where + " is missing");
+    }
+    StoredBrick absent;
+    absent.coord = coord;
+    absent.uniformCode = *missing;
+    return brickCells<T>(absent, box.count(), info.volume.codec, where);
+  }
+  return brickCells<T>(readBrickRow(query, db.path(), r, level, grid, true), box.count(), info.volume.codec, where);
+}
+
 /// Hash of the metadata (but its checksum entry) and of the level table.
 int64_t metaChecksum(SqliteDatabase& db)
 {
@@ -473,6 +508,18 @@ std::vector<uint16_t> readValueCells(SqliteDatabase& db, const StoreInfo& info, 
   int level, int zBegin, int zEnd, std::optional<uint16_t> missing)
 {
   return readCells<uint16_t>(db, info, representation, level, zBegin, zEnd, missing);
+}
+
+std::vector<SplitVoxel> readSplitBrick(
+  SqliteDatabase& db, const StoreInfo& info, int level, const Dims& coord, std::optional<uint16_t> missing)
+{
+  return readOneBrick<SplitVoxel>(db, info, Representation::Split, level, coord, missing);
+}
+
+std::vector<uint16_t> readValueBrick(SqliteDatabase& db, const StoreInfo& info, Representation representation,
+  int level, const Dims& coord, std::optional<uint16_t> missing)
+{
+  return readOneBrick<uint16_t>(db, info, representation, level, coord, missing);
 }
 
 } // namespace svx::store

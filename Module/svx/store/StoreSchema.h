@@ -69,5 +69,11 @@ std::vector<SplitVoxel> readSplitCells(SqliteDatabase& db, const StoreInfo& info
   std::optional<uint16_t> missing = std::nullopt);
 std::vector<uint16_t> readValueCells(SqliteDatabase& db, const StoreInfo& info, Representation representation,
   int level, int zBegin, int zEnd, std::optional<uint16_t> missing = std::nullopt);
+/// One brick's cells, x fastest over its box (brickBox); the same checks and the same rule
+/// for a missing brick.
+std::vector<SplitVoxel> readSplitBrick(SqliteDatabase& db, const StoreInfo& info, int level, const Dims& coord,
+  std::optional<uint16_t> missing = std::nullopt);
+std::vector<uint16_t> readValueBrick(SqliteDatabase& db, const StoreInfo& info, Representation representation,
+  int level, const Dims& coord, std::optional<uint16_t> missing = std::nullopt);
 
 } // namespace svx::store
