@@ -1,5 +1,6 @@
 // The SQLite store: exact round trips, resuming, and clear errors for files that are not good
 // stores.
+#include "SameVolumes.h"
 #include "StoreBuild.h"
 
 #include "svx/octree/Conversion.h"
@@ -21,26 +22,7 @@ namespace
 {
 void expectSameVolumes(const svx::SplitVoxelVolume& a, const svx::SplitVoxelVolume& b)
 {
-  ASSERT_EQ(a.shapes().size(), b.shapes().size());
-  for (size_t l = 0; l < a.levels.size(); ++l)
-  {
-    ASSERT_EQ(a.levels[l].dims, b.levels[l].dims);
-    ASSERT_EQ(a.levels[l].blockSize, b.levels[l].blockSize);
-    for (size_t i = 0; i < a.levels[l].voxels.size(); ++i)
-    {
-      const svx::SplitVoxel &u = a.levels[l].voxels[i], &v = b.levels[l].voxels[i];
-      ASSERT_TRUE(u.plane == v.plane && u.front == v.front && u.back == v.back) << "level " << l << " voxel " << i;
-    }
-  }
-  for (const auto* pyramid : { &a.nearest, &a.linear })
-  {
-    const auto& other = pyramid == &a.nearest ? b.nearest : b.linear;
-    ASSERT_EQ(pyramid->size(), other.size());
-    for (size_t l = 0; l < pyramid->size(); ++l)
-    {
-      ASSERT_EQ((*pyramid)[l].codes, other[l].codes) << "pyramid level " << l;
-    }
-  }
+  EXPECT_EQ(svx::test::cellDifference(a, b), "");
 }
 
 class StoreTest : public ::testing::Test

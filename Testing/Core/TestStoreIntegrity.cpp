@@ -1,5 +1,7 @@
 // Damaged stores: every bit flip and every truncation gives either an error naming the file or
 // exactly the store's content, never something else.
+#include "SameVolumes.h"
+
 #include "svx/octree/Conversion.h"
 #include "svx/input/Phantoms.h"
 #include "svx/store/Store.h"
@@ -27,31 +29,9 @@ void writeBytes(const std::string& path, const std::vector<char>& bytes)
 
 bool sameVolumes(const svx::SplitVoxelVolume& a, const svx::SplitVoxelVolume& b)
 {
-  if (a.levels.size() != b.levels.size() || a.nearest.size() != b.nearest.size() ||
-    a.linear.size() != b.linear.size() || a.info.dims != b.info.dims || a.info.spacing != b.info.spacing ||
-    a.info.origin != b.info.origin || a.brickSize != b.brickSize ||
-    a.info.codec.codeCount() != b.info.codec.codeCount())
-  {
-    return false;
-  }
-  for (size_t l = 0; l < a.levels.size(); ++l)
-  {
-    const auto &u = a.levels[l].voxels, &v = b.levels[l].voxels;
-    if (u.size() != v.size() ||
-      !std::equal(u.begin(), u.end(), v.begin(), [](const svx::SplitVoxel& p, const svx::SplitVoxel& q)
-        { return p.plane == q.plane && p.front == q.front && p.back == q.back; }))
-    {
-      return false;
-    }
-  }
-  for (size_t l = 0; l < a.nearest.size(); ++l)
-  {
-    if (a.nearest[l].codes != b.nearest[l].codes || a.linear[l].codes != b.linear[l].codes)
-    {
-      return false;
-    }
-  }
-  return true;
+  return a.info.dims == b.info.dims && a.info.spacing == b.info.spacing && a.info.origin == b.info.origin &&
+    a.brickSize == b.brickSize && a.info.codec.codeCount() == b.info.codec.codeCount() &&
+    svx::test::cellDifference(a, b).empty();
 }
 
 class StoreIntegrity : public ::testing::Test

@@ -13,7 +13,7 @@ add_executable(svx
   DemoCommand.cpp
   GenerateCommand.cpp
   InfoCommand.cpp
-  MetaImageHeader.cpp
+  StreamingMetaImageReader.cpp
   RenderCommand.cpp
   RenderView.cpp
   ResampleCommand.cpp

@@ -38,10 +38,7 @@ void prepareOutput(const std::string& output, bool force)
   {
     // Not from under another conversion writing it.
     const svx::WriteLock lock(output);
-    for (const char* suffix : { "", "-wal", "-shm", "-journal" })
-    {
-      std::filesystem::remove(output + suffix, ec);
-    }
+    svx::removeStoreFiles(output);
   }
   else if (force)
   {

@@ -3,6 +3,8 @@
 #include "Commands.h"
 #include "TransferFunctionSpec.h"
 
+#include "svx/InputFile.h"
+
 #include "vtkColorTransferFunction.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
@@ -113,12 +115,11 @@ vtkSmartPointer<vtkVolumeProperty> loadTransferFunction(
   {
     return defaultProperty(info, valueRange);
   }
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
+  if (const std::string problem = svx::inputFileProblem(path); !problem.empty())
   {
-    throw CommandError{ "cannot read " + path + (std::filesystem::exists(path, ec) ? ": not a regular file"
-                                                                                    : ": no such file") };
+    throw CommandError{ "cannot read " + path + ": " + problem };
   }
+  std::error_code ec;
   if (std::filesystem::file_size(path, ec) > (64u << 20))
   {
     throw CommandError{ "cannot read " + path + ": larger than 64 MiB, not a transfer function" };

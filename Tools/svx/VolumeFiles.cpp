@@ -1,7 +1,9 @@
 #include "VolumeFiles.h"
 
 #include "Commands.h"
-#include "MetaImageHeader.h"
+#include "StreamingMetaImageReader.h"
+
+#include "svx/InputFile.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
@@ -141,18 +143,9 @@ const char* volumeExtensions()
 
 vtkSmartPointer<vtkAlgorithm> openVolume(const std::string& path)
 {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec))
+  if (const std::string problem = svx::inputFileProblem(path); !problem.empty())
   {
-    throw CommandError{ "cannot read " + path + ": no such file" };
-  }
-  if (!std::filesystem::is_regular_file(path, ec))
-  {
-    throw CommandError{ "cannot read " + path + ": not a regular file" };
-  }
-  if (std::filesystem::file_size(path, ec) == 0)
-  {
-    throw CommandError{ "cannot read " + path + ": the file is empty" };
+    throw CommandError{ "cannot read " + path + ": " + problem };
   }
   const std::string ext = lowerExtension(path);
   if (ext == ".vti")

@@ -2,28 +2,13 @@
 #include "Commands.h"
 #include "VolumeFiles.h"
 
+#include "svx/InputFile.h"
+
 #include <CLI/CLI.hpp>
 
 #include <csignal>
 #include <iostream>
 #include <string>
-
-namespace
-{
-/// A message as the terminal gets it: whatever a hostile file made it quote, its control
-/// characters (escape sequences, NULs) shown as '?'.
-std::string printable(std::string message)
-{
-  for (char& c : message)
-  {
-    if ((static_cast<unsigned char>(c) < 0x20 && c != '\n') || c == 0x7f)
-    {
-      c = '?';
-    }
-  }
-  return message;
-}
-} // namespace
 
 int main(int argc, char** argv)
 {
@@ -61,12 +46,12 @@ int main(int argc, char** argv)
   }
   catch (const svxtool::CommandError& e)
   {
-    std::cerr << "svx: " << printable(e.message) << "\n";
+    std::cerr << "svx: " << svx::printable(e.message) << "\n";
     return 1;
   }
   catch (const std::exception& e)
   {
-    std::cerr << "svx: " << printable(e.what()) << "\n";
+    std::cerr << "svx: " << svx::printable(e.what()) << "\n";
     return 1;
   }
   return 0;

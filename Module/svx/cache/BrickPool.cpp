@@ -96,7 +96,6 @@ std::optional<int> BrickPool::allocate(const BrickKey& key)
   {
     slot = Free.back();
     Free.pop_back();
-    ++Resident;
   }
   else
   {

@@ -44,8 +44,8 @@ public:
   int capacity() const { return static_cast<int>(Keys.size()); }
   size_t slotBytes() const { return SlotBytes; }
   /// Bytes of the slots that hold a brick (never more than the budget).
-  size_t residentBytes() const { return static_cast<size_t>(Resident) * SlotBytes; }
-  int residentBricks() const { return Resident; }
+  size_t residentBytes() const { return static_cast<size_t>(residentBricks()) * SlotBytes; }
+  int residentBricks() const { return capacity() - static_cast<int>(Free.size()); }
   uint64_t frame() const { return Frame; }
 
   /// Starts a frame: what the previous frame pinned may be evicted again.
@@ -80,7 +80,6 @@ private:
   int Tail = -1;
   std::vector<int> Free;
   std::unordered_map<uint64_t, int> SlotOf;
-  int Resident = 0;
   uint64_t Frame = 1;
   uint64_t Loaded = 0;
   uint64_t Evicted = 0;

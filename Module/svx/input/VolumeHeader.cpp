@@ -1,5 +1,7 @@
 #include "VolumeHeader.h"
 
+#include "../InputFile.h"
+
 #include <cerrno>
 #include <cstdlib>
 #include <filesystem>
@@ -21,19 +23,10 @@ constexpr int64_t LargestDimension = std::numeric_limits<int32_t>::max();
 /// A header is text at the start of its file; anything longer is not a header.
 constexpr size_t LargestHeader = 1 << 20;
 
-/// Throws; what a header said is quoted with its control characters (a NUL, a terminal's escape
-/// sequences) shown as '?'.
+/// Throws; what a header said is quoted printable.
 [[noreturn]] void fail(const std::string& path, const std::string& what)
 {
-  std::string shown = what;
-  for (char& c : shown)
-  {
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
-    {
-      c = '?';
-    }
-  }
-  throw VolumeHeaderError(path + ": " + shown);
+  throw VolumeHeaderError(path + ": " + printable(what));
 }
 
 std::string trim(const std::string& s)
@@ -556,23 +549,14 @@ VolumeHeader parseLegacyVtkHeader(const std::string& text, const std::string& pa
 
 VolumeHeader readVolumeHeader(const std::string& path, VolumeFormat format)
 {
-  std::error_code ec;
-  if (!fs::exists(path, ec))
+  if (const std::string problem = inputFileProblem(path); !problem.empty())
   {
-    fail(path, "no such file");
-  }
-  if (!fs::is_regular_file(path, ec))
-  {
-    fail(path, "not a regular file");
+    fail(path, problem);
   }
   std::ifstream in(path, std::ios::binary);
   std::string text(LargestHeader, '\0');
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<size_t>(in.gcount()));
-  if (text.empty())
-  {
-    fail(path, "the file is empty");
-  }
   const VolumeHeader h = format == VolumeFormat::Nrrd ? parseNrrdHeader(text, path)
     : format == VolumeFormat::LegacyVtk                ? parseLegacyVtkHeader(text, path)
                                                        : parseMetaImageHeader(text, path);
@@ -580,6 +564,7 @@ VolumeHeader readVolumeHeader(const std::string& path, VolumeFormat format)
   {
     return h;
   }
+  std::error_code ec;
   if (!fs::exists(h.dataFile, ec))
   {
     fail(path, "its data file " + h.dataFile + " does not exist");

@@ -4,6 +4,7 @@
 #include "StoreWriter.h"
 #include "../octree/VolumeSource.h"
 
+#include <filesystem>
 #include <fstream>
 
 namespace svx
@@ -33,6 +34,18 @@ bool isStorePath(const std::string& path)
 {
   const size_t n = path.size();
   return looksLikeSqlite(path) || (n > 4 && path.compare(n - 4, 4, ".svx") == 0);
+}
+
+void removeStoreFiles(const std::string& path, bool keepMain)
+{
+  std::error_code ec;
+  for (const char* suffix : { "", "-wal", "-shm", "-journal" })
+  {
+    if (*suffix || !keepMain)
+    {
+      std::filesystem::remove(path + suffix, ec);
+    }
+  }
 }
 
 StoreInfo readStoreInfo(const std::string& path)

@@ -77,6 +77,10 @@ bool looksLikeSqlite(const std::string& path);
 /// in .svx (whatever the file is, or whether it exists).
 bool isStorePath(const std::string& path);
 
+/// Removes the store file and the journal files SQLite keeps beside it (-wal, -shm, -journal);
+/// with keepMain, the journals only.
+void removeStoreFiles(const std::string& path, bool keepMain = false);
+
 /// Reads the metadata and per-level statistics without decoding bricks. Throws StoreError.
 StoreInfo readStoreInfo(const std::string& path);
 

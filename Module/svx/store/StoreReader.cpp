@@ -2,6 +2,8 @@
 
 #include "StoreSchema.h"
 
+#include "../InputFile.h"
+
 #include <filesystem>
 
 namespace svx
@@ -11,20 +13,12 @@ StoreReader::StoreReader(const std::string& path, Incomplete incomplete)
   : Path(path)
   , WhenIncomplete(incomplete)
 {
+  if (const std::string problem = inputFileProblem(path); !problem.empty())
+  {
+    throw StoreError(path + ": " + problem + (problem == "no such file" ? "" : ", so not a split-voxel store"));
+  }
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec))
-  {
-    throw StoreError(path + ": no such file");
-  }
-  if (!std::filesystem::is_regular_file(path, ec))
-  {
-    throw StoreError(path + ": not a regular file, so not a split-voxel store");
-  }
-  Info.fileBytes = static_cast<size_t>(std::filesystem::file_size(path, ec));
-  if (Info.fileBytes == 0)
-  {
-    throw StoreError(path + ": the file is empty, not a split-voxel store");
-  }
+  const size_t fileBytes = static_cast<size_t>(std::filesystem::file_size(path, ec));
   if (!looksLikeSqlite(path))
   {
     throw StoreError(path + ": not a split-voxel store (not an SQLite file)");
@@ -34,12 +28,11 @@ StoreReader::StoreReader(const std::string& path, Incomplete incomplete)
   // reaches its end. Its header knows how long it is (pages still in a WAL are beside it).
   SqliteStatement pages = Db->prepare("SELECT page_count * page_size FROM pragma_page_count, pragma_page_size");
   const uint64_t expected = pages.step() ? static_cast<uint64_t>(pages.integer(0)) : 0;
-  if (Info.fileBytes < expected && !std::filesystem::exists(path + "-wal", ec))
+  if (fileBytes < expected && !std::filesystem::exists(path + "-wal", ec))
   {
-    throw StoreError(path + ": the file is truncated (" + std::to_string(Info.fileBytes) + " of " +
+    throw StoreError(path + ": the file is truncated (" + std::to_string(fileBytes) + " of " +
       std::to_string(expected) + " bytes)");
   }
-  const size_t fileBytes = Info.fileBytes;
   Info = store::readInfo(*Db);
   Info.fileBytes = fileBytes;
 }

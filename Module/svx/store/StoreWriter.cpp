@@ -112,21 +112,17 @@ void StoreWriter::openExisting(const std::string& settings)
   }
 }
 
-void StoreWriter::removeFiles()
+void StoreWriter::emptyStore()
 {
   Db.reset();
-  std::error_code ec;
-  for (const char* suffix : { "-wal", "-shm", "-journal" })
-  {
-    fs::remove(Path + suffix, ec);
-  }
   // The file itself stays, emptied: its lock is this writer's.
+  removeStoreFiles(Path, true);
   Lock->truncate();
 }
 
 void StoreWriter::create(const VolumeInfo& info, const std::vector<LevelShape>& shapes)
 {
-  removeFiles();
+  emptyStore();
   Db = std::make_unique<SqliteDatabase>(Path, SqliteDatabase::Mode::Create);
   Db->execute("PRAGMA journal_mode = WAL");
   Db->execute("PRAGMA synchronous = NORMAL");

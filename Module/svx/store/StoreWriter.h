@@ -64,7 +64,8 @@ public:
 
 private:
   void openExisting(const std::string& settings);
-  void removeFiles();
+  /// Closes the database, removes its journals and empties the file (keeping the lock).
+  void emptyStore();
 
   std::string Path;
   /// Before Db, so that it is released after the database is closed.

@@ -1,4 +1,4 @@
-#include "MetaImageHeader.h"
+#include "StreamingMetaImageReader.h"
 
 #include "vtkSplitVoxelScalarTypes.h"
 

@@ -1,5 +1,5 @@
 /**
- * @file MetaImageHeader.h
+ * @file StreamingMetaImageReader.h
  * @brief Streaming an uncompressed .mhd/.mha through vtkImageReader: VTK 9.2's
  * vtkMetaImageReader cannot read sub-extents (it writes past its output), which would make a
  * converter hold the whole volume.
