@@ -6,7 +6,9 @@
 set(svx_sources
   svx/Parallel.cpp
   svx/ScalarType.cpp
+  svx/cache/BrickCache.cpp
   svx/cache/BrickPool.cpp
+  svx/cache/BrickSlot.cpp
   svx/encoding/BrickCoding.cpp
   svx/encoding/ValueCodec.cpp
   svx/fit/BlockFit.cpp
@@ -28,7 +30,6 @@ set(svx_sources
   svx/octree/VolumeSource.cpp
   svx/render/CpuRenderer.cpp
   svx/render/CutSelection.cpp
-  svx/render/MacroCells.cpp
   svx/render/TransferFunctionTable.cpp
   svx/resample/Reconstruction.cpp
   svx/resample/Resample.cpp

@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <unordered_map>
 #include <vector>
@@ -59,8 +60,8 @@ public:
   /// The brick a slot holds, if any.
   std::optional<BrickKey> brickIn(int slot) const;
 
-  uint8_t* slotData(int slot) { return Bytes.data() + static_cast<size_t>(slot) * SlotBytes; }
-  const uint8_t* slotData(int slot) const { return Bytes.data() + static_cast<size_t>(slot) * SlotBytes; }
+  uint8_t* slotData(int slot) { return Bytes.get() + static_cast<size_t>(slot) * SlotBytes; }
+  const uint8_t* slotData(int slot) const { return Bytes.get() + static_cast<size_t>(slot) * SlotBytes; }
 
   uint64_t bricksLoaded() const { return Loaded; }
   uint64_t bricksEvicted() const { return Evicted; }
@@ -71,7 +72,8 @@ private:
   void appendToTail(int slot);
 
   size_t SlotBytes;
-  std::vector<uint8_t> Bytes;
+  /// Left uninitialised: memory is only taken as slots are first filled.
+  std::unique_ptr<uint8_t[]> Bytes;
   std::vector<uint64_t> Keys; ///< packed key per slot; Empty when free
   std::vector<uint64_t> LastUsed;
   std::vector<int> Previous;

@@ -1,5 +1,6 @@
 #include "VolumeSource.h"
 
+#include "../store/BrickRecords.h"
 #include "../store/StoreReader.h"
 
 #include <algorithm>
@@ -62,6 +63,77 @@ std::runtime_error missing(Representation representation, int level)
     std::string("the volume has no ") + representationName(representation) + " level " + std::to_string(level));
 }
 
+/// Bricks copied out of the levels of a volume in memory.
+class MemoryBrickReader : public BrickReader
+{
+public:
+  MemoryBrickReader(std::shared_ptr<const SplitVoxelVolume> volume)
+    : Volume(std::move(volume))
+  {
+  }
+
+  std::vector<SplitVoxel> splitBrick(int level, const Dims& coord) override
+  {
+    const SplitVoxelLevel* l = Volume->splitLevel(level);
+    if (!l)
+    {
+      throw missing(Representation::Split, level);
+    }
+    return copyBrick(l->voxels, l->dims, coord);
+  }
+
+  std::vector<uint16_t> valueBrick(Representation representation, int level, const Dims& coord) override
+  {
+    const ValueLevel* l = Volume->valueLevel(representation, level);
+    if (!l)
+    {
+      throw missing(representation, level);
+    }
+    return copyBrick(l->codes, l->dims, coord);
+  }
+
+private:
+  template<class Cell>
+  std::vector<Cell> copyBrick(const std::vector<Cell>& cells, const Dims& dims, const Dims& coord) const
+  {
+    const BrickBox box = brickBox(dims, Volume->brickSize, coord);
+    std::vector<Cell> out;
+    out.reserve(box.count());
+    for (int z = box.lo.z; z < box.hi.z; ++z)
+      for (int y = box.lo.y; y < box.hi.y; ++y)
+      {
+        const auto row = cells.begin() + static_cast<std::ptrdiff_t>(linearIndex(dims, box.lo.x, y, z));
+        out.insert(out.end(), row, row + (box.hi.x - box.lo.x));
+      }
+    return out;
+  }
+
+  std::shared_ptr<const SplitVoxelVolume> Volume;
+};
+
+/// Bricks read from a store through a connection of its own.
+class StoreBrickReader : public BrickReader
+{
+public:
+  StoreBrickReader(const std::string& path, StoreReader::Incomplete incomplete)
+    : Reader(path, incomplete)
+  {
+  }
+
+  std::vector<SplitVoxel> splitBrick(int level, const Dims& coord) override
+  {
+    return Reader.readSplitBrick(level, coord);
+  }
+
+  std::vector<uint16_t> valueBrick(Representation representation, int level, const Dims& coord) override
+  {
+    return Reader.readValueBrick(representation, level, coord);
+  }
+
+private:
+  StoreReader Reader;
+};
+
 class MemorySource : public VolumeSource
 {
 public:
@@ -118,6 +190,11 @@ public:
     return rangesOf(l->codes, l->dims, brickSize(), [](uint16_t c) { return std::make_pair(c, c); });
   }
 
+  std::unique_ptr<BrickReader> openBrickReader() const override
+  {
+    return std::make_unique<MemoryBrickReader>(Volume);
+  }
+
 private:
   std::shared_ptr<const SplitVoxelVolume> Volume;
   std::vector<LevelSummary> Summaries;
@@ -130,6 +207,7 @@ public:
   StoreSource(const std::string& path, StoreReader::Incomplete incomplete)
     : Reader(std::make_unique<StoreReader>(path, incomplete))
     , Path(path)
+    , WhenIncomplete(incomplete)
   {
     if (!Reader->info().complete && incomplete == StoreReader::Incomplete::Refuse)
     {
@@ -151,6 +229,11 @@ public:
   {
     const std::lock_guard<std::mutex> lock(Mutex);
     return Reader->readBrickRanges(representation, level);
+  }
+
+  std::unique_ptr<BrickReader> openBrickReader() const override
+  {
+    return std::make_unique<StoreBrickReader>(Path, WhenIncomplete);
   }
 
   std::shared_ptr<const ValueLevel> valueLevel(Representation representation, int level) const override
@@ -179,6 +262,7 @@ private:
 
   std::unique_ptr<StoreReader> Reader;
   std::string Path;
+  StoreReader::Incomplete WhenIncomplete;
   mutable std::mutex Mutex;
   mutable std::map<int, std::weak_ptr<const SplitVoxelLevel>> SplitCache;
   mutable std::map<int, std::weak_ptr<const ValueLevel>> NearestCache;

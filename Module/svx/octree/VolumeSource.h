@@ -17,6 +17,17 @@
 namespace svx
 {
 
+/// Reads single bricks, for the brick cache; each loading thread opens its own.
+class BrickReader
+{
+public:
+  virtual ~BrickReader() = default;
+  /// A brick's cells, x fastest over brickBox(level dims, brickSize, coord); throws
+  /// std::runtime_error when the level is absent or the brick unreadable.
+  virtual std::vector<SplitVoxel> splitBrick(int level, const Dims& coord) = 0;
+  virtual std::vector<uint16_t> valueBrick(Representation representation, int level, const Dims& coord) = 0;
+};
+
 class VolumeSource
 {
 public:
@@ -35,6 +46,8 @@ public:
   /// Smallest and largest value code of every brick of a level (brickSize() cells on a side),
   /// bricks in x-fastest order.
   virtual std::vector<std::pair<uint16_t, uint16_t>> brickRanges(Representation representation, int level) const = 0;
+  /// A reader of single bricks, independent of every other (its own store connection).
+  virtual std::unique_ptr<BrickReader> openBrickReader() const = 0;
 
   const LevelSummary* find(Representation representation, int level) const;
   /// Level numbers of the split levels, finest first.

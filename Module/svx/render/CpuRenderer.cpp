@@ -28,12 +28,6 @@ Representation representationOf(RenderMode mode)
 /// The leaf's box of visible macro cells, in cells.
 void visibleBox(const CellGridView& g, Leaf& leaf)
 {
-  if (!g.macroVisible)
-  {
-    leaf.visibleLo = leaf.lo;
-    leaf.visibleHi = leaf.hi;
-    return;
-  }
   const Dims macroLo = leaf.lo / MacroCellEdge;
   const Dims macroHi = (leaf.hi + (MacroCellEdge - 1)) / MacroCellEdge;
   Dims lo = macroHi, hi = macroLo;
@@ -41,7 +35,7 @@ void visibleBox(const CellGridView& g, Leaf& leaf)
     for (int y = macroLo.y; y < macroHi.y; ++y)
       for (int x = macroLo.x; x < macroHi.x; ++x)
       {
-        if (g.macroVisible[linearIndex(g.macroDims, x, y, z)])
+        if (g.macroCellVisible(Dims(x, y, z)))
         {
           lo = glm::min(lo, Dims(x, y, z));
           hi = glm::max(hi, Dims(x, y, z) + 1);
@@ -54,6 +48,36 @@ void visibleBox(const CellGridView& g, Leaf& leaf)
   }
   leaf.visibleLo = glm::clamp(lo * MacroCellEdge, leaf.lo, leaf.hi);
   leaf.visibleHi = glm::clamp(hi * MacroCellEdge, leaf.lo, leaf.hi);
+}
+
+BrickKey keyOf(Representation representation, const CutLeaf& leaf)
+{
+  return { representation, leaf.level, leaf.brick };
+}
+
+/// Missing bricks in the order to load them: coarse before fine, then near before far.
+std::vector<BrickKey> loadingOrder(const std::vector<CutLeaf>& leaves, const std::vector<int>& slots,
+  Representation representation, int brickSize, const Camera& camera, const glm::vec3& origin,
+  const glm::vec3& spacing)
+{
+  std::vector<std::pair<std::pair<int, float>, BrickKey>> order;
+  for (size_t i = 0; i < leaves.size(); ++i)
+  {
+    if (slots[i] < 0)
+    {
+      const CutLeaf& leaf = leaves[i];
+      const glm::vec3 centre =
+        origin + (glm::vec3(leaf.brick) + 0.5f) * static_cast<float>(brickSize << leaf.level) * spacing;
+      order.push_back({ { -leaf.level, glm::length(centre - camera.position) }, keyOf(representation, leaf) });
+    }
+  }
+  std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<BrickKey> keys;
+  for (const auto& o : order)
+  {
+    keys.push_back(o.second);
+  }
+  return keys;
 }
 
 double millisecondsSince(std::chrono::steady_clock::time_point start)
@@ -77,6 +101,17 @@ const OctreeIndex& CpuRenderer::index(Representation representation)
   return *slot;
 }
 
+BrickCache& CpuRenderer::cache(Representation representation, const RenderSettings& settings)
+{
+  const size_t budget = settings.memoryBudget ? settings.memoryBudget : defaultMemoryBudget();
+  if (!Cache || Cache->representation() != representation || Cache->budgetBytes() != budget)
+  {
+    Cache.reset(); // its memory back before the next takes its own
+    Cache = std::make_unique<BrickCache>(Volume, representation, budget, settings.loadingThreads);
+  }
+  return *Cache;
+}
+
 RenderedImage CpuRenderer::render(
   const Camera& camera, const TransferFunctionTable& transfer, const RenderSettings& settings, const float* rayLimits)
 {
@@ -96,86 +131,134 @@ RenderedImage CpuRenderer::render(
   const glm::vec3 spacing(info.spacing);
   const VisibleCodes visible(transfer);
   const bool labels = info.kind() == VolumeKind::Labels;
+  const int brickSize = octree.brickSize();
   // Interpolation blends a cell with its neighbours, so their codes count for its macro cell.
   const bool blends = representation == Representation::Linear ||
     (representation == Representation::Split && settings.reconstruction.split == SplitReconstruction::Smooth &&
       !labels);
   const int apron = blends ? 1 : 0;
-  const Cut cut = selectCut(octree, camera, origin, spacing, visible, settings.cut);
+  BrickCache& cache = this->cache(representation, settings);
 
-  // The levels the cut uses, loaded (or kept) whole; leaves point into them.
-  std::vector<CellGridView> grids;
-  std::vector<std::vector<uint8_t>> macroVisible;
-  std::map<int, int> gridOfLevel;
-  std::map<std::pair<Representation, int>, HeldLevel> held;
-  for (const CutLeaf& leaf : cut.leaves)
+  // The cut, coarsened until it fits the cache, less a slot for the root and one to spare
+  // (while bricks load, an ancestor stands for each missing one).
+  CutRequest request = settings.cut;
+  Cut cut = selectCut(octree, camera, origin, spacing, visible, request);
+  const size_t fits = cache.holdsEverything() ? static_cast<size_t>(cache.capacity())
+                                              : static_cast<size_t>(std::max(cache.capacity() - 2, 0));
+  while (cut.leaves.size() > fits)
   {
-    if (gridOfLevel.count(leaf.level))
+    const bool coarsest =
+      request.forcedLevel >= 0 ? request.forcedLevel >= octree.coarsestLevel() : request.pixelTolerance > 1e6f;
+    if (coarsest)
     {
-      continue;
+      throw std::runtime_error("a memory budget of " + std::to_string(cache.budgetBytes() >> 20) +
+        " MiB holds no cut of this volume (" + std::to_string(cache.layout().bytes) + " bytes per brick)");
     }
-    const std::pair<Representation, int> key{ representation, leaf.level };
-    const auto kept = Held.find(key);
-    HeldLevel level = kept != Held.end() ? kept->second : HeldLevel{};
-    CellGridView g;
-    g.level = leaf.level;
-    if (representation == Representation::Split)
+    if (request.forcedLevel >= 0)
     {
-      auto cells =
-        level.cells ? std::static_pointer_cast<const SplitVoxelLevel>(level.cells) : Volume->splitLevel(leaf.level);
-      g.split = cells->voxels.data();
-      g.dims = cells->dims;
-      if (!level.ranges || level.apron != apron)
-      {
-        level.ranges = std::make_shared<const MacroRanges>(macroRanges(g.split, g.dims, apron));
-      }
-      if (!labels && !level.means)
-      {
-        level.means = std::make_shared<const std::vector<float>>(cellMeans(g.split, g.dims));
-      }
-      g.means = labels ? nullptr : level.means->data();
-      level.cells = cells;
+      ++request.forcedLevel;
     }
     else
     {
-      auto cells = level.cells ? std::static_pointer_cast<const ValueLevel>(level.cells)
-                               : Volume->valueLevel(representation, leaf.level);
-      g.values = cells->codes.data();
-      g.dims = cells->dims;
-      if (!level.ranges || level.apron != apron)
-      {
-        level.ranges = std::make_shared<const MacroRanges>(macroRanges(g.values, g.dims, apron));
-      }
-      level.cells = cells;
+      request.pixelTolerance *= 1.5f;
     }
-    level.apron = apron;
-    macroVisible.push_back(visibleMacroCells(*level.ranges, visible));
-    g.macroVisible = macroVisible.back().data();
-    g.macroDims = level.ranges->dims;
-    held[key] = level;
-    gridOfLevel[leaf.level] = static_cast<int>(grids.size());
-    grids.push_back(g);
+    cut = selectCut(octree, camera, origin, spacing, visible, request);
+    image.coarsened = true;
   }
-  Held = std::move(held);
-  std::vector<Leaf> leaves;
-  for (const CutLeaf& leaf : cut.leaves)
+  image.pixelTolerance = request.pixelTolerance;
+  image.forcedLevel = request.forcedLevel;
+
+  // The cut's bricks in the cache: the root always (every missing brick has it for an
+  // ancestor), the others as they are resident, loaded or, if asked, waited for.
+  cache.beginFrame(visible);
+  const int root = octree.coarsestLevel();
+  const Dims rootGrid = octree.brickGrid(root);
+  for (int z = 0; z < rootGrid.z; ++z)
+    for (int y = 0; y < rootGrid.y; ++y)
+      for (int x = 0; x < rootGrid.x; ++x)
+        cache.loadNow({ representation, root, Dims(x, y, z) });
+  std::vector<int> slots(cut.leaves.size(), -1);
+  const auto resolve = [&]
   {
-    Leaf l;
-    l.grid = gridOfLevel[leaf.level];
-    l.lo = leaf.brick * octree.brickSize();
-    l.hi = glm::min(l.lo + octree.brickSize(), grids[static_cast<size_t>(l.grid)].dims);
-    visibleBox(grids[static_cast<size_t>(l.grid)], l);
-    leaves.push_back(l);
+    size_t missing = 0;
+    for (size_t i = 0; i < cut.leaves.size(); ++i)
+    {
+      if (slots[i] < 0)
+      {
+        const std::optional<int> slot = cache.use(keyOf(representation, cut.leaves[i]));
+        slots[i] = slot ? *slot : -1;
+        missing += slot ? 0 : 1;
+      }
+    }
+    return missing;
+  };
+  size_t missing = resolve();
+  if (missing && cache.install())
+  {
+    missing = resolve();
+  }
+  while (missing && settings.waitForBricks)
+  {
+    cache.request(loadingOrder(cut.leaves, slots, representation, brickSize, camera, origin, spacing));
+    cache.waitForLoaded();
+    cache.install();
+    missing = resolve();
+  }
+  if (missing)
+  {
+    cache.request(loadingOrder(cut.leaves, slots, representation, brickSize, camera, origin, spacing));
   }
 
   RenderScene scene;
+  scene.pool = cache.layout().view(cache.bytes(), apron);
+  scene.mode = settings.mode;
+  std::vector<Leaf> leaves;
+  for (size_t i = 0; i < cut.leaves.size(); ++i)
+  {
+    const CutLeaf& leaf = cut.leaves[i];
+    const Dims cells = levelDims(info.dims, leaf.level);
+    Leaf l;
+    l.slot = slots[i];
+    l.level = leaf.level;
+    l.levelDims = cells;
+    l.slotOrigin = slotOrigin(leaf.brick, brickSize);
+    l.lo = leaf.brick * brickSize;
+    l.hi = glm::min(l.lo + brickSize, cells);
+    l.boxLo = l.lo * (1 << leaf.level);
+    l.boxHi = l.hi * (1 << leaf.level);
+    if (l.slot < 0)
+    {
+      // The finest resident ancestor, over the leaf's voxels.
+      for (int level = leaf.level + 1; level <= root && l.slot < 0; ++level)
+      {
+        const Dims brick = l.boxLo / (brickSize << level);
+        const std::optional<int> slot = octree.hasLevel(level) ? cache.use({ representation, level, brick }) : std::nullopt;
+        if (slot)
+        {
+          const int edge = 1 << level;
+          const Dims ancestorCells = levelDims(info.dims, level);
+          const Dims lo = brick * brickSize;
+          const Dims hi = glm::min(lo + brickSize, ancestorCells);
+          l.slot = *slot;
+          l.level = level;
+          l.levelDims = ancestorCells;
+          l.slotOrigin = slotOrigin(brick, brickSize);
+          l.lo = glm::clamp(l.boxLo / edge, lo, hi);
+          l.hi = glm::clamp((l.boxHi + (edge - 1)) / edge, lo, hi);
+        }
+      }
+      ++image.bricksMissing;
+    }
+    visibleBox(leafCells(scene, l), l);
+    leaves.push_back(l);
+  }
+  image.complete = image.bricksMissing == 0;
+
   scene.volumeDims = info.dims;
   scene.origin = origin;
   scene.spacing = spacing;
   scene.minSpacing = glm::min(spacing.x, glm::min(spacing.y, spacing.z));
   scene.mode = settings.mode;
-  scene.grids = grids.data();
-  scene.gridCount = static_cast<int>(grids.size());
   scene.leaves = leaves.data();
   scene.leafCount = static_cast<int>(leaves.size());
   scene.index = cut.index.data();
@@ -226,6 +309,11 @@ RenderedImage CpuRenderer::render(
     std::transform(marks.begin(), marks.end(), any.begin(), any.begin(), [](uint8_t a, uint8_t b) { return a | b; });
   }
   image.bricksTouched = static_cast<size_t>(std::count(any.begin(), any.end(), 1));
+  image.budgetBytes = cache.budgetBytes();
+  image.residentBytes = cache.residentBytes();
+  image.residentBytesPeak = cache.residentBytesPeak();
+  image.bricksLoaded = cache.bricksLoaded();
+  image.bricksEvicted = cache.bricksEvicted();
   return image;
 }
 

@@ -1,17 +1,20 @@
 /**
  * @file CpuRenderer.h
- * @brief The reference renderer: selects the cut, gathers the levels it uses, and casts one ray
- * per pixel on the CPU threads (RayCaster.h). The image is the same for any number of threads.
+ * @brief The reference renderer: selects the cut, finds its bricks in the brick cache
+ * (BrickCache.h) and casts one ray per pixel on the CPU threads (RayCaster.h). A brick that is
+ * not resident yet is asked for and drawn from its finest resident ancestor, unless the frame
+ * waits for the whole cut. The image is the same for any number of threads and, once the cut
+ * is complete, for any budget that holds it.
  */
 #pragma once
 
 #include "../Parallel.h"
-#include "TransferFunctionTable.h"
+#include "../cache/BrickCache.h"
 #include "../octree/VolumeSource.h"
 #include "Camera.h"
 #include "CutSelection.h"
-#include "MacroCells.h"
 #include "RenderScene.h"
+#include "TransferFunctionTable.h"
 
 #include <glm/glm.hpp>
 
@@ -35,6 +38,13 @@ struct RenderSettings
   float earlyTermination = 0.99f;
   float hitOpacity = 0.5f;
   TaskOptions task;
+  /// Bytes the brick cache may take; 0: defaultMemoryBudget(). A cut that does not fit is
+  /// coarsened (a larger pixel tolerance, or a coarser forced level) until it does.
+  size_t memoryBudget = 0;
+  /// Wait until every brick of the cut is resident (the complete picture); otherwise draw what
+  /// is resident, ancestors for the rest, and leave the loading threads at work.
+  bool waitForBricks = true;
+  int loadingThreads = 2;
 };
 
 struct RenderedImage
@@ -53,6 +63,20 @@ struct RenderedImage
   size_t bricksTouched = 0;
   double cutMilliseconds = 0.0;
   double renderMilliseconds = 0.0;
+  // The brick cache.
+  /// Every brick of the cut was drawn (none from an ancestor).
+  bool complete = true;
+  size_t bricksMissing = 0;
+  /// The tolerance and forced level the cut was chosen with, and whether the budget made them
+  /// coarser than asked.
+  float pixelTolerance = 1.0f;
+  int forcedLevel = -1;
+  bool coarsened = false;
+  size_t budgetBytes = 0;
+  size_t residentBytes = 0;
+  size_t residentBytesPeak = 0;
+  uint64_t bricksLoaded = 0; ///< since the cache was made
+  uint64_t bricksEvicted = 0;
 };
 
 class CpuRenderer
@@ -61,6 +85,8 @@ public:
   explicit CpuRenderer(std::shared_ptr<const VolumeSource> volume);
 
   const VolumeSource& volume() const { return *Volume; }
+  /// Bricks are being loaded for the last frame's cut: another frame would show more.
+  bool loading() const { return Cache && !Cache->idle(); }
 
   /// One frame. `rayLimits`, when given, holds per pixel the world distance where opaque
   /// geometry stops the ray.
@@ -69,19 +95,12 @@ public:
 
 private:
   const OctreeIndex& index(Representation representation);
+  BrickCache& cache(Representation representation, const RenderSettings& settings);
 
   std::shared_ptr<const VolumeSource> Volume;
   std::map<Representation, std::unique_ptr<OctreeIndex>> Indexes;
-  /// A level in use: its cells, kept loaded between frames, and their macro-cell ranges.
-  struct HeldLevel
-  {
-    std::shared_ptr<const void> cells;
-    std::shared_ptr<const MacroRanges> ranges;
-    int apron = 0; ///< of the ranges
-    /// Split levels of intensities: the cells' mean values, for shading.
-    std::shared_ptr<const std::vector<float>> means;
-  };
-  std::map<std::pair<Representation, int>, HeldLevel> Held;
+  /// Of the representation drawn last (another one replaces it).
+  std::unique_ptr<BrickCache> Cache;
 };
 
 } // namespace svx

@@ -45,7 +45,7 @@ SVX_HOSTDEV inline glm::vec3 cellGradient(const CellGridView& g, const Dims& c)
 SVX_HOSTDEV inline void addLinearSpan(
   const RenderScene& scene, const CellGridView& g, const VoxelRay& r, float t0, float t1, Accumulator& acc)
 {
-  const ValueLevelView view{ g.values, g.dims, g.edge() };
+  const ValueLevelView view{ g.values, g.dims, g.edge(), g.origin, g.stored };
   const float edge = static_cast<float>(g.edge());
   const float h = edge * scene.minSpacing / scene.reconstruction.samplesPerCell;
   float t = t0;
@@ -138,7 +138,7 @@ SVX_HOSTDEV inline void traverseCells(const RenderScene& scene, const CellGridVi
 SVX_HOSTDEV inline void traverseLeaf(
   const RenderScene& scene, const Leaf& leaf, const VoxelRay& r, float t0, float t1, Accumulator& acc)
 {
-  const CellGridView& g = scene.grids[leaf.grid];
+  const CellGridView g = leafCells(scene, leaf);
   if (!g.macroVisible)
   {
     traverseCells(scene, g, leaf.lo, leaf.hi, r, t0, t1, acc);
@@ -149,7 +149,7 @@ SVX_HOSTDEV inline void traverseLeaf(
   walkCells(r, static_cast<float>(g.edge() * MacroCellEdge), macroLo, macroHi, t0, t1,
     [&](const Dims& macro, float tIn, float tOut)
     {
-      if (g.macroVisible[linearIndex(g.macroDims, macro.x, macro.y, macro.z)])
+      if (g.macroCellVisible(macro))
       {
         const Dims lo = glm::max(macro * MacroCellEdge, leaf.lo);
         const Dims hi = glm::min(macro * MacroCellEdge + MacroCellEdge, leaf.hi);
@@ -191,8 +191,8 @@ SVX_HOSTDEV inline RayResult castRay(
       continue;
     }
     const Leaf& leaf = scene.leaves[id];
-    const float leafEdge = static_cast<float>(scene.grids[leaf.grid].edge());
-    boxSpan(r, glm::vec3(leaf.lo) * leafEdge, glm::vec3(leaf.hi) * leafEdge, b0, b1);
+    const float leafEdge = static_cast<float>(1 << leaf.level);
+    boxSpan(r, glm::vec3(leaf.boxLo), glm::vec3(leaf.boxHi), b0, b1);
     const float tOut = glm::min(glm::max(b1, nudged(r, t)), tExit);
     if (touched)
     {

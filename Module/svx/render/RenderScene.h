@@ -73,37 +73,74 @@ struct Reconstruction
   float samplesPerCell = 2.0f;
 };
 
-/// Cells per macro cell edge, for empty-space skipping inside bricks (MacroCells.h).
+/// Cells per macro cell edge, for empty-space skipping inside bricks. A macro cell's range holds
+/// the codes of its cells and, where the reconstruction blends neighbours (the macro apron),
+/// of the cells next to it (BrickSlot.h).
 constexpr int MacroCellEdge = 4;
 
-/// The cells of one level, dense, x fastest.
+/// The cells a ray reads in one leaf of the cut: a slot of the brick pool (BrickSlot.h), which
+/// holds the leaf's brick and an apron of SlotApron cells from its neighbours, x fastest.
+/// Cells are addressed by their place in the level, as if the level were dense.
 struct CellGridView
 {
   const SplitVoxel* split = nullptr; ///< RenderMode::Split
   const uint16_t* values = nullptr;  ///< Nearest and Linear
   /// Split levels of intensities: each cell's mean value (cellMean, SplitField.h).
   const float* means = nullptr;
-  Dims dims{ 0 };
-  int level = 0; ///< cells of 2^level voxels
-  /// Per macro cell (MacroCells.h), 1 where the transfer function leaves something visible;
-  /// null: no skipping.
+  Dims dims{ 0 }; ///< the level's cells per axis
+  int level = 0;  ///< cells of 2^level voxels
+  Dims origin{ 0 }; ///< the level cell of the slot's first stored cell
+  Dims stored{ 0 }; ///< cells per axis the slot stores
+  /// Per macro cell of the slot, 1 where the transfer function leaves something
+  /// visible; null: no skipping.
   const uint8_t* macroVisible = nullptr;
+  Dims macroOrigin{ 0 }; ///< the level's macro cell of the slot's first
   Dims macroDims{ 0 };
 
   SVX_HOSTDEV int edge() const { return 1 << level; }
-  SVX_HOSTDEV size_t index(const Dims& c) const { return linearIndex(dims, c.x, c.y, c.z); }
+  /// Where a cell of the level (within the slot's cells) is stored.
+  SVX_HOSTDEV size_t index(const Dims& c) const
+  {
+    const Dims s = glm::clamp(c - origin, Dims(0), stored - 1);
+    return linearIndex(stored, s.x, s.y, s.z);
+  }
+  SVX_HOSTDEV bool macroCellVisible(const Dims& m) const
+  {
+    const Dims s = m - macroOrigin;
+    return macroVisible[linearIndex(macroDims, s.x, s.y, s.z)] != 0;
+  }
 };
 
-/// One brick of the cut: cells [lo, hi) of a level.
+/// One leaf of the cut as rays see it: the cells [lo, hi) of a level, from one slot of the brick
+/// pool, drawn over the voxels [boxLo, boxHi). Usually the leaf's own brick; while that brick
+/// is not resident, its finest resident ancestor over the same voxels.
 struct Leaf
 {
-  int grid = 0; ///< index into RenderScene::grids
+  int slot = 0;
+  int level = 0;
+  Dims levelDims{ 0 }; ///< cells of the level per axis
+  Dims slotOrigin{ 0 }; ///< the level cell of the slot's first stored cell
   Dims lo{ 0 };
   Dims hi{ 0 };
+  Dims boxLo{ 0 }; ///< in input voxels
+  Dims boxHi{ 0 };
   /// The cells [visibleLo, visibleHi) hold everything the transfer function shows of the leaf
   /// (its visible macro cells); rays walk only that box. Empty when nothing is visible.
   Dims visibleLo{ 0 };
   Dims visibleHi{ 0 };
+};
+
+/// The brick pool's slots as rays read them: one flat array of slots of `slotBytes` each, and
+/// where each part lies in a slot (SlotLayout, BrickSlot.h).
+struct SlotPoolView
+{
+  const uint8_t* bytes = nullptr;
+  size_t slotBytes = 0;
+  size_t meansOffset = 0;   ///< 0: no means
+  size_t visibleOffset = 0; ///< the macro cells' visibility for the scene's macro apron
+  int stored = 0;           ///< cells per axis a slot stores
+  int apron = 0;            ///< cells of the apron
+  int macroCells = 0;       ///< macro cells per axis a slot covers
 };
 
 struct RenderScene
@@ -113,8 +150,7 @@ struct RenderScene
   glm::vec3 spacing{ 1.0f };
   float minSpacing = 1.0f; ///< the smallest of spacing's components
   RenderMode mode = RenderMode::Split;
-  const CellGridView* grids = nullptr;
-  int gridCount = 0;
+  SlotPoolView pool;
   const Leaf* leaves = nullptr;
   int leafCount = 0;
   /// Leaf of each index cell (indexEdge voxels on a side), or -1.
@@ -132,5 +168,30 @@ struct RenderScene
   /// The opacity at which a ray records its hit (depth and id map).
   float hitOpacity = 0.5f;
 };
+
+/// The cells of a leaf, from its slot.
+SVX_HOSTDEV inline CellGridView leafCells(const RenderScene& scene, const Leaf& leaf)
+{
+  const SlotPoolView& pool = scene.pool;
+  const uint8_t* slot = pool.bytes + static_cast<size_t>(leaf.slot) * pool.slotBytes;
+  CellGridView g;
+  if (scene.mode == RenderMode::Split)
+  {
+    g.split = reinterpret_cast<const SplitVoxel*>(slot);
+    g.means = pool.meansOffset ? reinterpret_cast<const float*>(slot + pool.meansOffset) : nullptr;
+  }
+  else
+  {
+    g.values = reinterpret_cast<const uint16_t*>(slot);
+  }
+  g.dims = leaf.levelDims;
+  g.level = leaf.level;
+  g.origin = leaf.slotOrigin;
+  g.stored = Dims(pool.stored);
+  g.macroVisible = slot + pool.visibleOffset;
+  g.macroOrigin = (leaf.slotOrigin + pool.apron) / MacroCellEdge;
+  g.macroDims = Dims(pool.macroCells);
+  return g;
+}
 
 } // namespace svx

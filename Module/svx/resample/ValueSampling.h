@@ -15,13 +15,24 @@
 namespace svx
 {
 
+/// A level's codes, dense, or the part of it a slot of the brick pool stores (origin, stored).
 struct ValueLevelView
 {
   const uint16_t* codes = nullptr;
-  Dims dims{ 0 };
-  int edge = 1; ///< input voxels per cell edge
+  Dims dims{ 0 }; ///< the level's cells per axis
+  int edge = 1;   ///< input voxels per cell edge
+  Dims origin{ 0 }; ///< the level cell of codes[0]
+  Dims stored{ 0 }; ///< cells per axis held in codes; 0: all of dims
 
-  SVX_HOSTDEV uint16_t at(const Dims& c) const { return codes[linearIndex(dims, c.x, c.y, c.z)]; }
+  SVX_HOSTDEV uint16_t at(const Dims& c) const
+  {
+    if (stored.x == 0)
+    {
+      return codes[linearIndex(dims, c.x, c.y, c.z)];
+    }
+    const Dims s = glm::clamp(c - origin, Dims(0), stored - 1);
+    return codes[linearIndex(stored, s.x, s.y, s.z)];
+  }
 
   /// The code of the cell holding a point given in input-voxel units.
   SVX_HOSTDEV uint16_t sampleNearest(const glm::vec3& point) const

@@ -1,0 +1,182 @@
+#include "BrickSlot.h"
+
+#include "../render/SplitField.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace svx
+{
+
+namespace
+{
+size_t aligned(size_t bytes, size_t to)
+{
+  return (bytes + to - 1) / to * to;
+}
+
+size_t cellSize(Representation representation)
+{
+  return representation == Representation::Split ? sizeof(SplitVoxel) : sizeof(uint16_t);
+}
+
+uint16_t* ranges(const SlotLayout& layout, uint8_t* slot, int macroApron, int high)
+{
+  return reinterpret_cast<uint16_t*>(slot + layout.rangesOffset) +
+    static_cast<size_t>(macroApron * 2 + high) * layout.macroCount();
+}
+
+/// The smallest and largest code of a stored cell.
+void codesOf(const SlotLayout& layout, const uint8_t* cells, size_t i, uint16_t& lo, uint16_t& hi)
+{
+  if (layout.representation == Representation::Split)
+  {
+    const SplitVoxel& v = reinterpret_cast<const SplitVoxel*>(cells)[i];
+    lo = std::min(v.front, v.back);
+    hi = std::max(v.front, v.back);
+    return;
+  }
+  lo = hi = reinterpret_cast<const uint16_t*>(cells)[i];
+}
+} // namespace
+
+SlotPoolView SlotLayout::view(const uint8_t* poolBytes, int macroApron) const
+{
+  SlotPoolView v;
+  v.bytes = poolBytes;
+  v.slotBytes = bytes;
+  v.meansOffset = meansOffset;
+  v.visibleOffset = visibleOffsetFor(macroApron);
+  v.stored = stored;
+  v.apron = SlotApron;
+  v.macroCells = macroCells;
+  return v;
+}
+
+SlotLayout slotLayout(Representation representation, int brickSize, bool means)
+{
+  SlotLayout l;
+  l.representation = representation;
+  l.brickSize = brickSize;
+  l.stored = brickSize + 2 * SlotApron;
+  // Macro cells are aligned on the level's grid: a brick that is no multiple of their edge
+  // straddles one more on each side.
+  l.macroCells = brickSize % MacroCellEdge == 0 ? brickSize / MacroCellEdge : brickSize / MacroCellEdge + 2;
+  l.cellBytes = l.storedCells() * cellSize(representation);
+  size_t offset = aligned(l.cellBytes, 16);
+  if (means && representation == Representation::Split)
+  {
+    l.meansOffset = offset;
+    offset = aligned(offset + l.storedCells() * sizeof(float), 16);
+  }
+  l.rangesOffset = offset;
+  offset += 2 * 2 * l.macroCount() * sizeof(uint16_t);
+  l.visibleOffset = offset;
+  offset += 2 * l.macroCount();
+  l.bytes = aligned(offset, 64);
+  return l;
+}
+
+void fillSlot(const SlotLayout& layout, const Dims& levelDims, const Dims& coord,
+  const std::function<const DecodedBrick&(const Dims&)>& brickAt, uint8_t* slot)
+{
+  const int b = layout.brickSize;
+  const size_t size = cellSize(layout.representation);
+  const Dims stored(layout.stored);
+  const Dims origin = slotOrigin(coord, b);
+  const Dims grid = blockGridDims(levelDims, b);
+  std::memset(slot, 0, layout.bytes);
+  // The stored cells that the level has: the brick and its neighbours' faces.
+  const Dims first = glm::max(origin, Dims(0));
+  const Dims last = glm::min(origin + stored, levelDims);
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+      {
+        const Dims neighbour = coord + Dims(dx, dy, dz);
+        if (glm::any(glm::lessThan(neighbour, Dims(0))) || glm::any(glm::greaterThanEqual(neighbour, grid)))
+        {
+          continue;
+        }
+        const Dims lo = glm::max(neighbour * b, first);
+        const Dims hi = glm::min(glm::min(neighbour * b + b, levelDims), last);
+        if (glm::any(glm::lessThanEqual(hi, lo)))
+        {
+          continue;
+        }
+        const DecodedBrick& brick = brickAt(neighbour);
+        const Dims extent = brick.hi - brick.lo;
+        const size_t row = static_cast<size_t>(hi.x - lo.x) * size;
+        for (int z = lo.z; z < hi.z; ++z)
+          for (int y = lo.y; y < hi.y; ++y)
+          {
+            const Dims from = Dims(lo.x, y, z) - brick.lo;
+            const Dims to = Dims(lo.x, y, z) - origin;
+            std::memcpy(slot + linearIndex(stored, to.x, to.y, to.z) * size,
+              brick.bytes.data() + linearIndex(extent, from.x, from.y, from.z) * size, row);
+          }
+      }
+  if (layout.meansOffset)
+  {
+    const SplitVoxel* cells = reinterpret_cast<const SplitVoxel*>(slot);
+    float* means = reinterpret_cast<float*>(slot + layout.meansOffset);
+    for (size_t i = 0; i < layout.storedCells(); ++i)
+    {
+      means[i] = raycast::cellMean(cells[i]);
+    }
+  }
+  // Macro ranges: every cell's codes folded into the macro cells within `apron` cells of it
+  // (clamped at the level's faces), here those of the brick.
+  const Dims macroFirst = (origin + SlotApron) / MacroCellEdge;
+  const Dims macroDims(layout.macroCells);
+  for (int apron = 0; apron <= 1; ++apron)
+  {
+    uint16_t* low = ranges(layout, slot, apron, 0);
+    uint16_t* high = ranges(layout, slot, apron, 1);
+    std::fill(low, low + layout.macroCount(), uint16_t(0xFFFF));
+    for (int z = first.z; z < last.z; ++z)
+    {
+      const int mz0 = std::max(std::max(z - apron, 0) / MacroCellEdge, macroFirst.z);
+      const int mz1 = std::min(std::min(z + apron, levelDims.z - 1) / MacroCellEdge, macroFirst.z + macroDims.z - 1);
+      for (int y = first.y; y < last.y; ++y)
+      {
+        const int my0 = std::max(std::max(y - apron, 0) / MacroCellEdge, macroFirst.y);
+        const int my1 =
+          std::min(std::min(y + apron, levelDims.y - 1) / MacroCellEdge, macroFirst.y + macroDims.y - 1);
+        for (int x = first.x; x < last.x; ++x)
+        {
+          const int mx0 = std::max(std::max(x - apron, 0) / MacroCellEdge, macroFirst.x);
+          const int mx1 =
+            std::min(std::min(x + apron, levelDims.x - 1) / MacroCellEdge, macroFirst.x + macroDims.x - 1);
+          uint16_t lo, hi;
+          const Dims s = Dims(x, y, z) - origin;
+          codesOf(layout, slot, linearIndex(stored, s.x, s.y, s.z), lo, hi);
+          for (int mz = mz0; mz <= mz1; ++mz)
+            for (int my = my0; my <= my1; ++my)
+              for (int mx = mx0; mx <= mx1; ++mx)
+              {
+                const size_t m = linearIndex(macroDims, mx - macroFirst.x, my - macroFirst.y, mz - macroFirst.z);
+                low[m] = std::min(low[m], lo);
+                high[m] = std::max(high[m], hi);
+              }
+        }
+      }
+    }
+  }
+}
+
+void updateVisibility(const SlotLayout& layout, const VisibleCodes& visible, uint8_t* slot)
+{
+  for (int apron = 0; apron <= 1; ++apron)
+  {
+    const uint16_t* low = ranges(layout, slot, apron, 0);
+    const uint16_t* high = ranges(layout, slot, apron, 1);
+    uint8_t* out = slot + layout.visibleOffsetFor(apron);
+    for (size_t m = 0; m < layout.macroCount(); ++m)
+    {
+      out[m] = low[m] <= high[m] && visible.any(low[m], high[m]) ? 1 : 0;
+    }
+  }
+}
+
+} // namespace svx
