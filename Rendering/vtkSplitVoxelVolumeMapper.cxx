@@ -17,7 +17,10 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRayCastImageDisplayHelper.h"
 #include "vtkPointData.h"
+#include "vtkCallbackCommand.h"
 #include "vtkRenderWindow.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkWeakPointer.h"
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
@@ -48,6 +51,12 @@ struct vtkSplitVoxelVolumeMapper::Internals
   std::vector<float> Depths;
   std::vector<float> RayLimits;
   std::vector<unsigned char> Pixels;
+  // Progressive frames: the interactor's timer that asks for the next one.
+  vtkWeakPointer<vtkRenderWindowInteractor> TimerInteractor;
+  unsigned long TimerObserver = 0;
+  int TimerId = -1;
+  bool WarnedCoarsened = false;
+  size_t BudgetAt = 0;
 };
 
 namespace
@@ -72,9 +81,57 @@ vtkSplitVoxelVolumeMapper::vtkSplitVoxelVolumeMapper()
   this->SplitShading = static_cast<int>(defaults.shading);
   this->EdgeWidth = defaults.edgeWidth;
   this->SamplesPerCell = defaults.samplesPerCell;
+  this->MemoryBudget = static_cast<int>(svx::defaultMemoryBudget() >> 20);
 }
 
-vtkSplitVoxelVolumeMapper::~vtkSplitVoxelVolumeMapper() = default;
+vtkSplitVoxelVolumeMapper::~vtkSplitVoxelVolumeMapper()
+{
+  Internals& in = *this->Internal;
+  if (vtkRenderWindowInteractor* interactor = in.TimerInteractor)
+  {
+    if (in.TimerId >= 0)
+    {
+      interactor->DestroyTimer(in.TimerId);
+    }
+    interactor->RemoveObserver(in.TimerObserver);
+  }
+}
+
+void vtkSplitVoxelVolumeMapper::RequestNextFrame(vtkRenderer* ren)
+{
+  Internals& in = *this->Internal;
+  vtkRenderWindow* window = ren->GetRenderWindow();
+  vtkRenderWindowInteractor* interactor = window ? window->GetInteractor() : nullptr;
+  if (!interactor || !interactor->GetInitialized() || in.TimerId >= 0)
+  {
+    return; // without an interactor, whoever renders renders again
+  }
+  if (interactor != in.TimerInteractor)
+  {
+    if (vtkRenderWindowInteractor* old = in.TimerInteractor)
+    {
+      old->RemoveObserver(in.TimerObserver);
+    }
+    vtkNew<vtkCallbackCommand> callback;
+    callback->SetClientData(this);
+    callback->SetCallback(
+      [](vtkObject* caller, unsigned long, void* client, void* data)
+      {
+        auto* self = static_cast<vtkSplitVoxelVolumeMapper*>(client);
+        Internals& internal = *self->Internal;
+        if (!data || *static_cast<int*>(data) != internal.TimerId)
+        {
+          return;
+        }
+        internal.TimerId = -1;
+        static_cast<vtkRenderWindowInteractor*>(caller)->Render();
+      });
+    in.TimerObserver = interactor->AddObserver(vtkCommand::TimerEvent, callback);
+    in.TimerInteractor = interactor;
+  }
+  // Bricks arrive every few milliseconds; a frame after 30 ms draws a batch of them.
+  in.TimerId = interactor->CreateOneShotTimer(30);
+}
 
 int vtkSplitVoxelVolumeMapper::FillInputPortInformation(int, vtkInformation* info)
 {
@@ -143,6 +200,10 @@ void vtkSplitVoxelVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
+  // Progressive frames need an interactor to ask for the next one; without one (a script, a
+  // batch screenshot) each frame is complete.
+  vtkRenderWindowInteractor* interactor = window ? window->GetInteractor() : nullptr;
+  frame.settings.waitForBricks = !this->ProgressiveRendering || !interactor || !interactor->GetInitialized();
   if (interactive && this->InteractiveConstantCells)
   {
     // The smooth field costs several times the constant cells with plane shading and sharp
@@ -197,6 +258,10 @@ void vtkSplitVoxelVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   this->RecordFrame(image, tolerance);
+  if (!image.complete)
+  {
+    this->RequestNextFrame(ren);
+  }
 
   in.Pixels.resize(pixels * 4);
   vtkSMPTools::For(0, static_cast<vtkIdType>(pixels),
@@ -292,7 +357,28 @@ void vtkSplitVoxelVolumeMapper::RecordFrame(const svx::RenderedImage& image, dou
   this->LastBricksTouched = static_cast<vtkIdType>(image.bricksTouched);
   this->LastCutTime = image.cutMilliseconds;
   this->LastRenderTime = image.renderMilliseconds;
-  this->LastPixelTolerance = tolerance;
+  this->LastPixelTolerance = image.coarsened ? image.pixelTolerance : tolerance;
+  this->LastComplete = image.complete;
+  this->LastBricksMissing = static_cast<vtkIdType>(image.bricksMissing);
+  if (image.complete)
+  {
+    this->LastFramesUntilComplete = this->IncompleteFrames + 1;
+  }
+  this->IncompleteFrames = image.complete ? 0 : this->IncompleteFrames + 1;
+  this->LastCoarsened = image.coarsened;
+  this->BudgetBytes = static_cast<vtkIdType>(image.budgetBytes);
+  this->ResidentBytesPeak = static_cast<vtkIdType>(image.residentBytesPeak);
+  this->BricksLoaded = static_cast<vtkIdType>(image.bricksLoaded);
+  this->BricksEvicted = static_cast<vtkIdType>(image.bricksEvicted);
+  Internals& in = *this->Internal;
+  if (image.coarsened && !in.WarnedCoarsened)
+  {
+    vtkWarningMacro("the cut at pixel tolerance " << tolerance << " does not fit the memory budget of "
+                                                  << this->MemoryBudget << " MiB: drawn at tolerance "
+                                                  << image.pixelTolerance << " (level " << image.forcedLevel
+                                                  << "); raise MemoryBudget for the full detail");
+    in.WarnedCoarsened = true;
+  }
 }
 
 bool vtkSplitVoxelVolumeMapper::PrepareFrame(
@@ -348,6 +434,12 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
   frame.settings.reconstruction.edgeWidth = static_cast<float>(this->EdgeWidth);
   frame.settings.reconstruction.samplesPerCell = static_cast<float>(this->SamplesPerCell);
   frame.settings.task.threads = this->NumberOfThreads;
+  frame.settings.memoryBudget = static_cast<size_t>(this->MemoryBudget) << 20;
+  if (frame.settings.memoryBudget != in.BudgetAt)
+  {
+    in.WarnedCoarsened = false;
+    in.BudgetAt = frame.settings.memoryBudget;
+  }
   return true;
 }
 
@@ -371,5 +463,7 @@ void vtkSplitVoxelVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InteractiveUpdateRate: " << this->InteractiveUpdateRate << "\n";
   os << indent << "InteractiveToleranceFactor: " << this->InteractiveToleranceFactor << "\n";
   os << indent << "InteractiveConstantCells: " << this->InteractiveConstantCells << "\n";
+  os << indent << "MemoryBudget: " << this->MemoryBudget << " MiB\n";
+  os << indent << "ProgressiveRendering: " << this->ProgressiveRendering << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

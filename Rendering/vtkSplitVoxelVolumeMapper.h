@@ -14,6 +14,13 @@
  * InteractiveUpdateRate frames per second) the tolerance is multiplied by
  * InteractiveToleranceFactor, and the still frame that follows refines it again.
  *
+ * The octree's bricks live in a cache of MemoryBudget MiB, filled from the store by background
+ * threads while rays run. With ProgressiveRendering (the default) and an interactor, a frame
+ * never waits for the disk: a brick not loaded yet is drawn from its finest loaded ancestor,
+ * and the mapper asks the interactor for another frame until the cut is complete. Without an
+ * interactor (scripts, batch screenshots) every frame waits for its complete cut. A cut that
+ * does not fit the budget is drawn coarser, with one warning.
+ *
  * The image goes through VTK's ray-cast image display helper: rays stop at the depth of the
  * opaque geometry already drawn, and the image is drawn at the volume's nearest depth, so that
  * geometry occludes the volume and is occluded by it. RenderToImage renders without OpenGL.
@@ -154,6 +161,39 @@ public:
   ///@}
 
   ///@{
+  /// MiB the brick cache may hold; the default is a quarter of the machine's memory, at most
+  /// 4096. A cut that does not fit is coarsened (a larger tolerance, or a coarser Level) until
+  /// it does, and the mapper warns once.
+  vtkSetClampMacro(MemoryBudget, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MemoryBudget, int);
+  ///@}
+
+  ///@{
+  /// On (the default), where the render window has an initialized interactor: Render() draws
+  /// what the cache holds, ancestors for the bricks still loading, and asks the interactor for
+  /// another frame until the cut is complete. Off, or without an interactor: each frame waits
+  /// for every brick of its cut. RenderToImage always waits.
+  vtkSetMacro(ProgressiveRendering, bool);
+  vtkGetMacro(ProgressiveRendering, bool);
+  vtkBooleanMacro(ProgressiveRendering, bool);
+  ///@}
+
+  ///@{
+  /// The brick cache after the last frame: whether the frame drew its complete cut, how many of
+  /// its bricks came from an ancestor, how many frames the last complete cut took (1: at once),
+  /// whether the budget coarsened the cut; the budget, the most the cache has held, and the
+  /// bricks it has loaded and evicted.
+  vtkGetMacro(LastComplete, bool);
+  vtkGetMacro(LastBricksMissing, vtkIdType);
+  vtkGetMacro(LastFramesUntilComplete, int);
+  vtkGetMacro(LastCoarsened, bool);
+  vtkGetMacro(BudgetBytes, vtkIdType);
+  vtkGetMacro(ResidentBytesPeak, vtkIdType);
+  vtkGetMacro(BricksLoaded, vtkIdType);
+  vtkGetMacro(BricksEvicted, vtkIdType);
+  ///@}
+
+  ///@{
   /// Worker threads; 0 (the default) uses every core.
   vtkSetClampMacro(NumberOfThreads, int, 0, 4096);
   vtkGetMacro(NumberOfThreads, int);
@@ -208,6 +248,17 @@ protected:
   double LastCutTime = 0.0;
   double LastRenderTime = 0.0;
   double LastPixelTolerance = 1.0;
+  int MemoryBudget;
+  bool ProgressiveRendering = true;
+  bool LastComplete = true;
+  vtkIdType LastBricksMissing = 0;
+  int LastFramesUntilComplete = 1;
+  int IncompleteFrames = 0;
+  bool LastCoarsened = false;
+  vtkIdType BudgetBytes = 0;
+  vtkIdType ResidentBytesPeak = 0;
+  vtkIdType BricksLoaded = 0;
+  vtkIdType BricksEvicted = 0;
 
 private:
   vtkSplitVoxelVolumeMapper(const vtkSplitVoxelVolumeMapper&) = delete;
@@ -223,6 +274,8 @@ private:
   /// Casts the frame's rays; false, with a VTK error, when the renderer throws.
   bool CastRays(const Frame& frame, const float* rayLimits, svx::RenderedImage& image);
   void RecordFrame(const svx::RenderedImage& image, double tolerance);
+  /// While bricks load: another frame from the interactor, once they may have arrived.
+  void RequestNextFrame(vtkRenderer* ren);
 };
 
 #endif

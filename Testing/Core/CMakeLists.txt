@@ -2,6 +2,7 @@
 include(GoogleTest)
 
 add_executable(svxCoreTests
+  TestBrickCache.cpp
   TestBrickPool.cpp
   TestConversion.cpp
   TestDirectLabelFit.cpp

@@ -323,3 +323,71 @@ def test_interactive_frames_use_constant_cells():
     assert rms(still, smooth) < 2.0 and rms(moving, constant) < 2.0, (rms(still, smooth), rms(moving, constant))
     assert rms(still, constant) > 3.0 * rms(still, smooth)
     assert rms(moving, smooth) > 3.0 * rms(moving, constant)
+
+
+def test_memory_budget_progressive_frames_and_coarsening():
+    """Under an interactor, frames draw what the brick cache holds and the mapper asks for more
+    until the cut is complete; the complete window frame is the one a waiting frame draws. A
+    budget too small for the cut coarsens it, with one warning."""
+    converter = splitvoxel.vtkSplitVoxelConverter()
+    converter.SetInputData(image_from(smooth_ball()))
+    converter.SetKind(splitvoxel.vtkSplitVoxelConverter.INTENSITY)
+    converter.SetBrickSize(4)  # 8^3 bricks at level 1
+    converter.Update()
+
+    def converted_scene():
+        mapper, volume, renderer = scene(smooth_ball(), intensity_property(), kind="intensity")
+        mapper.SetInputConnection(converter.GetOutputPort())
+        parallel_view(renderer)
+        return mapper, volume, renderer
+
+    mapper, volume, renderer = converted_scene()
+    assert mapper.GetMemoryBudget() >= 1
+    _, complete = window_pixels(renderer, 121, 90)
+    assert mapper.GetLastComplete() and mapper.GetLastFramesUntilComplete() == 1
+
+    mapper2, volume2, renderer2 = converted_scene()
+    window = vtk.vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetMultiSamples(0)
+    window.AddRenderer(renderer2)
+    window.SetSize(121, 90)
+    interactor = vtk.vtkRenderWindowInteractor()
+    interactor.SetRenderWindow(window)
+    interactor.Initialize()
+    window.Render()
+    first_complete = mapper2.GetLastComplete()
+    missing = mapper2.GetLastBricksMissing()
+    import time
+    deadline = time.time() + 60
+    while not mapper2.GetLastComplete() and time.time() < deadline:
+        interactor.ProcessEvents()
+        time.sleep(0.005)
+    assert not first_complete and missing > 0, "a cold cache draws ancestors first"
+    assert mapper2.GetLastComplete(), "the interactor's timer brought the complete cut"
+    assert mapper2.GetLastFramesUntilComplete() > 1
+    assert np.array_equal(read_window(window), complete)
+
+    # A budget of 1 MiB holds about 380 of these slots, where a ball twice as large needs
+    # thousands: the cut is coarsened, drawn, and said once.
+    big = np.repeat(np.repeat(np.repeat(smooth_ball(), 2, axis=0), 2, axis=1), 2, axis=2)
+    converter.SetInputData(image_from(big))
+    mapper, volume, renderer = converted_scene()
+    parallel_view(renderer, scale=60.0)
+    renderer.GetActiveCamera().SetFocalPoint(2 * CENTRE, 2 * CENTRE, 2 * CENTRE)
+    renderer.GetActiveCamera().SetPosition(2 * CENTRE, 2 * CENTRE, 2 * CENTRE + 400)
+    renderer.ResetCameraClippingRange(0, 2 * N, 0, 2 * N, 0, 2 * N)
+    errors = vtk.vtkStringOutputWindow()
+    previous = vtk.vtkOutputWindow.GetInstance()
+    vtk.vtkOutputWindow.SetInstance(errors)
+    try:
+        mapper.SetMemoryBudget(1)
+        rgba, _ = headless(mapper, renderer, volume, 121, 90)
+        headless(mapper, renderer, volume, 121, 90)
+    finally:
+        vtk.vtkOutputWindow.SetInstance(previous)
+    assert mapper.GetLastCoarsened() and mapper.GetLastComplete()
+    assert mapper.GetBudgetBytes() == 1 << 20 and mapper.GetResidentBytesPeak() <= 1 << 20
+    assert mapper.GetLastPixelTolerance() > mapper.GetPixelTolerance()
+    assert errors.GetOutput().count("does not fit the memory budget") == 1, errors.GetOutput()
+    assert rgba[:, :, 3].max() > 0.5, "the coarse cut still shows the ball"

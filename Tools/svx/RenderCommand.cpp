@@ -127,8 +127,20 @@ void addRenderCommand(CLI::App& app)
   cmd->add_option("--kind", args->request.kind, "For a volume input: labels or intensity")
     ->capture_default_str()
     ->check(CLI::IsMember({ "labels", "intensity" }));
+  cmd
+    ->add_option("--budget", args->request.budget,
+      "MiB the brick cache may hold (0: a quarter of the machine's memory, at most 4096); a cut that does not "
+      "fit is drawn coarser, with a warning")
+    ->capture_default_str()
+    ->check(CLI::Range(0, 1 << 30));
+  cmd->add_flag("--progressive", args->request.progressive,
+    "Frames do not wait for bricks: the first view is drawn again as they arrive until its cut is complete "
+    "(frames_until_complete), and the orbit's frames draw what is resident (the default waits for every brick)");
   cmd->add_flag("--json", args->json,
-    "Print render_ms_median, cut_ms_median, frames_ms, cut_bricks, cut_voxels, bricks_touched and threads as JSON");
+    "Print the timings (render_ms_median, cut_ms_median, frames_ms, first_frame_ms), the cut (cut_bricks, "
+    "cut_voxels, bricks_touched), the brick cache (budget_bytes, resident_bytes_peak, bricks_loaded, "
+    "bricks_evicted, frames_until_complete, complete, frames_bricks_loaded, coarsened, tolerance_used), "
+    "peak_rss_bytes and threads as JSON");
   cmd->callback([args] { runRender(*args); });
 }
 

@@ -18,10 +18,13 @@
 #include "vtkSplitVoxelImageData.h"
 #include "vtkSplitVoxelTransferFunction.h"
 
+#include <sys/resource.h>
 #include <tbb/info.h>
 
 #include <algorithm>
+#include <chrono>
 #include <fstream>
+#include <iostream>
 #include <memory>
 
 namespace svxtool
@@ -77,6 +80,14 @@ vtkSmartPointer<vtkCamera> initialCamera(const svx::VolumeInfo& info, int width,
   return vtkSmartPointer<vtkCamera>(camera);
 }
 
+/// The most memory the process has held (its peak resident set).
+size_t peakResidentBytes()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<size_t>(usage.ru_maxrss) * 1024;
+}
+
 double median(std::vector<double> v)
 {
   std::sort(v.begin(), v.end());
@@ -96,6 +107,7 @@ nlohmann::json renderToFiles(const RenderRequest& args)
   {
     throw CommandError{ "level 0 is the input itself: it exists for --mode nearest and linear only" };
   }
+  const auto opened = std::chrono::steady_clock::now();
   const std::shared_ptr<const svx::VolumeSource> volume = openInput(args, mode != svx::RenderMode::Split);
   const svx::VolumeInfo& info = volume->info();
   const svx::Representation representation = mode == svx::RenderMode::Nearest ? svx::Representation::Nearest
@@ -136,26 +148,51 @@ nlohmann::json renderToFiles(const RenderRequest& args)
   settings.shading.fullShadingGradient =
     args.fullShadingGradient < 0.0 ? -1.0f : static_cast<float>(info.codec.toCodeUnits(args.fullShadingGradient));
   settings.task.threads = args.threads;
+  settings.memoryBudget = static_cast<size_t>(args.budget) << 20;
+  settings.waitForBricks = !args.progressive;
   svx::CpuRenderer renderer(volume);
   vtkSmartPointer<vtkCamera> camera = initialCamera(info, width, height, args);
   svx::RenderedImage first;
+  int framesUntilComplete = 1;
+  double firstFrameMs = 0.0;
+  const auto draw = [&] { return renderer.render(vtkSplitVoxelCamera::FromVTK(camera, width, height), transfer->GetTable(), settings); };
   try
   {
-    first = renderer.render(vtkSplitVoxelCamera::FromVTK(camera, width, height), transfer->GetTable(), settings);
+    first = draw();
+    firstFrameMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - opened).count();
+    // A still camera: frames as bricks arrive, until the cut is complete.
+    for (; !first.complete && framesUntilComplete < 10000; ++framesUntilComplete)
+    {
+      renderer.waitForLoading();
+      first = draw();
+    }
   }
   catch (const std::invalid_argument& e)
   {
     throw CommandError{ e.what() };
   }
+  catch (const std::runtime_error& e)
+  {
+    throw CommandError{ e.what() };
+  }
+  if (first.coarsened)
+  {
+    std::cerr << "svx render: the cut asked for does not fit the memory budget of " << (first.budgetBytes >> 20)
+              << " MiB; drawn coarser (tolerance " << first.pixelTolerance << ", level " << first.forcedLevel << ")\n";
+  }
   std::vector<double> frames, cuts, renders;
+  std::vector<uint64_t> loadedPerFrame;
+  int completeFrames = 0;
   for (int k = 0; k < args.frames; ++k)
   {
     camera->Azimuth(360.0 / args.frames);
-    const svx::RenderedImage frame =
-      renderer.render(vtkSplitVoxelCamera::FromVTK(camera, width, height), transfer->GetTable(), settings);
+    const uint64_t loadedBefore = renderer.bricksLoaded();
+    const svx::RenderedImage frame = draw();
     frames.push_back(frame.cutMilliseconds + frame.renderMilliseconds);
     cuts.push_back(frame.cutMilliseconds);
     renders.push_back(frame.renderMilliseconds);
+    loadedPerFrame.push_back(frame.bricksLoaded - loadedBefore);
+    completeFrames += frame.complete ? 1 : 0;
   }
   if (frames.empty())
   {
@@ -181,6 +218,19 @@ nlohmann::json renderToFiles(const RenderRequest& args)
     { "cut_bricks", first.cutBricks },
     { "cut_voxels", first.cutCells },
     { "bricks_touched", first.bricksTouched },
+    { "budget_bytes", first.budgetBytes },
+    { "resident_bytes_peak", renderer.residentBytesPeak() },
+    { "bricks_loaded", renderer.bricksLoaded() },
+    { "bricks_evicted", renderer.bricksEvicted() },
+    { "frames_until_complete", framesUntilComplete },
+    { "complete", first.complete },
+    { "first_frame_ms", firstFrameMs },
+    { "coarsened", first.coarsened },
+    { "tolerance_used", first.pixelTolerance },
+    { "level_used", first.forcedLevel },
+    { "frames_bricks_loaded", loadedPerFrame },
+    { "frames_complete", completeFrames },
+    { "peak_rss_bytes", peakResidentBytes() },
   };
   return report;
 }

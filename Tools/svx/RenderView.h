@@ -38,6 +38,10 @@ struct RenderRequest
   int frames = 0;
   int threads = 0;
   std::string kind = "intensity"; ///< for a volume input
+  int budget = 0; ///< MiB for the brick cache; 0: the default
+  /// Frames do not wait for the disk: the first view is drawn again as bricks arrive until its
+  /// cut is complete, and the orbit's frames draw what is resident.
+  bool progressive = false;
 };
 
 /// Renders and writes the files; returns the report of `svx render --json`. Throws

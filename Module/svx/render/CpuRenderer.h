@@ -87,6 +87,18 @@ public:
   const VolumeSource& volume() const { return *Volume; }
   /// Bricks are being loaded for the last frame's cut: another frame would show more.
   bool loading() const { return Cache && !Cache->idle(); }
+  /// The brick cache's figures so far (of the representation drawn last).
+  size_t residentBytesPeak() const { return Cache ? Cache->residentBytesPeak() : 0; }
+  uint64_t bricksLoaded() const { return Cache ? Cache->bricksLoaded() : 0; }
+  uint64_t bricksEvicted() const { return Cache ? Cache->bricksEvicted() : 0; }
+  /// Waits until a brick the last frame asked for is loaded (or none is coming).
+  void waitForLoading()
+  {
+    if (Cache)
+    {
+      Cache->waitForLoaded();
+    }
+  }
 
   /// One frame. `rayLimits`, when given, holds per pixel the world distance where opaque
   /// geometry stops the ray.

@@ -1,0 +1,227 @@
+// The renderer over the brick cache: the same picture for any budget that holds the cut (from
+// memory and from a store), the budget never exceeded, missing bricks drawn from their
+// ancestors (no holes) and filled in frame after frame, a budget too small for the cut
+// coarsening it.
+#include "StoreBuild.h"
+
+#include "svx/input/Phantoms.h"
+#include "svx/octree/VolumeSource.h"
+#include "svx/render/CpuRenderer.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <iostream>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+const svx::Dims HeadDims(96, 88, 80);
+
+svx::OctreeOptions smallBricks()
+{
+  svx::OctreeOptions octree;
+  octree.brickSize = 8;
+  octree.baselines = true;
+  return octree;
+}
+
+std::shared_ptr<const svx::VolumeSource> head()
+{
+  static const std::vector<uint8_t> values = svx::makeSheppLogan(HeadDims);
+  return svx::memorySource(std::make_shared<svx::SplitVoxelVolume>(
+    svx::buildOctree(values.data(), HeadDims, svx::VolumeKind::Intensity, smallBricks())));
+}
+
+svx::TransferFunctionTable shells()
+{
+  svx::TransferFunctionTable table;
+  table.resize(256);
+  for (int c = 30; c < 256; ++c)
+  {
+    table.set(static_cast<uint16_t>(c), glm::vec3(c / 255.0f, 0.6f, 1.0f - c / 255.0f), 0.15f * (c - 30) / 225.0f);
+  }
+  return table;
+}
+
+/// Views orbiting the head, near ones (fine cuts of a part) between far ones (coarse cuts).
+std::vector<svx::Camera> orbit()
+{
+  std::vector<svx::Camera> cameras;
+  const glm::vec3 centre(48, 44, 40);
+  for (int k = 0; k < 4; ++k)
+  {
+    const float a = 1.6f * static_cast<float>(k);
+    const float distance = k % 2 ? 70.0f : 400.0f;
+    const glm::vec3 eye = centre + distance * glm::normalize(glm::vec3(std::cos(a), std::sin(a), k % 2 ? 0.4f : -0.4f));
+    cameras.push_back(svx::lookAt(eye, centre, { 0, 0, 1 }, 40.0f, 80, 60));
+  }
+  return cameras;
+}
+
+void expectSameImage(const svx::RenderedImage& a, const svx::RenderedImage& b, const std::string& what)
+{
+  ASSERT_EQ(a.rgba.size(), b.rgba.size());
+  for (size_t i = 0; i < a.rgba.size(); ++i)
+  {
+    ASSERT_EQ(a.rgba[i], b.rgba[i]) << what << ", pixel " << i;
+    ASSERT_EQ(a.hitDepth[i], b.hitDepth[i]) << what << ", pixel " << i;
+    ASSERT_EQ(a.hitCode[i], b.hitCode[i]) << what << ", pixel " << i;
+  }
+}
+
+double opacitySum(const svx::RenderedImage& image)
+{
+  double total = 0.0;
+  for (const glm::vec4& p : image.rgba)
+  {
+    total += p.a;
+  }
+  return total;
+}
+
+/// The largest cut of the orbit, in bricks, and the bytes of one slot.
+std::pair<size_t, size_t> largestCut(const std::shared_ptr<const svx::VolumeSource>& volume, svx::RenderSettings s)
+{
+  svx::CpuRenderer renderer(volume);
+  size_t bricks = 0;
+  for (const svx::Camera& camera : orbit())
+  {
+    bricks = std::max(bricks, renderer.render(camera, shells(), s).cutBricks);
+  }
+  const svx::Representation r = s.mode == svx::RenderMode::Split ? svx::Representation::Split
+    : s.mode == svx::RenderMode::Nearest                          ? svx::Representation::Nearest
+                                                                  : svx::Representation::Linear;
+  return { bricks, svx::slotLayout(r, volume->brickSize(), true).bytes };
+}
+
+void expectSameOrbitForBudgets(const std::shared_ptr<const svx::VolumeSource>& volume, svx::RenderMode mode)
+{
+  svx::RenderSettings everything;
+  everything.mode = mode;
+  everything.memoryBudget = size_t(1) << 30;
+  const auto [bricks, slotBytes] = largestCut(volume, everything);
+  svx::RenderSettings tight = everything;
+  // The largest cut, the root and a spare slot: every view evicts the last one's bricks.
+  tight.memoryBudget = (bricks + 2) * slotBytes;
+  svx::CpuRenderer all(volume);
+  svx::CpuRenderer few(volume);
+  for (const svx::Camera& camera : orbit())
+  {
+    const svx::RenderedImage a = all.render(camera, shells(), everything);
+    const svx::RenderedImage b = few.render(camera, shells(), tight);
+    EXPECT_TRUE(a.complete && b.complete);
+    EXPECT_FALSE(b.coarsened);
+    EXPECT_EQ(a.cutBricks, b.cutBricks);
+    EXPECT_LE(b.residentBytesPeak, tight.memoryBudget);
+    expectSameImage(a, b, "budget of the cut");
+    EXPECT_GT(opacitySum(a), 20.0) << "the head must show";
+  }
+  EXPECT_GT(few.bricksEvicted(), 0u) << "the tight budget must have evicted bricks";
+  EXPECT_EQ(all.bricksEvicted(), 0u);
+  std::cout << "[ figures  ] " << static_cast<int>(mode) << ": largest cut " << bricks << " bricks of " << slotBytes
+            << " bytes; tight budget loaded " << few.bricksLoaded() << ", evicted " << few.bricksEvicted() << "\n";
+}
+} // namespace
+
+TEST(BrickCache, SameImageForAnyBudgetThatHoldsTheCut)
+{
+  const auto volume = head();
+  for (svx::RenderMode mode : { svx::RenderMode::Split, svx::RenderMode::Nearest, svx::RenderMode::Linear })
+  {
+    expectSameOrbitForBudgets(volume, mode);
+  }
+}
+
+TEST(BrickCache, StoreBricksLoadedByThreadsGiveTheMemoryImage)
+{
+  const fs::path dir = fs::temp_directory_path() / ("svx_cache_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "head.svx").string();
+  const std::vector<uint8_t> values = svx::makeSheppLogan(HeadDims);
+  svx::test::buildStore(path, values, HeadDims, svx::VolumeKind::Intensity, smallBricks());
+  const auto store = svx::storeSource(path);
+  const auto memory = head();
+  svx::RenderSettings settings;
+  settings.memoryBudget = size_t(64) << 20;
+  settings.loadingThreads = 3;
+  svx::CpuRenderer fromStore(store);
+  svx::CpuRenderer fromMemory(memory);
+  for (const svx::Camera& camera : orbit())
+  {
+    expectSameImage(fromStore.render(camera, shells(), settings), fromMemory.render(camera, shells(), settings),
+      "store against memory");
+  }
+  expectSameOrbitForBudgets(store, svx::RenderMode::Split);
+  fs::remove_all(dir);
+}
+
+TEST(BrickCache, MissingBricksAreDrawnFromAncestorsUntilTheCutIsComplete)
+{
+  const auto volume = head();
+  const svx::Camera camera = orbit()[1];
+  svx::RenderSettings waiting;
+  const svx::RenderedImage complete = svx::CpuRenderer(volume).render(camera, shells(), waiting);
+  svx::RenderSettings progressive = waiting;
+  progressive.waitForBricks = false;
+  svx::CpuRenderer renderer(volume);
+  svx::RenderedImage frame = renderer.render(camera, shells(), progressive);
+  // A cold cache has the root alone: every other brick of the cut is an ancestor's part.
+  EXPECT_FALSE(frame.complete);
+  EXPECT_GT(frame.bricksMissing, 0u);
+  // No holes: where the complete picture is nearly opaque, the coarse one shows something.
+  size_t opaque = 0, shown = 0;
+  for (size_t i = 0; i < complete.rgba.size(); ++i)
+  {
+    if (complete.rgba[i].a > 0.6f)
+    {
+      ++opaque;
+      shown += frame.rgba[i].a > 0.2f;
+    }
+  }
+  std::cout << "[ figures  ] first frame: " << frame.bricksMissing << " of " << frame.cutBricks
+            << " bricks from ancestors; " << shown << " of " << opaque << " opaque pixels shown\n";
+  ASSERT_GT(opaque, 400u);
+  EXPECT_GT(static_cast<double>(shown) / opaque, 0.97);
+  int frames = 1;
+  size_t missing = frame.bricksMissing;
+  while (!frame.complete && frames < 1000)
+  {
+    renderer.waitForLoading();
+    frame = renderer.render(camera, shells(), progressive);
+    EXPECT_LE(frame.bricksMissing, missing) << "bricks only arrive for a still camera";
+    missing = frame.bricksMissing;
+    ++frames;
+  }
+  std::cout << "[ figures  ] complete after " << frames << " frames, " << frame.bricksLoaded << " bricks loaded\n";
+  ASSERT_TRUE(frame.complete);
+  expectSameImage(frame, complete, "the progressive frames once complete");
+}
+
+TEST(BrickCache, ABudgetTooSmallForTheCutCoarsensIt)
+{
+  const auto volume = head();
+  const svx::Camera camera = orbit()[1];
+  svx::RenderSettings settings;
+  const svx::RenderedImage full = svx::CpuRenderer(volume).render(camera, shells(), settings);
+  ASSERT_GT(full.cutBricks, 12u);
+  const size_t slot = svx::slotLayout(svx::Representation::Split, volume->brickSize(), true).bytes;
+  settings.memoryBudget = 10 * slot;
+  svx::CpuRenderer renderer(volume);
+  const svx::RenderedImage coarse = renderer.render(camera, shells(), settings);
+  EXPECT_TRUE(coarse.coarsened);
+  EXPECT_TRUE(coarse.complete);
+  EXPECT_GT(coarse.pixelTolerance, settings.cut.pixelTolerance);
+  EXPECT_LE(coarse.cutBricks, 8u);
+  EXPECT_LE(coarse.residentBytesPeak, settings.memoryBudget);
+  EXPECT_GT(opacitySum(coarse), 0.5 * opacitySum(full)) << "the coarse cut still shows the head";
+  // A forced level too fine for the budget is drawn at a coarser level.
+  settings.cut.forcedLevel = 1;
+  const svx::RenderedImage level = renderer.render(camera, shells(), settings);
+  EXPECT_TRUE(level.coarsened);
+  EXPECT_GT(level.forcedLevel, 1);
+  // Not even one brick: a clear error.
+  settings.memoryBudget = slot / 2;
+  EXPECT_THROW(svx::CpuRenderer(volume).render(camera, shells(), settings), std::invalid_argument);
+}
