@@ -111,6 +111,27 @@ struct CellGridView
   }
 };
 
+/// Where the 3^3 cells from c0 on (each clamped at the level's faces) are stored in a slot:
+/// per axis the offsets of its three cells, summed; as CellGridView::index, a third the work.
+struct StoredCells3
+{
+  size_t x[3];
+  size_t y[3];
+  size_t z[3];
+
+  SVX_HOSTDEV StoredCells3(const CellGridView& g, const Dims& c0)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      const Dims s = glm::clamp(glm::clamp(c0 + i, Dims(0), g.dims - 1) - g.origin, Dims(0), g.stored - 1);
+      x[i] = static_cast<size_t>(s.x);
+      y[i] = static_cast<size_t>(s.y) * static_cast<size_t>(g.stored.x);
+      z[i] = static_cast<size_t>(s.z) * static_cast<size_t>(g.stored.x) * static_cast<size_t>(g.stored.y);
+    }
+  }
+  SVX_HOSTDEV size_t at(int i, int j, int k) const { return x[i] + y[j] + z[k]; }
+};
+
 /// One leaf of the cut as rays see it: the cells [lo, hi) of a level, from one slot of the brick
 /// pool, drawn over the voxels [boxLo, boxHi). Usually the leaf's own brick; while that brick
 /// is not resident, its finest resident ancestor over the same voxels.

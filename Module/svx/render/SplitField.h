@@ -36,11 +36,12 @@ struct Neighbourhood
   SVX_HOSTDEV Neighbourhood(const CellGridView& g, const Dims& home)
     : lo(home - 1)
   {
+    const StoredCells3 at(g, lo);
     for (int k = 0; k < 3; ++k)
       for (int j = 0; j < 3; ++j)
         for (int i = 0; i < 3; ++i)
         {
-          cells[(k * 3 + j) * 3 + i] = g.split[g.index(glm::clamp(lo + Dims(i, j, k), Dims(0), g.dims - 1))];
+          cells[(k * 3 + j) * 3 + i] = g.split[at.at(i, j, k)];
         }
   }
   /// The slot of a cell within one of the home cell.
@@ -176,12 +177,12 @@ SVX_HOSTDEV inline glm::vec3 centreGradient(const CellGridView& g, const glm::ve
 {
   const Dims c0 = Dims(glm::floor(q - 1.0f)); // the lowest cell any of the six blends reads
   float m[27];
+  const StoredCells3 at(g, c0);
   for (int k = 0; k < 3; ++k)
     for (int j = 0; j < 3; ++j)
       for (int i = 0; i < 3; ++i)
       {
-        const Dims c = glm::clamp(c0 + Dims(i, j, k), Dims(0), g.dims - 1);
-        m[(k * 3 + j) * 3 + i] = g.means[g.index(c)];
+        m[(k * 3 + j) * 3 + i] = g.means[at.at(i, j, k)];
       }
   const auto blend = [&](const glm::vec3& p)
   {
