@@ -129,8 +129,8 @@ void vtkSplitVoxelVolumeMapper::RequestNextFrame(vtkRenderer* ren)
     in.TimerObserver = interactor->AddObserver(vtkCommand::TimerEvent, callback);
     in.TimerInteractor = interactor;
   }
-  // Bricks arrive every few milliseconds; a frame after 30 ms draws a batch of them.
-  in.TimerId = interactor->CreateOneShotTimer(30);
+  // Bricks arrive every few milliseconds; the next frame, a frame interval later, draws a batch.
+  in.TimerId = interactor->CreateOneShotTimer(static_cast<unsigned long>(svx::CpuRenderer::FrameInterval.count()));
 }
 
 int vtkSplitVoxelVolumeMapper::FillInputPortInformation(int, vtkInformation* info)

@@ -37,7 +37,11 @@ void addGenerateCommand(CLI::App& app)
       "phantom: the 3-D Shepp-Logan head, 8-bit intensities")
     ->required()
     ->check(CLI::IsMember({ "shapes", "phantom" }));
-  cmd->add_option("OUTPUT", args->output, "Volume to write: .vti, .mha, .mhd, .nii or .nii.gz")->required();
+  cmd
+    ->add_option("OUTPUT", args->output,
+      "Volume to write: .vti, .mha, .mhd, .nii or .nii.gz (.mhd, a header beside an uncompressed .raw, is "
+      "written a slab at a time: for volumes larger than memory)")
+    ->required();
   cmd->add_option("--size", args->size, "Voxels per axis: one number (a cube) or three")
     ->capture_default_str()
     ->expected(1, 3)
@@ -52,7 +56,16 @@ void addGenerateCommand(CLI::App& app)
       {
         throw CommandError{ "--size takes one number or three" };
       }
-      writeVolume(args->output, generateVolume(args->name, dimsOf(args->size), args->noise));
+      const std::string& out = args->output;
+      if (out.size() > 4 && out.compare(out.size() - 4, 4, ".mhd") == 0)
+      {
+        // A header and a raw file, written a slab at a time: any size the disk holds.
+        streamGeneratedVolume(args->name, dimsOf(args->size), args->noise, out);
+      }
+      else
+      {
+        writeVolume(out, generateVolume(args->name, dimsOf(args->size), args->noise));
+      }
       std::cout << args->output << ": " << args->name << " (" << generatedKind(args->name) << ")\n";
     });
 }

@@ -137,7 +137,7 @@ void addRenderCommand(CLI::App& app)
     "Frames do not wait for bricks: the first view is drawn again as they arrive until its cut is complete "
     "(frames_until_complete), and the orbit's frames draw what is resident (the default waits for every brick)");
   cmd->add_flag("--json", args->json,
-    "Print the timings (render_ms_median, cut_ms_median, frames_ms, first_frame_ms), the cut (cut_bricks, "
+    "Print the timings (render_ms_median, cut_ms_median, frames_ms, first_frame_ms, complete_frame_ms), the cut (cut_bricks, "
     "cut_voxels, bricks_touched), the brick cache (budget_bytes, resident_bytes_peak, bricks_loaded, "
     "bricks_evicted, frames_until_complete, complete, frames_bricks_loaded, coarsened, tolerance_used), "
     "peak_rss_bytes and threads as JSON");

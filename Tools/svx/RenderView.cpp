@@ -155,6 +155,7 @@ nlohmann::json renderToFiles(const RenderRequest& args)
   svx::RenderedImage first;
   int framesUntilComplete = 1;
   double firstFrameMs = 0.0;
+  double completeFrameMs = 0.0;
   const auto draw = [&] { return renderer.render(vtkSplitVoxelCamera::FromVTK(camera, width, height), transfer->GetTable(), settings); };
   try
   {
@@ -165,6 +166,12 @@ nlohmann::json renderToFiles(const RenderRequest& args)
     {
       renderer.waitForLoading();
       first = draw();
+    }
+    if (args.progressive || args.frames > 0)
+    {
+      // The view once more, everything resident: what a complete frame costs.
+      const svx::RenderedImage again = draw();
+      completeFrameMs = again.cutMilliseconds + again.renderMilliseconds;
     }
   }
   catch (const std::invalid_argument& e)
@@ -225,6 +232,7 @@ nlohmann::json renderToFiles(const RenderRequest& args)
     { "frames_until_complete", framesUntilComplete },
     { "complete", first.complete },
     { "first_frame_ms", firstFrameMs },
+    { "complete_frame_ms", completeFrameMs },
     { "coarsened", first.coarsened },
     { "tolerance_used", first.pixelTolerance },
     { "level_used", first.forcedLevel },

@@ -113,17 +113,16 @@ BrickCache::~BrickCache()
 void BrickCache::beginFrame(const VisibleCodes& visible)
 {
   Pool.beginFrame();
-  Visible = &visible;
   const VisibleCodeView v = visible.view();
-  if (VisibleTable.size() != static_cast<size_t>(v.count) + 1 ||
-    !std::equal(VisibleTable.begin(), VisibleTable.end(), v.below))
+  const VisibleCodeView held = Visible ? Visible->view() : VisibleCodeView{};
+  if (!Visible || held.count != v.count || !std::equal(v.below, v.below + v.count + 1, held.below))
   {
-    VisibleTable.assign(v.below, v.below + v.count + 1);
+    Visible = visible;
     for (int s = 0; s < Pool.capacity(); ++s)
     {
       if (Pool.brickIn(s))
       {
-        updateVisibility(Layout, visible, Pool.slotData(s));
+        updateVisibility(Layout, *Visible, Pool.slotData(s));
       }
     }
   }
@@ -199,10 +198,11 @@ void BrickCache::request(std::vector<BrickKey> keys)
   WorkReady.notify_all();
 }
 
-void BrickCache::waitForLoaded()
+void BrickCache::waitForLoaded(std::chrono::milliseconds timeout)
 {
   std::unique_lock<std::mutex> lock(Mutex);
-  LoadedReady.wait(lock, [&] { return !Ready.empty() || Error || (Wanted.empty() && InFlight.empty()); });
+  LoadedReady.wait_for(
+    lock, timeout, [&] { return Ready.size() >= MaxReady || Error || (Wanted.empty() && InFlight.empty()); });
 }
 
 bool BrickCache::idle() const

@@ -12,6 +12,7 @@
 #include "BrickPool.h"
 #include "BrickSlot.h"
 
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
@@ -56,14 +57,17 @@ public:
   /// The slot of a resident brick, pinned for this frame; nullopt when it is not resident.
   std::optional<int> use(const BrickKey& key);
   /// Moves the bricks loaded since the last call into slots that this frame has not used
-  /// (pinned for it); returns how many. Rethrows the first error of a loading thread.
+  /// (pinned for it); returns how many. Rethrows the first error of a loading thread. Between
+  /// frames too: the bricks then count as used by the last frame.
   int install();
   /// Reads and installs a brick on this thread (the root, which every frame needs).
   int loadNow(const BrickKey& key);
   /// The bricks to load, in this order (replacing earlier wishes; bricks being read finish).
   void request(std::vector<BrickKey> keys);
-  /// Waits until a loaded brick is ready to install, or nothing more is coming.
-  void waitForLoaded();
+  /// Waits at most `timeout` for loaded bricks: returns early once a batch is ready to install
+  /// (as many as the loading threads hold before pausing), when nothing more is coming, or on
+  /// an error.
+  void waitForLoaded(std::chrono::milliseconds timeout);
   /// Nothing asked for, being read or waiting to be installed.
   bool idle() const;
 
@@ -90,8 +94,8 @@ private:
   size_t Bricks; ///< of the representation
   BrickPool Pool;
   size_t Peak = 0;
-  std::vector<uint32_t> VisibleTable; ///< of the transfer function the slots' visibility is for
-  const VisibleCodes* Visible = nullptr;
+  /// Of the transfer function the slots' visibility is for.
+  std::optional<VisibleCodes> Visible;
 
   mutable std::mutex Mutex;
   std::condition_variable WorkReady;

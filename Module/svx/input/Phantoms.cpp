@@ -1,31 +1,50 @@
 #include "Phantoms.h"
 
+#include "../Parallel.h"
+
 #include <glm/glm.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
-#include <random>
 
 namespace svx
 {
 
 namespace
 {
-/// Calls f(x, y, z, p) for every voxel, p the voxel centre mapped to [-1, 1]^3.
-void forEachVoxel(const Dims& dims, const std::function<void(size_t, const glm::dvec3&)>& f)
+/// Calls f(i, p) for every voxel of slices [z0, z1), on every core: i its index in the slab,
+/// p its centre mapped to [-1, 1]^3.
+template<class F>
+void forEachVoxel(const Dims& dims, int z0, int z1, const F& f)
 {
-  for (int z = 0; z < dims.z; ++z)
-  {
-    for (int y = 0; y < dims.y; ++y)
+  parallelForRows(dims.y, z1 - z0, {},
+    [&](int y, int dz)
     {
+      const int z = z0 + dz;
       for (int x = 0; x < dims.x; ++x)
       {
         const glm::dvec3 p = (glm::dvec3(x, y, z) + 0.5) / glm::dvec3(dims) * 2.0 - 1.0;
-        f(linearIndex(dims, x, y, z), p);
+        f(linearIndex(dims, x, y, dz), p);
       }
-    }
-  }
+    });
+}
+
+/// A standard normal number for each voxel index, the same whatever order voxels are made in
+/// (splitmix64 of the seed and the index, then Box-Muller).
+double normalAt(uint64_t seed, uint64_t index)
+{
+  const auto mix = [](uint64_t z)
+  {
+    z += 0x9E3779B97F4A7C15ull;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  };
+  const uint64_t a = mix(seed ^ (index * 2));
+  const uint64_t b = mix(seed ^ (index * 2 + 1));
+  const double u = (static_cast<double>(a >> 11) + 0.5) * 0x1.0p-53;
+  const double v = static_cast<double>(b >> 11) * 0x1.0p-53;
+  return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * 3.14159265358979323846 * v);
 }
 
 glm::dmat3 rotationZYX(double az, double ay, double ax)
@@ -43,9 +62,22 @@ glm::dmat3 rotationZYX(double az, double ay, double ax)
 std::vector<uint8_t> makeShapesScene(const Dims& dims)
 {
   std::vector<uint8_t> labels(voxelCount(dims), 0);
+  makeShapesSlab(dims, 0, dims.z, labels.data());
+  return labels;
+}
+
+std::vector<uint8_t> makeSheppLogan(const Dims& dims, double noiseSigma)
+{
+  std::vector<uint8_t> values(voxelCount(dims), 0);
+  makeSheppLoganSlab(dims, 0, dims.z, noiseSigma, values.data());
+  return values;
+}
+
+void makeShapesSlab(const Dims& dims, int z0, int z1, uint8_t* labels)
+{
   const glm::dmat3 boxFrame = glm::transpose(rotationZYX(0.5, 0.3, 0.2));
   const glm::dmat3 plateFrame = glm::transpose(rotationZYX(-0.4, 0.6, 0.0));
-  forEachVoxel(dims,
+  forEachVoxel(dims, z0, z1,
     [&](size_t i, const glm::dvec3& p)
     {
       uint8_t label = 0;
@@ -83,10 +115,9 @@ std::vector<uint8_t> makeShapesScene(const Dims& dims)
       }
       labels[i] = label;
     });
-  return labels;
 }
 
-std::vector<uint8_t> makeSheppLogan(const Dims& dims, double noiseSigma)
+void makeSheppLoganSlab(const Dims& dims, int z0, int z1, double noiseSigma, uint8_t* values)
 {
   struct Ellipsoid
   {
@@ -158,10 +189,8 @@ std::vector<uint8_t> makeSheppLogan(const Dims& dims, double noiseSigma)
   // of 4^3 points spread over them (partial volume), so surfaces are smooth, not terraced.
   constexpr int Sub = 4;
   const glm::dvec3 voxel = 2.0 / glm::dvec3(dims);
-  std::mt19937 random(20101103u);
-  std::normal_distribution<double> noise(0.0, noiseSigma > 0.0 ? noiseSigma : 1.0);
-  std::vector<uint8_t> values(voxelCount(dims), 0);
-  forEachVoxel(dims,
+  const size_t firstVoxel = static_cast<size_t>(dims.x) * static_cast<size_t>(dims.y) * static_cast<size_t>(z0);
+  forEachVoxel(dims, z0, z1,
     [&](size_t i, const glm::dvec3& p)
     {
       double density = 0.0;
@@ -182,11 +211,10 @@ std::vector<uint8_t> makeSheppLogan(const Dims& dims, double noiseSigma)
       double v = density * 255.0;
       if (noiseSigma > 0.0)
       {
-        v += noise(random);
+        v += noiseSigma * normalAt(20101103u, firstVoxel + i);
       }
       values[i] = static_cast<uint8_t>(std::clamp(std::round(v), 0.0, 255.0));
     });
-  return values;
 }
 
 } // namespace svx

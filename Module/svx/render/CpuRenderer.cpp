@@ -101,6 +101,20 @@ const OctreeIndex& CpuRenderer::index(Representation representation)
   return *slot;
 }
 
+void CpuRenderer::waitForLoading()
+{
+  if (!Cache)
+  {
+    return;
+  }
+  const auto until = std::chrono::steady_clock::now() + FrameInterval;
+  for (auto now = std::chrono::steady_clock::now(); now < until && !Cache->idle(); now = std::chrono::steady_clock::now())
+  {
+    Cache->waitForLoaded(std::chrono::duration_cast<std::chrono::milliseconds>(until - now) + std::chrono::milliseconds(1));
+    Cache->install();
+  }
+}
+
 BrickCache& CpuRenderer::cache(Representation representation, const RenderSettings& settings)
 {
   const size_t budget = settings.memoryBudget ? settings.memoryBudget : defaultMemoryBudget();
@@ -200,7 +214,7 @@ RenderedImage CpuRenderer::render(
   while (missing && settings.waitForBricks)
   {
     cache.request(loadingOrder(cut.leaves, slots, representation, brickSize, camera, origin, spacing));
-    cache.waitForLoaded();
+    cache.waitForLoaded(FrameInterval);
     cache.install();
     missing = resolve();
   }

@@ -18,6 +18,7 @@
 
 #include <glm/glm.hpp>
 
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -91,14 +92,10 @@ public:
   size_t residentBytesPeak() const { return Cache ? Cache->residentBytesPeak() : 0; }
   uint64_t bricksLoaded() const { return Cache ? Cache->bricksLoaded() : 0; }
   uint64_t bricksEvicted() const { return Cache ? Cache->bricksEvicted() : 0; }
-  /// Waits until a brick the last frame asked for is loaded (or none is coming).
-  void waitForLoading()
-  {
-    if (Cache)
-    {
-      Cache->waitForLoaded();
-    }
-  }
+  /// Waits for the bricks the last frame asked for, a frame interval (30 ms, the mapper's) or
+  /// until none is coming, installing them as they arrive (so the loading threads never pause).
+  void waitForLoading();
+  static constexpr std::chrono::milliseconds FrameInterval{ 30 };
 
   /// One frame. `rayLimits`, when given, holds per pixel the world distance where opaque
   /// geometry stops the ray.
