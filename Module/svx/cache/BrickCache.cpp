@@ -14,10 +14,8 @@ namespace svx
 
 namespace
 {
-/// Loaded bricks waiting for the renderer: beyond this, the loading threads pause.
-constexpr size_t MaxReady = 64;
-/// Decoded bricks each loading thread keeps for its neighbours' aprons.
-constexpr size_t DecodedBudget = size_t(32) << 20;
+/// Decoded bricks the loading threads keep for their neighbours' aprons.
+constexpr size_t DecodedBudget = size_t(64) << 20;
 
 size_t bricksOf(const VolumeSource& volume, Representation representation)
 {
@@ -50,36 +48,44 @@ size_t defaultMemoryBudget()
   return std::min(cap, static_cast<size_t>(pages) * static_cast<size_t>(pageSize) / 4);
 }
 
-/// The decoded bricks of one loading thread, least recently used first out.
+/// Decoded bricks the loading threads share for their neighbours' aprons, least recently used
+/// out first. A brick stays alive while a thread copies from it, even once evicted.
 struct BrickCache::DecodedCache
 {
-  std::list<std::pair<uint64_t, DecodedBrick>> entries; ///< most recent at the front
-  std::unordered_map<uint64_t, std::list<std::pair<uint64_t, DecodedBrick>>::iterator> byKey;
+  using Entry = std::pair<uint64_t, std::shared_ptr<const DecodedBrick>>;
+  std::mutex mutex;
+  std::list<Entry> entries; ///< most recent at the front
+  std::unordered_map<uint64_t, std::list<Entry>::iterator> byKey;
   size_t bytes = 0;
 
-  const DecodedBrick* find(uint64_t key)
+  std::shared_ptr<const DecodedBrick> find(uint64_t key)
   {
+    const std::lock_guard<std::mutex> lock(mutex);
     const auto it = byKey.find(key);
     if (it == byKey.end())
     {
       return nullptr;
     }
     entries.splice(entries.begin(), entries, it->second);
-    return &it->second->second;
+    return it->second->second;
   }
 
-  const DecodedBrick& add(uint64_t key, DecodedBrick brick)
+  void add(uint64_t key, const std::shared_ptr<const DecodedBrick>& brick)
   {
-    bytes += brick.bytes.size();
-    entries.emplace_front(key, std::move(brick));
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (byKey.count(key))
+    {
+      return; // decoded by another thread meanwhile
+    }
+    bytes += brick->byteCount();
+    entries.emplace_front(key, brick);
     byKey[key] = entries.begin();
     while (bytes > DecodedBudget && entries.size() > 27)
     {
-      bytes -= entries.back().second.bytes.size();
+      bytes -= entries.back().second->byteCount();
       byKey.erase(entries.back().first);
       entries.pop_back();
     }
-    return entries.front().second;
   }
 };
 
@@ -89,6 +95,7 @@ BrickCache::BrickCache(
   , Layout(layoutFor(*Volume, representation))
   , Budget(budgetBytes)
   , Bricks(bricksOf(*Volume, representation))
+  , Decoded(std::make_unique<DecodedCache>())
   , Pool(Layout.bytes, std::min(budgetBytes, std::max<size_t>(Bricks, 1) * Layout.bytes))
 {
   for (int t = 0; t < std::max(threads, 1); ++t)
@@ -112,6 +119,7 @@ BrickCache::~BrickCache()
 
 void BrickCache::beginFrame(const VisibleCodes& visible)
 {
+  const std::lock_guard<std::mutex> lock(Mutex);
   Pool.beginFrame();
   const VisibleCodeView v = visible.view();
   const VisibleCodeView held = Visible ? Visible->view() : VisibleCodeView{};
@@ -130,63 +138,53 @@ void BrickCache::beginFrame(const VisibleCodes& visible)
 
 std::optional<int> BrickCache::use(const BrickKey& key)
 {
+  const std::lock_guard<std::mutex> lock(Mutex);
   return Pool.use(key);
 }
 
-void BrickCache::place(const BrickKey& key, const std::vector<uint8_t>& slot, int into)
+bool BrickCache::place(const BrickKey& key, const std::vector<uint8_t>& slot)
 {
-  std::memcpy(Pool.slotData(into), slot.data(), Layout.bytes);
-  updateVisibility(Layout, *Visible, Pool.slotData(into));
+  // Under Mutex. A slot this frame has not used: the rays of a frame being drawn read only the
+  // slots it used, so this one can be written while they run.
+  if (Pool.use(key))
+  {
+    return true; // installed already (asked for twice)
+  }
+  const std::optional<int> into = Pool.allocate(key);
+  if (!into)
+  {
+    return false; // every slot is in use by this frame: asked for again by the next
+  }
+  std::memcpy(Pool.slotData(*into), slot.data(), Layout.bytes);
+  updateVisibility(Layout, *Visible, Pool.slotData(*into));
   Peak = std::max(Peak, Pool.residentBytes());
-  (void)key;
+  return true;
 }
 
-int BrickCache::install()
+void BrickCache::rethrowLoadingError() const
 {
-  std::deque<Loaded> ready;
+  const std::lock_guard<std::mutex> lock(Mutex);
+  if (Error)
   {
-    const std::lock_guard<std::mutex> lock(Mutex);
-    if (Error)
-    {
-      std::rethrow_exception(Error);
-    }
-    ready.swap(Ready);
+    std::rethrow_exception(Error);
   }
-  WorkReady.notify_all();
-  int installed = 0;
-  for (const Loaded& l : ready)
-  {
-    if (Pool.use(l.key))
-    {
-      continue; // installed already (asked for twice)
-    }
-    const std::optional<int> slot = Pool.allocate(l.key);
-    if (!slot)
-    {
-      continue; // every slot is in use by this frame: asked for again next frame
-    }
-    place(l.key, l.slot, *slot);
-    ++installed;
-  }
-  return installed;
 }
 
 int BrickCache::loadNow(const BrickKey& key)
 {
-  if (const std::optional<int> slot = Pool.use(key))
+  if (const std::optional<int> slot = use(key))
   {
     return *slot;
   }
   std::unique_ptr<BrickReader> reader = Volume->openBrickReader();
-  DecodedCache decoded;
-  const std::vector<uint8_t> bytes = read(*reader, decoded, key);
-  const std::optional<int> slot = Pool.allocate(key);
-  if (!slot)
+  std::vector<uint8_t> bytes;
+  read(*reader, key, bytes);
+  const std::lock_guard<std::mutex> lock(Mutex);
+  if (!place(key, bytes))
   {
     throw std::runtime_error("the brick cache's budget is too small for this view");
   }
-  place(key, bytes, *slot);
-  return *slot;
+  return *Pool.use(key);
 }
 
 void BrickCache::request(std::vector<BrickKey> keys)
@@ -201,73 +199,92 @@ void BrickCache::request(std::vector<BrickKey> keys)
 void BrickCache::waitForLoaded(std::chrono::milliseconds timeout)
 {
   std::unique_lock<std::mutex> lock(Mutex);
-  LoadedReady.wait_for(
-    lock, timeout, [&] { return Ready.size() >= MaxReady || Error || (Wanted.empty() && InFlight.empty()); });
+  Loaded.wait_for(lock, timeout, [&] { return Error || (Wanted.empty() && InFlight.empty()); });
 }
 
 bool BrickCache::idle() const
 {
   const std::lock_guard<std::mutex> lock(Mutex);
-  return Wanted.empty() && InFlight.empty() && Ready.empty();
+  return Wanted.empty() && InFlight.empty();
 }
 
-std::vector<uint8_t> BrickCache::read(BrickReader& reader, DecodedCache& decoded, const BrickKey& key) const
+size_t BrickCache::residentBytes() const
+{
+  const std::lock_guard<std::mutex> lock(Mutex);
+  return Pool.residentBytes();
+}
+
+size_t BrickCache::residentBytesPeak() const
+{
+  const std::lock_guard<std::mutex> lock(Mutex);
+  return Peak;
+}
+
+uint64_t BrickCache::bricksLoaded() const
+{
+  const std::lock_guard<std::mutex> lock(Mutex);
+  return Pool.bricksLoaded();
+}
+
+uint64_t BrickCache::bricksEvicted() const
+{
+  const std::lock_guard<std::mutex> lock(Mutex);
+  return Pool.bricksEvicted();
+}
+
+void BrickCache::read(BrickReader& reader, const BrickKey& key, std::vector<uint8_t>& slot) const
 {
   const Dims dims = levelDims(Volume->info().dims, key.level);
   const int brickSize = Volume->brickSize();
+  std::vector<std::shared_ptr<const DecodedBrick>> used; // alive while fillSlot copies
   const auto brickAt = [&](const Dims& coord) -> const DecodedBrick&
   {
     BrickKey k = key;
     k.coord = coord;
-    if (const DecodedBrick* found = decoded.find(k.packed()))
+    std::shared_ptr<const DecodedBrick> brick = Decoded->find(k.packed());
+    if (!brick)
     {
-      return *found;
+      auto decoded = std::make_shared<DecodedBrick>();
+      const BrickBox box = brickBox(dims, brickSize, coord);
+      decoded->lo = box.lo;
+      decoded->hi = box.hi;
+      if (key.representation == Representation::Split)
+      {
+        decoded->split = reader.splitBrick(key.level, coord);
+      }
+      else
+      {
+        decoded->values = reader.valueBrick(key.representation, key.level, coord);
+      }
+      Decoded->add(k.packed(), decoded);
+      brick = std::move(decoded);
     }
-    DecodedBrick brick;
-    const BrickBox box = brickBox(dims, brickSize, coord);
-    brick.lo = box.lo;
-    brick.hi = box.hi;
-    if (key.representation == Representation::Split)
-    {
-      const std::vector<SplitVoxel> cells = reader.splitBrick(key.level, coord);
-      brick.bytes.resize(cells.size() * sizeof(SplitVoxel));
-      std::memcpy(brick.bytes.data(), cells.data(), brick.bytes.size());
-    }
-    else
-    {
-      const std::vector<uint16_t> cells = reader.valueBrick(key.representation, key.level, coord);
-      brick.bytes.resize(cells.size() * sizeof(uint16_t));
-      std::memcpy(brick.bytes.data(), cells.data(), brick.bytes.size());
-    }
-    return decoded.add(k.packed(), std::move(brick));
+    used.push_back(brick);
+    return *used.back();
   };
-  std::vector<uint8_t> slot(Layout.bytes);
+  slot.resize(Layout.bytes);
   fillSlot(Layout, dims, key.coord, brickAt, slot.data());
-  return slot;
 }
 
 void BrickCache::work()
 {
   std::unique_ptr<BrickReader> reader;
-  DecodedCache decoded;
+  std::vector<uint8_t> slot; // this thread's staging, used again
   std::unique_lock<std::mutex> lock(Mutex);
   for (;;)
   {
-    WorkReady.wait(lock, [&] { return Stopping || (!Wanted.empty() && Ready.size() < MaxReady && !Error); });
+    WorkReady.wait(lock, [&] { return Stopping || (!Wanted.empty() && !Error); });
     if (Stopping)
     {
       return;
     }
     const BrickKey key = Wanted.front();
     Wanted.pop_front();
-    const bool waiting = std::any_of(Ready.begin(), Ready.end(), [&](const Loaded& l) { return l.key == key; });
-    if (waiting || !InFlight.insert(key.packed()).second)
+    if (Pool.holds(key) || !InFlight.insert(key.packed()).second)
     {
       continue;
     }
     lock.unlock();
-    Loaded loaded;
-    loaded.key = key;
     std::exception_ptr error;
     try
     {
@@ -275,7 +292,7 @@ void BrickCache::work()
       {
         reader = Volume->openBrickReader();
       }
-      loaded.slot = read(*reader, decoded, key);
+      read(*reader, key, slot);
     }
     catch (...)
     {
@@ -283,18 +300,15 @@ void BrickCache::work()
     }
     lock.lock();
     InFlight.erase(key.packed());
-    if (error)
+    if (error && !Error)
     {
-      if (!Error)
-      {
-        Error = error;
-      }
+      Error = error;
     }
-    else
+    if (!error)
     {
-      Ready.push_back(std::move(loaded));
+      place(key, slot);
     }
-    LoadedReady.notify_all();
+    Loaded.notify_all();
   }
 }
 

@@ -3,8 +3,8 @@
  * @brief The out-of-core brick cache (issue 10): the pool's slots (BrickPool.h, BrickSlot.h)
  * filled by background threads that read and decode the bricks a frame asks for, best first,
  * each with its own reader of the volume. The thread that renders owns the pool: it pins the
- * bricks a frame uses, installs the loaded ones between frames, and never waits for the disk
- * unless asked to.
+ * bricks a frame uses and never waits for the disk unless asked to; the loading threads put
+ * each brick they read into a slot the frame being drawn does not use.
  */
 #pragma once
 
@@ -46,7 +46,7 @@ public:
   Representation representation() const { return Layout.representation; }
   const SlotLayout& layout() const { return Layout; }
   size_t budgetBytes() const { return Budget; }
-  int capacity() const { return Pool.capacity(); }
+  int capacity() const { return Pool.capacity(); } // fixed at construction
   /// The budget holds every brick of the representation.
   bool holdsEverything() const { return static_cast<size_t>(Pool.capacity()) >= Bricks; }
   const uint8_t* bytes() const { return Pool.slotData(0); }
@@ -56,53 +56,49 @@ public:
   void beginFrame(const VisibleCodes& visible);
   /// The slot of a resident brick, pinned for this frame; nullopt when it is not resident.
   std::optional<int> use(const BrickKey& key);
-  /// Moves the bricks loaded since the last call into slots that this frame has not used
-  /// (pinned for it); returns how many. Rethrows the first error of a loading thread. Between
-  /// frames too: the bricks then count as used by the last frame.
-  int install();
   /// Reads and installs a brick on this thread (the root, which every frame needs).
   int loadNow(const BrickKey& key);
   /// The bricks to load, in this order (replacing earlier wishes; bricks being read finish).
+  /// The loading threads put each into a slot that the frame being drawn has not used.
   void request(std::vector<BrickKey> keys);
-  /// Waits at most `timeout` for loaded bricks: returns early once a batch is ready to install
-  /// (as many as the loading threads hold before pausing), when nothing more is coming, or on
-  /// an error.
+  /// Waits at most `timeout`, or until nothing more is coming or a loading thread failed.
   void waitForLoaded(std::chrono::milliseconds timeout);
-  /// Nothing asked for, being read or waiting to be installed.
+  /// Rethrows the first error of a loading thread (a damaged brick, say).
+  void rethrowLoadingError() const;
+  /// Nothing asked for or being read.
   bool idle() const;
 
-  size_t residentBytes() const { return Pool.residentBytes(); }
-  size_t residentBytesPeak() const { return Peak; }
-  uint64_t bricksLoaded() const { return Pool.bricksLoaded(); }
-  uint64_t bricksEvicted() const { return Pool.bricksEvicted(); }
+  size_t residentBytes() const;
+  size_t residentBytesPeak() const;
+  uint64_t bricksLoaded() const;
+  uint64_t bricksEvicted() const;
 
 private:
-  struct Loaded
-  {
-    BrickKey key;
-    std::vector<uint8_t> slot;
-  };
   void work();
-  /// A brick's slot contents, read with `reader` (neighbours from `decoded`, its own cache).
+  /// A brick's slot contents into `slot`, read with `reader` (its neighbours' faces from the
+  /// decoded bricks the threads share).
+  void read(BrickReader& reader, const BrickKey& key, std::vector<uint8_t>& slot) const;
+  /// Puts loaded slot contents into the pool (Mutex held); false when every slot is in use.
+  bool place(const BrickKey& key, const std::vector<uint8_t>& slot);
   struct DecodedCache;
-  std::vector<uint8_t> read(BrickReader& reader, DecodedCache& decoded, const BrickKey& key) const;
-  void place(const BrickKey& key, const std::vector<uint8_t>& slot, int into);
 
   std::shared_ptr<const VolumeSource> Volume;
   SlotLayout Layout;
   size_t Budget;
   size_t Bricks; ///< of the representation
+  std::unique_ptr<DecodedCache> Decoded;
+
+  /// Guards everything below: the pool's bookkeeping, which the renderer and the loading
+  /// threads share (a slot's bytes are written only while no frame uses it).
+  mutable std::mutex Mutex;
   BrickPool Pool;
   size_t Peak = 0;
   /// Of the transfer function the slots' visibility is for.
   std::optional<VisibleCodes> Visible;
-
-  mutable std::mutex Mutex;
   std::condition_variable WorkReady;
-  std::condition_variable LoadedReady;
+  std::condition_variable Loaded;
   std::deque<BrickKey> Wanted;
   std::unordered_set<uint64_t> InFlight;
-  std::deque<Loaded> Ready;
   std::exception_ptr Error;
   bool Stopping = false;
   std::vector<std::thread> Threads;

@@ -53,6 +53,8 @@ public:
   void beginFrame();
   /// The slot holding the brick, now pinned for this frame; nullopt when it is not resident.
   std::optional<int> use(const BrickKey& key);
+  /// Whether the brick is resident (without using it).
+  bool holds(const BrickKey& key) const { return SlotOf.count(key.packed()) != 0; }
   /// A slot for a brick that is not resident, pinned for this frame: a free slot, else the
   /// least recently used one that this frame has not used (its brick is evicted). nullopt when
   /// every slot is pinned by this frame: the cut does not fit the budget.

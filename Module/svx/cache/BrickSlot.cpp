@@ -113,7 +113,7 @@ void fillSlot(const SlotLayout& layout, const Dims& levelDims, const Dims& coord
             const Dims from = Dims(lo.x, y, z) - brick.lo;
             const Dims to = Dims(lo.x, y, z) - origin;
             std::memcpy(slot + linearIndex(stored, to.x, to.y, to.z) * size,
-              brick.bytes.data() + linearIndex(extent, from.x, from.y, from.z) * size, row);
+              brick.bytes() + linearIndex(extent, from.x, from.y, from.z) * size, row);
           }
       }
   if (layout.meansOffset)

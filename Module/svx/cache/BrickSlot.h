@@ -59,7 +59,14 @@ struct DecodedBrick
 {
   Dims lo{ 0 };
   Dims hi{ 0 };
-  std::vector<uint8_t> bytes;
+  std::vector<SplitVoxel> split;
+  std::vector<uint16_t> values;
+
+  const uint8_t* bytes() const
+  {
+    return split.empty() ? reinterpret_cast<const uint8_t*>(values.data()) : reinterpret_cast<const uint8_t*>(split.data());
+  }
+  size_t byteCount() const { return split.size() * sizeof(SplitVoxel) + values.size() * sizeof(uint16_t); }
 };
 
 /// Fills a slot (layout.bytes bytes) with brick `coord` of a level of `levelDims` cells: its

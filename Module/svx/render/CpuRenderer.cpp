@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <tuple>
 
 namespace svx
 {
@@ -55,20 +56,34 @@ BrickKey keyOf(Representation representation, const CutLeaf& leaf)
   return { representation, leaf.level, leaf.brick };
 }
 
-/// Missing bricks in the order to load them: coarse before fine, then near before far.
+/// Missing bricks in the order to load them: coarse before fine, then near before far by groups
+/// of 4^3 bricks, each group in x-fastest order, so that the neighbours whose faces a brick's
+/// apron takes are still decoded when its siblings load.
 std::vector<BrickKey> loadingOrder(const std::vector<CutLeaf>& leaves, const std::vector<int>& slots,
   Representation representation, int brickSize, const Camera& camera, const glm::vec3& origin,
   const glm::vec3& spacing)
 {
-  std::vector<std::pair<std::pair<int, float>, BrickKey>> order;
+  constexpr int Group = 4;
+  struct Order
+  {
+    int coarse;
+    float distance;
+    int z, y, x;
+    bool operator<(const Order& o) const
+    {
+      return std::tie(coarse, distance, z, y, x) < std::tie(o.coarse, o.distance, o.z, o.y, o.x);
+    }
+  };
+  std::vector<std::pair<Order, BrickKey>> order;
   for (size_t i = 0; i < leaves.size(); ++i)
   {
     if (slots[i] < 0)
     {
       const CutLeaf& leaf = leaves[i];
-      const glm::vec3 centre =
-        origin + (glm::vec3(leaf.brick) + 0.5f) * static_cast<float>(brickSize << leaf.level) * spacing;
-      order.push_back({ { -leaf.level, glm::length(centre - camera.position) }, keyOf(representation, leaf) });
+      const glm::vec3 group = glm::vec3(leaf.brick / Group) + 0.5f;
+      const glm::vec3 centre = origin + group * static_cast<float>((brickSize * Group) << leaf.level) * spacing;
+      const Order o{ -leaf.level, glm::length(centre - camera.position), leaf.brick.z, leaf.brick.y, leaf.brick.x };
+      order.push_back({ o, keyOf(representation, leaf) });
     }
   }
   std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -103,15 +118,10 @@ const OctreeIndex& CpuRenderer::index(Representation representation)
 
 void CpuRenderer::waitForLoading()
 {
-  if (!Cache)
+  if (Cache)
   {
-    return;
-  }
-  const auto until = std::chrono::steady_clock::now() + FrameInterval;
-  for (auto now = std::chrono::steady_clock::now(); now < until && !Cache->idle(); now = std::chrono::steady_clock::now())
-  {
-    Cache->waitForLoaded(std::chrono::duration_cast<std::chrono::milliseconds>(until - now) + std::chrono::milliseconds(1));
-    Cache->install();
+    Cache->waitForLoaded(FrameInterval);
+    Cache->rethrowLoadingError();
   }
 }
 
@@ -207,19 +217,16 @@ RenderedImage CpuRenderer::render(
     return missing;
   };
   size_t missing = resolve();
-  if (missing && cache.install())
-  {
-    missing = resolve();
-  }
   while (missing && settings.waitForBricks)
   {
     cache.request(loadingOrder(cut.leaves, slots, representation, brickSize, camera, origin, spacing));
     cache.waitForLoaded(FrameInterval);
-    cache.install();
+    cache.rethrowLoadingError();
     missing = resolve();
   }
   if (missing)
   {
+    cache.rethrowLoadingError();
     cache.request(loadingOrder(cut.leaves, slots, representation, brickSize, camera, origin, spacing));
   }
 

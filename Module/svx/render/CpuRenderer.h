@@ -92,8 +92,8 @@ public:
   size_t residentBytesPeak() const { return Cache ? Cache->residentBytesPeak() : 0; }
   uint64_t bricksLoaded() const { return Cache ? Cache->bricksLoaded() : 0; }
   uint64_t bricksEvicted() const { return Cache ? Cache->bricksEvicted() : 0; }
-  /// Waits for the bricks the last frame asked for, a frame interval (30 ms, the mapper's) or
-  /// until none is coming, installing them as they arrive (so the loading threads never pause).
+  /// Waits for the bricks the last frame asked for: a frame interval (30 ms, the mapper's), or
+  /// until none is coming.
   void waitForLoading();
   static constexpr std::chrono::milliseconds FrameInterval{ 30 };
 
