@@ -86,3 +86,32 @@ def test_clear_errors(scene, tmp_path):
     assert r.returncode == 1 and "--baselines" in r.stderr
     r = svx("render", store, "-o", tmp_path / "nowhere" / "x.png", "--size", "8x8", check=False)
     assert r.returncode == 1 and "cannot write" in r.stderr
+
+
+def test_budget_progressive_frames_and_coarsening(scene, tmp_path):
+    """--budget and --progressive: the brick cache's report, the complete image the same for
+    any budget that holds the cut and progressive or not, and a budget too small coarsened
+    with a warning."""
+    svx("generate", "phantom", tmp_path / "head.mhd", "--size", "96")
+    svx("convert", tmp_path / "head.mhd", tmp_path / "head.svx", "--kind", "intensity", "--brick", "4")
+    common = ["--size", "160x120", "--zoom", "2.5", "--json"]
+    waited = json.loads(svx("render", tmp_path / "head.svx", "-o", tmp_path / "w.png", "--budget", "64",
+                            *common).stdout)
+    progressive = json.loads(svx("render", tmp_path / "head.svx", "-o", tmp_path / "p.png", "--budget", "64",
+                                 "--progressive", *common).stdout)
+    for key in ("budget_bytes", "resident_bytes_peak", "bricks_loaded", "bricks_evicted", "frames_until_complete",
+                "complete", "first_frame_ms", "coarsened", "peak_rss_bytes"):
+        assert key in waited, key
+    assert waited["budget_bytes"] == 64 << 20 and 0 < waited["resident_bytes_peak"] <= 64 << 20
+    assert waited["complete"] and waited["frames_until_complete"] == 1 and not waited["coarsened"]
+    assert progressive["complete"] and progressive["frames_until_complete"] > 1, "a cold cache draws ancestors first"
+    assert waited["bricks_loaded"] == progressive["bricks_loaded"] == waited["cut_bricks"] + 1  # and the root
+    same = np.asarray(Image.open(tmp_path / "w.png"))
+    assert (same == np.asarray(Image.open(tmp_path / "p.png"))).all()
+    assert (same.max(axis=2) > 0).mean() > 0.2, "the head must show"
+
+    small = svx("render", tmp_path / "head.svx", "-o", tmp_path / "s.png", "--budget", "1", *common)
+    report = json.loads(small.stdout)
+    assert report["coarsened"] and report["tolerance_used"] > 1.0 and report["complete"]
+    assert report["resident_bytes_peak"] <= 1 << 20 and report["cut_bricks"] < waited["cut_bricks"]
+    assert "does not fit the memory budget of 1 MiB" in small.stderr
