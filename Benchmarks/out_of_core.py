@@ -73,6 +73,7 @@ def render(store, budget, frames, progressive, svx=SVX, env=None):
     report = json.loads(result.stdout)
     lines = result.stderr.strip().splitlines()
     report["process_rss_bytes"] = int(lines[-1].split("=")[1]) * 1024
+    report["image"] = os.path.relpath(report["image"], ROOT)  # no machine's path in the report
     report["stderr"] = "\n".join(lines[:-1])
     return report
 

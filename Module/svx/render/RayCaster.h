@@ -139,11 +139,6 @@ SVX_HOSTDEV inline void traverseLeaf(
   const RenderScene& scene, const Leaf& leaf, const VoxelRay& r, float t0, float t1, Accumulator& acc)
 {
   const CellGridView g = leafCells(scene, leaf);
-  if (!g.macroVisible)
-  {
-    traverseCells(scene, g, leaf.lo, leaf.hi, r, t0, t1, acc);
-    return;
-  }
   const Dims macroLo = leaf.lo / MacroCellEdge;
   const Dims macroHi = (leaf.hi + (MacroCellEdge - 1)) / MacroCellEdge;
   walkCells(r, static_cast<float>(g.edge() * MacroCellEdge), macroLo, macroHi, t0, t1,

@@ -91,8 +91,7 @@ struct CellGridView
   int level = 0;  ///< cells of 2^level voxels
   Dims origin{ 0 }; ///< the level cell of the slot's first stored cell
   Dims stored{ 0 }; ///< cells per axis the slot stores
-  /// Per macro cell of the slot, 1 where the transfer function leaves something
-  /// visible; null: no skipping.
+  /// Per macro cell of the slot, 1 where the transfer function leaves something visible.
   const uint8_t* macroVisible = nullptr;
   Dims macroOrigin{ 0 }; ///< the level's macro cell of the slot's first
   Dims macroDims{ 0 };

@@ -41,7 +41,7 @@ void resampleRegion(const SplitVoxelLevel& level, int rate, const Dims& first, c
 void resampleRegion(const ValueLevel& level, Representation representation, int rate, const Dims& first,
   const Dims& count, uint16_t* out, const TaskOptions& options)
 {
-  const ValueLevelView view{ level.codes.data(), level.dims, 1 << level.level };
+  const ValueLevelView view{ level.codes.data(), level.dims, 1 << level.level, Dims(0), level.dims };
   if (representation == Representation::Linear)
   {
     sampleRegion(rate, first, count, out, options, [&](const glm::vec3& p) { return view.sampleLinear(p); });

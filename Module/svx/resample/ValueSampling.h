@@ -22,14 +22,10 @@ struct ValueLevelView
   Dims dims{ 0 }; ///< the level's cells per axis
   int edge = 1;   ///< input voxels per cell edge
   Dims origin{ 0 }; ///< the level cell of codes[0]
-  Dims stored{ 0 }; ///< cells per axis held in codes; 0: all of dims
+  Dims stored{ 0 }; ///< cells per axis held in codes (dims for a whole level)
 
   SVX_HOSTDEV uint16_t at(const Dims& c) const
   {
-    if (stored.x == 0)
-    {
-      return codes[linearIndex(dims, c.x, c.y, c.z)];
-    }
     const Dims s = glm::clamp(c - origin, Dims(0), stored - 1);
     return codes[linearIndex(stored, s.x, s.y, s.z)];
   }
