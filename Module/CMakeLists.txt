@@ -28,7 +28,9 @@ set(svx_sources
   svx/octree/SplitVoxelLevel.cpp
   svx/octree/SplitVoxelVolume.cpp
   svx/octree/VolumeSource.cpp
-  svx/render/CpuRenderer.cpp
+  svx/render/DeviceBackend.cpp
+  svx/render/DevicePool.cpp
+  svx/render/Renderer.cpp
   svx/render/CutSelection.cpp
   svx/render/TransferFunctionTable.cpp
   svx/resample/Reconstruction.cpp

@@ -6,7 +6,7 @@
 #include "vtkSplitVoxelTransferFunction.h"
 
 #include "svx/octree/VolumeSource.h"
-#include "svx/render/CpuRenderer.h"
+#include "svx/render/Renderer.h"
 
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
@@ -43,7 +43,7 @@ struct vtkSplitVoxelVolumeMapper::Internals
   vtkMTimeType ConvertedAt = 0;
   // The renderer of the current volume, and the transfer function sampled for it.
   std::shared_ptr<const svx::VolumeSource> Source;
-  std::unique_ptr<svx::CpuRenderer> Renderer;
+  std::unique_ptr<svx::Renderer> Renderer;
   vtkNew<vtkSplitVoxelTransferFunction> Transfer;
   vtkVolumeProperty* SampledProperty = nullptr;
   vtkMTimeType SampledAt = 0;
@@ -130,7 +130,7 @@ void vtkSplitVoxelVolumeMapper::RequestNextFrame(vtkRenderer* ren)
     in.TimerInteractor = interactor;
   }
   // Bricks arrive every few milliseconds; the next frame, a frame interval later, draws a batch.
-  in.TimerId = interactor->CreateOneShotTimer(static_cast<unsigned long>(svx::CpuRenderer::FrameInterval.count()));
+  in.TimerId = interactor->CreateOneShotTimer(static_cast<unsigned long>(svx::Renderer::FrameInterval.count()));
 }
 
 int vtkSplitVoxelVolumeMapper::FillInputPortInformation(int, vtkInformation* info)
@@ -394,7 +394,7 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
   if (data->GetVolumeSource() != in.Source)
   {
     in.Source = data->GetVolumeSource();
-    in.Renderer = std::make_unique<svx::CpuRenderer>(in.Source);
+    in.Renderer = std::make_unique<svx::Renderer>(in.Source);
     in.SampledProperty = nullptr;
   }
   vtkVolumeProperty* property = vol->GetProperty();

@@ -2,11 +2,11 @@
 // memory and from a store), the budget never exceeded, missing bricks drawn from their
 // ancestors (no holes) and filled in frame after frame, a budget too small for the cut
 // coarsening it.
+#include "RenderFixtures.h"
 #include "StoreBuild.h"
 
-#include "svx/input/Phantoms.h"
 #include "svx/octree/VolumeSource.h"
-#include "svx/render/CpuRenderer.h"
+#include "svx/render/Renderer.h"
 
 #include <gtest/gtest.h>
 
@@ -17,59 +17,7 @@ namespace fs = std::filesystem;
 
 namespace
 {
-const svx::Dims HeadDims(96, 88, 80);
-
-svx::OctreeOptions smallBricks()
-{
-  svx::OctreeOptions octree;
-  octree.brickSize = 8;
-  octree.baselines = true;
-  return octree;
-}
-
-std::shared_ptr<const svx::VolumeSource> head()
-{
-  static const std::vector<uint8_t> values = svx::makeSheppLogan(HeadDims);
-  return svx::memorySource(std::make_shared<svx::SplitVoxelVolume>(
-    svx::buildOctree(values.data(), HeadDims, svx::VolumeKind::Intensity, smallBricks())));
-}
-
-svx::TransferFunctionTable shells()
-{
-  svx::TransferFunctionTable table;
-  table.resize(256);
-  for (int c = 30; c < 256; ++c)
-  {
-    table.set(static_cast<uint16_t>(c), glm::vec3(c / 255.0f, 0.6f, 1.0f - c / 255.0f), 0.15f * (c - 30) / 225.0f);
-  }
-  return table;
-}
-
-/// Views orbiting the head, near ones (fine cuts of a part) between far ones (coarse cuts).
-std::vector<svx::Camera> orbit()
-{
-  std::vector<svx::Camera> cameras;
-  const glm::vec3 centre(48, 44, 40);
-  for (int k = 0; k < 4; ++k)
-  {
-    const float a = 1.6f * static_cast<float>(k);
-    const float distance = k % 2 ? 70.0f : 400.0f;
-    const glm::vec3 eye = centre + distance * glm::normalize(glm::vec3(std::cos(a), std::sin(a), k % 2 ? 0.4f : -0.4f));
-    cameras.push_back(svx::lookAt(eye, centre, { 0, 0, 1 }, 40.0f, 80, 60));
-  }
-  return cameras;
-}
-
-void expectSameImage(const svx::RenderedImage& a, const svx::RenderedImage& b, const std::string& what)
-{
-  ASSERT_EQ(a.rgba.size(), b.rgba.size());
-  for (size_t i = 0; i < a.rgba.size(); ++i)
-  {
-    ASSERT_EQ(a.rgba[i], b.rgba[i]) << what << ", pixel " << i;
-    ASSERT_EQ(a.hitDepth[i], b.hitDepth[i]) << what << ", pixel " << i;
-    ASSERT_EQ(a.hitCode[i], b.hitCode[i]) << what << ", pixel " << i;
-  }
-}
+using namespace svx::fixtures;
 
 double opacitySum(const svx::RenderedImage& image)
 {
@@ -84,7 +32,7 @@ double opacitySum(const svx::RenderedImage& image)
 /// The largest cut of the orbit, in bricks, and the bytes of one slot.
 std::pair<size_t, size_t> largestCut(const std::shared_ptr<const svx::VolumeSource>& volume, svx::RenderSettings s)
 {
-  svx::CpuRenderer renderer(volume);
+  svx::Renderer renderer(volume);
   size_t bricks = 0;
   for (const svx::Camera& camera : orbit())
   {
@@ -105,8 +53,8 @@ void expectSameOrbitForBudgets(const std::shared_ptr<const svx::VolumeSource>& v
   svx::RenderSettings tight = everything;
   // The largest cut, the root and a spare slot: every view evicts the last one's bricks.
   tight.memoryBudget = (bricks + 2) * slotBytes;
-  svx::CpuRenderer all(volume);
-  svx::CpuRenderer few(volume);
+  svx::Renderer all(volume);
+  svx::Renderer few(volume);
   for (const svx::Camera& camera : orbit())
   {
     const svx::RenderedImage a = all.render(camera, shells(), everything);
@@ -146,8 +94,8 @@ TEST(BrickCache, StoreBricksLoadedByThreadsGiveTheMemoryImage)
   svx::RenderSettings settings;
   settings.memoryBudget = size_t(64) << 20;
   settings.loadingThreads = 3;
-  svx::CpuRenderer fromStore(store);
-  svx::CpuRenderer fromMemory(memory);
+  svx::Renderer fromStore(store);
+  svx::Renderer fromMemory(memory);
   for (const svx::Camera& camera : orbit())
   {
     expectSameImage(fromStore.render(camera, shells(), settings), fromMemory.render(camera, shells(), settings),
@@ -162,10 +110,10 @@ TEST(BrickCache, MissingBricksAreDrawnFromAncestorsUntilTheCutIsComplete)
   const auto volume = head();
   const svx::Camera camera = orbit()[1];
   svx::RenderSettings waiting;
-  const svx::RenderedImage complete = svx::CpuRenderer(volume).render(camera, shells(), waiting);
+  const svx::RenderedImage complete = svx::Renderer(volume).render(camera, shells(), waiting);
   svx::RenderSettings progressive = waiting;
   progressive.waitForBricks = false;
-  svx::CpuRenderer renderer(volume);
+  svx::Renderer renderer(volume);
   svx::RenderedImage frame = renderer.render(camera, shells(), progressive);
   // A cold cache has the root alone: every other brick of the cut is an ancestor's part.
   EXPECT_FALSE(frame.complete);
@@ -204,11 +152,11 @@ TEST(BrickCache, ABudgetTooSmallForTheCutCoarsensIt)
   const auto volume = head();
   const svx::Camera camera = orbit()[1];
   svx::RenderSettings settings;
-  const svx::RenderedImage full = svx::CpuRenderer(volume).render(camera, shells(), settings);
+  const svx::RenderedImage full = svx::Renderer(volume).render(camera, shells(), settings);
   ASSERT_GT(full.cutBricks, 12u);
   const size_t slot = svx::slotLayout(svx::Representation::Split, volume->brickSize(), true).bytes;
   settings.memoryBudget = 10 * slot;
-  svx::CpuRenderer renderer(volume);
+  svx::Renderer renderer(volume);
   const svx::RenderedImage coarse = renderer.render(camera, shells(), settings);
   EXPECT_TRUE(coarse.coarsened);
   EXPECT_TRUE(coarse.complete);
@@ -223,5 +171,5 @@ TEST(BrickCache, ABudgetTooSmallForTheCutCoarsensIt)
   EXPECT_GT(level.forcedLevel, 1);
   // Not even one brick: a clear error.
   settings.memoryBudget = slot / 2;
-  EXPECT_THROW(svx::CpuRenderer(volume).render(camera, shells(), settings), std::invalid_argument);
+  EXPECT_THROW(svx::Renderer(volume).render(camera, shells(), settings), std::invalid_argument);
 }

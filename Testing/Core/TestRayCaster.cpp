@@ -4,7 +4,7 @@
 #include "svx/octree/Conversion.h"
 #include "svx/input/Phantoms.h"
 #include "svx/octree/VolumeSource.h"
-#include "svx/render/CpuRenderer.h"
+#include "svx/render/Renderer.h"
 
 #include <gtest/gtest.h>
 
@@ -66,7 +66,7 @@ svx::RenderSettings unshaded()
 
 glm::vec4 castOne(const svx::Plane& plane, const glm::vec3& from, const glm::vec3& direction)
 {
-  svx::CpuRenderer renderer(singleVoxel(plane));
+  svx::Renderer renderer(singleVoxel(plane));
   const svx::RenderedImage image =
     renderer.render(rayCamera(from, glm::normalize(direction)), twoMaterials(), unshaded());
   return image.rgba[0];
@@ -162,7 +162,7 @@ TEST(RayCaster, SplitVoxelsAreShadedWithTheirPlaneAndUniformOnesNot)
   svx::RenderSettings shaded = unshaded();
   shaded.shading.enabled = true;
   const glm::vec3 from(5.0f, 0.5f, 0.5f), direction(-1, 0, 0);
-  svx::CpuRenderer split(singleVoxel(plane));
+  svx::Renderer split(singleVoxel(plane));
   const svx::RenderedImage lit = split.render(rayCamera(from, direction), twoMaterials(), shaded);
   const svx::RenderedImage flat = split.render(rayCamera(from, direction), twoMaterials(), unshaded());
   const svx::Shading& s = shaded.shading;
@@ -183,7 +183,7 @@ TEST(RayCaster, SplitVoxelsAreShadedWithTheirPlaneAndUniformOnesNot)
   level.dims = svx::Dims(1);
   level.voxels = { svx::makeUniformVoxel(1) };
   volume->levels.push_back(level);
-  svx::CpuRenderer uniform(svx::memorySource(volume));
+  svx::Renderer uniform(svx::memorySource(volume));
   const glm::vec4 u = uniform.render(rayCamera(from, direction), twoMaterials(), shaded).rgba[0];
   EXPECT_NEAR(u.r, opacity(FrontTau, 2), 1e-5f);
   EXPECT_NEAR(u.a, opacity(FrontTau, 2), 1e-5f);
@@ -193,7 +193,7 @@ TEST(RayCaster, SphereSilhouetteMatchesTheDisk)
 {
   // An opaque labelled ball of radius 20 voxels, seen along -z by parallel and perspective
   // cameras: pixels reaching opacity 0.5 form its disk, within part of a cell.
-  svx::CpuRenderer renderer(labelledBall(64, 20.0f, 8));
+  svx::Renderer renderer(labelledBall(64, 20.0f, 8));
   svx::TransferFunctionTable table;
   table.resize(2);
   table.set(1, glm::vec3(1.0f), 5.0f);
@@ -238,7 +238,7 @@ TEST(RayCaster, SameImageForAnyThreadCount)
   octree.brickSize = 8;
   auto volume =
     std::make_shared<svx::SplitVoxelVolume>(svx::buildOctree(head.data(), dims, svx::VolumeKind::Intensity, octree));
-  svx::CpuRenderer renderer(svx::memorySource(volume));
+  svx::Renderer renderer(svx::memorySource(volume));
   svx::TransferFunctionTable table;
   table.resize(256);
   for (int c = 40; c < 256; ++c)
@@ -321,7 +321,7 @@ TEST(RayCaster, AFarCameraSeesWhatANearOneSees)
   // Parallel rays are the same lines whether they start 300 or 40000 voxels away; from 40000,
   // a fixed nudge of 1e-4 is below one unit in the last place of t (0.004), which once stopped
   // rays from advancing. Both images must be the same, up to rounding.
-  svx::CpuRenderer renderer(labelledBall(32, 10.0f, 4));
+  svx::Renderer renderer(labelledBall(32, 10.0f, 4));
   svx::TransferFunctionTable table;
   table.resize(2);
   table.set(1, glm::vec3(1.0f), 0.2f);

@@ -3,7 +3,7 @@
 // ramp keeps the step's integral, labels are never blended, and shading follows the gradient's
 // strength.
 #include "svx/octree/VolumeSource.h"
-#include "svx/render/CpuRenderer.h"
+#include "svx/render/Renderer.h"
 #include "svx/render/Lighting.h"
 
 #include <gtest/gtest.h>
@@ -69,7 +69,7 @@ svx::RenderedImage alongX(const std::shared_ptr<const svx::VolumeSource>& volume
   svx::Camera c = svx::lookAt({ -5.0f, 0.5f, 0.5f }, { 0.0f, 0.5f, 0.5f }, { 0, 1, 0 }, 30.0f, 1, 1);
   c.parallel = true;
   c.parallelScale = 1e-3f;
-  svx::CpuRenderer renderer(volume);
+  svx::Renderer renderer(volume);
   return renderer.render(c, transfer, settings);
 }
 

@@ -6,7 +6,7 @@
 #pragma once
 
 #include "svx/encoding/ValueCodec.h"
-#include "svx/render/CpuRenderer.h"
+#include "svx/render/Renderer.h"
 
 #include <string>
 

@@ -7,7 +7,7 @@
 
 #include "svx/store/Store.h"
 #include "svx/octree/VolumeSource.h"
-#include "svx/render/CpuRenderer.h"
+#include "svx/render/Renderer.h"
 
 #include "vtkCamera.h"
 #include "vtkNew.h"
@@ -150,7 +150,7 @@ nlohmann::json renderToFiles(const RenderRequest& args)
   settings.task.threads = args.threads;
   settings.memoryBudget = static_cast<size_t>(args.budget) << 20;
   settings.waitForBricks = !args.progressive;
-  svx::CpuRenderer renderer(volume);
+  svx::Renderer renderer(volume);
   vtkSmartPointer<vtkCamera> camera = initialCamera(info, width, height, args);
   svx::RenderedImage first;
   int framesUntilComplete = 1;

@@ -97,6 +97,7 @@ BrickCache::BrickCache(
   , Bricks(bricksOf(*Volume, representation))
   , Decoded(std::make_unique<DecodedCache>())
   , Pool(Layout.bytes, std::min(budgetBytes, std::max<size_t>(Bricks, 1) * Layout.bytes))
+  , Bytes(new uint8_t[static_cast<size_t>(Pool.capacity()) * Layout.bytes])
 {
   for (int t = 0; t < std::max(threads, 1); ++t)
   {
@@ -130,7 +131,7 @@ void BrickCache::beginFrame(const VisibleCodes& visible)
     {
       if (Pool.brickIn(s))
       {
-        updateVisibility(Layout, *Visible, Pool.slotData(s));
+        updateVisibility(Layout, *Visible, writableSlot(s));
       }
     }
   }
@@ -155,8 +156,8 @@ bool BrickCache::place(const BrickKey& key, const std::vector<uint8_t>& slot)
   {
     return false; // every slot is in use by this frame: asked for again by the next
   }
-  std::memcpy(Pool.slotData(*into), slot.data(), Layout.bytes);
-  updateVisibility(Layout, *Visible, Pool.slotData(*into));
+  std::memcpy(writableSlot(*into), slot.data(), Layout.bytes);
+  updateVisibility(Layout, *Visible, writableSlot(*into));
   Peak = std::max(Peak, Pool.residentBytes());
   return true;
 }

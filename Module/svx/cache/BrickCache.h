@@ -49,7 +49,9 @@ public:
   int capacity() const { return Pool.capacity(); } // fixed at construction
   /// The budget holds every brick of the representation.
   bool holdsEverything() const { return static_cast<size_t>(Pool.capacity()) >= Bricks; }
-  const uint8_t* bytes() const { return Pool.slotData(0); }
+  size_t brickCount() const { return Bricks; } ///< of the representation
+  const uint8_t* bytes() const { return Bytes.get(); }
+  const uint8_t* slotData(int slot) const { return Bytes.get() + static_cast<size_t>(slot) * Layout.bytes; }
 
   /// Starts a frame; a transfer function other than the last frame's recomputes the macro
   /// visibility of every resident slot.
@@ -80,6 +82,7 @@ private:
   void read(BrickReader& reader, const BrickKey& key, std::vector<uint8_t>& slot) const;
   /// Puts loaded slot contents into the pool (Mutex held); false when every slot is in use.
   bool place(const BrickKey& key, const std::vector<uint8_t>& slot);
+  uint8_t* writableSlot(int slot) { return Bytes.get() + static_cast<size_t>(slot) * Layout.bytes; }
   struct DecodedCache;
 
   std::shared_ptr<const VolumeSource> Volume;
@@ -92,6 +95,8 @@ private:
   /// threads share (a slot's bytes are written only while no frame uses it).
   mutable std::mutex Mutex;
   BrickPool Pool;
+  /// The slots' bytes, left uninitialised: memory is only taken as slots are first filled.
+  std::unique_ptr<uint8_t[]> Bytes;
   size_t Peak = 0;
   /// Of the transfer function the slots' visibility is for.
   std::optional<VisibleCodes> Visible;

@@ -39,7 +39,6 @@ BrickPool::BrickPool(size_t slotBytes, size_t budgetBytes)
   {
     throw std::invalid_argument("a brick pool of more than 2^31 slots");
   }
-  Bytes.reset(new uint8_t[slots * slotBytes]);
   Keys.assign(slots, Empty);
   LastUsed.assign(slots, 0);
   Previous.assign(slots, -1);

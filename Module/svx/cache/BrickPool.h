@@ -2,8 +2,8 @@
  * @file BrickPool.h
  * @brief The bookkeeping of the out-of-core brick cache (issue 10): fixed-size slots under a
  * byte budget, one brick each, evicted least recently used first, never while the frame being
- * drawn uses them. The slots' bytes live in one flat array and everything is an integer index,
- * so that the same layout can be mirrored in device memory.
+ * drawn uses them. Only the bookkeeping: whoever holds the slots' bytes (the brick cache's flat
+ * array in host memory, the device pool's in device memory) addresses them by slot index.
  *
  * A frame calls beginFrame(), then use() for every brick of its cut: a resident brick is found
  * and pinned for the frame; a missing one is given a slot by allocate() (a free slot, else the
@@ -15,7 +15,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <memory>
 #include <optional>
 #include <unordered_map>
 #include <vector>
@@ -62,9 +61,6 @@ public:
   /// The brick a slot holds, if any.
   std::optional<BrickKey> brickIn(int slot) const;
 
-  uint8_t* slotData(int slot) { return Bytes.get() + static_cast<size_t>(slot) * SlotBytes; }
-  const uint8_t* slotData(int slot) const { return Bytes.get() + static_cast<size_t>(slot) * SlotBytes; }
-
   uint64_t bricksLoaded() const { return Loaded; }
   uint64_t bricksEvicted() const { return Evicted; }
 
@@ -74,8 +70,6 @@ private:
   void appendToTail(int slot);
 
   size_t SlotBytes;
-  /// Left uninitialised: memory is only taken as slots are first filled.
-  std::unique_ptr<uint8_t[]> Bytes;
   std::vector<uint64_t> Keys; ///< packed key per slot; Empty when free
   std::vector<uint64_t> LastUsed;
   std::vector<int> Previous;

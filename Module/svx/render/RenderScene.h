@@ -39,7 +39,7 @@ struct Shading
   float specularPower = 10.0f;
   /// Gradient strength, in value codes per input voxel, from which a sample is fully shaded;
   /// weaker gradients blend towards the unshaded colour in proportion. 0: fully shaded
-  /// wherever the field has a direction. Negative: chosen for the volume (CpuRenderer.h).
+  /// wherever the field has a direction. Negative: chosen for the volume (Renderer.h).
   float fullShadingGradient = -1.0f;
 };
 

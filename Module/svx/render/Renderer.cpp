@@ -1,8 +1,5 @@
-#include "CpuRenderer.h"
+#include "Renderer.h"
 
-#include "RayCaster.h"
-
-#include <tbb/enumerable_thread_specific.h>
 
 #include <algorithm>
 #include <chrono>
@@ -101,12 +98,18 @@ double millisecondsSince(std::chrono::steady_clock::time_point start)
 }
 } // namespace
 
-CpuRenderer::CpuRenderer(std::shared_ptr<const VolumeSource> volume)
+Renderer::Renderer(std::shared_ptr<const VolumeSource> volume, std::unique_ptr<DeviceBackend> device)
   : Volume(std::move(volume))
+  , Device(std::move(device))
 {
 }
 
-const OctreeIndex& CpuRenderer::index(Representation representation)
+Renderer::~Renderer()
+{
+  Pool.reset(); // before its device
+}
+
+const OctreeIndex& Renderer::index(Representation representation)
 {
   auto& slot = Indexes[representation];
   if (!slot)
@@ -116,7 +119,7 @@ const OctreeIndex& CpuRenderer::index(Representation representation)
   return *slot;
 }
 
-void CpuRenderer::waitForLoading()
+void Renderer::waitForLoading()
 {
   if (Cache)
   {
@@ -125,23 +128,36 @@ void CpuRenderer::waitForLoading()
   }
 }
 
-BrickCache& CpuRenderer::cache(Representation representation, const RenderSettings& settings)
+BrickCache& Renderer::cache(Representation representation, const RenderSettings& settings)
 {
   const size_t budget = settings.memoryBudget ? settings.memoryBudget : defaultMemoryBudget();
   if (!Cache || Cache->representation() != representation || Cache->budgetBytes() != budget)
   {
+    Pool.reset();
     Cache.reset(); // its memory back before the next takes its own
     Cache = std::make_unique<BrickCache>(Volume, representation, budget, settings.loadingThreads);
   }
   return *Cache;
 }
 
-RenderedImage CpuRenderer::render(
+DevicePool& Renderer::devicePool(const BrickCache& cache, const RenderSettings& settings)
+{
+  const size_t budget = settings.deviceMemoryBudget ? settings.deviceMemoryBudget : Device->freeBytes() / 2;
+  if (!Pool || Pool->budgetBytes() != budget)
+  {
+    Pool.reset();
+    Pool = std::make_unique<DevicePool>(*Device, cache.layout(), budget, cache.brickCount());
+  }
+  return *Pool;
+}
+
+RenderedImage Renderer::render(
   const Camera& camera, const TransferFunctionTable& transfer, const RenderSettings& settings, const float* rayLimits)
 {
   RenderedImage image;
   image.width = camera.width;
   image.height = camera.height;
+  image.backend = backend();
   const size_t pixels = static_cast<size_t>(camera.width) * static_cast<size_t>(camera.height);
   image.rgba.assign(pixels, glm::vec4(0.0f));
   image.hitDepth.assign(pixels, -1.0f);
@@ -162,13 +178,19 @@ RenderedImage CpuRenderer::render(
       !labels);
   const int apron = blends ? 1 : 0;
   BrickCache& cache = this->cache(representation, settings);
+  DevicePool* pool = Device ? &devicePool(cache, settings) : nullptr;
 
-  // The cut, coarsened until it fits the cache, less a slot for the root and one to spare
-  // (while bricks load, an ancestor stands for each missing one).
+  // The cut, coarsened until it fits the cache (and the device pool), less a slot for the root
+  // and one to spare (while bricks load, an ancestor stands for each missing one).
+  const auto fitting = [](int capacity, bool everything)
+  { return everything ? static_cast<size_t>(capacity) : static_cast<size_t>(std::max(capacity - 2, 0)); };
+  size_t fits = fitting(cache.capacity(), cache.holdsEverything());
+  if (pool)
+  {
+    fits = std::min(fits, fitting(pool->capacity(), static_cast<size_t>(pool->capacity()) >= cache.brickCount()));
+  }
   CutRequest request = settings.cut;
   Cut cut = selectCut(octree, camera, origin, spacing, visible, request);
-  const size_t fits = cache.holdsEverything() ? static_cast<size_t>(cache.capacity())
-                                              : static_cast<size_t>(std::max(cache.capacity() - 2, 0));
   while (cut.leaves.size() > fits)
   {
     const bool coarsest =
@@ -176,7 +198,8 @@ RenderedImage CpuRenderer::render(
     if (coarsest)
     {
       throw std::runtime_error("a memory budget of " + std::to_string(cache.budgetBytes() >> 20) +
-        " MiB holds no cut of this volume (" + std::to_string(cache.layout().bytes) + " bytes per brick)");
+        " MiB" + (pool ? " (device: " + std::to_string(pool->budgetBytes() >> 20) + " MiB)" : std::string()) +
+        " holds no cut of this volume (" + std::to_string(cache.layout().bytes) + " bytes per brick)");
     }
     if (request.forcedLevel >= 0)
     {
@@ -233,47 +256,93 @@ RenderedImage CpuRenderer::render(
   RenderScene scene;
   scene.pool = cache.layout().view(cache.bytes(), apron);
   scene.mode = settings.mode;
+  // A leaf drawn from brick `brick` of `level` (its own, or an ancestor over its voxels).
+  const auto drawFrom = [&](Leaf& l, int level, const Dims& brick, int slot)
+  {
+    const int edge = 1 << level;
+    const Dims cells = levelDims(info.dims, level);
+    const Dims lo = brick * brickSize;
+    const Dims hi = glm::min(lo + brickSize, cells);
+    l.slot = slot;
+    l.level = level;
+    l.levelDims = cells;
+    l.slotOrigin = slotOrigin(brick, brickSize);
+    l.lo = glm::clamp(l.boxLo / edge, lo, hi);
+    l.hi = glm::clamp((l.boxHi + (edge - 1)) / edge, lo, hi);
+    visibleBox(leafCells(scene, l), l);
+  };
+  // The finest ancestor of a leaf that `resident` gives a slot for, from `level` up (the root's
+  // brick is always resident).
+  const auto drawFromAncestor = [&](Leaf& l, int level, const auto& resident)
+  {
+    for (; level <= root; ++level)
+    {
+      const Dims brick = l.boxLo / (brickSize << level);
+      if (octree.hasLevel(level))
+      {
+        if (const std::optional<int> slot = resident(BrickKey{ representation, level, brick }))
+        {
+          drawFrom(l, level, brick, *slot);
+          return;
+        }
+      }
+    }
+    throw std::logic_error("Renderer: a leaf without a resident ancestor");
+  };
   std::vector<Leaf> leaves;
   for (size_t i = 0; i < cut.leaves.size(); ++i)
   {
     const CutLeaf& leaf = cut.leaves[i];
-    const Dims cells = levelDims(info.dims, leaf.level);
     Leaf l;
-    l.slot = slots[i];
-    l.level = leaf.level;
-    l.levelDims = cells;
-    l.slotOrigin = slotOrigin(leaf.brick, brickSize);
-    l.lo = leaf.brick * brickSize;
-    l.hi = glm::min(l.lo + brickSize, cells);
-    l.boxLo = l.lo * (1 << leaf.level);
-    l.boxHi = l.hi * (1 << leaf.level);
-    if (l.slot < 0)
+    l.boxLo = leaf.brick * (brickSize << leaf.level);
+    l.boxHi = glm::min(l.boxLo + (brickSize << leaf.level), levelDims(info.dims, leaf.level) << leaf.level);
+    if (slots[i] >= 0)
     {
-      // The finest resident ancestor, over the leaf's voxels.
-      for (int level = leaf.level + 1; level <= root && l.slot < 0; ++level)
-      {
-        const Dims brick = l.boxLo / (brickSize << level);
-        const std::optional<int> slot = octree.hasLevel(level) ? cache.use({ representation, level, brick }) : std::nullopt;
-        if (slot)
-        {
-          const int edge = 1 << level;
-          const Dims ancestorCells = levelDims(info.dims, level);
-          const Dims lo = brick * brickSize;
-          const Dims hi = glm::min(lo + brickSize, ancestorCells);
-          l.slot = *slot;
-          l.level = level;
-          l.levelDims = ancestorCells;
-          l.slotOrigin = slotOrigin(brick, brickSize);
-          l.lo = glm::clamp(l.boxLo / edge, lo, hi);
-          l.hi = glm::clamp((l.boxHi + (edge - 1)) / edge, lo, hi);
-        }
-      }
+      drawFrom(l, leaf.level, leaf.brick, slots[i]);
+    }
+    else
+    {
+      drawFromAncestor(l, leaf.level + 1, [&](const BrickKey& key) { return cache.use(key); });
       ++image.bricksMissing;
     }
-    visibleBox(leafCells(scene, l), l);
     leaves.push_back(l);
   }
   image.complete = image.bricksMissing == 0;
+
+  if (pool)
+  {
+    // The device's slots for the leaves' bricks, coarse first (an ancestor is there before the
+    // bricks it stands for): resident, uploaded now, or the finest ancestor on the device.
+    pool->beginFrame(visible, settings.waitForBricks ? 0 : settings.deviceUploadLimit);
+    std::vector<size_t> order(leaves.size());
+    for (size_t i = 0; i < order.size(); ++i)
+    {
+      order[i] = i;
+    }
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return leaves[a].level > leaves[b].level; });
+    const auto onDevice = [&](const BrickKey& key) -> std::optional<int>
+    {
+      // The brick cache's slot (what the leaf's visible box is taken from), if the device has it too.
+      const std::optional<int> host = cache.use(key);
+      return host && pool->use(key, cache.slotData(*host), key.level == root) ? host : std::nullopt;
+    };
+    for (const size_t i : order)
+    {
+      Leaf& l = leaves[i];
+      const BrickKey key{ representation, l.level, l.lo / brickSize };
+      const std::optional<int> slot = pool->use(key, cache.slotData(l.slot), l.level == root);
+      if (slot)
+      {
+        l.slot = *slot;
+        continue;
+      }
+      drawFromAncestor(l, l.level + 1, onDevice);
+      l.slot = *pool->use(BrickKey{ representation, l.level, l.lo / brickSize }, cache.slotData(l.slot));
+      ++image.bricksMissing;
+      image.complete = false;
+    }
+    pool->finishUploads();
+  }
 
   scene.volumeDims = info.dims;
   scene.origin = origin;
@@ -303,33 +372,36 @@ RenderedImage CpuRenderer::render(
   image.cutMilliseconds = millisecondsSince(cutStart);
 
   const auto renderStart = std::chrono::steady_clock::now();
-  // Each thread marks the leaves its rays enter; the marks are merged after the frame.
-  tbb::enumerable_thread_specific<std::vector<uint8_t>> touched(std::vector<uint8_t>(leaves.size(), 0));
-  const PixelRays rays(camera);
-  if (!leaves.empty())
+  std::vector<uint8_t> touched(leaves.size(), 0);
+  const RayOutputs out{ image.rgba.data(), image.hitDepth.data(), image.hitCode.data(), touched.data() };
+  if (pool)
   {
-    parallelForRows(camera.height, 1, settings.task,
-      [&](int y, int)
-      {
-        uint8_t* marks = touched.local().data();
-        for (int x = 0; x < camera.width; ++x)
-        {
-          const size_t p = static_cast<size_t>(y) * static_cast<size_t>(camera.width) + static_cast<size_t>(x);
-          const float limit = rayLimits ? rayLimits[p] : raycast::Infinity;
-          const RayResult r = castRay(scene, rays(x, y), limit, marks);
-          image.rgba[p] = glm::vec4(r.color, r.alpha);
-          image.hitDepth[p] = r.hitT;
-          image.hitCode[p] = r.hitCode;
-        }
-      });
+    // The same scene with the device's pointers; tables sent only when they changed.
+    using Table = DeviceBackend::Table;
+    RenderScene onDevice = scene;
+    onDevice.pool.bytes = Device->pool();
+    onDevice.leaves = static_cast<const Leaf*>(pool->table(Table::Leaves, leaves.data(), leaves.size() * sizeof(Leaf)));
+    onDevice.index = static_cast<const int32_t*>(pool->table(Table::Index, cut.index.data(), cut.index.size() * sizeof(int32_t)));
+    onDevice.transfer.entries = static_cast<const glm::vec4*>(
+      pool->table(Table::Transfer, scene.transfer.entries, static_cast<size_t>(scene.transfer.count) * sizeof(glm::vec4)));
+    onDevice.visible.below = static_cast<const uint32_t*>(
+      pool->table(Table::Visible, scene.visible.below, static_cast<size_t>(scene.visible.count + 1) * sizeof(uint32_t)));
+    pool->table(Table::RayLimits, rayLimits, rayLimits ? pixels * sizeof(float) : 0);
+    image.device = Device->castRays(onDevice, camera, out);
+    image.deviceBudgetBytes = pool->budgetBytes();
+    image.deviceResidentBytes = pool->residentBytes();
+    image.bytesUploaded = pool->bytesUploaded();
+    image.tableBytesUploaded = pool->tableBytesUploaded();
+    image.bricksUploaded = pool->bricksUploaded();
+    image.deviceBricksUsed = pool->bricksUsed();
+    image.deviceBricksHit = pool->bricksHit();
+  }
+  else
+  {
+    castRaysOnCpu(scene, camera, rayLimits, settings.task, out);
   }
   image.renderMilliseconds = millisecondsSince(renderStart);
-  std::vector<uint8_t> any(leaves.size(), 0);
-  for (const std::vector<uint8_t>& marks : touched)
-  {
-    std::transform(marks.begin(), marks.end(), any.begin(), any.begin(), [](uint8_t a, uint8_t b) { return a | b; });
-  }
-  image.bricksTouched = static_cast<size_t>(std::count(any.begin(), any.end(), 1));
+  image.bricksTouched = static_cast<size_t>(std::count(touched.begin(), touched.end(), 1));
   image.budgetBytes = cache.budgetBytes();
   image.residentBytes = cache.residentBytes();
   image.residentBytesPeak = cache.residentBytesPeak();

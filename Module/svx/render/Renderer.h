@@ -1,10 +1,11 @@
 /**
- * @file CpuRenderer.h
- * @brief The reference renderer: selects the cut, finds its bricks in the brick cache
- * (BrickCache.h) and casts one ray per pixel on the CPU threads (RayCaster.h). A brick that is
- * not resident yet is asked for and drawn from its finest resident ancestor, unless the frame
- * waits for the whole cut. The image is the same for any number of threads and, once the cut
- * is complete, for any budget that holds it.
+ * @file Renderer.h
+ * @brief The renderer: selects the cut, finds its bricks in the brick cache (BrickCache.h) and
+ * casts one ray per pixel (RayCaster.h), on the CPU threads (the reference) or on a device
+ * (DeviceBackend.h), whose pool mirrors the bricks the frames use (DevicePool.h). A brick that
+ * is not resident yet is asked for and drawn from its finest resident ancestor, unless the
+ * frame waits for the whole cut. The image is the same for any number of threads and, once the
+ * cut is complete, for any budget that holds it.
  */
 #pragma once
 
@@ -13,6 +14,8 @@
 #include "../octree/VolumeSource.h"
 #include "Camera.h"
 #include "CutSelection.h"
+#include "DeviceBackend.h"
+#include "DevicePool.h"
 #include "RenderScene.h"
 #include "TransferFunctionTable.h"
 
@@ -22,6 +25,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace svx
@@ -46,6 +50,12 @@ struct RenderSettings
   /// is resident, ancestors for the rest, and leave the loading threads at work.
   bool waitForBricks = true;
   int loadingThreads = 2;
+  /// Bytes the device pool may take; 0: half the device's free memory. The cut fits both.
+  size_t deviceMemoryBudget = 0;
+  /// Bytes of bricks a frame may upload to the device (0: no limit); the rest are drawn from
+  /// their finest ancestor on the device and uploaded by the frames after. Frames that wait
+  /// for their bricks upload them all.
+  size_t deviceUploadLimit = 0;
 };
 
 struct RenderedImage
@@ -78,12 +88,27 @@ struct RenderedImage
   size_t residentBytesPeak = 0;
   uint64_t bricksLoaded = 0; ///< since the cache was made
   uint64_t bricksEvicted = 0;
+  // Where the rays were cast: "cpu", or the device backend's name ("cuda", "host").
+  std::string backend = "cpu";
+  size_t deviceBudgetBytes = 0;
+  size_t deviceResidentBytes = 0;
+  size_t bytesUploaded = 0;      ///< bricks, and the visibility the transfer function changed
+  size_t tableBytesUploaded = 0; ///< cut, index, transfer function, ray limits
+  size_t bricksUploaded = 0;
+  size_t deviceBricksUsed = 0;   ///< distinct bricks the frame drew
+  size_t deviceBricksHit = 0;    ///< of those, on the device already
+  DeviceTimings device;
 };
 
-class CpuRenderer
+class Renderer
 {
 public:
-  explicit CpuRenderer(std::shared_ptr<const VolumeSource> volume);
+  /// Rays on the CPU threads, or on `device` when given.
+  explicit Renderer(std::shared_ptr<const VolumeSource> volume, std::unique_ptr<DeviceBackend> device = nullptr);
+  ~Renderer();
+
+  /// "cpu", or the device backend's name.
+  std::string backend() const { return Device ? Device->name() : "cpu"; }
 
   const VolumeSource& volume() const { return *Volume; }
   /// Bricks are being loaded for the last frame's cut: another frame would show more.
@@ -105,11 +130,14 @@ public:
 private:
   const OctreeIndex& index(Representation representation);
   BrickCache& cache(Representation representation, const RenderSettings& settings);
+  DevicePool& devicePool(const BrickCache& cache, const RenderSettings& settings);
 
   std::shared_ptr<const VolumeSource> Volume;
   std::map<Representation, std::unique_ptr<OctreeIndex>> Indexes;
   /// Of the representation drawn last (another one replaces it).
   std::unique_ptr<BrickCache> Cache;
+  std::unique_ptr<DeviceBackend> Device;
+  std::unique_ptr<DevicePool> Pool; ///< for Cache's representation
 };
 
 } // namespace svx

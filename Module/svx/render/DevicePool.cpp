@@ -1,0 +1,105 @@
+#include "DevicePool.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace svx
+{
+
+DevicePool::DevicePool(DeviceBackend& device, const SlotLayout& layout, size_t budgetBytes, size_t bricks)
+  : Device(device)
+  , Layout(layout)
+  , Budget(budgetBytes)
+  , Slots(layout.bytes, std::min(budgetBytes, std::max<size_t>(bricks, 1) * layout.bytes))
+  , SlotGeneration(static_cast<size_t>(Slots.capacity()), 0)
+  , SlotUsedFrame(static_cast<size_t>(Slots.capacity()), 0)
+{
+  Device.allocatePool(static_cast<size_t>(Slots.capacity()) * Layout.bytes);
+}
+
+void DevicePool::beginFrame(const VisibleCodes& visible, size_t uploadLimit)
+{
+  Slots.beginFrame();
+  const VisibleCodeView v = visible.view();
+  if (Generation == 0 || VisibleBelow.size() != static_cast<size_t>(v.count) + 1 ||
+    !std::equal(v.below, v.below + v.count + 1, VisibleBelow.begin()))
+  {
+    VisibleBelow.assign(v.below, v.below + v.count + 1);
+    ++Generation;
+  }
+  UploadLimit = uploadLimit;
+  ++UsedFrame;
+  Uploads.clear();
+  FrameBricks = FrameTables = FrameUploads = FrameHits = 0;
+}
+
+std::optional<int> DevicePool::use(const BrickKey& key, const uint8_t* hostSlot, bool forced)
+{
+  if (const std::optional<int> slot = Slots.use(key))
+  {
+    if (SlotUsedFrame[*slot] != UsedFrame)
+    {
+      SlotUsedFrame[*slot] = UsedFrame;
+      ++FrameHits;
+    }
+    if (SlotGeneration[*slot] != Generation)
+    {
+      // Only the macro cells' visibility depends on the transfer function.
+      const size_t offset = Layout.visibleOffset;
+      const size_t bytes = 2 * Layout.macroCount();
+      Uploads.push_back({ key.level, hostSlot + offset, static_cast<size_t>(*slot) * Layout.bytes + offset, bytes });
+      FrameBricks += bytes;
+      SlotGeneration[*slot] = Generation;
+    }
+    return slot;
+  }
+  if (!forced && UploadLimit && FrameBricks + Layout.bytes > UploadLimit)
+  {
+    return std::nullopt;
+  }
+  const std::optional<int> slot = Slots.allocate(key);
+  if (!slot)
+  {
+    return std::nullopt; // every slot is this frame's
+  }
+  Uploads.push_back({ key.level, hostSlot, static_cast<size_t>(*slot) * Layout.bytes, Layout.bytes });
+  FrameBricks += Layout.bytes;
+  ++FrameUploads;
+  SlotGeneration[*slot] = Generation;
+  SlotUsedFrame[*slot] = UsedFrame;
+  return slot;
+}
+
+void DevicePool::finishUploads()
+{
+  if (Uploads.empty())
+  {
+    return;
+  }
+  std::stable_sort(Uploads.begin(), Uploads.end(), [](const Upload& a, const Upload& b) { return a.level > b.level; });
+  uint8_t* staging = Device.staging(FrameBricks);
+  size_t at = 0;
+  for (const Upload& u : Uploads)
+  {
+    std::memcpy(staging + at, u.from, u.bytes);
+    Device.copyToPool(at, u.poolOffset, u.bytes);
+    at += u.bytes;
+  }
+  Uploads.clear();
+}
+
+const void* DevicePool::table(DeviceBackend::Table table, const void* data, size_t bytes)
+{
+  const size_t t = static_cast<size_t>(table);
+  const uint8_t* b = static_cast<const uint8_t*>(data);
+  if (!TableSet[t] || Tables[t].size() != bytes || (bytes && std::memcmp(Tables[t].data(), b, bytes) != 0))
+  {
+    Tables[t].assign(b, b + bytes);
+    TablePointers[t] = Device.setTable(table, data, bytes);
+    TableSet[t] = true;
+    FrameTables += bytes;
+  }
+  return TablePointers[t];
+}
+
+} // namespace svx
