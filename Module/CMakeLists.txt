@@ -55,7 +55,9 @@ target_link_libraries(svxcore
 target_compile_options(svxcore PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 
 if (SVX_HAVE_CUDA)
-  add_library(svxcuda svx/cuda/ResampleCuda.cu svx/cuda/CudaDevice.cu)
+  # Shared, one copy of the kernels and of the (static) CUDA runtime for the tool, the VTK
+  # modules and the GPU benchmark; it needs no CUDA installed where it runs, only the driver.
+  add_library(svxcuda SHARED svx/cuda/CudaBackend.cu svx/cuda/CudaDevice.cu svx/cuda/ResampleCuda.cu)
   add_library(SplitVoxel::cuda ALIAS svxcuda)
   target_link_libraries(svxcuda PUBLIC svxcore PRIVATE CUDA::cudart_static)
   target_compile_definitions(svxcuda PUBLIC SVX_HAVE_CUDA=1)

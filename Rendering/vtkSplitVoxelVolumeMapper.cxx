@@ -6,6 +6,7 @@
 #include "vtkSplitVoxelTransferFunction.h"
 
 #include "svx/octree/VolumeSource.h"
+#include "svx/cuda/BackendChoice.h"
 #include "svx/render/Renderer.h"
 
 #include "vtkCamera.h"
@@ -31,6 +32,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkSplitVoxelVolumeMapper);
@@ -44,6 +46,8 @@ struct vtkSplitVoxelVolumeMapper::Internals
   // The renderer of the current volume, and the transfer function sampled for it.
   std::shared_ptr<const svx::VolumeSource> Source;
   std::unique_ptr<svx::Renderer> Renderer;
+  int RendererBackend = -1; ///< the Backend it was made for
+  std::string LastBackend;
   vtkNew<vtkSplitVoxelTransferFunction> Transfer;
   vtkVolumeProperty* SampledProperty = nullptr;
   vtkMTimeType SampledAt = 0;
@@ -370,7 +374,9 @@ void vtkSplitVoxelVolumeMapper::RecordFrame(const svx::RenderedImage& image, dou
   this->ResidentBytesPeak = static_cast<vtkIdType>(image.residentBytesPeak);
   this->BricksLoaded = static_cast<vtkIdType>(image.bricksLoaded);
   this->BricksEvicted = static_cast<vtkIdType>(image.bricksEvicted);
+  this->LastBytesUploaded = static_cast<vtkIdType>(image.bytesUploaded + image.tableBytesUploaded);
   Internals& in = *this->Internal;
+  in.LastBackend = image.backend;
   if (image.coarsened && !in.WarnedCoarsened)
   {
     vtkWarningMacro("the cut at pixel tolerance " << tolerance << " does not fit the memory budget of "
@@ -391,10 +397,21 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
     vtkErrorMacro("no input to render (a vtkSplitVoxelImageData or a vtkImageData with scalars)");
     return false;
   }
-  if (data->GetVolumeSource() != in.Source)
+  if (data->GetVolumeSource() != in.Source || this->Backend != in.RendererBackend)
   {
+    in.Renderer.reset();
     in.Source = data->GetVolumeSource();
-    in.Renderer = std::make_unique<svx::Renderer>(in.Source);
+    try
+    {
+      in.Renderer = std::make_unique<svx::Renderer>(in.Source, svx::makeBackend(static_cast<svx::Backend>(this->Backend)));
+    }
+    catch (const std::exception& e)
+    {
+      in.Source = nullptr;
+      vtkErrorMacro("cannot render: " << e.what());
+      return false;
+    }
+    in.RendererBackend = this->Backend;
     in.SampledProperty = nullptr;
   }
   vtkVolumeProperty* property = vol->GetProperty();
@@ -435,12 +452,18 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
   frame.settings.reconstruction.samplesPerCell = static_cast<float>(this->SamplesPerCell);
   frame.settings.task.threads = this->NumberOfThreads;
   frame.settings.memoryBudget = static_cast<size_t>(this->MemoryBudget) << 20;
+  frame.settings.deviceMemoryBudget = static_cast<size_t>(this->DeviceMemoryBudget) << 20;
   if (frame.settings.memoryBudget != in.BudgetAt)
   {
     in.WarnedCoarsened = false;
     in.BudgetAt = frame.settings.memoryBudget;
   }
   return true;
+}
+
+const char* vtkSplitVoxelVolumeMapper::GetLastBackend() const
+{
+  return this->Internal->LastBackend.c_str();
 }
 
 void vtkSplitVoxelVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
@@ -464,6 +487,8 @@ void vtkSplitVoxelVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InteractiveToleranceFactor: " << this->InteractiveToleranceFactor << "\n";
   os << indent << "InteractiveConstantCells: " << this->InteractiveConstantCells << "\n";
   os << indent << "MemoryBudget: " << this->MemoryBudget << " MiB\n";
+  os << indent << "Backend: " << svx::backendName(static_cast<svx::Backend>(this->Backend)) << "\n";
+  os << indent << "DeviceMemoryBudget: " << this->DeviceMemoryBudget << " MiB\n";
   os << indent << "ProgressiveRendering: " << this->ProgressiveRendering << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

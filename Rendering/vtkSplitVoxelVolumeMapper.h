@@ -1,6 +1,6 @@
 /**
  * @class vtkSplitVoxelVolumeMapper
- * @brief A volume mapper for split-voxel octrees, with the CPU reference ray caster.
+ * @brief A volume mapper for split-voxel octrees: a CUDA ray caster, and the CPU reference.
  *
  * Its input is a vtkSplitVoxelImageData (from vtkSplitVoxelConverter or vtkSplitVoxelReader),
  * or a plain vtkImageData, which it converts once (InputKind says labels or intensities) and
@@ -20,6 +20,11 @@
  * and the mapper asks the interactor for another frame until the cut is complete. Without an
  * interactor (scripts, batch screenshots) every frame waits for its complete cut. A cut that
  * does not fit the budget is drawn coarser, with one warning.
+ *
+ * Backend says where rays are cast: AUTO (the default) on a CUDA device where the build has
+ * CUDA and a device is present, else on the CPU threads; CPU; or CUDA, an error where there is
+ * none. Both run the same per-ray code and draw the same picture; the CUDA device keeps the
+ * bricks the frames use in a pool of DeviceMemoryBudget MiB, uploading each once.
  *
  * The image goes through VTK's ray-cast image display helper: rays stop at the depth of the
  * opaque geometry already drawn, and the image is drawn at the volume's nearest depth, so that
@@ -169,6 +174,34 @@ public:
   ///@}
 
   ///@{
+  /// Where rays are cast (see the class description). A CUDA backend asked for where the build
+  /// or the machine has none is an error at the next render, which draws nothing.
+  enum Backends
+  {
+    AUTO_BACKEND = 0,
+    CPU_BACKEND = 1,
+    CUDA_BACKEND = 2
+  };
+  vtkSetClampMacro(Backend, int, AUTO_BACKEND, CUDA_BACKEND);
+  vtkGetMacro(Backend, int);
+  void SetBackendToAuto() { this->SetBackend(AUTO_BACKEND); }
+  void SetBackendToCPU() { this->SetBackend(CPU_BACKEND); }
+  void SetBackendToCUDA() { this->SetBackend(CUDA_BACKEND); }
+  /// The backend the last frame ran on: "cpu" or "cuda" ("" before the first frame).
+  const char* GetLastBackend() const;
+  ///@}
+
+  ///@{
+  /// MiB the CUDA device's brick pool may hold; 0 (the default): half the device's free
+  /// memory. The cut fits both this and MemoryBudget.
+  vtkSetClampMacro(DeviceMemoryBudget, int, 0, VTK_INT_MAX);
+  vtkGetMacro(DeviceMemoryBudget, int);
+  /// Bytes the last frame sent to the device: bricks (with the visibility a new transfer
+  /// function changed), and the tables that changed (cut, index, transfer function).
+  vtkGetMacro(LastBytesUploaded, vtkIdType);
+  ///@}
+
+  ///@{
   /// On (the default), where the render window has an initialized interactor: Render() draws
   /// what the cache holds, ancestors for the bricks still loading, and asks the interactor for
   /// another frame until the cut is complete. Off, or without an interactor: each frame waits
@@ -249,6 +282,9 @@ protected:
   double LastRenderTime = 0.0;
   double LastPixelTolerance = 1.0;
   int MemoryBudget;
+  int Backend = AUTO_BACKEND;
+  int DeviceMemoryBudget = 0;
+  vtkIdType LastBytesUploaded = 0;
   bool ProgressiveRendering = true;
   bool LastComplete = true;
   vtkIdType LastBricksMissing = 0;

@@ -22,8 +22,9 @@ target_link_libraries(svxCoreTests PRIVATE svxcore GTest::gtest_main SQLite::SQL
 gtest_discover_tests(svxCoreTests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS core)
 
 if (SVX_HAVE_CUDA)
-  add_executable(svxCudaTests TestResampleCuda.cpp)
-  target_link_libraries(svxCudaTests PRIVATE svxcuda GTest::gtest_main)
-  # GTEST_SKIP prints "[  SKIPPED ]": CTest reports such a test as skipped, not passed.
-  gtest_discover_tests(svxCudaTests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "core;cuda" SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+  # One CTest test: it exits 77 (skipped) where no CUDA device is usable.
+  add_executable(svxCudaTests CudaTestMain.cpp TestCudaRenderer.cpp TestResampleCuda.cpp)
+  target_link_libraries(svxCudaTests PRIVATE svxcuda GTest::gtest)
+  add_test(NAME cuda.tests COMMAND svxCudaTests)
+  set_tests_properties(cuda.tests PROPERTIES LABELS "core;cuda" SKIP_RETURN_CODE 77)
 endif ()

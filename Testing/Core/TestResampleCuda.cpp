@@ -1,20 +1,14 @@
-// The CUDA resampler gives exactly the CPU result; skipped where no CUDA device is usable.
+// The CUDA resampler gives exactly the CPU result (run where a CUDA device is usable,
+// CudaTestMain.cpp).
 #include "svx/octree/Conversion.h"
 #include "svx/input/Phantoms.h"
 #include "svx/resample/Resample.h"
-#include "svx/cuda/CudaDevice.h"
 #include "svx/cuda/ResampleCuda.h"
 
 #include <gtest/gtest.h>
 
 TEST(ResampleCuda, MatchesTheCpuPath)
 {
-  std::string why;
-  if (!svx::cuda::deviceAvailable(&why))
-  {
-    GTEST_SKIP() << "no usable CUDA device: " << why;
-  }
-  std::cout << "[ device   ] " << svx::cuda::deviceName() << "\n";
   const svx::Dims dims(70, 61, 53);
   const std::vector<uint8_t> phantom = svx::makeSheppLogan(dims);
   const svx::SplitVoxelVolume volume = svx::buildOctree(phantom.data(), dims, svx::VolumeKind::Intensity, {});

@@ -391,3 +391,31 @@ def test_memory_budget_progressive_frames_and_coarsening():
     assert mapper.GetLastPixelTolerance() > mapper.GetPixelTolerance()
     assert errors.GetOutput().count("does not fit the memory budget") == 1, errors.GetOutput()
     assert rgba[:, :, 3].max() > 0.5, "the coarse cut still shows the ball"
+
+
+def test_backends_draw_the_same_picture_or_say_why_not():
+    """Backend: the CPU says so and uploads nothing; Auto runs on CUDA where there is a device
+    (the CPU's picture within 1/255, the bricks uploaded once) and on the CPU otherwise (the same
+    picture); CUDA without a device, or in a build without CUDA, is an error and draws nothing."""
+    prop = label_property({1: (0.9, 0.3, 0.2), 2: (0.2, 0.8, 0.3), 3: (0.3, 0.4, 0.9)}, shade=True)
+    mapper, volume, renderer = scene(shapes_labels(), prop)
+    renderer.ResetCamera()
+    renderer.GetActiveCamera().Azimuth(35)
+    assert mapper.GetBackend() == mapper.AUTO_BACKEND
+    mapper.SetBackendToCPU()
+    cpu = headless(mapper, renderer, volume, 120, 90)[0].copy()
+    assert mapper.GetLastBackend() == "cpu" and mapper.GetLastBytesUploaded() == 0
+    mapper.SetBackendToAuto()
+    auto = headless(mapper, renderer, volume, 120, 90)[0].copy()
+    if mapper.GetLastBackend() == "cpu":
+        assert np.array_equal(cpu, auto)
+        mapper.SetBackendToCUDA()
+        errors = []
+        mapper.AddObserver("ErrorEvent", lambda *args: errors.append(args))
+        assert not mapper.RenderToImage(renderer, volume, 120, 90, vtk.vtkImageData())
+        assert errors
+    else:
+        assert mapper.GetLastBackend() == "cuda" and mapper.GetLastBytesUploaded() > 0
+        assert np.abs(cpu - auto).max() <= 1.0 / 255.0
+        headless(mapper, renderer, volume, 120, 90)
+        assert mapper.GetLastBytesUploaded() == 0, "nothing changed: nothing sent again"

@@ -115,3 +115,26 @@ def test_budget_progressive_frames_and_coarsening(scene, tmp_path):
     assert report["coarsened"] and report["tolerance_used"] > 1.0 and report["complete"]
     assert report["resident_bytes_peak"] <= 1 << 20 and report["cut_bricks"] < waited["cut_bricks"]
     assert "does not fit the memory budget of 1 MiB" in small.stderr
+
+
+def test_backends(scene, tmp_path):
+    """--backend: cpu and auto draw the same picture and say where they ran; cuda without a
+    device (or a build without CUDA) is a clear error that writes nothing, and with one draws
+    the CPU's picture within 1/255."""
+    store = scene / "shapes.svx"
+    common = ["--size", "160x120", "--json"]
+    cpu = json.loads(svx("render", store, "-o", tmp_path / "cpu.png", "--backend", "cpu", *common).stdout)
+    auto = json.loads(svx("render", store, "-o", tmp_path / "auto.png", *common).stdout)
+    assert cpu["backend"] == "cpu" and cpu["bytes_uploaded"] == 0 and cpu["device_name"] == ""
+    assert auto["backend"] in ("cpu", "cuda")
+    reference = np.asarray(Image.open(tmp_path / "cpu.png")).astype(int)
+    r = svx("render", store, "-o", tmp_path / "cuda.png", "--backend", "cuda", *common, check=False)
+    if auto["backend"] == "cpu":
+        assert r.returncode == 1 and "CUDA" in r.stderr and "\n" == r.stderr[-1]
+        assert not (tmp_path / "cuda.png").exists()
+        assert (np.asarray(Image.open(tmp_path / "auto.png")).astype(int) == reference).all()
+    else:
+        assert r.returncode == 0, r.stderr
+        report = json.loads(r.stdout)
+        assert report["backend"] == "cuda" and report["bytes_uploaded"] > 0 and report["device_name"]
+        assert np.abs(np.asarray(Image.open(tmp_path / "cuda.png")).astype(int) - reference).max() <= 1

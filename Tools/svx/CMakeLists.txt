@@ -26,5 +26,8 @@ target_link_libraries(svx PRIVATE
   -Wl,--no-as-needed svxexpatfix -Wl,--as-needed
   SplitVoxel::Filters SplitVoxel::Rendering svxcore svx_openimageio CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb
   VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML VTK::IOLegacy VTK::RenderingCore)
+if (TARGET svxcuda)
+  target_link_libraries(svx PRIVATE svxcuda)
+endif ()
 vtk_module_autoinit(TARGETS svx MODULES VTK::IOImage VTK::IOXML)
 target_compile_options(svx PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

@@ -136,11 +136,23 @@ void addRenderCommand(CLI::App& app)
   cmd->add_flag("--progressive", args->request.progressive,
     "Frames do not wait for bricks: the first view is drawn again as they arrive until its cut is complete "
     "(frames_until_complete), and the orbit's frames draw what is resident (the default waits for every brick)");
+  cmd
+    ->add_option("--backend", args->request.backend,
+      "Where rays are cast: cuda (an error without a CUDA device or a build with CUDA), cpu, or auto (CUDA "
+      "when a device is present)")
+    ->capture_default_str()
+    ->check(CLI::IsMember({ "auto", "cpu", "cuda" }));
+  cmd
+    ->add_option("--device-budget", args->request.deviceBudget,
+      "MiB the device's brick pool may hold (0: half its free memory); the cut fits both budgets")
+    ->capture_default_str()
+    ->check(CLI::Range(0, 1 << 30));
   cmd->add_flag("--json", args->json,
     "Print the timings (render_ms_median, cut_ms_median, frames_ms, first_frame_ms, complete_frame_ms), the cut (cut_bricks, "
     "cut_voxels, bricks_touched), the brick cache (budget_bytes, resident_bytes_peak, bricks_loaded, "
     "bricks_evicted, frames_until_complete, complete, frames_bricks_loaded, coarsened, tolerance_used), "
-    "peak_rss_bytes and threads as JSON");
+    "the device (backend, device_name, device_budget_bytes, bytes_uploaded, kernel_ms_median), peak_rss_bytes and "
+    "threads as JSON");
   cmd->callback([args] { runRender(*args); });
 }
 

@@ -7,6 +7,7 @@
 
 #include "svx/store/Store.h"
 #include "svx/octree/VolumeSource.h"
+#include "svx/cuda/BackendChoice.h"
 #include "svx/render/Renderer.h"
 
 #include "vtkCamera.h"
@@ -150,7 +151,21 @@ nlohmann::json renderToFiles(const RenderRequest& args)
   settings.task.threads = args.threads;
   settings.memoryBudget = static_cast<size_t>(args.budget) << 20;
   settings.waitForBricks = !args.progressive;
-  svx::Renderer renderer(volume);
+  settings.deviceMemoryBudget = static_cast<size_t>(args.deviceBudget) << 20;
+  const svx::Backend backend = args.backend == "cuda" ? svx::Backend::Cuda
+    : args.backend == "cpu"                           ? svx::Backend::Cpu
+                                                      : svx::Backend::Auto;
+  std::unique_ptr<svx::DeviceBackend> device;
+  try
+  {
+    device = svx::makeBackend(backend);
+  }
+  catch (const std::runtime_error& e)
+  {
+    throw CommandError{ e.what() };
+  }
+  const std::string deviceName = device ? device->deviceName() : std::string();
+  svx::Renderer renderer(volume, std::move(device));
   vtkSmartPointer<vtkCamera> camera = initialCamera(info, width, height, args);
   svx::RenderedImage first;
   int framesUntilComplete = 1;
@@ -187,7 +202,8 @@ nlohmann::json renderToFiles(const RenderRequest& args)
     std::cerr << "svx render: the cut asked for does not fit the memory budget of " << (first.budgetBytes >> 20)
               << " MiB; drawn coarser (tolerance " << first.pixelTolerance << ", level " << first.forcedLevel << ")\n";
   }
-  std::vector<double> frames, cuts, renders;
+  std::vector<double> frames, cuts, renders, kernels;
+  size_t uploaded = first.bytesUploaded;
   std::vector<uint64_t> loadedPerFrame;
   int completeFrames = 0;
   for (int k = 0; k < args.frames; ++k)
@@ -198,6 +214,8 @@ nlohmann::json renderToFiles(const RenderRequest& args)
     frames.push_back(frame.cutMilliseconds + frame.renderMilliseconds);
     cuts.push_back(frame.cutMilliseconds);
     renders.push_back(frame.renderMilliseconds);
+    kernels.push_back(frame.device.kernelMilliseconds);
+    uploaded += frame.bytesUploaded;
     loadedPerFrame.push_back(frame.bricksLoaded - loadedBefore);
     completeFrames += frame.complete ? 1 : 0;
   }
@@ -206,6 +224,7 @@ nlohmann::json renderToFiles(const RenderRequest& args)
     frames.push_back(first.cutMilliseconds + first.renderMilliseconds);
     cuts.push_back(first.cutMilliseconds);
     renders.push_back(first.renderMilliseconds);
+    kernels.push_back(first.device.kernelMilliseconds);
   }
   writeImage(args.output, first);
   if (!args.idMap.empty())
@@ -238,6 +257,11 @@ nlohmann::json renderToFiles(const RenderRequest& args)
     { "level_used", first.forcedLevel },
     { "frames_bricks_loaded", loadedPerFrame },
     { "frames_complete", completeFrames },
+    { "backend", first.backend },
+    { "device_name", deviceName },
+    { "device_budget_bytes", first.deviceBudgetBytes },
+    { "bytes_uploaded", uploaded },
+    { "kernel_ms_median", median(kernels) },
     { "peak_rss_bytes", peakResidentBytes() },
   };
   return report;

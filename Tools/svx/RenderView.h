@@ -2,7 +2,7 @@
  * @file RenderView.h
  * @brief What `svx render` does, for it and for `svx demo`: open a store (or convert a volume in
  * memory), set the camera as VTK would, sample the transfer function, render with the CPU
- * reference ray caster, write the image (and id map).
+ * reference ray caster or on a CUDA device, write the image (and id map).
  */
 #pragma once
 
@@ -42,6 +42,8 @@ struct RenderRequest
   /// Frames do not wait for the disk: the first view is drawn again as bricks arrive until its
   /// cut is complete, and the orbit's frames draw what is resident.
   bool progressive = false;
+  std::string backend = "auto"; ///< auto, cpu or cuda
+  int deviceBudget = 0;         ///< MiB for the device's brick pool; 0: the default
 };
 
 /// Renders and writes the files; returns the report of `svx render --json`. Throws

@@ -67,6 +67,8 @@ void HostBackend::allocatePool(size_t bytes)
     throw std::invalid_argument("a device pool of " + std::to_string(bytes) + " bytes does not fit the device's " +
       std::to_string(MemoryBytes));
   }
+  Pool.clear();
+  Pool.shrink_to_fit();
   Pool.assign(bytes, 0);
   Pending.clear();
   PendingStaging.clear();

@@ -90,7 +90,7 @@ public:
 
   std::string name() const override { return "host"; }
   std::string deviceName() const override { return "host memory"; }
-  size_t freeBytes() const override { return MemoryBytes; }
+  size_t freeBytes() const override { return MemoryBytes - Pool.size(); }
   void allocatePool(size_t bytes) override;
   const uint8_t* pool() const override { return Pool.data(); }
   uint8_t* staging(size_t bytes) override;

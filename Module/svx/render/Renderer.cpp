@@ -142,7 +142,11 @@ BrickCache& Renderer::cache(Representation representation, const RenderSettings&
 
 DevicePool& Renderer::devicePool(const BrickCache& cache, const RenderSettings& settings)
 {
-  const size_t budget = settings.deviceMemoryBudget ? settings.deviceMemoryBudget : Device->freeBytes() / 2;
+  if (!DefaultDeviceBudget)
+  {
+    DefaultDeviceBudget = Device->freeBytes() / 2; // once: the pool itself takes from what is free
+  }
+  const size_t budget = settings.deviceMemoryBudget ? settings.deviceMemoryBudget : *DefaultDeviceBudget;
   if (!Pool || Pool->budgetBytes() != budget)
   {
     Pool.reset();

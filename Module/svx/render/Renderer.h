@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -138,6 +139,7 @@ private:
   std::unique_ptr<BrickCache> Cache;
   std::unique_ptr<DeviceBackend> Device;
   std::unique_ptr<DevicePool> Pool; ///< for Cache's representation
+  std::optional<size_t> DefaultDeviceBudget;
 };
 
 } // namespace svx
