@@ -126,8 +126,9 @@ public:
       throw std::runtime_error("no usable CUDA device (" + why + ")");
     }
     check(cudaSetDevice(0), "cudaSetDevice");
-    // The per-ray code keeps a few hundred bytes of state per thread; leave it room.
-    check(cudaDeviceSetLimit(cudaLimitStackSize, 8192), "cudaDeviceSetLimit");
+    // The per-ray code's frame is about 2 KiB a thread (ptxas -v on sm_90); leave it room. The
+    // device reserves this for every thread it can hold (132 SMs x 2048 threads: 1.1 GB at 4 KiB).
+    check(cudaDeviceSetLimit(cudaLimitStackSize, 4096), "cudaDeviceSetLimit");
     check(cudaStreamCreateWithFlags(&Stream, cudaStreamNonBlocking), "cudaStreamCreate");
     for (cudaEvent_t& e : Events)
     {
