@@ -30,6 +30,7 @@ set(svx_sources
   svx/octree/VolumeSource.cpp
   svx/render/DeviceBackend.cpp
   svx/render/DevicePool.cpp
+  svx/render/LeafPlacement.cpp
   svx/render/Renderer.cpp
   svx/render/CutSelection.cpp
   svx/render/TransferFunctionTable.cpp

@@ -1,5 +1,7 @@
 #include "Renderer.h"
 
+#include "LeafPlacement.h"
+
 
 #include <algorithm>
 #include <chrono>
@@ -21,31 +23,6 @@ Representation representationOf(RenderMode mode)
     default:
       return Representation::Split;
   }
-}
-
-/// The leaf's box of visible macro cells, in cells.
-void visibleBox(const CellGridView& g, Leaf& leaf)
-{
-  const Dims macroLo = leaf.lo / MacroCellEdge;
-  const Dims macroHi = (leaf.hi + (MacroCellEdge - 1)) / MacroCellEdge;
-  Dims lo = macroHi, hi = macroLo;
-  for (int z = macroLo.z; z < macroHi.z; ++z)
-    for (int y = macroLo.y; y < macroHi.y; ++y)
-      for (int x = macroLo.x; x < macroHi.x; ++x)
-      {
-        if (g.macroCellVisible(Dims(x, y, z)))
-        {
-          lo = glm::min(lo, Dims(x, y, z));
-          hi = glm::max(hi, Dims(x, y, z) + 1);
-        }
-      }
-  if (hi.x <= lo.x)
-  {
-    leaf.visibleLo = leaf.visibleHi = leaf.lo; // nothing visible: an empty box
-    return;
-  }
-  leaf.visibleLo = glm::clamp(lo * MacroCellEdge, leaf.lo, leaf.hi);
-  leaf.visibleHi = glm::clamp(hi * MacroCellEdge, leaf.lo, leaf.hi);
 }
 
 BrickKey keyOf(Representation representation, const CutLeaf& leaf)
@@ -260,93 +237,26 @@ RenderedImage Renderer::render(
   RenderScene scene;
   scene.pool = cache.layout().view(cache.bytes(), apron);
   scene.mode = settings.mode;
-  // A leaf drawn from brick `brick` of `level` (its own, or an ancestor over its voxels).
-  const auto drawFrom = [&](Leaf& l, int level, const Dims& brick, int slot)
-  {
-    const int edge = 1 << level;
-    const Dims cells = levelDims(info.dims, level);
-    const Dims lo = brick * brickSize;
-    const Dims hi = glm::min(lo + brickSize, cells);
-    l.slot = slot;
-    l.level = level;
-    l.levelDims = cells;
-    l.slotOrigin = slotOrigin(brick, brickSize);
-    l.lo = glm::clamp(l.boxLo / edge, lo, hi);
-    l.hi = glm::clamp((l.boxHi + (edge - 1)) / edge, lo, hi);
-    visibleBox(leafCells(scene, l), l);
-  };
-  // The finest ancestor of a leaf that `resident` gives a slot for, from `level` up (the root's
-  // brick is always resident).
-  const auto drawFromAncestor = [&](Leaf& l, int level, const auto& resident)
-  {
-    for (; level <= root; ++level)
-    {
-      const Dims brick = l.boxLo / (brickSize << level);
-      if (octree.hasLevel(level))
-      {
-        if (const std::optional<int> slot = resident(BrickKey{ representation, level, brick }))
-        {
-          drawFrom(l, level, brick, *slot);
-          return;
-        }
-      }
-    }
-    throw std::logic_error("Renderer: a leaf without a resident ancestor");
-  };
+  const LeafPlacer place(info, octree, representation, scene);
   std::vector<Leaf> leaves;
   for (size_t i = 0; i < cut.leaves.size(); ++i)
   {
-    const CutLeaf& leaf = cut.leaves[i];
-    Leaf l;
-    l.boxLo = leaf.brick * (brickSize << leaf.level);
-    l.boxHi = glm::min(l.boxLo + (brickSize << leaf.level), levelDims(info.dims, leaf.level) << leaf.level);
     if (slots[i] >= 0)
     {
-      drawFrom(l, leaf.level, leaf.brick, slots[i]);
+      leaves.push_back(place.own(cut.leaves[i], slots[i]));
+      continue;
     }
-    else
-    {
-      drawFromAncestor(l, leaf.level + 1, [&](const BrickKey& key) { return cache.use(key); });
-      ++image.bricksMissing;
-    }
+    Leaf l = place.own(cut.leaves[i], -1);
+    place.fromAncestor(l, [&](const BrickKey& key) { return cache.use(key); });
     leaves.push_back(l);
+    ++image.bricksMissing;
   }
-  image.complete = image.bricksMissing == 0;
-
   if (pool)
   {
-    // The device's slots for the leaves' bricks, coarse first (an ancestor is there before the
-    // bricks it stands for): resident, uploaded now, or the finest ancestor on the device.
-    pool->beginFrame(visible, settings.waitForBricks ? 0 : settings.deviceUploadLimit);
-    std::vector<size_t> order(leaves.size());
-    for (size_t i = 0; i < order.size(); ++i)
-    {
-      order[i] = i;
-    }
-    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return leaves[a].level > leaves[b].level; });
-    const auto onDevice = [&](const BrickKey& key) -> std::optional<int>
-    {
-      // The brick cache's slot (what the leaf's visible box is taken from), if the device has it too.
-      const std::optional<int> host = cache.use(key);
-      return host && pool->use(key, cache.slotData(*host), key.level == root) ? host : std::nullopt;
-    };
-    for (const size_t i : order)
-    {
-      Leaf& l = leaves[i];
-      const BrickKey key{ representation, l.level, l.lo / brickSize };
-      const std::optional<int> slot = pool->use(key, cache.slotData(l.slot), l.level == root);
-      if (slot)
-      {
-        l.slot = *slot;
-        continue;
-      }
-      drawFromAncestor(l, l.level + 1, onDevice);
-      l.slot = *pool->use(BrickKey{ representation, l.level, l.lo / brickSize }, cache.slotData(l.slot));
-      ++image.bricksMissing;
-      image.complete = false;
-    }
-    pool->finishUploads();
+    image.bricksMissing += placeOnDevice(leaves, place, cache, *pool, visible,
+      settings.waitForBricks ? 0 : settings.deviceUploadLimit);
   }
+  image.complete = image.bricksMissing == 0;
 
   scene.volumeDims = info.dims;
   scene.origin = origin;
