@@ -2,7 +2,7 @@
 # codes, plane words, brick bytes, checksums), fit (split voxels from voxels), octree (levels,
 # their building, where they come from), store (the SQLite file), cache (the brick pool of
 # out-of-core rendering), input (volume headers, generated volumes), resample (reconstruction
-# on a grid), render (the ray caster), cuda.
+# on a grid), render (the ray caster), cuda, vdb (OpenVDB: meshes into labels).
 set(svx_sources
   svx/Parallel.cpp
   svx/ScalarType.cpp
@@ -54,6 +54,12 @@ target_link_libraries(svxcore
   PUBLIC glm::glm
   PRIVATE TBB::tbb SQLite::SQLite3 zstd::libzstd_shared nlohmann_json::nlohmann_json)
 target_compile_options(svxcore PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+
+# OpenVDB's part (issue 12): meshes voxelized into label volumes, VDB files. VTK-free too.
+add_library(svxvdb SHARED svx/vdb/MeshVoxelizer.cpp)
+add_library(SplitVoxel::vdb ALIAS svxvdb)
+target_link_libraries(svxvdb PUBLIC svxcore PRIVATE svx_openvdb)
+target_compile_options(svxvdb PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 
 if (SVX_HAVE_CUDA)
   # Shared, one copy of the kernels and of the (static) CUDA runtime for the tool, the VTK

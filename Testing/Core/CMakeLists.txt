@@ -9,6 +9,7 @@ add_executable(svxCoreTests
   TestDirectLabelFit.cpp
   TestIntensityFit.cpp
   TestLabelFit.cpp
+  TestMeshVoxelizer.cpp
   TestPhantoms.cpp
   TestPlaneCode.cpp
   TestRayCaster.cpp
@@ -18,7 +19,7 @@ add_executable(svxCoreTests
   TestStoreIntegrity.cpp
   TestValueCodec.cpp
   TestVolumeHeader.cpp)
-target_link_libraries(svxCoreTests PRIVATE svxcore GTest::gtest_main SQLite::SQLite3)
+target_link_libraries(svxCoreTests PRIVATE svxcore svxvdb GTest::gtest_main SQLite::SQLite3)
 gtest_discover_tests(svxCoreTests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS core)
 
 if (SVX_HAVE_CUDA)

@@ -1,0 +1,298 @@
+#include "MeshVoxelizer.h"
+
+#include <openvdb/openvdb.h>
+#include <openvdb/tools/Dense.h>
+#include <openvdb/tools/LevelSetUtil.h>
+#include <openvdb/tools/MeshToVolume.h>
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+namespace svx::vdb
+{
+
+namespace
+{
+using openvdb::BoolGrid;
+using openvdb::Coord;
+using openvdb::CoordBBox;
+
+/// A mesh in the grid's index space (voxel centres at integers), as OpenVDB takes it.
+struct IndexMesh
+{
+  std::vector<openvdb::Vec3s> points;
+  std::vector<openvdb::Vec3I> triangles;
+};
+
+IndexMesh toIndexSpace(const TriangleMesh& mesh, const VoxelGrid& grid, size_t number)
+{
+  if (mesh.triangles.empty())
+  {
+    throw std::invalid_argument("mesh " + std::to_string(number + 1) + " has no triangles");
+  }
+  IndexMesh m;
+  m.points.reserve(mesh.points.size());
+  for (const glm::vec3& p : mesh.points)
+  {
+    const glm::dvec3 i = (glm::dvec3(p) - grid.origin) / grid.voxelSize;
+    if (!std::isfinite(i.x) || !std::isfinite(i.y) || !std::isfinite(i.z))
+    {
+      throw std::invalid_argument("mesh " + std::to_string(number + 1) + " has a point that is not finite");
+    }
+    m.points.emplace_back(static_cast<float>(i.x), static_cast<float>(i.y), static_cast<float>(i.z));
+  }
+  const int count = static_cast<int>(mesh.points.size());
+  m.triangles.reserve(mesh.triangles.size());
+  for (const glm::ivec3& t : mesh.triangles)
+  {
+    if (glm::any(glm::lessThan(t, glm::ivec3(0))) || glm::any(glm::greaterThanEqual(t, glm::ivec3(count))))
+    {
+      throw std::invalid_argument("mesh " + std::to_string(number + 1) + " has a triangle whose points are not in it");
+    }
+    m.triangles.emplace_back(static_cast<uint32_t>(t.x), static_cast<uint32_t>(t.y), static_cast<uint32_t>(t.z));
+  }
+  return m;
+}
+
+/// Edges used by one triangle only (degenerate triangles' edges included).
+size_t boundaryEdges(const IndexMesh& m)
+{
+  std::unordered_map<uint64_t, int> uses;
+  uses.reserve(m.triangles.size() * 2);
+  for (const openvdb::Vec3I& t : m.triangles)
+  {
+    for (int e = 0; e < 3; ++e)
+    {
+      const uint64_t a = t[e], b = t[(e + 1) % 3];
+      ++uses[std::min(a, b) << 32 | std::max(a, b)];
+    }
+  }
+  return static_cast<size_t>(std::count_if(uses.begin(), uses.end(), [](const auto& u) { return u.second == 1; }));
+}
+
+/// The voxels within `distance` of the surface, from its unsigned distance.
+BoolGrid::Ptr below(const openvdb::FloatGrid& udf, float distance)
+{
+  BoolGrid::Ptr mask = BoolGrid::create(false);
+  auto to = mask->getAccessor();
+  for (auto it = udf.cbeginValueOn(); it; ++it)
+  {
+    if (*it < distance)
+    {
+      to.setValueOn(it.getCoord());
+    }
+  }
+  return mask;
+}
+
+/// Gives each shell voxel to the side, the cavity (inside) or the outside, whose front reaches
+/// it first going from voxel to face neighbour within the shell; a tie goes inside. Returns the
+/// shell's inside voxels.
+BoolGrid::Ptr splitShell(const BoolGrid& shell, const BoolGrid& cavity, const BoolGrid& enclosed)
+{
+  enum : int32_t
+  {
+    Unvisited = 0,
+    Inside = 1,
+    Outside = 2
+  };
+  openvdb::Int32Grid::Ptr side = openvdb::Int32Grid::create(Unvisited);
+  auto sides = side->getAccessor();
+  auto inShell = shell.getConstAccessor();
+  auto inCavity = cavity.getConstAccessor();
+  auto inEnclosed = enclosed.getConstAccessor();
+  const Coord steps[6] = { Coord(1, 0, 0), Coord(-1, 0, 0), Coord(0, 1, 0), Coord(0, -1, 0), Coord(0, 0, 1),
+    Coord(0, 0, -1) };
+  std::vector<Coord> inside, outside;
+  for (auto it = shell.cbeginValueOn(); it; ++it)
+  {
+    const Coord c = it.getCoord();
+    bool nearCavity = false, nearOutside = false;
+    for (const Coord& s : steps)
+    {
+      nearCavity = nearCavity || inCavity.isValueOn(c + s);
+      nearOutside = nearOutside || !inEnclosed.isValueOn(c + s);
+    }
+    if (nearCavity)
+    {
+      sides.setValue(c, Inside);
+      inside.push_back(c);
+    }
+    else if (nearOutside)
+    {
+      sides.setValue(c, Outside);
+      outside.push_back(c);
+    }
+  }
+  // Level by level, the inside's front first, so that a voxel both reach at once goes inside.
+  while (!inside.empty() || !outside.empty())
+  {
+    std::vector<Coord> nextInside, nextOutside;
+    for (auto [front, next, mark] : { std::make_tuple(&inside, &nextInside, Inside),
+           std::make_tuple(&outside, &nextOutside, Outside) })
+    {
+      for (const Coord& c : *front)
+      {
+        for (const Coord& s : steps)
+        {
+          const Coord n = c + s;
+          if (inShell.isValueOn(n) && sides.getValue(n) == Unvisited)
+          {
+            sides.setValue(n, mark);
+            next->push_back(n);
+          }
+        }
+      }
+    }
+    inside.swap(nextInside);
+    outside.swap(nextOutside);
+  }
+  BoolGrid::Ptr result = BoolGrid::create(false);
+  auto to = result->getAccessor();
+  for (auto it = side->cbeginValueOn(); it; ++it)
+  {
+    if (*it == Inside)
+    {
+      to.setValueOn(it.getCoord());
+    }
+  }
+  return result;
+}
+
+/// The interior of a mesh with holes (see the file's comment).
+BoolGrid::Ptr closedMorphologically(const IndexMesh& m, const openvdb::math::Transform& xform, int radius, MeshReport& report)
+{
+  const std::vector<openvdb::Vec4I> noQuads;
+  const float r = static_cast<float>(radius);
+  openvdb::FloatGrid::Ptr udf =
+    openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(xform, m.points, m.triangles, noQuads, r + 2.0f);
+  BoolGrid::Ptr shell = below(*udf, r);
+  // The shell as a level set (negative inside it): what it encloses is its walls and the cavity.
+  for (auto it = udf->beginValueOn(); it; ++it)
+  {
+    it.setValue(*it - r);
+  }
+  BoolGrid::Ptr enclosed = openvdb::tools::extractEnclosedRegion(*udf, 0.0f);
+  BoolGrid::Ptr cavity = enclosed->deepCopy();
+  cavity->tree().topologyDifference(shell->tree());
+  if (cavity->tree().activeVoxelCount() * 100 < shell->tree().activeVoxelCount())
+  {
+    // Holes too wide to seal: the surface alone, the voxels it passes through.
+    report.surfaceOnly = true;
+    for (auto it = udf->beginValueOn(); it; ++it)
+    {
+      it.setValue(*it + r);
+    }
+    return below(*udf, 0.866f);
+  }
+  report.sealed = true;
+  BoolGrid::Ptr inside = splitShell(*shell, *cavity, *enclosed);
+  cavity->tree().topologyUnion(inside->tree());
+  return cavity;
+}
+} // namespace
+
+struct MeshVoxelizer::Masks
+{
+  std::vector<BoolGrid::Ptr> masks;
+  std::vector<CoordBBox> boxes;
+};
+
+MeshVoxelizer::MeshVoxelizer(const std::vector<TriangleMesh>& meshes, const VoxelGrid& grid, const VoxelizeOptions& options)
+  : Grid(grid)
+  , Interiors(std::make_unique<Masks>())
+{
+  if (grid.dims.x < 1 || grid.dims.y < 1 || grid.dims.z < 1 || !(grid.voxelSize > 0.0))
+  {
+    throw std::invalid_argument("a voxel grid needs at least one voxel and a positive voxel size");
+  }
+  if (meshes.size() > 65535)
+  {
+    throw std::invalid_argument("at most 65535 meshes (one label each)");
+  }
+  static std::once_flag initialised;
+  std::call_once(initialised, [] { openvdb::initialize(); });
+  const openvdb::math::Transform::Ptr xform = openvdb::math::Transform::createLinearTransform(1.0);
+  const CoordBBox inGrid(Coord(0), Coord(grid.dims.x - 1, grid.dims.y - 1, grid.dims.z - 1));
+  for (size_t i = 0; i < meshes.size(); ++i)
+  {
+    const IndexMesh m = toIndexSpace(meshes[i], grid, i);
+    MeshReport report;
+    report.boundaryEdges = boundaryEdges(m);
+    BoolGrid::Ptr mask;
+    if (report.boundaryEdges == 0)
+    {
+      report.closed = true;
+      const openvdb::FloatGrid::Ptr sdf = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(*xform, m.points, m.triangles, 2.0f);
+      mask = openvdb::tools::sdfInteriorMask(*sdf);
+    }
+    else
+    {
+      mask = closedMorphologically(m, *xform, std::max(options.closingRadius, 1), report);
+    }
+    mask->clip(inGrid);
+    report.voxels = static_cast<size_t>(mask->tree().activeVoxelCount());
+    Interiors->boxes.push_back(mask->evalActiveVoxelBoundingBox());
+    Interiors->masks.push_back(mask);
+    Reports.push_back(report);
+  }
+}
+
+MeshVoxelizer::~MeshVoxelizer() = default;
+
+size_t MeshVoxelizer::memoryBytes() const
+{
+  size_t bytes = 0;
+  for (const BoolGrid::Ptr& m : Interiors->masks)
+  {
+    bytes += static_cast<size_t>(m->memUsage());
+  }
+  return bytes;
+}
+
+void MeshVoxelizer::labelSlab(int z0, int z1, uint16_t* out) const
+{
+  if (z0 < 0 || z1 > Grid.dims.z || z1 < z0)
+  {
+    throw std::out_of_range("MeshVoxelizer::labelSlab: slices outside the grid");
+  }
+  const size_t sx = static_cast<size_t>(Grid.dims.x), sy = static_cast<size_t>(Grid.dims.y);
+  std::fill(out, out + sx * sy * static_cast<size_t>(z1 - z0), uint16_t(0));
+  if (z1 == z0)
+  {
+    return;
+  }
+  const CoordBBox slab(Coord(0, 0, z0), Coord(Grid.dims.x - 1, Grid.dims.y - 1, z1 - 1));
+  for (size_t i = 0; i < Interiors->masks.size(); ++i)
+  {
+    CoordBBox box = Interiors->boxes[i];
+    box.intersect(slab);
+    if (box.empty())
+    {
+      continue;
+    }
+    openvdb::tools::Dense<bool, openvdb::tools::LayoutXYZ> dense(box, false);
+    openvdb::tools::copyToDense(*Interiors->masks[i], dense);
+    const uint16_t label = static_cast<uint16_t>(i + 1);
+    const Coord lo = box.min(), hi = box.max();
+    for (int z = lo.z(); z <= hi.z(); ++z)
+      for (int y = lo.y(); y <= hi.y(); ++y)
+      {
+        uint16_t* row = out + (static_cast<size_t>(z - z0) * sy + static_cast<size_t>(y)) * sx;
+        for (int x = lo.x(); x <= hi.x(); ++x)
+        {
+          if (dense.getValue(Coord(x, y, z)))
+          {
+            row[x] = label;
+          }
+        }
+      }
+  }
+}
+
+} // namespace svx::vdb

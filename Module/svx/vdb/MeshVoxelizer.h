@@ -1,0 +1,88 @@
+/**
+ * @file MeshVoxelizer.h
+ * @brief Triangle meshes into a label volume through OpenVDB (issue 12), a slab at a time: each
+ * mesh becomes a sparse interior mask once (memory grows with the surfaces, not the volume),
+ * and any run of slices is labelled from the masks on demand, so that a scene far too large to
+ * exist densely streams into the converter.
+ *
+ * A closed mesh (every edge shared by two triangles) is classified exactly: OpenVDB's signed
+ * distance (mesh to level set), inside where negative. A mesh with holes (scans) is closed
+ * morphologically first: the voxels nearer its surface than `closingRadius` form a shell that
+ * seals every hole narrower than twice the radius; the region the shell encloses is the
+ * interior, and the shell's voxels go to whichever side, the enclosed cavity or the outside,
+ * reaches them first (the surface runs down the middle of the shell). A mesh whose holes are
+ * wider cannot be closed: only its surface is labelled (the voxels it passes within half a
+ * voxel of), and its report says so. Where meshes overlap, the later one wins.
+ */
+#pragma once
+
+#include "../Volume.h"
+
+#include <glm/glm.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace svx::vdb
+{
+
+/// Points in world coordinates; triangles as indices into them.
+struct TriangleMesh
+{
+  std::vector<glm::vec3> points;
+  std::vector<glm::ivec3> triangles;
+};
+
+/// The voxels to label: voxel i has its centre at origin + i * voxelSize.
+struct VoxelGrid
+{
+  glm::dvec3 origin{ 0.0 };
+  double voxelSize = 1.0;
+  Dims dims{ 0 };
+};
+
+struct VoxelizeOptions
+{
+  /// Voxels: holes narrower than twice this are sealed.
+  int closingRadius = 4;
+};
+
+/// What became of one mesh.
+struct MeshReport
+{
+  size_t boundaryEdges = 0; ///< edges with one triangle (0: closed)
+  bool closed = false;      ///< classified by its signed distance
+  bool sealed = false;      ///< had holes, closed morphologically
+  bool surfaceOnly = false; ///< had holes too wide to seal: only its surface is labelled
+  size_t voxels = 0;        ///< inside the grid, before overlaps
+};
+
+class MeshVoxelizer
+{
+public:
+  /// meshes[i] gets label i + 1. Throws std::invalid_argument on an empty grid, a mesh
+  /// without triangles, or a triangle whose indices are out of range.
+  MeshVoxelizer(const std::vector<TriangleMesh>& meshes, const VoxelGrid& grid, const VoxelizeOptions& options = {});
+  ~MeshVoxelizer();
+  MeshVoxelizer(const MeshVoxelizer&) = delete;
+  MeshVoxelizer& operator=(const MeshVoxelizer&) = delete;
+
+  const VoxelGrid& grid() const { return Grid; }
+  const std::vector<MeshReport>& reports() const { return Reports; }
+  /// Bytes the masks take.
+  size_t memoryBytes() const;
+
+  /// Labels of the slices [z0, z1), x fastest (dims.x * dims.y * (z1 - z0) values); 0 outside
+  /// every mesh. Safe to call from several threads.
+  void labelSlab(int z0, int z1, uint16_t* out) const;
+
+private:
+  struct Masks;
+  VoxelGrid Grid;
+  std::vector<MeshReport> Reports;
+  std::unique_ptr<Masks> Interiors;
+};
+
+} // namespace svx::vdb

@@ -1,0 +1,184 @@
+// Meshes into labels through OpenVDB, against closed forms: a closed sphere's voxels count its
+// polyhedron's volume (divergence theorem) within 1 %, and every voxel centre further than a
+// voxel from the surface is labelled as a point-in-sphere test says; a hole narrower than twice
+// the closing radius is sealed (the same volume), a wider one leaves the surface alone; where
+// spheres overlap the later wins; slabs of any thickness give the same labels; bad meshes are
+// clear errors.
+#include "svx/vdb/MeshVoxelizer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <random>
+
+namespace
+{
+using svx::vdb::TriangleMesh;
+
+/// A UV sphere; triangles whose centre lies above `capZ` times the radius are left out (a
+/// round hole at the top).
+TriangleMesh sphere(const glm::vec3& centre, float radius, float capZ = 2.0f)
+{
+  TriangleMesh m;
+  const int nu = 160, nv = 80;
+  m.points.push_back(centre + glm::vec3(0, 0, -radius));
+  for (int v = 1; v < nv; ++v)
+    for (int u = 0; u < nu; ++u)
+    {
+      const float th = 3.14159265f * v / nv, ph = 6.2831853f * u / nu;
+      m.points.push_back(centre + radius * glm::vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), -std::cos(th)));
+    }
+  m.points.push_back(centre + glm::vec3(0, 0, radius));
+  const auto id = [&](int v, int u) { return 1 + (v - 1) * nu + u % nu; };
+  const auto add = [&](int a, int b, int c)
+  {
+    if ((m.points[a].z + m.points[b].z + m.points[c].z) / 3.0f - centre.z <= capZ * radius)
+    {
+      m.triangles.emplace_back(a, b, c);
+    }
+  };
+  for (int u = 0; u < nu; ++u)
+  {
+    add(0, id(1, u + 1), id(1, u));
+    add(id(nv - 1, u), id(nv - 1, u + 1), static_cast<int>(m.points.size()) - 1);
+  }
+  for (int v = 1; v < nv - 1; ++v)
+    for (int u = 0; u < nu; ++u)
+    {
+      add(id(v, u), id(v, u + 1), id(v + 1, u + 1));
+      add(id(v, u), id(v + 1, u + 1), id(v + 1, u));
+    }
+  return m;
+}
+
+/// The volume a closed mesh encloses (divergence theorem), whatever its orientation.
+double enclosedVolume(const TriangleMesh& m)
+{
+  double v = 0.0;
+  for (const glm::ivec3& t : m.triangles)
+  {
+    v += glm::dot(glm::dvec3(m.points[t.x]), glm::cross(glm::dvec3(m.points[t.y]), glm::dvec3(m.points[t.z])));
+  }
+  return std::abs(v) / 6.0;
+}
+
+/// A 64^3 grid of half-unit voxels from (-4, -4, -4).
+svx::vdb::VoxelGrid halfUnitGrid()
+{
+  svx::vdb::VoxelGrid g;
+  g.origin = glm::dvec3(-4.0);
+  g.voxelSize = 0.5;
+  g.dims = svx::Dims(64);
+  return g;
+}
+
+std::vector<uint16_t> labels(const svx::vdb::MeshVoxelizer& v)
+{
+  const svx::Dims d = v.grid().dims;
+  std::vector<uint16_t> out(static_cast<size_t>(d.x) * d.y * d.z);
+  v.labelSlab(0, d.z, out.data());
+  return out;
+}
+
+size_t count(const std::vector<uint16_t>& l, uint16_t label)
+{
+  return static_cast<size_t>(std::count(l.begin(), l.end(), label));
+}
+
+const glm::vec3 Centre(12.0f, 11.0f, 12.5f);
+constexpr float Radius = 10.0f; // 20 voxels
+} // namespace
+
+TEST(MeshVoxelizer, AClosedSphereIsItsVolumeAndItsPoints)
+{
+  const TriangleMesh ball = sphere(Centre, Radius);
+  const svx::vdb::MeshVoxelizer v({ ball }, halfUnitGrid());
+  ASSERT_EQ(v.reports().size(), 1u);
+  EXPECT_EQ(v.reports()[0].boundaryEdges, 0u);
+  EXPECT_TRUE(v.reports()[0].closed);
+  const std::vector<uint16_t> l = labels(v);
+  const double voxelVolume = 0.125;
+  const double volume = static_cast<double>(count(l, 1)) * voxelVolume;
+  std::cout << "[ figures  ] closed: " << volume / enclosedVolume(ball) << " of its volume\n";
+  EXPECT_NEAR(volume / enclosedVolume(ball), 1.0, 0.01);
+  EXPECT_EQ(v.reports()[0].voxels, count(l, 1));
+  // Voxel centres at random, away from the surface: inside as the distance to the centre says.
+  std::mt19937 random(7);
+  std::uniform_int_distribution<int> any(0, 63);
+  int checked = 0;
+  for (int k = 0; k < 20000; ++k)
+  {
+    const svx::Dims i(any(random), any(random), any(random));
+    const glm::vec3 p = glm::vec3(-4.0f) + 0.5f * glm::vec3(i);
+    const float d = glm::length(p - Centre) - Radius;
+    if (std::abs(d) > 0.5f) // a voxel
+    {
+      EXPECT_EQ(l[svx::linearIndex(svx::Dims(64), i.x, i.y, i.z)], d < 0.0f ? 1 : 0) << i.x << " " << i.y << " " << i.z;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 15000);
+}
+
+TEST(MeshVoxelizer, HolesNarrowerThanTheClosingAreSealedWiderOnesLeaveTheSurface)
+{
+  const TriangleMesh closed = sphere(Centre, Radius);
+  // A hole of radius 0.1 R = 2 voxels (4 wide): sealed by a closing radius of 4 voxels.
+  const TriangleMesh small = sphere(Centre, Radius, 0.995f);
+  // Of radius 0.6 R = 12 voxels: too wide.
+  const TriangleMesh wide = sphere(Centre, Radius, 0.8f);
+  svx::vdb::VoxelizeOptions options;
+  options.closingRadius = 4;
+  const svx::vdb::MeshVoxelizer v({ small, wide }, halfUnitGrid(), options);
+  const svx::vdb::MeshReport& sealed = v.reports()[0];
+  const svx::vdb::MeshReport& open = v.reports()[1];
+  EXPECT_GT(sealed.boundaryEdges, 0u);
+  EXPECT_FALSE(sealed.closed);
+  EXPECT_TRUE(sealed.sealed);
+  const double ratio = static_cast<double>(sealed.voxels) * 0.125 / enclosedVolume(closed);
+  std::cout << "[ figures  ] sealed: " << ratio << " of the closed sphere's volume; open: " << open.voxels
+            << " voxels of skin\n";
+  EXPECT_NEAR(ratio, 1.0, 0.02);
+  EXPECT_TRUE(open.surfaceOnly);
+  EXPECT_FALSE(open.sealed);
+  // A skin about a voxel thick: the sphere's area in voxels, give or take.
+  const double area = 4.0 * 3.14159265 * (2.0 * Radius) * (2.0 * Radius);
+  EXPECT_GT(static_cast<double>(open.voxels), 0.5 * area * 0.8);
+  EXPECT_LT(static_cast<double>(open.voxels), 3.0 * area);
+}
+
+TEST(MeshVoxelizer, TheLaterMeshWinsAndSlabsAgree)
+{
+  const TriangleMesh a = sphere(Centre, Radius);
+  const TriangleMesh b = sphere(Centre + glm::vec3(8.0f, 0.0f, 0.0f), 6.0f);
+  const svx::vdb::MeshVoxelizer v({ a, b }, halfUnitGrid());
+  const std::vector<uint16_t> whole = labels(v);
+  // The overlap goes to b: its voxels are all labelled 2.
+  EXPECT_EQ(count(whole, 2), v.reports()[1].voxels);
+  EXPECT_LT(count(whole, 1), v.reports()[0].voxels);
+  std::vector<uint16_t> slabs(whole.size());
+  for (int z = 0; z < 64; z += 3)
+  {
+    const int z1 = std::min(z + 3, 64);
+    v.labelSlab(z, z1, slabs.data() + static_cast<size_t>(z) * 64 * 64);
+  }
+  EXPECT_EQ(whole, slabs);
+  EXPECT_GT(v.memoryBytes(), 0u);
+}
+
+TEST(MeshVoxelizer, BadMeshesAreClearErrors)
+{
+  TriangleMesh empty;
+  empty.points.push_back(glm::vec3(0.0f));
+  EXPECT_THROW(svx::vdb::MeshVoxelizer({ empty }, halfUnitGrid()), std::invalid_argument);
+  TriangleMesh outOfRange = sphere(Centre, Radius);
+  outOfRange.triangles.emplace_back(0, 1, static_cast<int>(outOfRange.points.size()));
+  EXPECT_THROW(svx::vdb::MeshVoxelizer({ outOfRange }, halfUnitGrid()), std::invalid_argument);
+  svx::vdb::VoxelGrid none = halfUnitGrid();
+  none.dims = svx::Dims(0, 4, 4);
+  EXPECT_THROW(svx::vdb::MeshVoxelizer({ sphere(Centre, Radius) }, none), std::invalid_argument);
+  const svx::vdb::MeshVoxelizer v({ sphere(Centre, Radius) }, halfUnitGrid());
+  std::vector<uint16_t> out(64 * 64);
+  EXPECT_THROW(v.labelSlab(63, 65, out.data()), std::out_of_range);
+}
