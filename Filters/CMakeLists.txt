@@ -4,9 +4,10 @@ vtk_module_add_module(SplitVoxel::Filters
     vtkSplitVoxelImageData
     vtkSplitVoxelReader
     vtkSplitVoxelResampler
+    vtkSplitVoxelVoxelizer
     vtkSplitVoxelWriter
   HEADERS
     vtkSplitVoxelScalarTypes.h
   PRIVATE_HEADERS
     vtkSplitVoxelPipeline.h)
-vtk_module_link(SplitVoxel::Filters PUBLIC svxcore)
+vtk_module_link(SplitVoxel::Filters PUBLIC svxcore PRIVATE svxvdb)

@@ -131,6 +131,8 @@ TEST(MeshVoxelizer, HolesNarrowerThanTheClosingAreSealedWiderOnesLeaveTheSurface
   svx::vdb::VoxelizeOptions options;
   options.closingRadius = 4;
   const svx::vdb::MeshVoxelizer v({ small, wide }, halfUnitGrid(), options);
+  const std::vector<uint16_t> l = labels(v);
+  EXPECT_EQ(count(l, 2), v.reports()[1].voxels); // the later, over the first where they meet
   const svx::vdb::MeshReport& sealed = v.reports()[0];
   const svx::vdb::MeshReport& open = v.reports()[1];
   EXPECT_GT(sealed.boundaryEdges, 0u);
@@ -139,13 +141,54 @@ TEST(MeshVoxelizer, HolesNarrowerThanTheClosingAreSealedWiderOnesLeaveTheSurface
   const double ratio = static_cast<double>(sealed.voxels) * 0.125 / enclosedVolume(closed);
   std::cout << "[ figures  ] sealed: " << ratio << " of the closed sphere's volume; open: " << open.voxels
             << " voxels of skin\n";
-  EXPECT_NEAR(ratio, 1.0, 0.02);
+  // Within a quarter voxel of the surface, on average.
+  const double layer = 0.25 * 4.0 * 3.14159265 * (2.0 * Radius) * (2.0 * Radius) * 0.125 / enclosedVolume(closed);
+  EXPECT_NEAR(ratio, 1.0, layer);
   EXPECT_TRUE(open.surfaceOnly);
   EXPECT_FALSE(open.sealed);
   // A skin about a voxel thick: the sphere's area in voxels, give or take.
   const double area = 4.0 * 3.14159265 * (2.0 * Radius) * (2.0 * Radius);
   EXPECT_GT(static_cast<double>(open.voxels), 0.5 * area * 0.8);
   EXPECT_LT(static_cast<double>(open.voxels), 3.0 * area);
+}
+
+/// An axis-aligned box from lo to hi, its faces split in two triangles; `open` leaves out the
+/// top face (a hole as wide as the box).
+TriangleMesh box(const glm::vec3& lo, const glm::vec3& hi, bool open = false)
+{
+  TriangleMesh m;
+  for (int i = 0; i < 8; ++i)
+  {
+    m.points.emplace_back(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z);
+  }
+  const int faces[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 }, { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+  for (int f = 0; f < 6; ++f)
+  {
+    if (open && f == 1)
+    {
+      continue;
+    }
+    m.triangles.emplace_back(faces[f][0], faces[f][1], faces[f][2]);
+    m.triangles.emplace_back(faces[f][0], faces[f][2], faces[f][3]);
+  }
+  return m;
+}
+
+TEST(MeshVoxelizer, ThinPartsOfAMeshWithHolesKeepTheirThickness)
+{
+  // A plate 3 voxels thick (1.5 units), thinner than the closing's diameter; one triangle of a
+  // side face is left out (a hole), so it goes through the closing.
+  TriangleMesh plate = box(glm::vec3(2.1f, 2.1f, 10.1f), glm::vec3(22.1f, 22.1f, 11.6f));
+  plate.triangles.pop_back();
+  svx::vdb::VoxelizeOptions options;
+  options.closingRadius = 4;
+  const svx::vdb::MeshVoxelizer v({ plate }, halfUnitGrid(), options);
+  const svx::vdb::MeshReport& r = v.reports()[0];
+  EXPECT_EQ(count(labels(v), 1), r.voxels);
+  EXPECT_TRUE(r.sealed);
+  const double expected = 20.0 * 20.0 * 1.5;
+  std::cout << "[ figures  ] thin plate with a hole: " << r.voxels * 0.125 / expected << " of its volume\n";
+  EXPECT_NEAR(r.voxels * 0.125 / expected, 1.0, 0.05);
 }
 
 TEST(MeshVoxelizer, TheLaterMeshWinsAndSlabsAgree)

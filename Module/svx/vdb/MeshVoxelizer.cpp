@@ -7,7 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -90,78 +90,89 @@ BoolGrid::Ptr below(const openvdb::FloatGrid& udf, float distance)
   return mask;
 }
 
-/// Gives each shell voxel to the side, the cavity (inside) or the outside, whose front reaches
-/// it first going from voxel to face neighbour within the shell; a tie goes inside. Returns the
-/// shell's inside voxels.
-BoolGrid::Ptr splitShell(const BoolGrid& shell, const BoolGrid& cavity, const BoolGrid& enclosed)
+/// The shell voxels at least `radius` from the outside (the voxels `enclosed` leaves out): the
+/// shell eroded from without, by a propagation of each voxel's nearest outside voxel from
+/// face neighbour to face neighbour within the shell (Danielsson's vector distance). The
+/// outside's boundary lies between voxels: `beyond` says how far past it an outside voxel is
+/// (the unsigned distance less the radius), which the distance through that voxel loses. With
+/// the cavity they make the mesh's morphological closing. `deeper` counts those more than a
+/// voxel further in (an open surface's shell leaves none: its middle is the radius from the
+/// outside on both sides).
+BoolGrid::Ptr innerShell(
+  const BoolGrid& shell, const BoolGrid& enclosed, const openvdb::FloatGrid& beyond, int radius, size_t& deeper)
 {
-  enum : int32_t
-  {
-    Unvisited = 0,
-    Inside = 1,
-    Outside = 2
-  };
-  openvdb::Int32Grid::Ptr side = openvdb::Int32Grid::create(Unvisited);
-  auto sides = side->getAccessor();
+  using openvdb::Vec3i;
+  const Vec3i none(std::numeric_limits<int>::max());
+  openvdb::Vec3IGrid::Ptr nearest = openvdb::Vec3IGrid::create(none);
+  auto near = nearest->getAccessor();
   auto inShell = shell.getConstAccessor();
-  auto inCavity = cavity.getConstAccessor();
   auto inEnclosed = enclosed.getConstAccessor();
   const Coord steps[6] = { Coord(1, 0, 0), Coord(-1, 0, 0), Coord(0, 1, 0), Coord(0, -1, 0), Coord(0, 0, 1),
     Coord(0, 0, -1) };
-  std::vector<Coord> inside, outside;
+  const auto distance2 = [](const Coord& c, const Vec3i& s)
+  {
+    const int64_t dx = c.x() - s.x(), dy = c.y() - s.y(), dz = c.z() - s.z();
+    return dx * dx + dy * dy + dz * dz;
+  };
+  std::vector<Coord> front;
   for (auto it = shell.cbeginValueOn(); it; ++it)
   {
     const Coord c = it.getCoord();
-    bool nearCavity = false, nearOutside = false;
     for (const Coord& s : steps)
     {
-      nearCavity = nearCavity || inCavity.isValueOn(c + s);
-      nearOutside = nearOutside || !inEnclosed.isValueOn(c + s);
-    }
-    if (nearCavity)
-    {
-      sides.setValue(c, Inside);
-      inside.push_back(c);
-    }
-    else if (nearOutside)
-    {
-      sides.setValue(c, Outside);
-      outside.push_back(c);
+      if (!inEnclosed.isValueOn(c + s))
+      {
+        near.setValue(c, Vec3i((c + s).x(), (c + s).y(), (c + s).z()));
+        front.push_back(c);
+        break;
+      }
     }
   }
-  // Level by level, the inside's front first, so that a voxel both reach at once goes inside.
-  while (!inside.empty() || !outside.empty())
+  // Reach no further than the radius: what lies beyond stays inside.
+  const int64_t reach = static_cast<int64_t>(radius + 3) * (radius + 3);
+  while (!front.empty())
   {
-    std::vector<Coord> nextInside, nextOutside;
-    for (auto [front, next, mark] : { std::make_tuple(&inside, &nextInside, Inside),
-           std::make_tuple(&outside, &nextOutside, Outside) })
+    std::vector<Coord> next;
+    for (const Coord& c : front)
     {
-      for (const Coord& c : *front)
+      const Vec3i s = near.getValue(c);
+      for (const Coord& step : steps)
       {
-        for (const Coord& s : steps)
+        const Coord n = c + step;
+        if (!inShell.isValueOn(n))
         {
-          const Coord n = c + s;
-          if (inShell.isValueOn(n) && sides.getValue(n) == Unvisited)
-          {
-            sides.setValue(n, mark);
-            next->push_back(n);
-          }
+          continue;
+        }
+        const int64_t d = distance2(n, s);
+        const Vec3i held = near.getValue(n);
+        if (d <= reach && (held == none || d < distance2(n, held)))
+        {
+          near.setValue(n, s);
+          next.push_back(n);
         }
       }
     }
-    inside.swap(nextInside);
-    outside.swap(nextOutside);
+    front.swap(next);
   }
-  BoolGrid::Ptr result = BoolGrid::create(false);
-  auto to = result->getAccessor();
-  for (auto it = side->cbeginValueOn(); it; ++it)
+  // Within the radius of the outside's boundary, a ball of the radius rolled outside covers the
+  // voxel: it is outside the closing.
+  auto past = beyond.getConstAccessor();
+  BoolGrid::Ptr inside = BoolGrid::create(false);
+  auto to = inside->getAccessor();
+  deeper = 0;
+  for (auto it = shell.cbeginValueOn(); it; ++it)
   {
-    if (*it == Inside)
+    const Vec3i s = near.getValue(it.getCoord());
+    const double depth = s == none
+      ? radius + 2.0
+      : std::sqrt(static_cast<double>(distance2(it.getCoord(), s))) - past.getValue(Coord(s.x(), s.y(), s.z()));
+    if (depth > radius)
     {
       to.setValueOn(it.getCoord());
+      deeper += depth > radius + 1.0 ? 1 : 0;
     }
   }
-  return result;
+  return inside;
 }
 
 /// The interior of a mesh with holes (see the file's comment).
@@ -178,22 +189,25 @@ BoolGrid::Ptr closedMorphologically(const IndexMesh& m, const openvdb::math::Tra
     it.setValue(*it - r);
   }
   BoolGrid::Ptr enclosed = openvdb::tools::extractEnclosedRegion(*udf, 0.0f);
-  BoolGrid::Ptr cavity = enclosed->deepCopy();
-  cavity->tree().topologyDifference(shell->tree());
-  if (cavity->tree().activeVoxelCount() * 100 < shell->tree().activeVoxelCount())
+  BoolGrid::Ptr interior = enclosed->deepCopy();
+  interior->tree().topologyDifference(shell->tree()); // the cavity
+  size_t deeper = 0;
+  const size_t cavity = static_cast<size_t>(interior->tree().activeVoxelCount());
+  interior->tree().topologyUnion(innerShell(*shell, *enclosed, *udf, radius, deeper)->tree());
+  for (auto it = udf->beginValueOn(); it; ++it)
   {
-    // Holes too wide to seal: the surface alone, the voxels it passes through.
+    it.setValue(*it + r);
+  }
+  BoolGrid::Ptr skin = below(*udf, 0.866f); // the voxels the surface passes through
+  if ((cavity + deeper) * 10 < static_cast<size_t>(skin->tree().activeVoxelCount()))
+  {
+    // No cavity and hardly a voxel more than a voxel deep: the shell's middle sheet of an open
+    // surface. The holes were too wide to seal.
     report.surfaceOnly = true;
-    for (auto it = udf->beginValueOn(); it; ++it)
-    {
-      it.setValue(*it + r);
-    }
-    return below(*udf, 0.866f);
+    return skin;
   }
   report.sealed = true;
-  BoolGrid::Ptr inside = splitShell(*shell, *cavity, *enclosed);
-  cavity->tree().topologyUnion(inside->tree());
-  return cavity;
+  return interior;
 }
 } // namespace
 
@@ -236,6 +250,10 @@ MeshVoxelizer::MeshVoxelizer(const std::vector<TriangleMesh>& meshes, const Voxe
       mask = closedMorphologically(m, *xform, std::max(options.closingRadius, 1), report);
     }
     mask->clip(inGrid);
+    // Labels are read as values: true where active, false elsewhere (set operations leave
+    // inactive voxels holding true).
+    mask = BoolGrid::create(
+      std::make_shared<openvdb::BoolTree>(mask->tree(), false, true, openvdb::TopologyCopy()));
     report.voxels = static_cast<size_t>(mask->tree().activeVoxelCount());
     Interiors->boxes.push_back(mask->evalActiveVoxelBoundingBox());
     Interiors->masks.push_back(mask);

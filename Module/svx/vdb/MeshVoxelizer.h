@@ -7,12 +7,13 @@
  *
  * A closed mesh (every edge shared by two triangles) is classified exactly: OpenVDB's signed
  * distance (mesh to level set), inside where negative. A mesh with holes (scans) is closed
- * morphologically first: the voxels nearer its surface than `closingRadius` form a shell that
- * seals every hole narrower than twice the radius; the region the shell encloses is the
- * interior, and the shell's voxels go to whichever side, the enclosed cavity or the outside,
- * reaches them first (the surface runs down the middle of the shell). A mesh whose holes are
- * wider cannot be closed: only its surface is labelled (the voxels it passes within half a
- * voxel of), and its report says so. Where meshes overlap, the later one wins.
+ * morphologically first (a closing by a ball of `closingRadius` voxels): the voxels nearer its
+ * surface than the radius form a shell that seals every hole narrower than twice the radius;
+ * the region the shell encloses, less what lies within the radius of the outside, is the
+ * interior. Thin parts keep their thickness; concavities narrower than twice the radius (and
+ * the holes) are filled. A mesh whose holes are wider cannot be closed: only its surface is
+ * labelled (the voxels it passes through), and its report says so. Where meshes overlap, the
+ * later one wins.
  */
 #pragma once
 

@@ -1,0 +1,311 @@
+#include "vtkSplitVoxelVoxelizer.h"
+
+#include "svx/vdb/MeshVoxelizer.h"
+
+#include "vtkAbstractTransform.h"
+#include "vtkAlgorithmOutput.h"
+#include "vtkCellArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTriangleFilter.h"
+#include "vtkUnsignedShortArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <map>
+#include <vector>
+
+vtkStandardNewMacro(vtkSplitVoxelVoxelizer);
+
+struct vtkSplitVoxelVoxelizer::Internals
+{
+  std::map<int, vtkSmartPointer<vtkAbstractTransform>> Transforms;
+  std::vector<svx::vdb::TriangleMesh> Meshes;
+  svx::vdb::VoxelGrid Grid;
+  std::unique_ptr<svx::vdb::MeshVoxelizer> Voxelizer;
+  vtkMTimeType MeshesAt = 0;     ///< when Meshes and Grid were taken
+  vtkMTimeType VoxelizedAt = 0;  ///< when Voxelizer was made
+};
+
+vtkSplitVoxelVoxelizer::vtkSplitVoxelVoxelizer()
+  : Internal(std::make_unique<Internals>())
+{
+}
+
+vtkSplitVoxelVoxelizer::~vtkSplitVoxelVoxelizer() = default;
+
+void vtkSplitVoxelVoxelizer::SetInputTransform(int connection, vtkAbstractTransform* transform)
+{
+  if (connection < 0)
+  {
+    vtkErrorMacro("SetInputTransform: no connection " << connection);
+    return;
+  }
+  this->Internal->Transforms[connection] = transform;
+  this->Modified();
+}
+
+vtkAbstractTransform* vtkSplitVoxelVoxelizer::GetInputTransform(int connection)
+{
+  const auto it = this->Internal->Transforms.find(connection);
+  return it == this->Internal->Transforms.end() ? nullptr : it->second.Get();
+}
+
+vtkMTimeType vtkSplitVoxelVoxelizer::GetMTime()
+{
+  vtkMTimeType t = this->Superclass::GetMTime();
+  for (const auto& entry : this->Internal->Transforms)
+  {
+    if (entry.second)
+    {
+      t = std::max(t, entry.second->GetMTime());
+    }
+  }
+  return t;
+}
+
+int vtkSplitVoxelVoxelizer::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Set(vtkAlgorithm::INPUT_IS_REPEATABLE(), 1);
+  return 1;
+}
+
+namespace
+{
+/// A mesh's triangles (polygons and strips triangulated), its points moved by `transform`.
+svx::vdb::TriangleMesh trianglesOf(vtkPolyData* input, vtkAbstractTransform* transform)
+{
+  vtkNew<vtkTriangleFilter> triangulate;
+  triangulate->SetInputData(input);
+  triangulate->PassVertsOff();
+  triangulate->PassLinesOff();
+  triangulate->Update();
+  vtkPolyData* triangles = triangulate->GetOutput();
+  svx::vdb::TriangleMesh mesh;
+  mesh.points.reserve(static_cast<size_t>(triangles->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < triangles->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    triangles->GetPoint(i, p);
+    if (transform)
+    {
+      transform->TransformPoint(p, p);
+    }
+    mesh.points.emplace_back(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]));
+  }
+  vtkCellArray* polys = triangles->GetPolys();
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+  {
+    if (n == 3)
+    {
+      mesh.triangles.emplace_back(static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]));
+    }
+  }
+  return mesh;
+}
+} // namespace
+
+int vtkSplitVoxelVoxelizer::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  Internals& in = *this->Internal;
+  const int connections = inputVector[0]->GetNumberOfInformationObjects();
+  if (connections < 1)
+  {
+    vtkErrorMacro("no mesh to voxelize: connect at least one vtkPolyData");
+    return 0;
+  }
+  // The grid depends on the meshes' bounds: bring them up to date now.
+  vtkMTimeType inputsAt = this->GetMTime();
+  for (int c = 0; c < connections; ++c)
+  {
+    this->GetInputAlgorithm(0, c)->Update(this->GetInputConnection(0, c)->GetIndex());
+    if (vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0], c))
+    {
+      inputsAt = std::max(inputsAt, mesh->GetMTime());
+    }
+  }
+  if (!in.Voxelizer || inputsAt > in.MeshesAt)
+  {
+    in.Meshes.clear();
+    in.Voxelizer.reset();
+    double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+    double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+    for (int c = 0; c < connections; ++c)
+    {
+      vtkPolyData* input = vtkPolyData::GetData(inputVector[0], c);
+      if (!input || input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
+      {
+        vtkErrorMacro("mesh " << c + 1 << " has no polygons to voxelize");
+        return 0;
+      }
+      in.Meshes.push_back(trianglesOf(input, this->GetInputTransform(c)));
+      if (in.Meshes.back().triangles.empty())
+      {
+        vtkErrorMacro("mesh " << c + 1 << " has no triangles to voxelize");
+        return 0;
+      }
+      for (const glm::vec3& p : in.Meshes.back().points)
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          lo[a] = std::min(lo[a], static_cast<double>(p[a]));
+          hi[a] = std::max(hi[a], static_cast<double>(p[a]));
+        }
+      }
+    }
+    const double longest = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
+    const double size = this->VoxelSize > 0.0 ? this->VoxelSize : longest / this->Resolution;
+    if (!(size > 0.0) || !std::isfinite(size))
+    {
+      vtkErrorMacro("the meshes are flat points: set VoxelSize");
+      return 0;
+    }
+    svx::vdb::VoxelGrid grid;
+    grid.voxelSize = size;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double cells = std::ceil((hi[a] - lo[a]) / size) + 1.0 + 2.0 * this->Padding;
+      if (cells > std::numeric_limits<int>::max() / 2)
+      {
+        vtkErrorMacro("a grid of " << cells << " voxels along an axis is too large: raise VoxelSize");
+        return 0;
+      }
+      grid.dims[a] = static_cast<int>(cells);
+      grid.origin[a] = lo[a] - this->Padding * size;
+    }
+    in.Grid = grid;
+    in.MeshesAt = inputsAt;
+  }
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int extent[6] = { 0, in.Grid.dims.x - 1, 0, in.Grid.dims.y - 1, 0, in.Grid.dims.z - 1 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  outInfo->Set(vtkDataObject::ORIGIN(), in.Grid.origin.x, in.Grid.origin.y, in.Grid.origin.z);
+  outInfo->Set(vtkDataObject::SPACING(), in.Grid.voxelSize, in.Grid.voxelSize, in.Grid.voxelSize);
+  outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_UNSIGNED_SHORT, 1);
+  return 1;
+}
+
+int vtkSplitVoxelVoxelizer::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Every mesh, whole, whatever slab is asked for.
+  for (int c = 0; c < inputVector[0]->GetNumberOfInformationObjects(); ++c)
+  {
+    vtkInformation* info = inputVector[0]->GetInformationObject(c);
+    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+  }
+  return 1;
+}
+
+int vtkSplitVoxelVoxelizer::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  Internals& in = *this->Internal;
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkImageData* output = vtkImageData::GetData(outInfo);
+  try
+  {
+    if (!in.Voxelizer || in.VoxelizedAt < in.MeshesAt || in.VoxelizedAt < this->GetMTime())
+    {
+      svx::vdb::VoxelizeOptions options;
+      options.closingRadius = this->ClosingRadius;
+      this->UpdateProgress(0.0);
+      in.Voxelizer = std::make_unique<svx::vdb::MeshVoxelizer>(in.Meshes, in.Grid, options);
+      in.VoxelizedAt = std::max(in.MeshesAt, this->GetMTime());
+      for (size_t m = 0; m < in.Voxelizer->reports().size(); ++m)
+      {
+        if (in.Voxelizer->reports()[m].surfaceOnly)
+        {
+          vtkWarningMacro("mesh " << m + 1 << " has holes wider than " << 2 * this->ClosingRadius
+                                  << " voxels: only its surface is labelled (close the mesh, or raise ClosingRadius)");
+        }
+      }
+    }
+    int extent[6];
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
+    output->SetExtent(extent);
+    output->SetOrigin(in.Grid.origin.x, in.Grid.origin.y, in.Grid.origin.z);
+    output->SetSpacing(in.Grid.voxelSize, in.Grid.voxelSize, in.Grid.voxelSize);
+    vtkNew<vtkUnsignedShortArray> labels;
+    labels->SetName("Labels");
+    const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1, nz = extent[5] - extent[4] + 1;
+    labels->SetNumberOfTuples(nx * ny * nz);
+    const size_t sx = static_cast<size_t>(in.Grid.dims.x), sy = static_cast<size_t>(in.Grid.dims.y);
+    std::vector<uint16_t> slice(sx * sy);
+    for (int z = extent[4]; z <= extent[5]; ++z)
+    {
+      in.Voxelizer->labelSlab(z, z + 1, slice.data());
+      for (int y = extent[2]; y <= extent[3]; ++y)
+      {
+        std::copy(slice.begin() + static_cast<std::ptrdiff_t>(y * sx + extent[0]),
+          slice.begin() + static_cast<std::ptrdiff_t>(y * sx + extent[1] + 1),
+          labels->GetPointer(((z - extent[4]) * ny + (y - extent[2])) * nx));
+      }
+    }
+    output->GetPointData()->SetScalars(labels);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("cannot voxelize: " << e.what());
+    return 0;
+  }
+  return 1;
+}
+
+namespace
+{
+/// The report of a mesh after an update, or an empty one.
+svx::vdb::MeshReport reportOf(const std::unique_ptr<svx::vdb::MeshVoxelizer>& voxelizer, int mesh)
+{
+  return voxelizer && mesh >= 0 && mesh < static_cast<int>(voxelizer->reports().size())
+    ? voxelizer->reports()[static_cast<size_t>(mesh)]
+    : svx::vdb::MeshReport{};
+}
+} // namespace
+
+bool vtkSplitVoxelVoxelizer::GetMeshClosed(int mesh)
+{
+  return reportOf(this->Internal->Voxelizer, mesh).closed;
+}
+
+bool vtkSplitVoxelVoxelizer::GetMeshSealed(int mesh)
+{
+  return reportOf(this->Internal->Voxelizer, mesh).sealed;
+}
+
+bool vtkSplitVoxelVoxelizer::GetMeshSurfaceOnly(int mesh)
+{
+  return reportOf(this->Internal->Voxelizer, mesh).surfaceOnly;
+}
+
+vtkIdType vtkSplitVoxelVoxelizer::GetMeshVoxels(int mesh)
+{
+  return static_cast<vtkIdType>(reportOf(this->Internal->Voxelizer, mesh).voxels);
+}
+
+vtkIdType vtkSplitVoxelVoxelizer::GetMaskMemory()
+{
+  return this->Internal->Voxelizer ? static_cast<vtkIdType>(this->Internal->Voxelizer->memoryBytes()) : 0;
+}
+
+void vtkSplitVoxelVoxelizer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "VoxelSize: " << this->VoxelSize << "\n";
+  os << indent << "Resolution: " << this->Resolution << "\n";
+  os << indent << "Padding: " << this->Padding << "\n";
+  os << indent << "ClosingRadius: " << this->ClosingRadius << "\n";
+}

@@ -1,0 +1,103 @@
+/**
+ * @class vtkSplitVoxelVoxelizer
+ * @brief Turns surface meshes into a label volume through OpenVDB, a slab at a time.
+ *
+ * Each connection of the input port is a vtkPolyData (its polygons triangulated) and gets the
+ * label of its place: the first connection 1, the next 2, and so on; voxels outside every mesh
+ * are 0, and where meshes overlap the later connection wins. SetInputTransform moves a mesh
+ * (placing statues in a scene) before it is voxelized.
+ *
+ * The grid covers the meshes' bounds and Padding voxels around: VoxelSize world units per
+ * voxel, or, when VoxelSize is 0 (the default), Resolution voxels along the longest side of the
+ * bounds. The output is an unsigned short image with a "Labels" array.
+ *
+ * Each mesh becomes a sparse OpenVDB mask once (memory grows with the surfaces); only the
+ * requested update extent is labelled, so vtkSplitVoxelConverter streams a scene far too large
+ * to exist densely into a store slab by slab. A closed mesh is classified exactly by its signed
+ * distance. A mesh with holes (scans) is closed morphologically: holes narrower than twice
+ * ClosingRadius voxels are sealed; one whose holes are wider keeps only its surface, with a
+ * warning. svx::vdb::MeshVoxelizer (Module/svx/vdb) does the work.
+ *
+ * @sa vtkSplitVoxelConverter
+ */
+#ifndef vtkSplitVoxelVoxelizer_h
+#define vtkSplitVoxelVoxelizer_h
+
+#include "vtkImageAlgorithm.h"
+#include "vtkSplitVoxelFiltersModule.h"
+
+#include <memory>
+
+class vtkAbstractTransform;
+
+class VTKSPLITVOXELFILTERS_EXPORT vtkSplitVoxelVoxelizer : public vtkImageAlgorithm
+{
+public:
+  static vtkSplitVoxelVoxelizer* New();
+  vtkTypeMacro(vtkSplitVoxelVoxelizer, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// World units per voxel; 0 (the default): the bounds' longest side over Resolution.
+  vtkSetClampMacro(VoxelSize, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(VoxelSize, double);
+  ///@}
+
+  ///@{
+  /// Voxels along the longest side of the meshes' bounds when VoxelSize is 0. Default 256.
+  vtkSetClampMacro(Resolution, int, 1, 1 << 20);
+  vtkGetMacro(Resolution, int);
+  ///@}
+
+  ///@{
+  /// Empty voxels around the bounds on every side. Default 2.
+  vtkSetClampMacro(Padding, int, 0, 1 << 16);
+  vtkGetMacro(Padding, int);
+  ///@}
+
+  ///@{
+  /// Voxels: meshes with holes narrower than twice this are sealed. Default 4.
+  vtkSetClampMacro(ClosingRadius, int, 1, 64);
+  vtkGetMacro(ClosingRadius, int);
+  ///@}
+
+  /// Moves the mesh of input connection `connection` (nullptr: as it is).
+  void SetInputTransform(int connection, vtkAbstractTransform* transform);
+  vtkAbstractTransform* GetInputTransform(int connection);
+
+  ///@{
+  /// After an update: per mesh (label - 1), whether it was closed, sealed, or could only keep
+  /// its surface, and how many voxels it holds before overlaps.
+  bool GetMeshClosed(int mesh);
+  bool GetMeshSealed(int mesh);
+  bool GetMeshSurfaceOnly(int mesh);
+  vtkIdType GetMeshVoxels(int mesh);
+  /// Bytes the meshes' masks take.
+  vtkIdType GetMaskMemory();
+  ///@}
+
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkSplitVoxelVoxelizer();
+  ~vtkSplitVoxelVoxelizer() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double VoxelSize = 0.0;
+  int Resolution = 256;
+  int Padding = 2;
+  int ClosingRadius = 4;
+
+private:
+  vtkSplitVoxelVoxelizer(const vtkSplitVoxelVoxelizer&) = delete;
+  void operator=(const vtkSplitVoxelVoxelizer&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif
