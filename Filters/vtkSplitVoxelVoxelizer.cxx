@@ -296,6 +296,25 @@ vtkIdType vtkSplitVoxelVoxelizer::GetMeshVoxels(int mesh)
   return static_cast<vtkIdType>(reportOf(this->Internal->Voxelizer, mesh).voxels);
 }
 
+bool vtkSplitVoxelVoxelizer::WriteVDB(const char* path)
+{
+  if (!this->Internal->Voxelizer || !path)
+  {
+    vtkErrorMacro("WriteVDB: nothing voxelized yet (update first), or no path");
+    return false;
+  }
+  try
+  {
+    this->Internal->Voxelizer->writeVdb(path);
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return false;
+  }
+}
+
 vtkIdType vtkSplitVoxelVoxelizer::GetMaskMemory()
 {
   return this->Internal->Voxelizer ? static_cast<vtkIdType>(this->Internal->Voxelizer->memoryBytes()) : 0;

@@ -57,7 +57,7 @@ public:
 
   ///@{
   /// Voxels: meshes with holes narrower than twice this are sealed. Default 4.
-  vtkSetClampMacro(ClosingRadius, int, 1, 64);
+  vtkSetClampMacro(ClosingRadius, int, 1, 256);
   vtkGetMacro(ClosingRadius, int);
   ///@}
 
@@ -75,6 +75,10 @@ public:
   /// Bytes the meshes' masks take.
   vtkIdType GetMaskMemory();
   ///@}
+
+  /// After an update: writes the labels as an OpenVDB file (an Int32 grid "labels", constant
+  /// regions as tiles), the sparse form VFX tools read. False, with an error, on failure.
+  bool WriteVDB(const char* path);
 
   vtkMTimeType GetMTime() override;
 

@@ -60,6 +60,7 @@ add_library(svxvdb SHARED svx/vdb/MeshVoxelizer.cpp)
 add_library(SplitVoxel::vdb ALIAS svxvdb)
 target_link_libraries(svxvdb PUBLIC svxcore PRIVATE svx_openvdb)
 target_compile_options(svxvdb PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+svx_exempt_from_alignment_checks(svxvdb)
 
 if (SVX_HAVE_CUDA)
   # Shared, one copy of the kernels and of the (static) CUDA runtime for the tool, the VTK

@@ -29,3 +29,13 @@ function (svx_instrument_for_fuzzing target)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
   endif ()
 endfunction ()
+
+# svx_exempt_from_alignment_checks(TARGET): oneTBB's concurrent_hash_map, which OpenVDB's trees
+# use to register their accessors, marks buckets with small tagged pointers that UBSan's
+# alignment check reports when a tree walks its (even empty) registry. A target whose sources
+# instantiate it keeps every other check.
+function (svx_exempt_from_alignment_checks target)
+  if (SVX_ENABLE_SANITIZERS OR SVX_ENABLE_FUZZING)
+    target_compile_options(${target} PRIVATE -fno-sanitize=alignment)
+  endif ()
+endfunction ()

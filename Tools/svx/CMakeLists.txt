@@ -17,6 +17,8 @@ add_executable(svx
   RenderCommand.cpp
   RenderView.cpp
   ResampleCommand.cpp
+  StatueScene.cpp
+  StatuesCommand.cpp
   Progress.cpp
   StoreReport.cpp
   TransferFunctionFile.cpp
@@ -25,7 +27,8 @@ add_executable(svx
 target_link_libraries(svx PRIVATE
   -Wl,--no-as-needed svxexpatfix -Wl,--as-needed
   SplitVoxel::Filters SplitVoxel::Rendering svxcore svx_openimageio CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb
-  VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML VTK::IOLegacy VTK::RenderingCore)
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOGeometry VTK::IOPLY VTK::IOImage VTK::IOXML
+  VTK::IOLegacy VTK::RenderingCore)
 if (TARGET svxcuda)
   target_link_libraries(svx PRIVATE svxcuda)
 endif ()

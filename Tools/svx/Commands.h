@@ -20,6 +20,7 @@ void addResampleCommand(CLI::App& app);
 void addGenerateCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
+void addStatuesCommand(CLI::App& app);
 
 /// Failure of a command that is the user's input (bad file, bad option value): exit code 1
 /// with the message, never a crash.

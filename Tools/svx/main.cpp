@@ -21,6 +21,7 @@ int main(int argc, char** argv)
   svxtool::addInfoCommand(app);
   svxtool::addResampleCommand(app);
   svxtool::addRenderCommand(app);
+  svxtool::addStatuesCommand(app);
   svxtool::addGenerateCommand(app);
   svxtool::addDemoCommand(app);
   svxtool::captureVtkMessages();

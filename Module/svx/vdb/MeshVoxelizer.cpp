@@ -1,5 +1,6 @@
 #include "MeshVoxelizer.h"
 
+#include <openvdb/io/File.h>
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Dense.h>
 #include <openvdb/tools/LevelSetUtil.h>
@@ -310,6 +311,43 @@ void MeshVoxelizer::labelSlab(int z0, int z1, uint16_t* out) const
           }
         }
       }
+  }
+}
+
+void MeshVoxelizer::writeVdb(const std::string& path) const
+{
+  openvdb::Int32Grid::Ptr labels = openvdb::Int32Grid::create(0);
+  labels->setName("labels");
+  labels->setTransform(openvdb::math::Transform::createLinearTransform(Grid.voxelSize));
+  labels->transform().postTranslate(openvdb::Vec3d(Grid.origin.x, Grid.origin.y, Grid.origin.z));
+  auto to = labels->getAccessor();
+  for (size_t i = 0; i < Interiors->masks.size(); ++i)
+  {
+    const int label = static_cast<int>(i + 1);
+    for (auto it = Interiors->masks[i]->cbeginValueOn(); it; ++it)
+    {
+      if (it.isVoxelValue())
+      {
+        to.setValueOn(it.getCoord(), label);
+      }
+      else
+      {
+        labels->tree().sparseFill(it.getBoundingBox(), label, true); // a tile: later meshes win too
+        to.clear();
+      }
+    }
+  }
+  labels->tree().prune();
+  try
+  {
+    openvdb::io::File file(path);
+    file.setCompression(openvdb::io::COMPRESS_ZIP | openvdb::io::COMPRESS_ACTIVE_MASK);
+    file.write({ labels });
+    file.close();
+  }
+  catch (const openvdb::Exception& e)
+  {
+    throw std::runtime_error("cannot write " + path + ": " + e.what());
   }
 }
 

@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace svx::vdb
@@ -78,6 +79,11 @@ public:
   /// Labels of the slices [z0, z1), x fastest (dims.x * dims.y * (z1 - z0) values); 0 outside
   /// every mesh. Safe to call from several threads.
   void labelSlab(int z0, int z1, uint16_t* out) const;
+
+  /// Writes the labels as an OpenVDB file (one Int32 grid named "labels", background 0,
+  /// constant regions as tiles, zip-compressed): the sparse form VFX tools read. Throws
+  /// std::runtime_error when the file cannot be written.
+  void writeVdb(const std::string& path) const;
 
 private:
   struct Masks;

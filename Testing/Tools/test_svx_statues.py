@@ -1,0 +1,37 @@
+"""svx statues: the scanned meshes of ../shared/data (skipped when absent) standing on a floor,
+one label each, streamed into a store: every statue labelled, the closed ones classified
+exactly, the store checked brick by brick and resumable, the same labels as an OpenVDB file;
+a folder without the meshes is a clear error that writes nothing."""
+
+import json
+import os
+
+import pytest
+
+from svxcli import svx
+
+DATA = os.environ.get("SVX_DATA_DIR", os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data"))
+CLOSED = {"happy buddha", "lucy", "armadillo", "nefertiti", "dragon", "horse"}
+
+
+@pytest.mark.skipif(not os.path.isdir(os.path.join(DATA, "mesh_stanford_dragon")), reason="no meshes in " + DATA)
+def test_the_statue_scene(tmp_path):
+    store, vdb = tmp_path / "statues.svx", tmp_path / "statues.vdb"
+    report = json.loads(svx("statues", store, "--size", "128", "--meshes", DATA, "--vdb", vdb, "--json").stdout)
+    statues = report["statues"]
+    assert [s["label"] for s in statues] == list(range(1, 15)) and statues[0]["name"] == "floor"
+    assert all(s["voxels"] > 0 for s in statues), [s["name"] for s in statues if s["voxels"] == 0]
+    assert {s["name"] for s in statues if s.get("closed")} == CLOSED
+    assert report["label_count"] == 15  # and the background
+    assert report["dims"][0] == 128 and report["dims"][2] <= 128
+    assert 0 < report["vdb_bytes"] and vdb.exists()
+    assert report["conversion"]["outcome"] == "converted"
+    svx("info", store, "--check")
+    again = json.loads(svx("statues", store, "--size", "128", "--meshes", DATA, "--json").stdout)
+    assert again["conversion"]["outcome"] == "up to date"
+
+
+def test_missing_meshes_are_a_clear_error(tmp_path):
+    r = svx("statues", tmp_path / "s.svx", "--size", "32", "--meshes", tmp_path / "nowhere", check=False)
+    assert r.returncode == 1 and "is missing" in r.stderr and "--meshes" in r.stderr
+    assert not (tmp_path / "s.svx").exists()
