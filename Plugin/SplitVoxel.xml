@@ -138,6 +138,44 @@
         <ShowInMenu category="Split Voxel" />
       </Hints>
     </SourceProxy>
+    <SourceProxy name="SplitVoxelVoxelizer" class="vtkSplitVoxelVoxelizer" label="Split Voxel Voxelizer">
+      <Documentation
+        short_help="Voxelize surface meshes into a label volume."
+        long_help="Each input mesh becomes a label (the first 1, the next 2, ...), through OpenVDB.">
+        Closed meshes are classified by their signed distance; meshes with holes are closed by a
+        ball of ClosingRadius voxels first. Where meshes overlap, the later input wins. Place the
+        meshes with Transform filters upstream. Only the requested extent is labelled, so a Split
+        Voxel Converter with a store file streams large scenes.
+      </Documentation>
+      <InputProperty name="Input" command="AddInputConnection" clean_command="RemoveAllInputs" multiple_input="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+      </InputProperty>
+      <DoubleVectorProperty name="VoxelSize" command="SetVoxelSize" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>World units per voxel; 0: the bounds' longest side over Resolution.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Resolution" command="SetResolution" number_of_elements="1" default_values="256">
+        <IntRangeDomain name="range" min="1" max="16384" />
+        <Documentation>Voxels along the longest side of the meshes' bounds (when VoxelSize is 0).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Padding" command="SetPadding" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>Empty voxels around the bounds.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ClosingRadius" command="SetClosingRadius" number_of_elements="1" default_values="4">
+        <IntRangeDomain name="range" min="1" max="256" />
+        <Documentation>Voxels: holes narrower than twice this are sealed.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Split Voxel" />
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 
   <ProxyGroup name="sources">

@@ -9,7 +9,8 @@ import sys
 import tempfile
 
 from paraview import servermanager
-from paraview.simple import GetActiveViewOrCreate, LoadPlugin, Render, SaveScreenshot, Show, XMLImageDataReader
+from paraview.simple import (GetActiveViewOrCreate, LoadPlugin, Render, SaveScreenshot, Show, Sphere,
+                             XMLImageDataReader)
 from vtkmodules.util import numpy_support
 
 plugin, svx = sys.argv[1], sys.argv[2]
@@ -69,4 +70,20 @@ with tempfile.TemporaryDirectory() as tmp:
     screenshot = os.path.join(tmp, "plugin.png")
     SaveScreenshot(screenshot, view)
     assert os.path.getsize(screenshot) > 0
+
+    # Two spheres voxelized, the later one winning where they overlap; together they hold their
+    # union's volume: 4/3 pi (10^3 + 6^3) less the lens they share (d = 8), 569.7.
+    big = Sphere(Radius=10.0, ThetaResolution=64, PhiResolution=64)
+    small = Sphere(Center=[8.0, 0.0, 0.0], Radius=6.0, ThetaResolution=64, PhiResolution=64)
+    voxelizer = SplitVoxelVoxelizer(Input=[big, small])
+    voxelizer.Resolution = 64
+    voxelizer.UpdatePipeline()
+    image = servermanager.Fetch(voxelizer)
+    labels = numpy_support.vtk_to_numpy(image.GetPointData().GetArray("Labels"))
+    voxel = image.GetSpacing()[0] ** 3
+    both = (labels > 0).sum() * voxel
+    print("voxelized spheres: labels %s, occupied volume %.1f" % (sorted(set(labels.tolist())), both))
+    assert sorted(set(labels.tolist())) == [0, 1, 2]
+    union = 4.0 / 3.0 * 3.14159265 * (1000.0 + 216.0) - 3.14159265 * 64.0 * 272.0 / 96.0
+    assert abs(both / union - 1.0) < 0.03, both / union
 print("plugin test passed")
