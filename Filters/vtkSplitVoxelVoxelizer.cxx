@@ -15,6 +15,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTriangleFilter.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnsignedShortArray.h"
 
 #include <algorithm>
@@ -82,6 +83,16 @@ int vtkSplitVoxelVoxelizer::FillInputPortInformation(int, vtkInformation* info)
 
 namespace
 {
+/// The labels' array: bytes while they fit.
+vtkSmartPointer<vtkDataArray> labelArrayFor(size_t meshes)
+{
+  if (meshes <= 255)
+  {
+    return vtkSmartPointer<vtkUnsignedCharArray>::New();
+  }
+  return vtkSmartPointer<vtkUnsignedShortArray>::New();
+}
+
 /// A mesh's triangles (polygons and strips triangulated), its points moved by `transform`.
 svx::vdb::TriangleMesh trianglesOf(vtkPolyData* input, vtkAbstractTransform* transform)
 {
@@ -195,7 +206,7 @@ int vtkSplitVoxelVoxelizer::RequestInformation(
   outInfo->Set(vtkDataObject::ORIGIN(), in.Grid.origin.x, in.Grid.origin.y, in.Grid.origin.z);
   outInfo->Set(vtkDataObject::SPACING(), in.Grid.voxelSize, in.Grid.voxelSize, in.Grid.voxelSize);
   outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
-  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_UNSIGNED_SHORT, 1);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, in.Meshes.size() <= 255 ? VTK_UNSIGNED_CHAR : VTK_UNSIGNED_SHORT, 1);
   return 1;
 }
 
@@ -239,21 +250,33 @@ int vtkSplitVoxelVoxelizer::RequestData(vtkInformation*, vtkInformationVector**,
     output->SetExtent(extent);
     output->SetOrigin(in.Grid.origin.x, in.Grid.origin.y, in.Grid.origin.z);
     output->SetSpacing(in.Grid.voxelSize, in.Grid.voxelSize, in.Grid.voxelSize);
-    vtkNew<vtkUnsignedShortArray> labels;
+    // Bytes for up to 255 meshes, else shorts: half the slab the converter holds, usually.
+    const vtkSmartPointer<vtkDataArray> labels = labelArrayFor(in.Meshes.size());
     labels->SetName("Labels");
     const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1, nz = extent[5] - extent[4] + 1;
     labels->SetNumberOfTuples(nx * ny * nz);
     const size_t sx = static_cast<size_t>(in.Grid.dims.x), sy = static_cast<size_t>(in.Grid.dims.y);
     std::vector<uint16_t> slice(sx * sy);
-    for (int z = extent[4]; z <= extent[5]; ++z)
+    const auto fill = [&](auto* to)
     {
-      in.Voxelizer->labelSlab(z, z + 1, slice.data());
-      for (int y = extent[2]; y <= extent[3]; ++y)
+      for (int z = extent[4]; z <= extent[5]; ++z)
       {
-        std::copy(slice.begin() + static_cast<std::ptrdiff_t>(y * sx + extent[0]),
-          slice.begin() + static_cast<std::ptrdiff_t>(y * sx + extent[1] + 1),
-          labels->GetPointer(((z - extent[4]) * ny + (y - extent[2])) * nx));
+        in.Voxelizer->labelSlab(z, z + 1, slice.data());
+        for (int y = extent[2]; y <= extent[3]; ++y)
+        {
+          std::copy(slice.begin() + static_cast<std::ptrdiff_t>(y * sx + extent[0]),
+            slice.begin() + static_cast<std::ptrdiff_t>(y * sx + extent[1] + 1),
+            to + ((z - extent[4]) * ny + (y - extent[2])) * nx);
+        }
       }
+    };
+    if (auto* bytes = vtkUnsignedCharArray::SafeDownCast(labels))
+    {
+      fill(bytes->GetPointer(0));
+    }
+    else
+    {
+      fill(vtkUnsignedShortArray::SafeDownCast(labels)->GetPointer(0));
     }
     output->GetPointData()->SetScalars(labels);
   }

@@ -9,7 +9,8 @@
  *
  * The grid covers the meshes' bounds and Padding voxels around: VoxelSize world units per
  * voxel, or, when VoxelSize is 0 (the default), Resolution voxels along the longest side of the
- * bounds. The output is an unsigned short image with a "Labels" array.
+ * bounds. The output's "Labels" array is unsigned char for up to 255 meshes, else unsigned
+ * short.
  *
  * Each mesh becomes a sparse OpenVDB mask once (memory grows with the surfaces); only the
  * requested update extent is labelled, so vtkSplitVoxelConverter streams a scene far too large
