@@ -1,4 +1,4 @@
-// svx render INPUT -o out.png [...]: the CPU reference renderer on a store or a volume.
+// svx render INPUT -o out.png [...]: the ray caster (CUDA or the CPU reference) on a store or a volume.
 #include "Commands.h"
 #include "RenderView.h"
 #include "VolumeFiles.h"
@@ -49,7 +49,7 @@ void runRender(RenderArguments& args)
 void addRenderCommand(CLI::App& app)
 {
   auto args = std::make_shared<RenderArguments>();
-  CLI::App* cmd = app.add_subcommand("render", "Render a store or a volume with the CPU reference ray caster");
+  CLI::App* cmd = app.add_subcommand("render", "Render a store or a volume with the ray caster (CUDA where a device is present, else the CPU reference)");
   cmd
     ->add_option(
       "INPUT", args->request.input, std::string("A store, or a volume (converted in memory): ") + volumeExtensions())
