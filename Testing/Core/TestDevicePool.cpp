@@ -58,6 +58,14 @@ TEST(DevicePool, SameImageAsTheCpuLoopInEveryMode)
       expectSameImage(a, b, "mode " + std::to_string(static_cast<int>(mode)));
       EXPECT_EQ(a.bricksTouched, b.bricksTouched);
     }
+    // Nothing visible: no leaf, no ray cast, the cleared image on both.
+    svx::TransferFunctionTable clear;
+    clear.resize(256);
+    const svx::RenderedImage none = device.render(orbit()[0], clear, settingsFor(mode));
+    EXPECT_EQ(none.cutBricks, 0u);
+    expectSameImage(cpu.render(orbit()[0], clear, settingsFor(mode)), none, "nothing visible");
+    EXPECT_EQ(none.rgba.front(), glm::vec4(0.0f));
+    EXPECT_EQ(none.hitDepth.back(), -1.0f);
   }
 }
 

@@ -76,7 +76,8 @@ void runDemo(const DemoArguments& args)
   {
     const bool cuda = r["render"].value("backend", "cpu") == "cuda";
     std::cout << "Rendered " << r["render"]["image"].get<std::string>() << " (800 x 600, "
-              << (cuda ? "the CUDA ray caster, " : "the CPU reference ray caster, ") << std::fixed << std::setprecision(0) << r["render"]["render_ms_median"].get<double>() << " ms).\n";
+              << (cuda ? "the CUDA ray caster, " : "the CPU reference ray caster, ") << std::fixed
+              << std::setprecision(0) << r["render"]["render_ms_median"].get<double>() << " ms).\n";
     std::cout.unsetf(std::ios::fixed);
   }
   std::cout << "Stores written to " << args.outputDir << "/ (inspect them with 'svx info', "

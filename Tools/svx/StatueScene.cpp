@@ -29,26 +29,15 @@ vtkSmartPointer<vtkPolyData> readMesh(const std::filesystem::path& path)
   {
     throw CommandError{ path.string() + " is missing: give the folder of the meshes with --meshes (../shared/data)" };
   }
+  const auto reading = [&](auto reader)
+  {
+    reader->SetFileName(path.c_str());
+    return vtkSmartPointer<vtkAlgorithm>(reader);
+  };
   const std::string ext = path.extension().string();
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (ext == ".obj")
-  {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (ext == ".ply")
-  {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else
-  {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
+  const vtkSmartPointer<vtkAlgorithm> reader = ext == ".obj" ? reading(vtkSmartPointer<vtkOBJReader>::New())
+    : ext == ".ply"                                          ? reading(vtkSmartPointer<vtkPLYReader>::New())
+                                                             : reading(vtkSmartPointer<vtkXMLPolyDataReader>::New());
   reader->Update();
   vtkSmartPointer<vtkPolyData> mesh = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
   if (!mesh || mesh->GetNumberOfPolys() == 0)

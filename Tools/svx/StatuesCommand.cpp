@@ -85,15 +85,7 @@ void runStatues(const StatuesArguments& args)
   {
     std::cout << "; the same labels as OpenVDB: " << report["vdb_bytes"].get<size_t>() / 1e6 << " MB";
   }
-  std::cout << "\n";
-  for (const nlohmann::json& s : statues)
-  {
-    if (s.value("surface_only", false))
-    {
-      std::cout << "  " << s["name"].get<std::string>() << ": its holes are too wide for a closing of " << closing
-                << " voxels: only its surface is labelled\n";
-    }
-  }
+  std::cout << "\n"; // a mesh whose holes the closing cannot seal: the voxelizer has warned
 }
 } // namespace
 
@@ -104,14 +96,21 @@ void addStatuesCommand(CLI::App& app)
     "Voxelize the statue scene (the scanned meshes of ../shared/data standing on a floor, one label each) "
     "straight into a store, streamed");
   cmd->add_option("OUTPUT", args->output, "Store to write (.svx)")->required();
-  cmd->add_option("--size", args->size, "Voxels along the scene's width")->capture_default_str()->check(CLI::Range(16, 8192));
-  cmd->add_option("--meshes", args->meshes, "The folder holding the mesh_* folders (default: $SVX_DATA_DIR, else ../shared/data)");
-  cmd->add_option("--closing", args->closing,
-       "Voxels: meshes with holes narrower than twice this are sealed (0, the default: the size / 40, at least 4)")
+  cmd->add_option("--size", args->size, "Voxels along the scene's width")
+    ->capture_default_str()
+    ->check(CLI::Range(16, 8192));
+  cmd->add_option(
+    "--meshes", args->meshes, "The folder holding the mesh_* folders (default: $SVX_DATA_DIR, else ../shared/data)");
+  cmd
+    ->add_option("--closing", args->closing,
+      "Voxels: meshes with holes narrower than twice this are sealed (0, the default: the size / 40, at least 4)")
     ->check(CLI::Range(0, 256));
   cmd->add_option("--vdb", args->vdb, "Also write the labels as an OpenVDB file, to compare sizes");
-  cmd->add_option("--threads", args->threads, "Worker threads (0: every core)")->capture_default_str()->check(CLI::Range(0, 4096));
-  cmd->add_flag("--json", args->json, "Print the result as JSON (svx info's keys, 'conversion', 'statues', 'vdb_bytes')");
+  cmd->add_option("--threads", args->threads, "Worker threads (0: every core)")
+    ->capture_default_str()
+    ->check(CLI::Range(0, 4096));
+  cmd->add_flag(
+    "--json", args->json, "Print the result as JSON (svx info's keys, 'conversion', 'statues', 'vdb_bytes')");
   cmd->callback([args] { runStatues(*args); });
 }
 

@@ -54,6 +54,12 @@ public:
   std::optional<int> use(const BrickKey& key);
   /// Whether the brick is resident (without using it).
   bool holds(const BrickKey& key) const { return SlotOf.count(key.packed()) != 0; }
+  /// Whether this frame has used the brick already (use() or allocate()).
+  bool usedThisFrame(const BrickKey& key) const
+  {
+    const auto it = SlotOf.find(key.packed());
+    return it != SlotOf.end() && LastUsed[it->second] == Frame;
+  }
   /// A slot for a brick that is not resident, pinned for this frame: a free slot, else the
   /// least recently used one that this frame has not used (its brick is evicted). nullopt when
   /// every slot is pinned by this frame: the cut does not fit the budget.

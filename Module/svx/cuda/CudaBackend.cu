@@ -9,7 +9,6 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 namespace svx::cuda
 {
@@ -165,7 +164,7 @@ public:
     // The last frame's copies are done: castRays waited for its stream.
     Staging.reserve(bytes);
     check(cudaEventRecord(Events[0], Stream), "cudaEventRecord");
-    Uploading = true;
+    UploadStarted = true;
     return Staging.data();
   }
   void copyToPool(size_t stagingOffset, size_t poolOffset, size_t bytes) override
@@ -191,8 +190,13 @@ public:
   DeviceTimings castRays(const RenderScene& scene, const Camera& camera, const RayOutputs& out) override
   {
     DeviceTimings timings;
-    const size_t pixels = static_cast<size_t>(camera.width) * static_cast<size_t>(camera.height);
     const size_t leaves = static_cast<size_t>(scene.leafCount);
+    if (!leaves)
+    {
+      UploadStarted = false;
+      return timings; // nothing to draw (and so nothing was uploaded): out stays cleared
+    }
+    const size_t pixels = static_cast<size_t>(camera.width) * static_cast<size_t>(camera.height);
     const size_t rgbaBytes = pixels * sizeof(glm::vec4);
     const size_t depthBytes = pixels * sizeof(float);
     const size_t codeBytes = pixels * sizeof(uint16_t);
@@ -203,29 +207,19 @@ public:
     uint8_t* depth = rgba + rgbaBytes;
     uint8_t* code = depth + depthBytes;
     uint8_t* touched = code + codeBytes;
-    if (!Uploading)
+    if (!UploadStarted)
     {
       check(cudaEventRecord(Events[0], Stream), "cudaEventRecord");
     }
-    Uploading = false;
+    UploadStarted = false;
     check(cudaEventRecord(Events[1], Stream), "cudaEventRecord");
-    check(cudaMemsetAsync(touched, 0, leaves ? leaves : 1, Stream), "cudaMemsetAsync");
-    if (leaves)
-    {
-      const dim3 block(BlockX, BlockY);
-      const dim3 grid((camera.width + BlockX - 1) / BlockX, (camera.height + BlockY - 1) / BlockY);
-      castRaysKernel<<<grid, block, 0, Stream>>>(scene, PixelRays(camera), camera.width, camera.height,
-        static_cast<const float*>(TablePointers[static_cast<size_t>(Table::RayLimits)]),
-        reinterpret_cast<glm::vec4*>(rgba), reinterpret_cast<float*>(depth), reinterpret_cast<uint16_t*>(code), touched);
-      check(cudaGetLastError(), "castRaysKernel launch");
-    }
-    else
-    {
-      // Nothing visible: the cleared image.
-      check(cudaMemsetAsync(rgba, 0, rgbaBytes, Stream), "cudaMemsetAsync");
-      fillMinusOne(depth, pixels);
-      check(cudaMemsetAsync(code, 0, codeBytes, Stream), "cudaMemsetAsync");
-    }
+    check(cudaMemsetAsync(touched, 0, leaves, Stream), "cudaMemsetAsync");
+    const dim3 block(BlockX, BlockY);
+    const dim3 grid((camera.width + BlockX - 1) / BlockX, (camera.height + BlockY - 1) / BlockY);
+    castRaysKernel<<<grid, block, 0, Stream>>>(scene, PixelRays(camera), camera.width, camera.height,
+      static_cast<const float*>(TablePointers[static_cast<size_t>(Table::RayLimits)]),
+      reinterpret_cast<glm::vec4*>(rgba), reinterpret_cast<float*>(depth), reinterpret_cast<uint16_t*>(code), touched);
+    check(cudaGetLastError(), "castRaysKernel launch");
     check(cudaEventRecord(Events[2], Stream), "cudaEventRecord");
     check(cudaMemcpyAsync(Download.data(), Output.data(), outputBytes, cudaMemcpyDeviceToHost, Stream),
       "cudaMemcpyAsync (image)");
@@ -251,17 +245,9 @@ public:
   }
 
 private:
-  void fillMinusOne(uint8_t* depth, size_t pixels)
-  {
-    std::vector<float> minusOne(pixels, -1.0f);
-    check(cudaMemcpyAsync(depth, minusOne.data(), pixels * sizeof(float), cudaMemcpyHostToDevice, Stream),
-      "cudaMemcpyAsync");
-    check(cudaStreamSynchronize(Stream), "cudaStreamSynchronize");
-  }
-
   cudaStream_t Stream = nullptr;
   cudaEvent_t Events[4] = {};
-  bool Uploading = false;
+  bool UploadStarted = false; ///< Events[0] marks this frame's first copy
   DeviceBuffer Pool;
   PinnedBuffer Staging;
   DeviceBuffer Tables[static_cast<size_t>(Table::Count)];

@@ -17,33 +17,27 @@ void castRaysOnCpu(const RenderScene& scene, const Camera& camera, const float* 
   const RayOutputs& out)
 {
   const size_t leaves = static_cast<size_t>(scene.leafCount);
+  if (!leaves)
+  {
+    return;
+  }
   // Each thread marks the leaves its rays enter; the marks are merged after the frame.
   tbb::enumerable_thread_specific<std::vector<uint8_t>> touched(std::vector<uint8_t>(leaves, 0));
   const PixelRays rays(camera);
-  if (leaves)
-  {
-    parallelForRows(camera.height, 1, task,
-      [&](int y, int)
+  parallelForRows(camera.height, 1, task,
+    [&](int y, int)
+    {
+      uint8_t* marks = touched.local().data();
+      for (int x = 0; x < camera.width; ++x)
       {
-        uint8_t* marks = touched.local().data();
-        for (int x = 0; x < camera.width; ++x)
-        {
-          const size_t p = static_cast<size_t>(y) * static_cast<size_t>(camera.width) + static_cast<size_t>(x);
-          const float limit = rayLimits ? rayLimits[p] : raycast::Infinity;
-          const RayResult r = castRay(scene, rays(x, y), limit, marks);
-          out.rgba[p] = glm::vec4(r.color, r.alpha);
-          out.hitDepth[p] = r.hitT;
-          out.hitCode[p] = r.hitCode;
-        }
-      });
-  }
-  else
-  {
-    const size_t pixels = static_cast<size_t>(camera.width) * static_cast<size_t>(camera.height);
-    std::fill(out.rgba, out.rgba + pixels, glm::vec4(0.0f));
-    std::fill(out.hitDepth, out.hitDepth + pixels, -1.0f);
-    std::fill(out.hitCode, out.hitCode + pixels, uint16_t(0));
-  }
+        const size_t p = static_cast<size_t>(y) * static_cast<size_t>(camera.width) + static_cast<size_t>(x);
+        const float limit = rayLimits ? rayLimits[p] : raycast::Infinity;
+        const RayResult r = castRay(scene, rays(x, y), limit, marks);
+        out.rgba[p] = glm::vec4(r.color, r.alpha);
+        out.hitDepth[p] = r.hitT;
+        out.hitCode[p] = r.hitCode;
+      }
+    });
   if (out.touched)
   {
     std::fill(out.touched, out.touched + leaves, uint8_t(0));
@@ -71,7 +65,6 @@ void HostBackend::allocatePool(size_t bytes)
   Pool.shrink_to_fit();
   Pool.assign(bytes, 0);
   Pending.clear();
-  PendingStaging.clear();
 }
 
 uint8_t* HostBackend::staging(size_t bytes)
@@ -91,8 +84,7 @@ void HostBackend::copyToPool(size_t stagingOffset, size_t poolOffset, size_t byt
   {
     throw std::out_of_range("HostBackend::copyToPool: a copy outside the staging buffer or the pool");
   }
-  Pending.push_back({ poolOffset, bytes });
-  PendingStaging.push_back(stagingOffset);
+  Pending.push_back({ stagingOffset, poolOffset, bytes });
 }
 
 const void* HostBackend::setTable(Table table, const void* data, size_t bytes)
@@ -107,13 +99,12 @@ DeviceTimings HostBackend::castRays(const RenderScene& scene, const Camera& came
   DeviceTimings timings;
   auto start = std::chrono::steady_clock::now();
   // The queued copies land before the rays, as on a stream.
-  for (size_t i = 0; i < Pending.size(); ++i)
+  for (const Copy& c : Pending)
   {
-    std::memcpy(Pool.data() + Pending[i].poolOffset, Staging.data() + PendingStaging[i], Pending[i].bytes);
+    std::memcpy(Pool.data() + c.poolOffset, Staging.data() + c.stagingOffset, c.bytes);
   }
-  Copies = Pending;
+  Copies.swap(Pending);
   Pending.clear();
-  PendingStaging.clear();
   auto now = std::chrono::steady_clock::now();
   timings.uploadMilliseconds = std::chrono::duration<double, std::milli>(now - start).count();
   start = now;

@@ -33,7 +33,8 @@ struct RayOutputs
   uint8_t* touched = nullptr;
 };
 
-/// The CPU loop: one ray per pixel on the threads of `task`.
+/// The CPU loop: one ray per pixel on the threads of `task`. With no leaf in the scene nothing
+/// is cast: the outputs keep what they hold (the renderer clears them).
 void castRaysOnCpu(const RenderScene& scene, const Camera& camera, const float* rayLimits, const TaskOptions& task,
   const RayOutputs& out);
 
@@ -77,7 +78,8 @@ public:
   /// Replaces a table with `bytes` bytes of `data`; returns where rays read it.
   virtual const void* setTable(Table table, const void* data, size_t bytes) = 0;
   /// Casts every pixel's ray through `scene`, whose pointers are the device's, once the queued
-  /// copies are done; `out` is host memory (touched: scene.leafCount entries).
+  /// copies are done; `out` is host memory, cleared (touched: scene.leafCount entries). With no
+  /// leaf in the scene nothing is cast and `out` stays cleared.
   virtual DeviceTimings castRays(const RenderScene& scene, const Camera& camera, const RayOutputs& out) = 0;
 };
 
@@ -98,9 +100,10 @@ public:
   const void* setTable(Table table, const void* data, size_t bytes) override;
   DeviceTimings castRays(const RenderScene& scene, const Camera& camera, const RayOutputs& out) override;
 
-  /// The copies queued since the last frame's rays, in their order (for tests).
+  /// The copies the last frame's rays waited for, in their order (for tests).
   struct Copy
   {
+    size_t stagingOffset;
     size_t poolOffset;
     size_t bytes;
   };
@@ -114,7 +117,6 @@ private:
   std::vector<Copy> Pending;
   std::vector<Copy> Copies;
   std::vector<std::vector<uint8_t>> Tables{ static_cast<size_t>(Table::Count) };
-  std::vector<size_t> PendingStaging;
 };
 
 } // namespace svx

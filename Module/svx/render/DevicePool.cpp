@@ -12,7 +12,6 @@ DevicePool::DevicePool(DeviceBackend& device, const SlotLayout& layout, size_t b
   , Budget(budgetBytes)
   , Slots(layout.bytes, std::min(budgetBytes, std::max<size_t>(bricks, 1) * layout.bytes))
   , SlotGeneration(static_cast<size_t>(Slots.capacity()), 0)
-  , SlotUsedFrame(static_cast<size_t>(Slots.capacity()), 0)
 {
   Device.allocatePool(static_cast<size_t>(Slots.capacity()) * Layout.bytes);
 }
@@ -28,20 +27,16 @@ void DevicePool::beginFrame(const VisibleCodes& visible, size_t uploadLimit)
     ++Generation;
   }
   UploadLimit = uploadLimit;
-  ++UsedFrame;
   Uploads.clear();
   FrameBricks = FrameTables = FrameUploads = FrameHits = 0;
 }
 
 std::optional<int> DevicePool::use(const BrickKey& key, const uint8_t* hostSlot, bool forced)
 {
+  const bool again = Slots.usedThisFrame(key);
   if (const std::optional<int> slot = Slots.use(key))
   {
-    if (SlotUsedFrame[*slot] != UsedFrame)
-    {
-      SlotUsedFrame[*slot] = UsedFrame;
-      ++FrameHits;
-    }
+    FrameHits += again ? 0 : 1;
     if (SlotGeneration[*slot] != Generation)
     {
       // Only the macro cells' visibility depends on the transfer function.
@@ -66,7 +61,6 @@ std::optional<int> DevicePool::use(const BrickKey& key, const uint8_t* hostSlot,
   FrameBricks += Layout.bytes;
   ++FrameUploads;
   SlotGeneration[*slot] = Generation;
-  SlotUsedFrame[*slot] = UsedFrame;
   return slot;
 }
 

@@ -78,8 +78,6 @@ private:
   std::vector<const void*> TablePointers = std::vector<const void*>(static_cast<size_t>(DeviceBackend::Table::Count));
   std::vector<bool> TableSet = std::vector<bool>(static_cast<size_t>(DeviceBackend::Table::Count), false);
   size_t UploadLimit = 0;
-  uint64_t UsedFrame = 0;
-  std::vector<uint64_t> SlotUsedFrame;
   size_t FrameBricks = 0;
   size_t FrameTables = 0;
   size_t FrameUploads = 0;

@@ -2,7 +2,6 @@
 
 #include "LeafPlacement.h"
 
-
 #include <algorithm>
 #include <chrono>
 #include <tuple>
