@@ -10,6 +10,7 @@ add_executable(svxCoreTests
   TestIntensityFit.cpp
   TestLabelFit.cpp
   TestMeshVoxelizer.cpp
+  TestVdbFile.cpp
   TestPhantoms.cpp
   TestPlaneCode.cpp
   TestRayCaster.cpp
@@ -19,7 +20,8 @@ add_executable(svxCoreTests
   TestStoreIntegrity.cpp
   TestValueCodec.cpp
   TestVolumeHeader.cpp)
-target_link_libraries(svxCoreTests PRIVATE svxcore svxvdb GTest::gtest_main SQLite::SQLite3)
+target_link_libraries(svxCoreTests PRIVATE svxcore svxvdb svx_openvdb GTest::gtest_main SQLite::SQLite3)
+svx_exempt_from_alignment_checks(svxCoreTests) # it makes OpenVDB grids itself
 gtest_discover_tests(svxCoreTests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS core)
 
 if (SVX_HAVE_CUDA)

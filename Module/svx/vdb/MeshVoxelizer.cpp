@@ -1,6 +1,7 @@
 #include "MeshVoxelizer.h"
 
-#include <openvdb/io/File.h>
+#include "GridFile.h"
+
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Dense.h>
 #include <openvdb/tools/LevelSetUtil.h>
@@ -9,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -177,7 +177,8 @@ BoolGrid::Ptr innerShell(
 }
 
 /// The interior of a mesh with holes (see the file's comment).
-BoolGrid::Ptr closedMorphologically(const IndexMesh& m, const openvdb::math::Transform& xform, int radius, MeshReport& report)
+BoolGrid::Ptr closedMorphologically(
+  const IndexMesh& m, const openvdb::math::Transform& xform, int radius, MeshReport& report)
 {
   const std::vector<openvdb::Vec4I> noQuads;
   const float r = static_cast<float>(radius);
@@ -218,7 +219,8 @@ struct MeshVoxelizer::Masks
   std::vector<CoordBBox> boxes;
 };
 
-MeshVoxelizer::MeshVoxelizer(const std::vector<TriangleMesh>& meshes, const VoxelGrid& grid, const VoxelizeOptions& options)
+MeshVoxelizer::MeshVoxelizer(
+  const std::vector<TriangleMesh>& meshes, const VoxelGrid& grid, const VoxelizeOptions& options)
   : Grid(grid)
   , Interiors(std::make_unique<Masks>())
 {
@@ -230,8 +232,7 @@ MeshVoxelizer::MeshVoxelizer(const std::vector<TriangleMesh>& meshes, const Voxe
   {
     throw std::invalid_argument("at most 65535 meshes (one label each)");
   }
-  static std::once_flag initialised;
-  std::call_once(initialised, [] { openvdb::initialize(); });
+  initializeOpenVdb();
   const openvdb::math::Transform::Ptr xform = openvdb::math::Transform::createLinearTransform(1.0);
   const CoordBBox inGrid(Coord(0), Coord(grid.dims.x - 1, grid.dims.y - 1, grid.dims.z - 1));
   for (size_t i = 0; i < meshes.size(); ++i)
@@ -243,7 +244,8 @@ MeshVoxelizer::MeshVoxelizer(const std::vector<TriangleMesh>& meshes, const Voxe
     if (report.boundaryEdges == 0)
     {
       report.closed = true;
-      const openvdb::FloatGrid::Ptr sdf = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(*xform, m.points, m.triangles, 2.0f);
+      const openvdb::FloatGrid::Ptr sdf =
+        openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(*xform, m.points, m.triangles, 2.0f);
       mask = openvdb::tools::sdfInteriorMask(*sdf);
     }
     else
@@ -253,8 +255,7 @@ MeshVoxelizer::MeshVoxelizer(const std::vector<TriangleMesh>& meshes, const Voxe
     mask->clip(inGrid);
     // Labels are read as values: true where active, false elsewhere (set operations leave
     // inactive voxels holding true).
-    mask = BoolGrid::create(
-      std::make_shared<openvdb::BoolTree>(mask->tree(), false, true, openvdb::TopologyCopy()));
+    mask = BoolGrid::create(std::make_shared<openvdb::BoolTree>(mask->tree(), false, true, openvdb::TopologyCopy()));
     report.voxels = static_cast<size_t>(mask->tree().activeVoxelCount());
     Interiors->boxes.push_back(mask->evalActiveVoxelBoundingBox());
     Interiors->masks.push_back(mask);
@@ -338,17 +339,8 @@ void MeshVoxelizer::writeVdb(const std::string& path) const
     }
   }
   labels->tree().prune();
-  try
-  {
-    openvdb::io::File file(path);
-    file.setCompression(openvdb::io::COMPRESS_ZIP | openvdb::io::COMPRESS_ACTIVE_MASK);
-    file.write({ labels });
-    file.close();
-  }
-  catch (const openvdb::Exception& e)
-  {
-    throw std::runtime_error("cannot write " + path + ": " + e.what());
-  }
+  recordBox(*labels, Grid.dims);
+  writeGridsAtomically(path, { labels });
 }
 
 } // namespace svx::vdb

@@ -82,7 +82,7 @@ public:
 
   /// Writes the labels as an OpenVDB file (one Int32 grid named "labels", background 0,
   /// constant regions as tiles, zip-compressed): the sparse form VFX tools read. Throws
-  /// std::runtime_error when the file cannot be written.
+  /// VdbError (VdbFile.h) when the file cannot be written.
   void writeVdb(const std::string& path) const;
 
 private:
