@@ -4,6 +4,7 @@ vtk_module_add_module(SplitVoxel::Filters
     vtkSplitVoxelImageData
     vtkSplitVoxelReader
     vtkSplitVoxelResampler
+    vtkSplitVoxelVDBReader
     vtkSplitVoxelVoxelizer
     vtkSplitVoxelWriter
   HEADERS

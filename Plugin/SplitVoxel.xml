@@ -198,5 +198,22 @@
         <ReaderFactory extensions="svx" file_description="Split-voxel store" />
       </Hints>
     </SourceProxy>
+    <SourceProxy name="SplitVoxelVDBReader" class="vtkSplitVoxelVDBReader" label="OpenVDB Grid Reader">
+      <Documentation short_help="Read a grid of an OpenVDB file as image data."
+        long_help="Reads one float (or int32) grid of a .vdb file: a fog volume or a level set.">
+        The grid named by Grid Name, or the file's first float grid, as image data over the grid's box. Only the
+        extent asked for is made dense, so a Split Voxel Converter streams a large grid slab by slab.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0">
+        <FileListDomain name="files" />
+        <Documentation>The .vdb file to read.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="GridName" command="SetGridName" number_of_elements="1" default_values="">
+        <Documentation>The grid to read; empty: the first float grid.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="vdb" file_description="OpenVDB grid (Split Voxel)" />
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

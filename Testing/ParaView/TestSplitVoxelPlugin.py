@@ -9,8 +9,8 @@ import sys
 import tempfile
 
 from paraview import servermanager
-from paraview.simple import (GetActiveViewOrCreate, LoadPlugin, Render, SaveScreenshot, Show, Sphere,
-                             XMLImageDataReader)
+from paraview.simple import (GetActiveViewOrCreate, LoadPlugin, OpenDataFile, Render, SaveScreenshot, Show,
+                             Sphere, XMLImageDataReader)
 from vtkmodules.util import numpy_support
 
 plugin, svx = sys.argv[1], sys.argv[2]
@@ -86,4 +86,13 @@ with tempfile.TemporaryDirectory() as tmp:
     assert sorted(set(labels.tolist())) == [0, 1, 2]
     union = 4.0 / 3.0 * 3.14159265 * (1000.0 + 216.0) - 3.14159265 * 64.0 * 272.0 / 96.0
     assert abs(both / union - 1.0) < 0.03, both / union
+
+    # The store's level 0 (the input) exported as an OpenVDB file, opened by extension: the input.
+    vdb = os.path.join(tmp, "shapes.vdb")
+    subprocess.run([svx, "export", store, vdb, "--level", "0", "--mode", "nearest"], check=True)
+    opened = OpenDataFile(vdb, GridName="labels")  # it has no float grid, the default
+    assert opened.GetXMLName() == "SplitVoxelVDBReader", opened.GetXMLName()
+    grid = servermanager.Fetch(opened)
+    assert grid.GetDimensions() == original.GetDimensions()
+    assert (numpy_support.vtk_to_numpy(grid.GetPointData().GetArray("labels")) == a).all()
 print("plugin test passed")

@@ -3,3 +3,4 @@ svx_add_python_test(tools.store_resume "${CMAKE_CURRENT_SOURCE_DIR}/test_store_r
 svx_add_python_test(tools.svx_render "${CMAKE_CURRENT_SOURCE_DIR}/test_svx_render.py" LABELS tools)
 svx_add_python_test(tools.bad_inputs "${CMAKE_CURRENT_SOURCE_DIR}/test_bad_inputs.py" LABELS tools)
 svx_add_python_test(tools.svx_statues "${CMAKE_CURRENT_SOURCE_DIR}/test_svx_statues.py" LABELS "tools;data")
+svx_add_python_test(tools.svx_vdb "${CMAKE_CURRENT_SOURCE_DIR}/test_svx_vdb.py" LABELS tools)

@@ -18,16 +18,17 @@ struct ConvertArguments
 {
   std::string input;
   std::string output;
+  std::string grid;
   ConversionSettings settings;
   bool json = false;
 };
 
 void runConvert(ConvertArguments& args)
 {
-  const vtkSmartPointer<vtkAlgorithm> reader = openVolume(args.input);
+  const vtkSmartPointer<vtkAlgorithm> reader = openVolume(args.input, args.grid);
   args.settings.progress = !args.json;
   args.settings.inputName = args.input;
-  args.settings.inputDescription = describeFile(args.input);
+  args.settings.inputDescription = describeFile(args.input) + (args.grid.empty() ? "" : ", grid " + args.grid);
   const nlohmann::json report = convertToStore(reader, args.output, args.settings);
   if (args.json)
   {
@@ -61,6 +62,7 @@ void addConvertCommand(CLI::App& app)
   cmd->add_option("INPUT", args->input, std::string("Volume to convert: ") + volumeExtensions())->required();
   cmd->add_option("OUTPUT", args->output, "Split-voxel store to write (an SQLite file, by convention .svx)")
     ->required();
+  cmd->add_option("--grid", args->grid, "Of a .vdb input: the grid to convert (default: the first float grid)");
   cmd->add_option("--kind", s.kind, "What the values are: labels (a segmentation) or intensity (a scan)")
     ->required()
     ->check(CLI::IsMember({ "labels", "intensity" }));

@@ -18,6 +18,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
 #include "vtkPointData.h"
+#include "vtkSplitVoxelVDBReader.h"
 #include "vtkStructuredPoints.h"
 #include "vtkStructuredPointsReader.h"
 #include "vtkTrivialProducer.h"
@@ -97,7 +98,7 @@ std::string lowerExtension(const std::string& path)
   }
   const auto endsWith = [&](const std::string& suffix)
   { return name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0; };
-  for (const char* e : { ".nii.gz", ".vti", ".mha", ".mhd", ".nii", ".nrrd", ".nhdr", ".vtk" })
+  for (const char* e : { ".nii.gz", ".vdb", ".vti", ".mha", ".mhd", ".nii", ".nrrd", ".nhdr", ".vtk" })
   {
     if (endsWith(e))
     {
@@ -132,22 +133,34 @@ void throwIfVtkFailed(const std::string& what)
   {
     const std::string message = window->Errors;
     window->Errors.clear();
-    throw CommandError{ what + ": " + message };
+    // Readers of the core already name the file ("cannot read F: why").
+    throw CommandError{ message.rfind(what, 0) == 0 ? message : what + ": " + message };
   }
 }
 
 const char* volumeExtensions()
 {
-  return ".vti, .mha, .mhd, .nii, .nii.gz, .nrrd, .nhdr, .vtk";
+  return ".vti, .mha, .mhd, .nii, .nii.gz, .nrrd, .nhdr, .vtk, .vdb";
 }
 
-vtkSmartPointer<vtkAlgorithm> openVolume(const std::string& path)
+vtkSmartPointer<vtkAlgorithm> openVolume(const std::string& path, const std::string& grid)
 {
   if (const std::string problem = svx::inputFileProblem(path); !problem.empty())
   {
     throw CommandError{ "cannot read " + path + ": " + problem };
   }
   const std::string ext = lowerExtension(path);
+  if (!grid.empty() && ext != ".vdb")
+  {
+    throw CommandError{ "--grid names a grid of a .vdb file; " + path + " is not one" };
+  }
+  if (ext == ".vdb")
+  {
+    vtkNew<vtkSplitVoxelVDBReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->SetGridName(grid.c_str());
+    return prepared(reader, path);
+  }
   if (ext == ".vti")
   {
     vtkNew<vtkXMLImageDataReader> reader;

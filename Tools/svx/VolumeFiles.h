@@ -21,9 +21,10 @@ void captureVtkMessages();
 /// The extensions readVolume takes, for help texts.
 const char* volumeExtensions();
 
-/// A reader for .vti, .mha/.mhd, .nii/.nii.gz, .nrrd/.nhdr or legacy .vtk image files, with
-/// its information read (dimensions, type) but no voxels yet: downstream filters stream it.
-vtkSmartPointer<vtkAlgorithm> openVolume(const std::string& path);
+/// A reader for .vti, .mha/.mhd, .nii/.nii.gz, .nrrd/.nhdr, legacy .vtk image files or
+/// OpenVDB .vdb files (the grid named `grid`, or the first float grid), with its information
+/// read (dimensions, type) but no voxels yet: downstream filters stream it.
+vtkSmartPointer<vtkAlgorithm> openVolume(const std::string& path, const std::string& grid = "");
 
 /// Reads the whole volume.
 vtkSmartPointer<vtkImageData> readVolume(const std::string& path);
