@@ -2,6 +2,7 @@ vtk_module_add_module(SplitVoxel::Filters
   CLASSES
     vtkSplitVoxelConverter
     vtkSplitVoxelImageData
+    vtkSplitVoxelImageStackReader
     vtkSplitVoxelReader
     vtkSplitVoxelResampler
     vtkSplitVoxelVDBReader
@@ -11,4 +12,4 @@ vtk_module_add_module(SplitVoxel::Filters
     vtkSplitVoxelScalarTypes.h
   PRIVATE_HEADERS
     vtkSplitVoxelPipeline.h)
-vtk_module_link(SplitVoxel::Filters PUBLIC svxcore PRIVATE svxvdb)
+vtk_module_link(SplitVoxel::Filters PUBLIC svxcore PRIVATE svxvdb svximageio)

@@ -1,18 +1,23 @@
 #include "vtkSplitVoxelVDBReader.h"
 
+#include "vtkSplitVoxelPipeline.h"
+
 #include "svx/vdb/VdbFile.h"
 
-#include "vtkDataArray.h"
-#include "vtkImageData.h"
-#include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
-#include "vtkPointData.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <filesystem>
 
 vtkStandardNewMacro(vtkSplitVoxelVDBReader);
+
+namespace
+{
+int vtkTypeOf(svx::ScalarType type)
+{
+  return type == svx::ScalarType::Int32 ? VTK_INT : VTK_FLOAT;
+}
+} // namespace
 
 /// The grid loaded for a file, name and modification time; reloaded when any changes.
 struct vtkSplitVoxelVDBReader::Internals
@@ -70,14 +75,10 @@ int vtkSplitVoxelVDBReader::RequestInformation(
   this->GridClass = grid.gridClass();
   this->Background = grid.background();
   const svx::Dims d = grid.dims();
-  const int extent[6] = { 0, d.x - 1, 0, d.y - 1, 0, d.z - 1 };
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
-  outInfo->Set(vtkDataObject::ORIGIN(), grid.origin().x, grid.origin().y, grid.origin().z);
-  outInfo->Set(vtkDataObject::SPACING(), grid.spacing().x, grid.spacing().y, grid.spacing().z);
-  outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
-  vtkDataObject::SetPointDataActiveScalarInfo(
-    outInfo, grid.scalarType() == svx::ScalarType::Int32 ? VTK_INT : VTK_FLOAT, 1);
+  const double origin[3] = { grid.origin().x, grid.origin().y, grid.origin().z };
+  const double spacing[3] = { grid.spacing().x, grid.spacing().y, grid.spacing().z };
+  vtkSplitVoxelPipeline::SetBoxInformation(
+    outputVector->GetInformationObject(0), &d.x, origin, spacing, vtkTypeOf(grid.scalarType()));
   return 1;
 }
 
@@ -88,32 +89,18 @@ int vtkSplitVoxelVDBReader::RequestData(vtkInformation*, vtkInformationVector**,
     return 0;
   }
   const svx::vdb::VdbGridReader& grid = *this->Internal->Grid;
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkImageData* output = vtkImageData::GetData(outInfo);
-  int extent[6];
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
-  output->SetExtent(extent);
-  output->SetOrigin(grid.origin().x, grid.origin().y, grid.origin().z);
-  output->SetSpacing(grid.spacing().x, grid.spacing().y, grid.spacing().z);
-  vtkSmartPointer<vtkDataArray> values = vtkSmartPointer<vtkDataArray>::Take(
-    vtkDataArray::CreateDataArray(grid.scalarType() == svx::ScalarType::Int32 ? VTK_INT : VTK_FLOAT));
-  values->SetName(grid.name().c_str());
-  const glm::ivec3 lo(extent[0], extent[2], extent[4]), hi(extent[1] + 1, extent[3] + 1, extent[5] + 1);
-  if (glm::any(glm::greaterThanEqual(lo, hi)))
-  {
-    return 1; // an empty extent: nothing to read
-  }
   try
   {
-    values->SetNumberOfTuples(static_cast<vtkIdType>(svx::voxelCount(hi - lo)));
-    grid.readBox(lo, hi, values->GetVoidPointer(0));
+    vtkSplitVoxelPipeline::ReadUpdateExtent(outputVector->GetInformationObject(0), vtkTypeOf(grid.scalarType()),
+      grid.name().c_str(),
+      [&](const int lo[3], const int hi[3], void* out)
+      { grid.readBox(glm::ivec3(lo[0], lo[1], lo[2]), glm::ivec3(hi[0], hi[1], hi[2]), out); });
   }
   catch (const std::exception& e)
   {
     vtkErrorMacro("cannot read " << this->FileName << ": " << e.what());
     return 0;
   }
-  output->GetPointData()->SetScalars(values);
   return 1;
 }
 

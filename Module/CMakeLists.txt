@@ -62,6 +62,12 @@ target_link_libraries(svxvdb PUBLIC svxcore PRIVATE svx_openvdb)
 target_compile_options(svxvdb PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 svx_exempt_from_alignment_checks(svxvdb)
 
+# OpenImageIO's part (issue 12): image stacks as volumes. VTK-free too.
+add_library(svximageio SHARED svx/imageio/ImageStack.cpp)
+add_library(SplitVoxel::imageio ALIAS svximageio)
+target_link_libraries(svximageio PUBLIC svxcore PRIVATE svx_openimageio)
+target_compile_options(svximageio PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+
 if (SVX_HAVE_CUDA)
   # Shared, one copy of the kernels and of the (static) CUDA runtime for the tool, the VTK
   # modules and the GPU benchmark; it needs no CUDA installed where it runs, only the driver.

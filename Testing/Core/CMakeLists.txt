@@ -7,6 +7,7 @@ add_executable(svxCoreTests
   TestDevicePool.cpp
   TestConversion.cpp
   TestDirectLabelFit.cpp
+  TestImageStack.cpp
   TestIntensityFit.cpp
   TestLabelFit.cpp
   TestMeshVoxelizer.cpp
@@ -20,7 +21,7 @@ add_executable(svxCoreTests
   TestStoreIntegrity.cpp
   TestValueCodec.cpp
   TestVolumeHeader.cpp)
-target_link_libraries(svxCoreTests PRIVATE svxcore svxvdb svx_openvdb GTest::gtest_main SQLite::SQLite3)
+target_link_libraries(svxCoreTests PRIVATE svxcore svxvdb svximageio svx_openvdb svx_openimageio GTest::gtest_main SQLite::SQLite3)
 svx_exempt_from_alignment_checks(svxCoreTests) # it makes OpenVDB grids itself
 gtest_discover_tests(svxCoreTests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS core)
 

@@ -1,15 +1,31 @@
 /**
  * @file SameVolumes.h
- * @brief Test helper: where two octrees' cells differ (split levels and pyramids).
+ * @brief Test helpers: where two octrees' cells differ (split levels and pyramids); whether a
+ * box read from a volume is that part of it.
  */
 #pragma once
 
 #include "svx/octree/SplitVoxelVolume.h"
 
 #include <string>
+#include <vector>
 
 namespace svx::test
 {
+
+/// How many values of `part` (the voxels [lo, hi) of a volume of dims d, x fastest) differ
+/// from the volume's `values` there.
+template<class T>
+size_t boxMismatches(const std::vector<T>& values, const Dims& d, const glm::ivec3& lo, const glm::ivec3& hi,
+  const std::vector<T>& part)
+{
+  size_t i = 0, wrong = 0;
+  for (int z = lo.z; z < hi.z; ++z)
+    for (int y = lo.y; y < hi.y; ++y)
+      for (int x = lo.x; x < hi.x; ++x)
+        wrong += part[i++] != values[x + size_t(d.x) * (y + size_t(d.y) * z)];
+  return wrong;
+}
 
 /// Empty when every level of both volumes holds the same cells; else the first difference.
 inline std::string cellDifference(const SplitVoxelVolume& a, const SplitVoxelVolume& b)

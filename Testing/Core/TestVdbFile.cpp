@@ -8,6 +8,8 @@
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/LevelSetSphere.h>
 
+#include "SameVolumes.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -87,14 +89,7 @@ void expectRoundTrip(ScalarType type, const std::string& name)
   const glm::ivec3 lo(4, 9, 3), hi(30, 11, 20);
   std::vector<T> part(svx::voxelCount(hi - lo));
   reader.readBox(lo, hi, part.data());
-  size_t i = 0, wrong = 0;
-  for (int z = lo.z; z < hi.z; ++z)
-    for (int y = lo.y; y < hi.y; ++y)
-      for (int x = lo.x; x < hi.x; ++x)
-      {
-        wrong += part[i++] != values[x + size_t(layout.dims.x) * (y + size_t(layout.dims.y) * z)];
-      }
-  EXPECT_EQ(wrong, 0u);
+  EXPECT_EQ(svx::test::boxMismatches(values, layout.dims, lo, hi, part), 0u);
 }
 
 /// Writes grids with OpenVDB itself.

@@ -4,3 +4,4 @@ svx_add_python_test(tools.svx_render "${CMAKE_CURRENT_SOURCE_DIR}/test_svx_rende
 svx_add_python_test(tools.bad_inputs "${CMAKE_CURRENT_SOURCE_DIR}/test_bad_inputs.py" LABELS tools)
 svx_add_python_test(tools.svx_statues "${CMAKE_CURRENT_SOURCE_DIR}/test_svx_statues.py" LABELS "tools;data")
 svx_add_python_test(tools.svx_vdb "${CMAKE_CURRENT_SOURCE_DIR}/test_svx_vdb.py" LABELS tools)
+svx_add_python_test(tools.svx_image_stacks "${CMAKE_CURRENT_SOURCE_DIR}/test_svx_image_stacks.py" LABELS tools)

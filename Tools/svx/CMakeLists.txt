@@ -26,7 +26,7 @@ add_executable(svx
   VolumeFiles.cpp)
 target_link_libraries(svx PRIVATE
   -Wl,--no-as-needed svxexpatfix -Wl,--as-needed
-  SplitVoxel::Filters SplitVoxel::Rendering svxcore svxvdb svx_openimageio CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb
+  SplitVoxel::Filters SplitVoxel::Rendering svxcore svxvdb svximageio svx_openimageio CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOGeometry VTK::IOPLY VTK::IOImage VTK::IOXML
   VTK::IOLegacy VTK::RenderingCore)
 if (TARGET svxcuda)

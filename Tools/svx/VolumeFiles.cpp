@@ -4,6 +4,7 @@
 #include "StreamingMetaImageReader.h"
 
 #include "svx/InputFile.h"
+#include "svx/imageio/ImageStack.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
@@ -18,6 +19,8 @@
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
 #include "vtkPointData.h"
+#include "vtkSplitVoxelImageStackReader.h"
+#include "vtkSplitVoxelScalarTypes.h"
 #include "vtkSplitVoxelVDBReader.h"
 #include "vtkStructuredPoints.h"
 #include "vtkStructuredPointsReader.h"
@@ -140,19 +143,26 @@ void throwIfVtkFailed(const std::string& what)
 
 const char* volumeExtensions()
 {
-  return ".vti, .mha, .mhd, .nii, .nii.gz, .nrrd, .nhdr, .vtk, .vdb";
+  return ".vti, .mha, .mhd, .nii, .nii.gz, .nrrd, .nhdr, .vtk, .vdb, or a stack of .tif/.png slices (a folder, or a "
+         "pattern such as slice_%04d.tif)";
 }
 
 vtkSmartPointer<vtkAlgorithm> openVolume(const std::string& path, const std::string& grid)
 {
-  if (const std::string problem = svx::inputFileProblem(path); !problem.empty())
-  {
-    throw CommandError{ "cannot read " + path + ": " + problem };
-  }
   const std::string ext = lowerExtension(path);
   if (!grid.empty() && ext != ".vdb")
   {
     throw CommandError{ "--grid names a grid of a .vdb file; " + path + " is not one" };
+  }
+  if (svx::imageio::isImageStack(path))
+  {
+    vtkNew<vtkSplitVoxelImageStackReader> reader;
+    reader->SetFileName(path.c_str());
+    return prepared(reader, path);
+  }
+  if (const std::string problem = svx::inputFileProblem(path); !problem.empty())
+  {
+    throw CommandError{ "cannot read " + path + ": " + problem };
   }
   if (ext == ".vdb")
   {
@@ -263,6 +273,27 @@ std::string describeFile(const std::string& path)
 {
   std::error_code ec;
   const auto absolute = std::filesystem::absolute(path, ec);
+  if (svx::imageio::isImageStack(path))
+  {
+    // A stack: its slices' count, their bytes and the latest change among them.
+    uintmax_t bytes = 0;
+    std::filesystem::file_time_type latest{};
+    std::vector<std::string> files;
+    try
+    {
+      files = svx::imageio::imageStackFiles(path);
+    }
+    catch (const svx::imageio::ImageStackError&)
+    {
+    }
+    for (const std::string& file : files)
+    {
+      bytes += std::filesystem::file_size(file, ec);
+      latest = std::max(latest, std::filesystem::last_write_time(file, ec));
+    }
+    return absolute.string() + " (" + std::to_string(files.size()) + " slices, " + std::to_string(bytes) +
+      " bytes, modified " + std::to_string(latest.time_since_epoch().count()) + ")";
+  }
   const auto size = std::filesystem::file_size(path, ec);
   const auto time = std::filesystem::last_write_time(path, ec).time_since_epoch().count();
   return absolute.string() + " (" + std::to_string(size) + " bytes, modified " + std::to_string(time) + ")";
@@ -303,9 +334,33 @@ void writeVolume(const std::string& path, vtkImageData* image)
     writer->SetInputData(image);
     writer->Write();
   }
+  else if (svx::imageio::isImageStack(path))
+  {
+    vtkDataArray* values = image->GetPointData()->GetScalars();
+    int dims[3];
+    image->GetDimensions(dims);
+    const auto write = [&](auto t)
+    {
+      svx::imageio::writeImageStack(
+        path, svx::Dims(dims[0], dims[1], dims[2]), svx::scalarTypeOf<decltype(t)>(), values->GetVoidPointer(0));
+    };
+    try
+    {
+      if (!values || values->GetNumberOfComponents() != 1 ||
+        !vtkSplitVoxelScalarTypes::Dispatch(values->GetDataType(), write))
+      {
+        throw CommandError{ "cannot write " + path + ": slices hold one component of an integer or float type" };
+      }
+    }
+    catch (const svx::imageio::ImageStackError& e)
+    {
+      throw CommandError{ e.what() };
+    }
+  }
   else
   {
-    throw CommandError{ "cannot write " + path + ": unknown extension (expected .vti, .mha, .mhd, .nii or .nii.gz)" };
+    throw CommandError{ "cannot write " + path +
+      ": unknown extension (expected .vti, .mha, .mhd, .nii, .nii.gz, or a stack pattern such as slice_%04d.tif)" };
   }
   throwIfVtkFailed("cannot write " + path);
 }
