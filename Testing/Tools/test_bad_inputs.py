@@ -137,7 +137,7 @@ VOLUME_CASES = {
                                                    b"1\n"), ["vast.vtk", "2^63"]),
     "legacy VTK points disagree": (lambda f: legacy(f, "odd", "ASCII", "8 8 8", 500, b"1 " * 512),
                                    ["odd.vtk", "is not the number of points"]),
-    "a folder as input": (lambda f: folder_at(f / "folder.mha"), ["folder.mha", "not a regular file"]),
+    "a folder without slices as input": (lambda f: folder_at(f / "folder.mha"), ["folder.mha", "holds no .tif, .tiff or .png slices"]),
     "a device as input": (lambda f: pathlib.Path("/dev/null"), ["/dev/null", "not a regular file"]),
     "unknown extension": (lambda f: put(f / "scan.xyz", b"x"),
                           ["scan.xyz", "unknown volume extension"]),
