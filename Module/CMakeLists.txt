@@ -63,7 +63,7 @@ target_compile_options(svxvdb PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wext
 svx_exempt_from_alignment_checks(svxvdb)
 
 # OpenImageIO's part (issue 12): image stacks as volumes. VTK-free too.
-add_library(svximageio SHARED svx/imageio/ImageStack.cpp)
+add_library(svximageio SHARED svx/imageio/ImageComparison.cpp svx/imageio/ImageStack.cpp)
 add_library(SplitVoxel::imageio ALIAS svximageio)
 target_link_libraries(svximageio PUBLIC svxcore PRIVATE svx_openimageio)
 target_compile_options(svximageio PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

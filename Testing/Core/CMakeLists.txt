@@ -7,6 +7,7 @@ add_executable(svxCoreTests
   TestDevicePool.cpp
   TestConversion.cpp
   TestDirectLabelFit.cpp
+  TestImageComparison.cpp
   TestImageStack.cpp
   TestIntensityFit.cpp
   TestLabelFit.cpp

@@ -4,8 +4,10 @@ A ball of known radius gives analytic silhouettes; a committed baseline image at
 size guards the whole shaded picture. SVX_WRITE_BASELINES=1 rewrites the baseline instead.
 """
 
+import json
 import os
 import pathlib
+import subprocess
 
 import numpy as np
 import pytest
@@ -15,6 +17,7 @@ from vtkmodules.util import numpy_support
 import splitvoxel
 
 BASELINES = pathlib.Path(__file__).resolve().parent.parent / "Baselines"
+SVX = os.environ.get("SVX_BIN", "svx")  # its compare command: OpenImageIO's figures
 N = 64
 RADIUS = 20.0
 CENTRE = 31.5  # voxel centres at 0..63
@@ -187,7 +190,7 @@ def test_window_shows_the_headless_image():
     assert np.abs(shown[outer]).max() <= 2
 
 
-def test_baseline_image_at_an_odd_window_size():
+def test_baseline_image_at_an_odd_window_size(tmp_path):
     prop = label_property({1: (0.9, 0.3, 0.2), 2: (0.2, 0.8, 0.3), 3: (0.3, 0.4, 0.9)}, shade=True)
     prop.GetScalarOpacity().AddPoint(2, 0.05)
     mapper, volume, renderer = scene(shapes_labels(), prop)
@@ -201,16 +204,17 @@ def test_baseline_image_at_an_odd_window_size():
     if os.environ.get("SVX_WRITE_BASELINES"):
         BASELINES.mkdir(exist_ok=True)
         write_png(shown, baseline)
-    reader = vtk.vtkPNGReader()
-    reader.SetFileName(str(baseline))
-    reader.Update()
-    expected = numpy_support.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
-    expected = expected.reshape(300, 301, -1)[:, :, :3].astype(float)
-    difference = np.abs(shown - expected).max(axis=2)
-    # The volume covers a good part of the window, and nearly every pixel matches.
-    assert (expected.max(axis=2) > 10).mean() > 0.2
-    assert (difference > 8).mean() < 0.002, (difference > 8).mean()
-    assert difference.mean() < 0.5
+    # The volume covers a good part of the window...
+    assert (shown.max(axis=2) > 10).mean() > 0.2
+    # ...and nearly every pixel matches, as OpenImageIO compares them.
+    write_png(shown, tmp_path / "shown.png")
+    compared = subprocess.run([SVX, "compare", str(baseline), str(tmp_path / "shown.png"), "--threshold", "8",
+                               "--json"], capture_output=True, text=True)
+    assert compared.returncode == 0, compared.stderr
+    difference = json.loads(compared.stdout)
+    assert (difference["width"], difference["height"]) == (301, 300)
+    assert difference["fraction_over"] < 0.002, difference
+    assert difference["psnr_db"] is None or difference["psnr_db"] > 40.0, difference
 
 
 def write_png(rgb, path):

@@ -9,6 +9,7 @@ add_executable(svx
   ConvertVolume.cpp
   GeneratedVolumes.cpp
   ImageFiles.cpp
+  CompareCommand.cpp
   ConvertCommand.cpp
   DemoCommand.cpp
   GenerateCommand.cpp

@@ -21,6 +21,7 @@ void addGenerateCommand(CLI::App& app);
 void addDemoCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addStatuesCommand(CLI::App& app);
+void addCompareCommand(CLI::App& app);
 
 /// Failure of a command that is the user's input (bad file, bad option value): exit code 1
 /// with the message, never a crash.

@@ -22,6 +22,7 @@ int main(int argc, char** argv)
   svxtool::addResampleCommand(app);
   svxtool::addRenderCommand(app);
   svxtool::addStatuesCommand(app);
+  svxtool::addCompareCommand(app);
   svxtool::addGenerateCommand(app);
   svxtool::addDemoCommand(app);
   svxtool::captureVtkMessages();
