@@ -154,17 +154,18 @@ def test_slabs_transforms_and_overlaps():
 
 
 def test_bad_meshes_are_clear_errors():
-    errors = []
-    empty = splitvoxel.vtkSplitVoxelVoxelizer()
-    empty.AddObserver("ErrorEvent", lambda *args: errors.append(args))
-    empty.AddInputData(vtk.vtkPolyData())
-    empty.Update()
-    assert errors
     lines = vtk.vtkLineSource()
     lines.Update()
-    errors.clear()
-    only_lines = splitvoxel.vtkSplitVoxelVoxelizer()
-    only_lines.AddObserver("ErrorEvent", lambda *args: errors.append(args))
-    only_lines.AddInputData(lines.GetOutput())
-    only_lines.Update()
-    assert errors
+    sphere = vtk.vtkSphereSource()
+    sphere.Update()
+    for meshes, words in (([vtk.vtkPolyData()], "mesh 1 has no polygons"),
+                          ([lines.GetOutput()], "mesh 1 has no polygons"),
+                          ([sphere.GetOutput(), vtk.vtkPolyData()], "mesh 2 has no polygons")):
+        messages = vtk.vtkStringOutputWindow()
+        vtk.vtkOutputWindow.SetInstance(messages)
+        voxelizer = splitvoxel.vtkSplitVoxelVoxelizer()
+        for mesh in meshes:
+            voxelizer.AddInputData(mesh)
+        voxelizer.Update()
+        assert words in messages.GetOutput(), messages.GetOutput()
+        assert voxelizer.GetOutput().GetNumberOfPoints() == 0

@@ -35,3 +35,20 @@ def test_missing_meshes_are_a_clear_error(tmp_path):
     r = svx("statues", tmp_path / "s.svx", "--size", "32", "--meshes", tmp_path / "nowhere", check=False)
     assert r.returncode == 1 and "is missing" in r.stderr and "--meshes" in r.stderr
     assert not (tmp_path / "s.svx").exists()
+
+
+@pytest.mark.skipif(not os.path.isdir(os.path.join(DATA, "mesh_stanford_dragon")), reason="no meshes in " + DATA)
+@pytest.mark.parametrize("damage", ["garbage", "empty"])
+def test_an_unreadable_mesh_is_a_clear_error(tmp_path, damage):
+    meshes = tmp_path / "meshes"
+    for folder in os.listdir(DATA):
+        if folder.startswith("mesh_"):
+            (meshes / folder).mkdir(parents=True)
+            for name in os.listdir(os.path.join(DATA, folder)):
+                (meshes / folder / name).symlink_to(os.path.join(DATA, folder, name))
+    dragon = meshes / "mesh_stanford_dragon" / "dragon.obj"
+    dragon.unlink()
+    dragon.write_text("this is not a mesh\n" if damage == "garbage" else "")
+    r = svx("statues", tmp_path / "s.svx", "--size", "32", "--meshes", meshes, check=False)
+    assert r.returncode == 1 and "dragon.obj" in r.stderr, r.stderr
+    assert not (tmp_path / "s.svx").exists()
