@@ -30,10 +30,10 @@ vtkStandardNewMacro(vtkSplitVoxelVoxelizer);
 struct vtkSplitVoxelVoxelizer::Internals
 {
   std::map<int, vtkSmartPointer<vtkAbstractTransform>> Transforms;
-  std::vector<svx::vdb::TriangleMesh> Meshes;
+  size_t MeshCount = 0;
   svx::vdb::VoxelGrid Grid;
   std::unique_ptr<svx::vdb::MeshVoxelizer> Voxelizer;
-  vtkMTimeType MeshesAt = 0;     ///< when Meshes and Grid were taken
+  vtkMTimeType MeshesAt = 0;     ///< when MeshCount and Grid were taken
   vtkMTimeType VoxelizedAt = 0;  ///< when Voxelizer was made
 };
 
@@ -94,14 +94,19 @@ vtkSmartPointer<vtkDataArray> labelArrayFor(size_t meshes)
 }
 
 /// A mesh's triangles (polygons and strips triangulated), its points moved by `transform`.
+/// A mesh of triangles alone is read as it is, without a triangulated copy.
 svx::vdb::TriangleMesh trianglesOf(vtkPolyData* input, vtkAbstractTransform* transform)
 {
-  vtkNew<vtkTriangleFilter> triangulate;
-  triangulate->SetInputData(input);
-  triangulate->PassVertsOff();
-  triangulate->PassLinesOff();
-  triangulate->Update();
-  vtkPolyData* triangles = triangulate->GetOutput();
+  vtkSmartPointer<vtkPolyData> triangles = input;
+  if (input->GetNumberOfStrips() > 0 || input->GetPolys()->IsHomogeneous() != 3)
+  {
+    vtkNew<vtkTriangleFilter> triangulate;
+    triangulate->SetInputData(input);
+    triangulate->PassVertsOff();
+    triangulate->PassLinesOff();
+    triangulate->Update();
+    triangles = triangulate->GetOutput();
+  }
   svx::vdb::TriangleMesh mesh;
   mesh.points.reserve(static_cast<size_t>(triangles->GetNumberOfPoints()));
   for (vtkIdType i = 0; i < triangles->GetNumberOfPoints(); ++i)
@@ -115,6 +120,7 @@ svx::vdb::TriangleMesh trianglesOf(vtkPolyData* input, vtkAbstractTransform* tra
     mesh.points.emplace_back(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]));
   }
   vtkCellArray* polys = triangles->GetPolys();
+  mesh.triangles.reserve(static_cast<size_t>(polys->GetNumberOfCells()));
   vtkIdType n = 0;
   const vtkIdType* ids = nullptr;
   for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
@@ -125,6 +131,27 @@ svx::vdb::TriangleMesh trianglesOf(vtkPolyData* input, vtkAbstractTransform* tra
     }
   }
   return mesh;
+}
+
+/// Grows [lo, hi] by a mesh's points, moved by `transform`.
+void addBounds(vtkPolyData* input, vtkAbstractTransform* transform, double lo[3], double hi[3])
+{
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    if (transform)
+    {
+      transform->TransformPoint(p, p);
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      // As the voxelizer will see it: in floats.
+      const double v = static_cast<float>(p[a]);
+      lo[a] = std::min(lo[a], v);
+      hi[a] = std::max(hi[a], v);
+    }
+  }
 }
 } // namespace
 
@@ -150,7 +177,6 @@ int vtkSplitVoxelVoxelizer::RequestInformation(
   }
   if (!in.Voxelizer || inputsAt > in.MeshesAt)
   {
-    in.Meshes.clear();
     in.Voxelizer.reset();
     double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
     double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
@@ -162,21 +188,9 @@ int vtkSplitVoxelVoxelizer::RequestInformation(
         vtkErrorMacro("mesh " << c + 1 << " has no polygons to voxelize");
         return 0;
       }
-      in.Meshes.push_back(trianglesOf(input, this->GetInputTransform(c)));
-      if (in.Meshes.back().triangles.empty())
-      {
-        vtkErrorMacro("mesh " << c + 1 << " has no triangles to voxelize");
-        return 0;
-      }
-      for (const glm::vec3& p : in.Meshes.back().points)
-      {
-        for (int a = 0; a < 3; ++a)
-        {
-          lo[a] = std::min(lo[a], static_cast<double>(p[a]));
-          hi[a] = std::max(hi[a], static_cast<double>(p[a]));
-        }
-      }
+      addBounds(input, this->GetInputTransform(c), lo, hi);
     }
+    in.MeshCount = static_cast<size_t>(connections);
     const double longest = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
     const double size = this->VoxelSize > 0.0 ? this->VoxelSize : longest / this->Resolution;
     if (!(size > 0.0) || !std::isfinite(size))
@@ -206,7 +220,7 @@ int vtkSplitVoxelVoxelizer::RequestInformation(
   outInfo->Set(vtkDataObject::ORIGIN(), in.Grid.origin.x, in.Grid.origin.y, in.Grid.origin.z);
   outInfo->Set(vtkDataObject::SPACING(), in.Grid.voxelSize, in.Grid.voxelSize, in.Grid.voxelSize);
   outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
-  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, in.Meshes.size() <= 255 ? VTK_UNSIGNED_CHAR : VTK_UNSIGNED_SHORT, 1);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, in.MeshCount <= 255 ? VTK_UNSIGNED_CHAR : VTK_UNSIGNED_SHORT, 1);
   return 1;
 }
 
@@ -222,7 +236,8 @@ int vtkSplitVoxelVoxelizer::RequestUpdateExtent(vtkInformation*, vtkInformationV
   return 1;
 }
 
-int vtkSplitVoxelVoxelizer::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkSplitVoxelVoxelizer::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   Internals& in = *this->Internal;
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
@@ -234,7 +249,18 @@ int vtkSplitVoxelVoxelizer::RequestData(vtkInformation*, vtkInformationVector**,
       svx::vdb::VoxelizeOptions options;
       options.closingRadius = this->ClosingRadius;
       this->UpdateProgress(0.0);
-      in.Voxelizer = std::make_unique<svx::vdb::MeshVoxelizer>(in.Meshes, in.Grid, options);
+      // One mesh's triangles at a time, read from the inputs (which the pipeline keeps).
+      const auto meshAt = [&](size_t c)
+      {
+        svx::vdb::TriangleMesh mesh =
+          trianglesOf(vtkPolyData::GetData(inputVector[0], static_cast<int>(c)), this->GetInputTransform(int(c)));
+        if (mesh.triangles.empty())
+        {
+          throw std::invalid_argument("mesh " + std::to_string(c + 1) + " has no triangles to voxelize");
+        }
+        return mesh;
+      };
+      in.Voxelizer = std::make_unique<svx::vdb::MeshVoxelizer>(in.MeshCount, meshAt, in.Grid, options);
       in.VoxelizedAt = std::max(in.MeshesAt, this->GetMTime());
       for (size_t m = 0; m < in.Voxelizer->reports().size(); ++m)
       {
@@ -251,7 +277,7 @@ int vtkSplitVoxelVoxelizer::RequestData(vtkInformation*, vtkInformationVector**,
     output->SetOrigin(in.Grid.origin.x, in.Grid.origin.y, in.Grid.origin.z);
     output->SetSpacing(in.Grid.voxelSize, in.Grid.voxelSize, in.Grid.voxelSize);
     // Bytes for up to 255 meshes, else shorts: half the slab the converter holds, usually.
-    const vtkSmartPointer<vtkDataArray> labels = labelArrayFor(in.Meshes.size());
+    const vtkSmartPointer<vtkDataArray> labels = labelArrayFor(in.MeshCount);
     labels->SetName("Labels");
     const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1, nz = extent[5] - extent[4] + 1;
     labels->SetNumberOfTuples(nx * ny * nz);

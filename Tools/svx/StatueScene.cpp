@@ -7,6 +7,8 @@
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
 #include "vtkPLYReader.h"
+#include "vtkCellArray.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkTransform.h"
 #include "vtkXMLPolyDataReader.h"
@@ -44,6 +46,9 @@ vtkSmartPointer<vtkPolyData> readMesh(const std::filesystem::path& path)
   {
     throw CommandError{ "cannot read a mesh from " + path.string() };
   }
+  // Held while the scene converts: lucy's 28 M triangles take half as much in 32-bit ids.
+  mesh->GetPolys()->ConvertTo32BitStorage();
+  mesh->GetPointData()->Initialize(); // normals, colours: not used
   return mesh;
 }
 } // namespace

@@ -221,6 +221,13 @@ struct MeshVoxelizer::Masks
 
 MeshVoxelizer::MeshVoxelizer(
   const std::vector<TriangleMesh>& meshes, const VoxelGrid& grid, const VoxelizeOptions& options)
+  : MeshVoxelizer(
+      meshes.size(), [&](size_t i) { return meshes[i]; }, grid, options)
+{
+}
+
+MeshVoxelizer::MeshVoxelizer(size_t count, const std::function<TriangleMesh(size_t)>& meshAt, const VoxelGrid& grid,
+  const VoxelizeOptions& options)
   : Grid(grid)
   , Interiors(std::make_unique<Masks>())
 {
@@ -228,16 +235,16 @@ MeshVoxelizer::MeshVoxelizer(
   {
     throw std::invalid_argument("a voxel grid needs at least one voxel and a positive voxel size");
   }
-  if (meshes.size() > 65535)
+  if (count > 65535)
   {
     throw std::invalid_argument("at most 65535 meshes (one label each)");
   }
   initializeOpenVdb();
   const openvdb::math::Transform::Ptr xform = openvdb::math::Transform::createLinearTransform(1.0);
   const CoordBBox inGrid(Coord(0), Coord(grid.dims.x - 1, grid.dims.y - 1, grid.dims.z - 1));
-  for (size_t i = 0; i < meshes.size(); ++i)
+  for (size_t i = 0; i < count; ++i)
   {
-    const IndexMesh m = toIndexSpace(meshes[i], grid, i);
+    const IndexMesh m = toIndexSpace(meshAt(i), grid, i);
     MeshReport report;
     report.boundaryEdges = boundaryEdges(m);
     BoolGrid::Ptr mask;

@@ -23,6 +23,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -67,6 +68,10 @@ public:
   /// meshes[i] gets label i + 1. Throws std::invalid_argument on an empty grid, a mesh
   /// without triangles, or a triangle whose indices are out of range.
   MeshVoxelizer(const std::vector<TriangleMesh>& meshes, const VoxelGrid& grid, const VoxelizeOptions& options = {});
+  /// The same, with the meshes made one at a time by meshAt(0 .. count - 1): only one mesh's
+  /// triangles exist at a time beside the masks.
+  MeshVoxelizer(size_t count, const std::function<TriangleMesh(size_t)>& meshAt, const VoxelGrid& grid,
+    const VoxelizeOptions& options = {});
   ~MeshVoxelizer();
   MeshVoxelizer(const MeshVoxelizer&) = delete;
   MeshVoxelizer& operator=(const MeshVoxelizer&) = delete;
