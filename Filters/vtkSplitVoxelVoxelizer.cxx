@@ -33,8 +33,8 @@ struct vtkSplitVoxelVoxelizer::Internals
   size_t MeshCount = 0;
   svx::vdb::VoxelGrid Grid;
   std::unique_ptr<svx::vdb::MeshVoxelizer> Voxelizer;
-  vtkMTimeType MeshesAt = 0;     ///< when MeshCount and Grid were taken
-  vtkMTimeType VoxelizedAt = 0;  ///< when Voxelizer was made
+  vtkMTimeType MeshesAt = 0;    ///< when MeshCount and Grid were taken
+  vtkMTimeType VoxelizedAt = 0; ///< when Voxelizer was made
 };
 
 vtkSplitVoxelVoxelizer::vtkSplitVoxelVoxelizer()
@@ -224,7 +224,8 @@ int vtkSplitVoxelVoxelizer::RequestInformation(
   return 1;
 }
 
-int vtkSplitVoxelVoxelizer::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkSplitVoxelVoxelizer::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
 {
   // Every mesh, whole, whatever slab is asked for.
   for (int c = 0; c < inputVector[0]->GetNumberOfInformationObjects(); ++c)

@@ -2,12 +2,12 @@
 
 #include "Commands.h"
 
+#include "vtkCellArray.h"
 #include "vtkCleanPolyData.h"
 #include "vtkCubeSource.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
 #include "vtkPLYReader.h"
-#include "vtkCellArray.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkTransform.h"

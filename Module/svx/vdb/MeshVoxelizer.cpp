@@ -2,14 +2,19 @@
 
 #include "GridFile.h"
 
+#include <openvdb/io/Stream.h>
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Dense.h>
 #include <openvdb/tools/LevelSetUtil.h>
 #include <openvdb/tools/MeshToVolume.h>
 
 #include <algorithm>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -219,6 +224,33 @@ struct MeshVoxelizer::Masks
   std::vector<CoordBBox> boxes;
 };
 
+namespace
+{
+/// The level sets and shells that made the masks were millions of small nodes, and the masks'
+/// own nodes lie scattered among the holes they left, which keeps every page of that peak
+/// resident through the whole conversion (at 2048 voxels, about 1.4 GB for 0.1 GB of masks).
+/// The masks go out to bytes, the heap is handed back, and they come back packed.
+void compactMasks(std::vector<BoolGrid::Ptr>& masks)
+{
+  std::stringstream bytes;
+  {
+    openvdb::GridPtrVec grids(masks.begin(), masks.end());
+    openvdb::io::Stream(static_cast<std::ostream&>(bytes)).write(grids);
+  }
+  const size_t count = masks.size();
+  masks.clear();
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
+  openvdb::io::Stream in(static_cast<std::istream&>(bytes));
+  const openvdb::GridPtrVecPtr grids = in.getGrids();
+  for (size_t i = 0; i < count; ++i)
+  {
+    masks.push_back(openvdb::gridPtrCast<BoolGrid>((*grids)[i]));
+  }
+}
+} // namespace
+
 MeshVoxelizer::MeshVoxelizer(
   const std::vector<TriangleMesh>& meshes, const VoxelGrid& grid, const VoxelizeOptions& options)
   : MeshVoxelizer(
@@ -268,6 +300,7 @@ MeshVoxelizer::MeshVoxelizer(size_t count, const std::function<TriangleMesh(size
     Interiors->masks.push_back(mask);
     Reports.push_back(report);
   }
+  compactMasks(Interiors->masks);
 }
 
 MeshVoxelizer::~MeshVoxelizer() = default;
