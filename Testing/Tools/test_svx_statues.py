@@ -1,6 +1,7 @@
 """svx statues: the scanned meshes of ../shared/data (skipped when absent) standing on a floor,
 one label each, streamed into a store: every statue labelled, the closed ones classified
-exactly, the store checked brick by brick and resumable, the same labels as an OpenVDB file;
+exactly, the store checked brick by brick and resumable, the same labels as an OpenVDB file,
+the planes measured against the meshes' triangles;
 a folder without the meshes is a clear error that writes nothing."""
 
 import json
@@ -17,7 +18,8 @@ CLOSED = {"happy buddha", "lucy", "armadillo", "nefertiti", "dragon", "horse"}
 @pytest.mark.skipif(not os.path.isdir(os.path.join(DATA, "mesh_stanford_dragon")), reason="no meshes in " + DATA)
 def test_the_statue_scene(tmp_path):
     store, vdb = tmp_path / "statues.svx", tmp_path / "statues.vdb"
-    report = json.loads(svx("statues", store, "--size", "128", "--meshes", DATA, "--vdb", vdb, "--json").stdout)
+    report = json.loads(svx("statues", store, "--size", "128", "--meshes", DATA, "--vdb", vdb, "--normal-error",
+                            "2000", "--json").stdout)
     statues = report["statues"]
     assert [s["label"] for s in statues] == list(range(1, 15)) and statues[0]["name"] == "floor"
     assert all(s["voxels"] > 0 for s in statues), [s["name"] for s in statues if s["voxels"] == 0]
@@ -26,6 +28,13 @@ def test_the_statue_scene(tmp_path):
     assert report["dims"][0] == 128 and report["dims"][2] <= 128
     assert 0 < report["vdb_bytes"] and vdb.exists()
     assert report["conversion"]["outcome"] == "converted"
+    # Planes against the meshes' triangles: every split level measured, at most 90 degrees off
+    # (unoriented), and far from random planes (whose mean would be about 57 degrees).
+    errors = report["plane_normal_error"]
+    assert [e["level"] for e in errors] == [level["level"] for level in report["levels"]]
+    for e in errors:
+        assert e["sampled"] > 100 and 0 < e["median_degrees"] <= e["p95_degrees"] <= 90, e
+        assert e["mean_degrees"] < 40, e
     svx("info", store, "--check")
     again = json.loads(svx("statues", store, "--size", "128", "--meshes", DATA, "--json").stdout)
     assert again["conversion"]["outcome"] == "up to date"

@@ -18,6 +18,7 @@ add_executable(svx
   RenderCommand.cpp
   RenderView.cpp
   ResampleCommand.cpp
+  PlaneNormalError.cpp
   StatueScene.cpp
   StatuesCommand.cpp
   Progress.cpp
@@ -28,7 +29,7 @@ add_executable(svx
 target_link_libraries(svx PRIVATE
   -Wl,--no-as-needed svxexpatfix -Wl,--as-needed
   SplitVoxel::Filters SplitVoxel::Rendering svxcore svxvdb svximageio svx_openimageio CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb
-  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOGeometry VTK::IOPLY VTK::IOImage VTK::IOXML
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::IOGeometry VTK::IOPLY VTK::IOImage VTK::IOXML
   VTK::IOLegacy VTK::RenderingCore)
 if (TARGET svxcuda)
   target_link_libraries(svx PRIVATE svxcuda)

@@ -1,6 +1,7 @@
 // svx statues OUTPUT.svx [--size N] [--meshes DIR] [--vdb FILE]
 #include "Commands.h"
 #include "ConvertVolume.h"
+#include "PlaneNormalError.h"
 #include "StatueScene.h"
 #include "StoreReport.h"
 
@@ -26,6 +27,7 @@ struct StatuesArguments
   std::string meshes;
   int closing = 0; ///< 0: size / 40, at least 4
   std::string vdb;
+  size_t normalSamples = 0;
   int threads = 0;
   bool json = false;
 };
@@ -70,6 +72,10 @@ void runStatues(const StatuesArguments& args)
     }
     report["vdb_bytes"] = std::filesystem::file_size(args.vdb);
   }
+  if (args.normalSamples > 0)
+  {
+    report["plane_normal_error"] = planeNormalError(args.output, scene, args.normalSamples);
+  }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   report["peak_rss_bytes"] = static_cast<size_t>(usage.ru_maxrss) * 1024;
@@ -84,6 +90,12 @@ void runStatues(const StatuesArguments& args)
   if (report.contains("vdb_bytes"))
   {
     std::cout << "; the same labels as OpenVDB: " << report["vdb_bytes"].get<size_t>() / 1e6 << " MB";
+  }
+  for (const nlohmann::json& l : report.value("plane_normal_error", nlohmann::json::array()))
+  {
+    std::cout << "\n  level " << l["level"].get<int>() << " planes against the meshes: mean "
+              << l["mean_degrees"].get<double>() << " deg, 95 % under " << l["p95_degrees"].get<double>() << " deg ("
+              << l["sampled"].get<size_t>() << " split voxels)";
   }
   std::cout << "\n"; // a mesh whose holes the closing cannot seal: the voxelizer has warned
 }
@@ -106,6 +118,11 @@ void addStatuesCommand(CLI::App& app)
       "Voxels: meshes with holes narrower than twice this are sealed (0, the default: the size / 40, at least 4)")
     ->check(CLI::Range(0, 256));
   cmd->add_option("--vdb", args->vdb, "Also write the labels as an OpenVDB file, to compare sizes");
+  cmd
+    ->add_option("--normal-error", args->normalSamples,
+      "K: also measure, at K split voxels of each level, the angle between the plane and the nearest mesh "
+      "triangle (JSON: plane_normal_error)")
+    ->check(CLI::Range(size_t(1), size_t(100000000)));
   cmd->add_option("--threads", args->threads, "Worker threads (0: every core)")
     ->capture_default_str()
     ->check(CLI::Range(0, 4096));
