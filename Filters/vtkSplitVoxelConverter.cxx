@@ -4,11 +4,11 @@
 #include "vtkSplitVoxelPipeline.h"
 #include "vtkSplitVoxelScalarTypes.h"
 
+#include "svx/encoding/VolumeEncoding.h"
 #include "svx/octree/MemoryLevels.h"
 #include "svx/octree/OctreeBuilder.h"
-#include "svx/store/StoreWriter.h"
-#include "svx/encoding/VolumeEncoding.h"
 #include "svx/octree/VolumeSource.h"
+#include "svx/store/StoreWriter.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
@@ -99,6 +99,15 @@ vtkSplitVoxelConverter::~vtkSplitVoxelConverter() = default;
 vtkSplitVoxelImageData* vtkSplitVoxelConverter::GetOutput()
 {
   return vtkSplitVoxelImageData::SafeDownCast(this->GetOutputDataObject(0));
+}
+
+void vtkSplitVoxelConverter::SetSurfacePlanes(std::shared_ptr<const svx::SurfacePlanes> planes)
+{
+  if (planes != this->SurfacePlanes)
+  {
+    this->SurfacePlanes = std::move(planes);
+    this->Modified();
+  }
 }
 
 vtkTypeBool vtkSplitVoxelConverter::ProcessRequest(
@@ -270,6 +279,7 @@ void vtkSplitVoxelConverter::StartBuild()
     return !this->GetAbortExecute();
   };
   run.builder = std::make_unique<svx::OctreeBuilder>(run.info, this->BrickSize, this->Baselines, *sink, options);
+  run.builder->setSurfacePlanes(this->SurfacePlanes);
   run.slab = run.builder->firstPendingSlab();
 }
 

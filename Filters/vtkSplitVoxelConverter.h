@@ -32,6 +32,10 @@
 #include <string>
 
 class vtkSplitVoxelImageData;
+namespace svx
+{
+class SurfacePlanes;
+}
 
 class VTKSPLITVOXELFILTERS_EXPORT vtkSplitVoxelConverter : public vtkImageAlgorithm
 {
@@ -157,6 +161,13 @@ public:
 
   vtkSplitVoxelImageData* GetOutput();
 
+#if !defined(__VTK_WRAP__)
+  /// Labels made from surfaces: split voxels take their planes from them (svx/fit/
+  /// SurfacePlanes.h) where they give one. Null, the default: the fit's planes. Part of what a
+  /// store is made with: give InputDescription a word for it, so that a resume does not mix.
+  void SetSurfacePlanes(std::shared_ptr<const svx::SurfacePlanes> planes);
+#endif
+
   vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 protected:
@@ -195,6 +206,7 @@ private:
 
   std::unique_ptr<Run> Current;
   std::string LastOutcome;
+  std::shared_ptr<const svx::SurfacePlanes> SurfacePlanes;
 };
 
 #endif

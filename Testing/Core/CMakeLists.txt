@@ -17,6 +17,7 @@ add_executable(svxCoreTests
   TestPlaneCode.cpp
   TestRayCaster.cpp
   TestSplitField.cpp
+  TestSurfacePlanes.cpp
   TestOctree.cpp
   TestStore.cpp
   TestStoreIntegrity.cpp

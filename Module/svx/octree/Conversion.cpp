@@ -77,6 +77,7 @@ SplitVoxelVolume buildOctree(
   MemoryLevels sink(
     info, octree.brickSize, octreeLevels(info.dims, info.fit.blockSize, octree.brickSize, octree.baselines));
   OctreeBuilder builder(info, octree.brickSize, octree.baselines, sink, options);
+  builder.setSurfacePlanes(octree.surfacePlanes);
   const SlabView<uint16_t> whole(VolumeView<uint16_t>{ codes, info.dims });
   for (int slab = 0; slab < builder.slabCount(); ++slab)
   {

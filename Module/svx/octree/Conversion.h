@@ -4,13 +4,15 @@
  */
 #pragma once
 
-#include "../fit/FitParameters.h"
-#include "LevelLayout.h"
 #include "../Parallel.h"
-#include "SplitVoxelVolume.h"
 #include "../encoding/ValueCodec.h"
 #include "../encoding/VolumeEncoding.h"
+#include "../fit/FitParameters.h"
+#include "../fit/SurfacePlanes.h"
+#include "LevelLayout.h"
+#include "SplitVoxelVolume.h"
 
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -32,6 +34,8 @@ struct OctreeOptions
   int brickSize = DefaultBrickSize;
   /// Also build the nearest and linear pyramids (level 0 = the input).
   bool baselines = false;
+  /// Labels: planes from the surface the labels came from (OctreeBuilder::setSurfacePlanes).
+  std::shared_ptr<const SurfacePlanes> surfacePlanes;
 };
 
 /// Builds the octree of a whole in-memory code volume (made with info.codec), in memory.

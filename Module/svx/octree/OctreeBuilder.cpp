@@ -1,7 +1,7 @@
 #include "OctreeBuilder.h"
 
-#include "Conversion.h"
 #include "../fit/DirectLabelFit.h"
+#include "Conversion.h"
 #include "Pyramid.h"
 
 #include <algorithm>
@@ -33,8 +33,8 @@ OctreeBuilder::OctreeBuilder(
   }
   if (brickSize < 2 || brickSize > MaxBrickSize)
   {
-    throw std::invalid_argument("the brick size must be between 2 and " + std::to_string(MaxBrickSize) + ", got " +
-      std::to_string(brickSize));
+    throw std::invalid_argument(
+      "the brick size must be between 2 and " + std::to_string(MaxBrickSize) + ", got " + std::to_string(brickSize));
   }
   if (glm::any(glm::lessThan(info.dims, Dims(1))))
   {
@@ -90,6 +90,33 @@ LevelRows OctreeBuilder::splitRows(int level, int rowBegin, int rowEnd, std::vec
   const Dims d = levelDims(Info.dims, level);
   rows.dims = Dims(d.x, d.y, rowEnd - rowBegin);
   rows.split = std::move(voxels);
+  if (Planes && Info.codec.kind() == VolumeKind::Labels)
+  {
+    // Cells of 2^level input voxels; the fit's labels stay, the surface's plane between them
+    // replaces the fit's where the surface gives one.
+    const double size = static_cast<double>(1 << level);
+    const size_t sx = static_cast<size_t>(d.x), sy = static_cast<size_t>(d.y);
+    TaskOptions quiet = Options;
+    quiet.progress = nullptr;
+    parallelFor(rows.split.size(), quiet,
+      [&](size_t begin, size_t end)
+      {
+        for (size_t i = begin; i < end; ++i)
+        {
+          SplitVoxel& v = rows.split[i];
+          if (!v.isSplit())
+          {
+            continue;
+          }
+          const glm::dvec3 cell(double(i % sx), double((i / sx) % sy), double(rowBegin) + double(i / (sx * sy)));
+          if (const std::optional<Plane> p =
+                Planes->plane(cell * size, size, Info.codec.decode(v.back), Info.codec.decode(v.front)))
+          {
+            v.plane = encodePlane(*p);
+          }
+        }
+      });
+  }
   return rows;
 }
 

@@ -19,11 +19,13 @@
  */
 #pragma once
 
-#include "../fit/FitParameters.h"
-#include "LevelSink.h"
 #include "../Parallel.h"
+#include "../fit/FitParameters.h"
+#include "../fit/SurfacePlanes.h"
+#include "LevelSink.h"
 #include "SplitVoxelVolume.h"
 
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -49,6 +51,10 @@ public:
   void buildCoarserLevels();
 
   const std::vector<LevelShape>& levels() const { return Levels; }
+
+  /// Labels: each split voxel takes its plane from `planes` where it gives one (SurfacePlanes.h)
+  /// instead of the fit's. Null (the default): the fit's planes.
+  void setSurfacePlanes(std::shared_ptr<const SurfacePlanes> planes) { Planes = std::move(planes); }
 
 private:
   LevelRows splitRows(int level, int rowBegin, int rowEnd, std::vector<SplitVoxel> voxels) const;
@@ -77,6 +83,7 @@ private:
   bool DirectFit;
   std::vector<LevelShape> Levels;
   BuildProgress Progress;
+  std::shared_ptr<const SurfacePlanes> Planes;
 };
 
 } // namespace svx

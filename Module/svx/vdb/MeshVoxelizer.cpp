@@ -226,9 +226,9 @@ struct MeshVoxelizer::Masks
 
 namespace
 {
-/// The level sets and shells that made the masks were millions of small nodes, and the masks'
-/// own nodes lie scattered among the holes they left, which keeps every page of that peak
-/// resident through the whole conversion (at 2048 voxels, about 1.4 GB for 0.1 GB of masks).
+/// The level sets and shells that made a mask were millions of small nodes, and the masks' own
+/// nodes lie scattered among the holes they left, which keeps every page of that peak resident
+/// (the statue scene at 2048 voxels: 1.5 GB through the whole conversion, for 0.1 GB of masks).
 /// The masks go out to bytes, the heap is handed back, and they come back packed.
 void compactMasks(std::vector<BoolGrid::Ptr>& masks)
 {
@@ -299,8 +299,9 @@ MeshVoxelizer::MeshVoxelizer(size_t count, const std::function<TriangleMesh(size
     Interiors->boxes.push_back(mask->evalActiveVoxelBoundingBox());
     Interiors->masks.push_back(mask);
     Reports.push_back(report);
+    // After each mesh: its level set or shells go back to the system before the next one's.
+    compactMasks(Interiors->masks);
   }
-  compactMasks(Interiors->masks);
 }
 
 MeshVoxelizer::~MeshVoxelizer() = default;
