@@ -1,5 +1,6 @@
 #include "vtkSplitVoxelVoxelizer.h"
 
+#include "svx/vdb/MeshSurfacePlanes.h"
 #include "svx/vdb/MeshVoxelizer.h"
 
 #include "vtkAbstractTransform.h"
@@ -32,7 +33,7 @@ struct vtkSplitVoxelVoxelizer::Internals
   std::map<int, vtkSmartPointer<vtkAbstractTransform>> Transforms;
   size_t MeshCount = 0;
   svx::vdb::VoxelGrid Grid;
-  std::unique_ptr<svx::vdb::MeshVoxelizer> Voxelizer;
+  std::shared_ptr<const svx::vdb::MeshVoxelizer> Voxelizer;
   vtkMTimeType MeshesAt = 0;    ///< when MeshCount and Grid were taken
   vtkMTimeType VoxelizedAt = 0; ///< when Voxelizer was made
 };
@@ -261,7 +262,7 @@ int vtkSplitVoxelVoxelizer::RequestData(
         }
         return mesh;
       };
-      in.Voxelizer = std::make_unique<svx::vdb::MeshVoxelizer>(in.MeshCount, meshAt, in.Grid, options);
+      in.Voxelizer = std::make_shared<const svx::vdb::MeshVoxelizer>(in.MeshCount, meshAt, in.Grid, options);
       in.VoxelizedAt = std::max(in.MeshesAt, this->GetMTime());
       for (size_t m = 0; m < in.Voxelizer->reports().size(); ++m)
       {
@@ -318,7 +319,7 @@ int vtkSplitVoxelVoxelizer::RequestData(
 namespace
 {
 /// The report of a mesh after an update, or an empty one.
-svx::vdb::MeshReport reportOf(const std::unique_ptr<svx::vdb::MeshVoxelizer>& voxelizer, int mesh)
+svx::vdb::MeshReport reportOf(const std::shared_ptr<const svx::vdb::MeshVoxelizer>& voxelizer, int mesh)
 {
   return voxelizer && mesh >= 0 && mesh < static_cast<int>(voxelizer->reports().size())
     ? voxelizer->reports()[static_cast<size_t>(mesh)]
@@ -344,6 +345,22 @@ bool vtkSplitVoxelVoxelizer::GetMeshSurfaceOnly(int mesh)
 vtkIdType vtkSplitVoxelVoxelizer::GetMeshVoxels(int mesh)
 {
   return static_cast<vtkIdType>(reportOf(this->Internal->Voxelizer, mesh).voxels);
+}
+
+std::shared_ptr<const svx::SurfacePlanes> vtkSplitVoxelVoxelizer::MakeSurfacePlanes()
+{
+  if (!this->Internal->Voxelizer)
+  {
+    vtkErrorMacro("MakeSurfacePlanes: nothing voxelized yet (update first)");
+    return nullptr;
+  }
+  std::vector<svx::vdb::TriangleMesh> meshes;
+  for (int c = 0; c < this->GetNumberOfInputConnections(0); ++c)
+  {
+    meshes.push_back(
+      trianglesOf(vtkPolyData::SafeDownCast(this->GetInputDataObject(0, c)), this->GetInputTransform(c)));
+  }
+  return std::make_shared<svx::vdb::MeshSurfacePlanes>(this->Internal->Voxelizer, meshes);
 }
 
 bool vtkSplitVoxelVoxelizer::WriteVDB(const char* path)

@@ -30,6 +30,10 @@
 #include <memory>
 
 class vtkAbstractTransform;
+namespace svx
+{
+class SurfacePlanes;
+}
 
 class VTKSPLITVOXELFILTERS_EXPORT vtkSplitVoxelVoxelizer : public vtkImageAlgorithm
 {
@@ -80,6 +84,13 @@ public:
   /// After an update: writes the labels as an OpenVDB file (an Int32 grid "labels", constant
   /// regions as tiles), the sparse form VFX tools read. False, with an error, on failure.
   bool WriteVDB(const char* path);
+
+#if !defined(__VTK_WRAP__)
+  /// After an update: the meshes' planes for the split voxels of these labels
+  /// (svx::vdb::MeshSurfacePlanes), for vtkSplitVoxelConverter::SetSurfacePlanes. Null, with an
+  /// error, before any update.
+  std::shared_ptr<const svx::SurfacePlanes> MakeSurfacePlanes();
+#endif
 
   vtkMTimeType GetMTime() override;
 

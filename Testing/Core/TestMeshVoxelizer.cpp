@@ -4,6 +4,7 @@
 // the closing radius is sealed (the same volume), a wider one leaves the surface alone; where
 // spheres overlap the later wins; slabs of any thickness give the same labels; bad meshes are
 // clear errors.
+#include "TestMeshes.h"
 #include "svx/vdb/MeshVoxelizer.h"
 
 #include <gtest/gtest.h>
@@ -14,43 +15,8 @@
 
 namespace
 {
+using svx::test::sphere;
 using svx::vdb::TriangleMesh;
-
-/// A UV sphere; triangles whose centre lies above `capZ` times the radius are left out (a
-/// round hole at the top).
-TriangleMesh sphere(const glm::vec3& centre, float radius, float capZ = 2.0f)
-{
-  TriangleMesh m;
-  const int nu = 160, nv = 80;
-  m.points.push_back(centre + glm::vec3(0, 0, -radius));
-  for (int v = 1; v < nv; ++v)
-    for (int u = 0; u < nu; ++u)
-    {
-      const float th = 3.14159265f * v / nv, ph = 6.2831853f * u / nu;
-      m.points.push_back(centre + radius * glm::vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), -std::cos(th)));
-    }
-  m.points.push_back(centre + glm::vec3(0, 0, radius));
-  const auto id = [&](int v, int u) { return 1 + (v - 1) * nu + u % nu; };
-  const auto add = [&](int a, int b, int c)
-  {
-    if ((m.points[a].z + m.points[b].z + m.points[c].z) / 3.0f - centre.z <= capZ * radius)
-    {
-      m.triangles.emplace_back(a, b, c);
-    }
-  };
-  for (int u = 0; u < nu; ++u)
-  {
-    add(0, id(1, u + 1), id(1, u));
-    add(id(nv - 1, u), id(nv - 1, u + 1), static_cast<int>(m.points.size()) - 1);
-  }
-  for (int v = 1; v < nv - 1; ++v)
-    for (int u = 0; u < nu; ++u)
-    {
-      add(id(v, u), id(v, u + 1), id(v + 1, u + 1));
-      add(id(v, u), id(v + 1, u + 1), id(v + 1, u));
-    }
-  return m;
-}
 
 /// The volume a closed mesh encloses (divergence theorem), whatever its orientation.
 double enclosedVolume(const TriangleMesh& m)
@@ -161,7 +127,8 @@ TriangleMesh box(const glm::vec3& lo, const glm::vec3& hi, bool open = false)
   {
     m.points.emplace_back(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z);
   }
-  const int faces[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 }, { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+  const int faces[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 }, { 0, 4, 6, 2 },
+    { 1, 3, 7, 5 } };
   for (int f = 0; f < 6; ++f)
   {
     if (open && f == 1)

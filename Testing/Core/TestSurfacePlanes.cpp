@@ -5,8 +5,10 @@
 // cells give back fewer wrong labels than the fit's planes at every level; tangent planes alone
 // do worse in large cells, where the sphere curves away from them. Intensities are left alone.
 // The share behind a plane is checked against counting, and the plane for a share against it.
+#include "TestMeshes.h"
 #include "svx/fit/PlaneVolume.h"
 #include "svx/octree/Conversion.h"
+#include "svx/vdb/MeshSurfacePlanes.h"
 
 #include <gtest/gtest.h>
 
@@ -204,5 +206,36 @@ TEST(SurfacePlanes, TheShareBehindAPlaneAndThePlaneForAShare)
       EXPECT_NEAR(svx::volumeBehind(plane), counted, 0.01) << n.x << " " << d;
       EXPECT_NEAR(svx::volumeBehind(Plane{ plane.normal, svx::offsetForVolume(plane.normal, counted) }), counted, 1e-4);
     }
+  }
+}
+
+TEST(SurfacePlanes, ASphereMeshGivesItsPlanes)
+{
+  // The ball as a closed mesh, voxelized (voxel v's centre at v + 0.5, as the cells count).
+  svx::vdb::VoxelGrid grid;
+  grid.origin = glm::dvec3(0.5);
+  grid.dims = svx::Dims(Size);
+  const std::vector<svx::vdb::TriangleMesh> meshes{ svx::test::sphere(glm::vec3(Centre), float(Radius)) };
+  const auto voxelized = std::make_shared<const svx::vdb::MeshVoxelizer>(meshes, grid);
+  ASSERT_TRUE(voxelized->reports()[0].closed);
+  std::vector<uint16_t> wide(size_t(Size) * Size * Size);
+  voxelized->labelSlab(0, Size, wide.data());
+  const std::vector<uint8_t> labels(wide.begin(), wide.end());
+  svx::OctreeOptions options;
+  options.brickSize = 4;
+  const svx::SplitVoxelVolume fitted =
+    svx::buildOctree(labels.data(), svx::Dims(Size), svx::VolumeKind::Labels, options);
+  options.surfacePlanes = std::make_shared<svx::vdb::MeshSurfacePlanes>(voxelized, meshes);
+  const svx::SplitVoxelVolume surface =
+    svx::buildOctree(labels.data(), svx::Dims(Size), svx::VolumeKind::Labels, options);
+  const std::vector<LevelFigures> a = figures(fitted, labels), b = figures(surface, labels);
+  for (size_t l = 0; l < a.size(); ++l)
+  {
+    std::cout << "[ figures  ] mesh, level " << l + 1 << ": fitted planes " << a[l].meanDegrees << " deg off, "
+              << a[l].wrongLabels << " voxels wrong; the mesh's " << b[l].meanDegrees << " deg, " << b[l].wrongLabels
+              << "\n";
+    EXPECT_LT(b[l].meanDegrees, 1.5); // facets of 2.25 degrees
+    EXPECT_LT(b[l].meanDegrees, a[l].meanDegrees);
+    EXPECT_LE(b[l].wrongLabels, a[l].wrongLabels);
   }
 }

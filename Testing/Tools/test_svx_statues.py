@@ -38,6 +38,12 @@ def test_the_statue_scene(tmp_path):
     svx("info", store, "--check")
     again = json.loads(svx("statues", store, "--size", "128", "--meshes", DATA, "--json").stdout)
     assert again["conversion"]["outcome"] == "up to date"
+    # The closed meshes' own planes: the same store again, converted anew, its planes nearer the
+    # meshes' at the finest level.
+    surface = json.loads(svx("statues", store, "--size", "128", "--meshes", DATA, "--planes", "surface",
+                             "--normal-error", "2000", "--json").stdout)
+    assert surface["conversion"]["outcome"] == "converted"
+    assert surface["plane_normal_error"][0]["mean_degrees"] < errors[0]["mean_degrees"]
 
 
 def test_missing_meshes_are_a_clear_error(tmp_path):

@@ -5,10 +5,10 @@
 #include "StoreReport.h"
 #include "VolumeFiles.h"
 
-#include "svx/resample/Reconstruction.h"
-#include "svx/store/Store.h"
 #include "svx/encoding/VolumeEncoding.h"
 #include "svx/octree/VolumeSource.h"
+#include "svx/resample/Reconstruction.h"
+#include "svx/store/Store.h"
 #include "svx/store/WriteLock.h"
 
 #include "vtkDataArray.h"
@@ -87,6 +87,7 @@ nlohmann::json convertToStore(vtkAlgorithm* source, const std::string& output, c
   converter->SetIntensityThreshold(settings.fit.intensityThreshold);
   converter->SetMaxIterations(settings.fit.maxIterations);
   converter->SetFitStatistics(static_cast<int>(settings.fit.statistics));
+  converter->SetSurfacePlanes(settings.surfacePlanes);
   converter->SetCoarseFit(static_cast<int>(settings.fit.coarseFit));
   converter->SetBrickSize(settings.brickSize);
   converter->SetBaselines(settings.baselines);

@@ -6,12 +6,14 @@
 #pragma once
 
 #include "svx/fit/FitParameters.h"
+#include "svx/fit/SurfacePlanes.h"
 #include "svx/octree/LevelLayout.h"
 
 #include "vtkAlgorithm.h"
 
 #include <nlohmann/json.hpp>
 
+#include <memory>
 #include <string>
 
 namespace svxtool
@@ -30,6 +32,8 @@ struct ConversionSettings
   bool progress = true;
   std::string inputName;        ///< names the input in messages
   std::string inputDescription; ///< tells inputs apart when resuming
+  /// Labels from surfaces: the split voxels' planes from them (null: the fit's).
+  std::shared_ptr<const svx::SurfacePlanes> surfacePlanes;
 };
 
 /// Converts what `source` produces (a reader, streamed slab by slab) into the store at

@@ -4,6 +4,7 @@
 #include "PlaneNormalError.h"
 #include "StatueScene.h"
 #include "StoreReport.h"
+#include "VolumeFiles.h"
 
 #include <CLI/CLI.hpp>
 
@@ -27,6 +28,7 @@ struct StatuesArguments
   std::string meshes;
   int closing = 0; ///< 0: size / 40, at least 4
   std::string vdb;
+  std::string planes = "fit";
   size_t normalSamples = 0;
   int threads = 0;
   bool json = false;
@@ -50,7 +52,16 @@ void runStatues(const StatuesArguments& args)
   settings.progress = !args.json;
   settings.inputName = "the statue scene";
   // Resumable: the same scene at the same size and closing.
-  settings.inputDescription = "statues size " + std::to_string(args.size) + " closing " + std::to_string(closing);
+  settings.inputDescription = "statues size " + std::to_string(args.size) + " closing " + std::to_string(closing) +
+    (args.planes == "surface" ? " planes surface" : "");
+  if (args.planes == "surface")
+  {
+    // The meshes voxelized first (one voxel asked for), so that their planes exist.
+    const int one[6] = { 0, 0, 0, 0, 0, 0 };
+    scene->UpdateExtent(one);
+    throwIfVtkFailed("cannot voxelize the statues");
+    settings.surfacePlanes = scene->MakeSurfacePlanes();
+  }
   nlohmann::json report = convertToStore(scene, args.output, settings);
   nlohmann::json statues = nlohmann::json::array();
   statues.push_back({ { "label", 1 }, { "name", "floor" }, { "voxels", scene->GetMeshVoxels(0) } });
@@ -118,6 +129,12 @@ void addStatuesCommand(CLI::App& app)
       "Voxels: meshes with holes narrower than twice this are sealed (0, the default: the size / 40, at least 4)")
     ->check(CLI::Range(0, 256));
   cmd->add_option("--vdb", args->vdb, "Also write the labels as an OpenVDB file, to compare sizes");
+  cmd
+    ->add_option("--planes", args->planes,
+      "Where split voxels' planes come from: fit (the labels' barycentres, the paper's) or surface (the meshes': "
+      "the direction to the nearest surface point, placed to keep each label's volume)")
+    ->capture_default_str()
+    ->check(CLI::IsMember({ "fit", "surface" }));
   cmd
     ->add_option("--normal-error", args->normalSamples,
       "K: also measure, at K split voxels of each level, the angle between the plane and the nearest mesh "

@@ -322,17 +322,26 @@ void MeshVoxelizer::labelSlab(int z0, int z1, uint16_t* out) const
   {
     throw std::out_of_range("MeshVoxelizer::labelSlab: slices outside the grid");
   }
-  const size_t sx = static_cast<size_t>(Grid.dims.x), sy = static_cast<size_t>(Grid.dims.y);
-  std::fill(out, out + sx * sy * static_cast<size_t>(z1 - z0), uint16_t(0));
-  if (z1 == z0)
+  if (z1 > z0)
   {
-    return;
+    labelBox(glm::ivec3(0, 0, z0), glm::ivec3(Grid.dims.x, Grid.dims.y, z1), out);
   }
-  const CoordBBox slab(Coord(0, 0, z0), Coord(Grid.dims.x - 1, Grid.dims.y - 1, z1 - 1));
+}
+
+void MeshVoxelizer::labelBox(const glm::ivec3& lo, const glm::ivec3& hi, uint16_t* out) const
+{
+  if (glm::any(glm::lessThan(lo, glm::ivec3(0))) || glm::any(glm::greaterThan(hi, Grid.dims)) ||
+    glm::any(glm::greaterThanEqual(lo, hi)))
+  {
+    throw std::out_of_range("MeshVoxelizer::labelBox: a box outside the grid");
+  }
+  const size_t sx = static_cast<size_t>(hi.x - lo.x), sy = static_cast<size_t>(hi.y - lo.y);
+  std::fill(out, out + sx * sy * static_cast<size_t>(hi.z - lo.z), uint16_t(0));
+  const CoordBBox asked(Coord(lo.x, lo.y, lo.z), Coord(hi.x - 1, hi.y - 1, hi.z - 1));
   for (size_t i = 0; i < Interiors->masks.size(); ++i)
   {
     CoordBBox box = Interiors->boxes[i];
-    box.intersect(slab);
+    box.intersect(asked);
     if (box.empty())
     {
       continue;
@@ -340,16 +349,16 @@ void MeshVoxelizer::labelSlab(int z0, int z1, uint16_t* out) const
     openvdb::tools::Dense<bool, openvdb::tools::LayoutXYZ> dense(box, false);
     openvdb::tools::copyToDense(*Interiors->masks[i], dense);
     const uint16_t label = static_cast<uint16_t>(i + 1);
-    const Coord lo = box.min(), hi = box.max();
-    for (int z = lo.z(); z <= hi.z(); ++z)
-      for (int y = lo.y(); y <= hi.y(); ++y)
+    const Coord b0 = box.min(), b1 = box.max();
+    for (int z = b0.z(); z <= b1.z(); ++z)
+      for (int y = b0.y(); y <= b1.y(); ++y)
       {
-        uint16_t* row = out + (static_cast<size_t>(z - z0) * sy + static_cast<size_t>(y)) * sx;
-        for (int x = lo.x(); x <= hi.x(); ++x)
+        uint16_t* row = out + (static_cast<size_t>(z - lo.z) * sy + static_cast<size_t>(y - lo.y)) * sx;
+        for (int x = b0.x(); x <= b1.x(); ++x)
         {
           if (dense.getValue(Coord(x, y, z)))
           {
-            row[x] = label;
+            row[x - lo.x] = label;
           }
         }
       }

@@ -84,6 +84,8 @@ public:
   /// Labels of the slices [z0, z1), x fastest (dims.x * dims.y * (z1 - z0) values); 0 outside
   /// every mesh. Safe to call from several threads.
   void labelSlab(int z0, int z1, uint16_t* out) const;
+  /// The same for the voxels [lo, hi) of the grid.
+  void labelBox(const glm::ivec3& lo, const glm::ivec3& hi, uint16_t* out) const;
 
   /// Writes the labels as an OpenVDB file (one Int32 grid named "labels", background 0,
   /// constant regions as tiles, zip-compressed): the sparse form VFX tools read. Throws
