@@ -95,6 +95,10 @@ def test_bad_vdb_input_is_a_clear_error(tmp_path):
         return r.stderr
 
     assert "no float grid; its grids: 'labels' (int32)" in fails("convert", labels, tmp_path / "out.svx", "--kind", "labels")
+    assert "no float grid" in fails("info", labels)
+    assert "16 x 16 x 16 int32" in svx("info", labels, "--grid", "labels").stdout
+    svx("render", labels, "--grid", "labels", "-o", tmp_path / "labels.png", "--size", "40x30")
+    assert (tmp_path / "labels.png").stat().st_size > 0
     assert "no grid named 'nope'" in fails("convert", labels, tmp_path / "out.svx", "--kind", "labels", "--grid", "nope")
     assert "not one" in fails("convert", source, tmp_path / "out.svx", "--kind", "labels", "--grid", "labels")
     fake = tmp_path / "fake.vdb"

@@ -93,8 +93,8 @@ void streamGeneratedVolume(const std::string& name, const svx::Dims& dims, doubl
   header << "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
             "CompressedData = False\nTransformMatrix = 1 0 0 0 1 0 0 0 1\nOffset = 0 0 0\n"
             "CenterOfRotation = 0 0 0\nElementSpacing = 1 1 1\nDimSize = "
-         << dims.x << " " << dims.y << " " << dims.z << "\nElementType = MET_UCHAR\nElementDataFile = "
-         << raw.filename().string() << "\n";
+         << dims.x << " " << dims.y << " " << dims.z
+         << "\nElementType = MET_UCHAR\nElementDataFile = " << raw.filename().string() << "\n";
   header.close();
   if (!header)
   {

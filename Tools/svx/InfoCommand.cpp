@@ -22,6 +22,7 @@ namespace
 struct InfoArguments
 {
   std::string file;
+  std::string grid;
   bool json = false;
   bool check = false;
 };
@@ -55,7 +56,7 @@ void runInfo(const InfoArguments& args)
   }
   else
   {
-    report = imageReport(args.file, readVolume(args.file));
+    report = imageReport(args.file, readVolume(args.file, args.grid));
   }
   if (args.json)
   {
@@ -82,6 +83,7 @@ void addInfoCommand(CLI::App& app)
     ->add_option(
       "FILE", args->file, std::string("A store written by 'svx convert', or a volume: ") + volumeExtensions())
     ->required();
+  cmd->add_option("--grid", args->grid, "Of a .vdb file: the grid to describe (default: the first float grid)");
   cmd->add_flag("--json", args->json,
     "Print JSON: dims, kind, complete, file_bytes, and levels (finest first) with split_fraction, bytes, bricks, "
     "uniform_bricks");

@@ -49,11 +49,13 @@ void runRender(RenderArguments& args)
 void addRenderCommand(CLI::App& app)
 {
   auto args = std::make_shared<RenderArguments>();
-  CLI::App* cmd = app.add_subcommand("render", "Render a store or a volume with the ray caster (CUDA where a device is present, else the CPU reference)");
+  CLI::App* cmd = app.add_subcommand("render",
+    "Render a store or a volume with the ray caster (CUDA where a device is present, else the CPU reference)");
   cmd
     ->add_option(
       "INPUT", args->request.input, std::string("A store, or a volume (converted in memory): ") + volumeExtensions())
     ->required();
+  cmd->add_option("--grid", args->request.grid, "Of a .vdb input: the grid to render (default: the first float grid)");
   cmd
     ->add_option(
       "-o,--output", args->request.output, "Image to write: .png (8-bit RGB over black) or .exr (float RGBA)")
@@ -148,7 +150,8 @@ void addRenderCommand(CLI::App& app)
     ->capture_default_str()
     ->check(CLI::Range(0, 1 << 30));
   cmd->add_flag("--json", args->json,
-    "Print the timings (render_ms_median, cut_ms_median, frames_ms, first_frame_ms, complete_frame_ms), the cut (cut_bricks, "
+    "Print the timings (render_ms_median, cut_ms_median, frames_ms, first_frame_ms, complete_frame_ms), the cut "
+    "(cut_bricks, "
     "cut_voxels, bricks_touched), the brick cache (budget_bytes, resident_bytes_peak, bricks_loaded, "
     "bricks_evicted, frames_until_complete, complete, frames_bricks_loaded, coarsened, tolerance_used), "
     "the device (backend, device_name, device_budget_bytes, bytes_uploaded, kernel_ms_median), peak_rss_bytes and "

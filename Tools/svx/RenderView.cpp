@@ -5,10 +5,10 @@
 #include "TransferFunctionFile.h"
 #include "VolumeFiles.h"
 
-#include "svx/store/Store.h"
-#include "svx/octree/VolumeSource.h"
 #include "svx/cuda/BackendChoice.h"
+#include "svx/octree/VolumeSource.h"
 #include "svx/render/Renderer.h"
+#include "svx/store/Store.h"
 
 #include "vtkCamera.h"
 #include "vtkNew.h"
@@ -50,7 +50,7 @@ std::shared_ptr<const svx::VolumeSource> openInput(const RenderRequest& args, bo
     }
   }
   vtkNew<vtkSplitVoxelConverter> converter;
-  converter->SetInputConnection(openVolume(args.input)->GetOutputPort());
+  converter->SetInputConnection(openVolume(args.input, args.grid)->GetOutputPort());
   converter->SetKind(args.kind == "labels" ? vtkSplitVoxelConverter::LABELS : vtkSplitVoxelConverter::INTENSITY);
   converter->SetBaselines(baselines);
   converter->SetNumberOfThreads(args.threads);
@@ -171,7 +171,8 @@ nlohmann::json renderToFiles(const RenderRequest& args)
   int framesUntilComplete = 1;
   double firstFrameMs = 0.0;
   double completeFrameMs = 0.0;
-  const auto draw = [&] { return renderer.render(vtkSplitVoxelCamera::FromVTK(camera, width, height), transfer->GetTable(), settings); };
+  const auto draw = [&]
+  { return renderer.render(vtkSplitVoxelCamera::FromVTK(camera, width, height), transfer->GetTable(), settings); };
   try
   {
     first = draw();

@@ -18,6 +18,7 @@ namespace svxtool
 struct RenderRequest
 {
   std::string input;
+  std::string grid; ///< of a .vdb input: the grid (empty: the first float grid)
   std::string output;
   int width = 800;
   int height = 600;
@@ -38,7 +39,7 @@ struct RenderRequest
   int frames = 0;
   int threads = 0;
   std::string kind = "intensity"; ///< for a volume input
-  int budget = 0; ///< MiB for the brick cache; 0: the default
+  int budget = 0;                 ///< MiB for the brick cache; 0: the default
   /// Frames do not wait for the disk: the first view is drawn again as bricks arrive until its
   /// cut is complete, and the orbit's frames draw what is resident.
   bool progressive = false;

@@ -15,8 +15,8 @@ using nlohmann::json;
 
 /// Exactly N finite numbers, those from index `from` on within [lo, hi].
 template<size_t N>
-std::array<double, N> numbers(const json& j, const std::string& what, const std::string& path, size_t from,
-  double lo, double hi)
+std::array<double, N> numbers(
+  const json& j, const std::string& what, const std::string& path, size_t from, double lo, double hi)
 {
   if (!j.is_array() || j.size() != N)
   {
@@ -32,8 +32,8 @@ std::array<double, N> numbers(const json& j, const std::string& what, const std:
     out[i] = j[i].get<double>();
     if (i >= from && (out[i] < lo || out[i] > hi))
     {
-      throw TransferFunctionError(path + ": " + what + " has " + j[i].dump() + ", outside [" + json(lo).dump() +
-        ", " + json(hi).dump() + "]");
+      throw TransferFunctionError(
+        path + ": " + what + " has " + j[i].dump() + ", outside [" + json(lo).dump() + ", " + json(hi).dump() + "]");
     }
   }
   return out;

@@ -250,9 +250,9 @@ vtkSmartPointer<vtkAlgorithm> openVolume(const std::string& path, const std::str
   return prepared(reader, path);
 }
 
-vtkSmartPointer<vtkImageData> readVolume(const std::string& path)
+vtkSmartPointer<vtkImageData> readVolume(const std::string& path, const std::string& grid)
 {
-  const vtkSmartPointer<vtkAlgorithm> reader = openVolume(path);
+  const vtkSmartPointer<vtkAlgorithm> reader = openVolume(path, grid);
   reader->Update();
   throwIfVtkFailed("cannot read " + path);
   vtkImageData* image = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));

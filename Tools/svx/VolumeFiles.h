@@ -26,8 +26,8 @@ const char* volumeExtensions();
 /// read (dimensions, type) but no voxels yet: downstream filters stream it.
 vtkSmartPointer<vtkAlgorithm> openVolume(const std::string& path, const std::string& grid = "");
 
-/// Reads the whole volume.
-vtkSmartPointer<vtkImageData> readVolume(const std::string& path);
+/// Reads the whole volume (of a .vdb, the grid named `grid`, or the first float grid).
+vtkSmartPointer<vtkImageData> readVolume(const std::string& path, const std::string& grid = "");
 
 /// What identifies an input file for resuming: its absolute path, size and modification time.
 std::string describeFile(const std::string& path);
