@@ -4,9 +4,9 @@
 #include "vtkSplitVoxelPipeline.h"
 #include "vtkSplitVoxelScalarTypes.h"
 
-#include "svx/resample/Resample.h"
 #include "svx/encoding/VolumeEncoding.h"
 #include "svx/octree/VolumeSource.h"
+#include "svx/resample/Resample.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
@@ -67,11 +67,24 @@ int vtkSplitVoxelResampler::RequestData(
   }
   if (!volume.find(representation, level))
   {
-    vtkErrorMacro("the volume has no " << svx::representationName(representation) << " level "
+    // Say which levels there are: a pyramid missing altogether is a store without baselines.
+    int lowest = 30, highest = -1;
+    for (const svx::LevelSummary& l : volume.levels())
+    {
+      if (l.representation == representation)
+      {
+        lowest = std::min(lowest, l.level);
+        highest = std::max(highest, l.level);
+      }
+    }
+    const std::string name = svx::representationName(representation);
+    vtkErrorMacro("the volume has no " << name << " level "
                                        << (this->Level < 0 ? std::string("at all") : std::to_string(level))
-                                       << (representation == svx::Representation::Split
-                                              ? ""
-                                              : " (convert with Baselines on to build the pyramids)"));
+                                       << (highest >= 0 ? " (its " + name + " levels: " + std::to_string(lowest) +
+                                                " to " + std::to_string(highest) + ")"
+                                              : representation == svx::Representation::Split
+                                              ? std::string()
+                                              : std::string(" (convert with Baselines on to build the pyramids)")));
     return 0;
   }
   // Only the requested extent is sampled, so that a view of a region at a high rate is cheap.

@@ -142,6 +142,14 @@ def test_block_size_and_resample(shapes, tmp_path):
         assert json.loads(svx("info", tmp_path / "l.vti", "--json").stdout)["dims"] == [40, 40, 40]
     missing = svx("resample", store, tmp_path / "x.vti", "--level", "1", check=False)
     assert missing.returncode == 1 and "no split level 1" in missing.stderr
+    # The levels there are, named; a pyramid the store was not built with, so said.
+    assert "its split levels: 2 to " in missing.stderr, missing.stderr
+    above = svx("resample", store, tmp_path / "x.vti", "--mode", "nearest", "--level", "9", check=False)
+    assert above.returncode == 1 and "its nearest levels: 0 to " in above.stderr, above.stderr
+    plain = tmp_path / "plain.svx"
+    svx("convert", shapes, plain, "--kind", "labels", "--brick", "4")
+    none = svx("resample", plain, tmp_path / "x.vti", "--mode", "linear", "--level", "0", check=False)
+    assert none.returncode == 1 and "Baselines on" in none.stderr, none.stderr
 
 
 def test_info_of_a_plain_volume(shapes):
