@@ -351,8 +351,12 @@ std::shared_ptr<const svx::SurfacePlanes> vtkSplitVoxelVoxelizer::MakeSurfacePla
 {
   if (!this->Internal->Voxelizer)
   {
-    vtkErrorMacro("MakeSurfacePlanes: nothing voxelized yet (update first)");
-    return nullptr;
+    // The meshes voxelized (one voxel asked for: the masks are made whole).
+    const int one[6] = { 0, 0, 0, 0, 0, 0 };
+    if (!this->UpdateExtent(one) || !this->Internal->Voxelizer)
+    {
+      return nullptr; // the update said why
+    }
   }
   std::vector<svx::vdb::TriangleMesh> meshes;
   for (int c = 0; c < this->GetNumberOfInputConnections(0); ++c)

@@ -86,9 +86,9 @@ public:
   bool WriteVDB(const char* path);
 
 #if !defined(__VTK_WRAP__)
-  /// After an update: the meshes' planes for the split voxels of these labels
-  /// (svx::vdb::MeshSurfacePlanes), for vtkSplitVoxelConverter::SetSurfacePlanes. Null, with an
-  /// error, before any update.
+  /// The meshes' planes for the split voxels of these labels (svx::vdb::MeshSurfacePlanes), for
+  /// vtkSplitVoxelConverter::SetSurfacePlanes; voxelizes the meshes first if that is still to
+  /// do. Null, with the update's error, when they cannot be voxelized.
   std::shared_ptr<const svx::SurfacePlanes> MakeSurfacePlanes();
 #endif
 

@@ -79,24 +79,17 @@ svx::Dims exportVdb(vtkSplitVoxelResampler* resampler, bool labels, const std::s
     }
     vtkDataArray* values = image->GetPointData()->GetScalars();
     const vtkIdType n = static_cast<vtkIdType>(slice * size_t(z1 - z));
-    if (labels)
+    const auto add = [&](auto& buffer)
     {
-      ints.resize(size_t(n));
+      using T = typename std::decay_t<decltype(buffer)>::value_type;
+      buffer.resize(size_t(n));
       for (vtkIdType i = 0; i < n; ++i)
       {
-        ints[size_t(i)] = static_cast<int32_t>(values->GetTuple1(i));
+        buffer[size_t(i)] = static_cast<T>(values->GetTuple1(i));
       }
-      writer->addSlab(z, z1, ints.data());
-    }
-    else
-    {
-      floats.resize(size_t(n));
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        floats[size_t(i)] = static_cast<float>(values->GetTuple1(i));
-      }
-      writer->addSlab(z, z1, floats.data());
-    }
+      writer->addSlab(z, z1, buffer.data());
+    };
+    labels ? add(ints) : add(floats);
     if (progress)
     {
       progress(double(z1) / layout.dims.z);

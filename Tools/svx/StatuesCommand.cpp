@@ -11,6 +11,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -42,6 +43,7 @@ std::string defaultMeshes()
 
 void runStatues(const StatuesArguments& args)
 {
+  const auto start = std::chrono::steady_clock::now();
   const std::string meshes = args.meshes.empty() ? defaultMeshes() : args.meshes;
   // The scans' holes grow with the resolution: so does the closing that seals them.
   const int closing = args.closing ? args.closing : std::max(4, args.size / 40);
@@ -56,11 +58,8 @@ void runStatues(const StatuesArguments& args)
     (args.planes == "surface" ? " planes surface" : "");
   if (args.planes == "surface")
   {
-    // The meshes voxelized first (one voxel asked for), so that their planes exist.
-    const int one[6] = { 0, 0, 0, 0, 0, 0 };
-    scene->UpdateExtent(one);
-    throwIfVtkFailed("cannot voxelize the statues");
     settings.surfacePlanes = scene->MakeSurfacePlanes();
+    throwIfVtkFailed("cannot voxelize the statues");
   }
   nlohmann::json report = convertToStore(scene, args.output, settings);
   nlohmann::json statues = nlohmann::json::array();
@@ -87,6 +86,9 @@ void runStatues(const StatuesArguments& args)
   {
     report["plane_normal_error"] = planeNormalError(args.output, scene, args.normalSamples);
   }
+  // The whole scene: voxelized (before the conversion when the planes come from the meshes),
+  // converted and, if asked, measured.
+  report["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   report["peak_rss_bytes"] = static_cast<size_t>(usage.ru_maxrss) * 1024;
@@ -96,7 +98,8 @@ void runStatues(const StatuesArguments& args)
     return;
   }
   printReport(std::cout, report);
-  std::cout << "  converted in " << report["conversion"]["seconds"].get<double>() << " s, peak RSS "
+  std::cout << "  made in " << report["seconds"].get<double>() << " s (the conversion "
+            << report["conversion"]["seconds"].get<double>() << " s), peak RSS "
             << (report["peak_rss_bytes"].get<size_t>() >> 20) << " MiB";
   if (report.contains("vdb_bytes"))
   {
@@ -143,8 +146,9 @@ void addStatuesCommand(CLI::App& app)
   cmd->add_option("--threads", args->threads, "Worker threads (0: every core)")
     ->capture_default_str()
     ->check(CLI::Range(0, 4096));
-  cmd->add_flag(
-    "--json", args->json, "Print the result as JSON (svx info's keys, 'conversion', 'statues', 'vdb_bytes')");
+  cmd->add_flag("--json", args->json,
+    "Print the result as JSON (svx info's keys, 'conversion', 'statues', 'seconds', 'peak_rss_bytes', "
+    "'vdb_bytes', 'plane_normal_error')");
   cmd->callback([args] { runStatues(*args); });
 }
 

@@ -1,5 +1,7 @@
 #include "ImageStack.h"
 
+#include "../InputFile.h"
+
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -9,6 +11,7 @@
 #include <optional>
 #include <regex>
 #include <system_error>
+#include <utility>
 
 namespace svx::imageio
 {
@@ -168,52 +171,35 @@ std::vector<std::string> patternSlices(const Pattern& p, const std::string& sour
   return files;
 }
 
+/// OpenImageIO's pixel types beside svx's, one for one (half floats read as floats).
+constexpr std::pair<OIIO::TypeDesc::BASETYPE, ScalarType> PixelTypes[] = { { OIIO::TypeDesc::UINT8, ScalarType::UInt8 },
+  { OIIO::TypeDesc::INT8, ScalarType::Int8 }, { OIIO::TypeDesc::UINT16, ScalarType::UInt16 },
+  { OIIO::TypeDesc::INT16, ScalarType::Int16 }, { OIIO::TypeDesc::UINT32, ScalarType::UInt32 },
+  { OIIO::TypeDesc::INT32, ScalarType::Int32 }, { OIIO::TypeDesc::FLOAT, ScalarType::Float32 },
+  { OIIO::TypeDesc::DOUBLE, ScalarType::Float64 } };
+
 std::optional<ScalarType> scalarTypeOf(const OIIO::TypeDesc& t)
 {
-  switch (t.basetype)
+  const auto base =
+    t.basetype == OIIO::TypeDesc::HALF ? OIIO::TypeDesc::FLOAT : static_cast<OIIO::TypeDesc::BASETYPE>(t.basetype);
+  for (const auto& [pixel, type] : PixelTypes)
   {
-    case OIIO::TypeDesc::UINT8:
-      return ScalarType::UInt8;
-    case OIIO::TypeDesc::INT8:
-      return ScalarType::Int8;
-    case OIIO::TypeDesc::UINT16:
-      return ScalarType::UInt16;
-    case OIIO::TypeDesc::INT16:
-      return ScalarType::Int16;
-    case OIIO::TypeDesc::UINT32:
-      return ScalarType::UInt32;
-    case OIIO::TypeDesc::INT32:
-      return ScalarType::Int32;
-    case OIIO::TypeDesc::HALF:
-    case OIIO::TypeDesc::FLOAT:
-      return ScalarType::Float32;
-    case OIIO::TypeDesc::DOUBLE:
-      return ScalarType::Float64;
-    default:
-      return std::nullopt;
+    if (pixel == base)
+    {
+      return type;
+    }
   }
+  return std::nullopt;
 }
 
 OIIO::TypeDesc typeDescOf(ScalarType type)
 {
-  switch (type)
+  for (const auto& [pixel, scalar] : PixelTypes)
   {
-    case ScalarType::UInt8:
-      return OIIO::TypeDesc::UINT8;
-    case ScalarType::Int8:
-      return OIIO::TypeDesc::INT8;
-    case ScalarType::UInt16:
-      return OIIO::TypeDesc::UINT16;
-    case ScalarType::Int16:
-      return OIIO::TypeDesc::INT16;
-    case ScalarType::UInt32:
-      return OIIO::TypeDesc::UINT32;
-    case ScalarType::Int32:
-      return OIIO::TypeDesc::INT32;
-    case ScalarType::Float32:
-      return OIIO::TypeDesc::FLOAT;
-    case ScalarType::Float64:
-      return OIIO::TypeDesc::DOUBLE;
+    if (scalar == type)
+    {
+      return pixel;
+    }
   }
   return OIIO::TypeDesc::UNKNOWN;
 }
@@ -253,10 +239,9 @@ std::vector<std::string> imageStackFiles(const std::string& source)
       " is neither a folder of slices, a pattern such as slice_%04d.tif, nor a .tif or "
       ".png file");
   }
-  if (!fs::is_regular_file(source, ec))
+  if (const std::string problem = inputFileProblem(source); !problem.empty())
   {
-    throw ImageStackError(
-      "cannot read " + source + ": " + (fs::exists(source, ec) ? "not a regular file" : "no such file"));
+    throw ImageStackError("cannot read " + source + ": " + problem);
   }
   return { source };
 }

@@ -108,8 +108,16 @@ MeshSurfacePlanes::MeshSurfacePlanes(
   : Labels(std::move(labels))
 {
   const VoxelGrid& grid = Labels->grid();
-  for (const TriangleMesh& mesh : meshes)
+  for (size_t m = 0; m < meshes.size(); ++m)
   {
+    // Only a closed mesh's surface is its label's boundary: a sealed scan's runs where the
+    // closing filled its holes and narrow hollows, and a surface-only one is a sheet.
+    if (m >= Labels->reports().size() || !Labels->reports()[m].closed)
+    {
+      Surfaces.push_back(nullptr);
+      continue;
+    }
+    const TriangleMesh& mesh = meshes[m];
     auto s = std::make_unique<Surface>();
     s->points.reserve(mesh.points.size());
     for (const glm::vec3& p : mesh.points)
@@ -140,13 +148,7 @@ std::optional<Plane> MeshSurfacePlanes::plane(const glm::dvec3& corner, double s
 {
   // The surface between the two: the later mesh's.
   const int mesh = static_cast<int>(std::max(back, front)) - 1;
-  if (mesh < 0 || mesh >= static_cast<int>(Surfaces.size()) || back == front)
-  {
-    return std::nullopt;
-  }
-  // Only a closed mesh's surface is its label's boundary: a sealed scan's runs where the
-  // closing filled its holes and narrow hollows, and a surface-only one is a sheet.
-  if (!Labels->reports()[size_t(mesh)].closed)
+  if (mesh < 0 || mesh >= static_cast<int>(Surfaces.size()) || !Surfaces[size_t(mesh)] || back == front)
   {
     return std::nullopt;
   }

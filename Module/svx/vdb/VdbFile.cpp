@@ -2,6 +2,8 @@
 
 #include "GridFile.h"
 
+#include "../InputFile.h"
+
 #include <openvdb/io/File.h>
 #include <openvdb/tools/Dense.h>
 
@@ -37,11 +39,9 @@ bool isFloat(const std::string& valueType)
 std::unique_ptr<openvdb::io::File> openFile(const std::string& path)
 {
   initializeOpenVdb();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
+  if (const std::string problem = inputFileProblem(path); !problem.empty())
   {
-    throw VdbError(
-      "cannot read " + path + ": " + (std::filesystem::exists(path, ec) ? "not a regular file" : "no such file"));
+    throw VdbError("cannot read " + path + ": " + problem);
   }
   auto file = std::make_unique<openvdb::io::File>(path);
   try
