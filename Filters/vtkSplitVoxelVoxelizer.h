@@ -17,7 +17,9 @@
  * to exist densely into a store slab by slab. A closed mesh is classified exactly by its signed
  * distance. A mesh with holes (scans) is closed morphologically: holes narrower than twice
  * ClosingRadius voxels are sealed; one whose holes are wider keeps only its surface, with a
- * warning. svx::vdb::MeshVoxelizer (Module/svx/vdb) does the work.
+ * warning. A radius above 12 voxels is closed on a coarser grid, the surface kept at full
+ * resolution, so that memory keeps growing with the surface. svx::vdb::MeshVoxelizer
+ * (Module/svx/vdb) does the work.
  *
  * @sa vtkSplitVoxelConverter
  */

@@ -56,7 +56,8 @@ target_link_libraries(svxcore
 target_compile_options(svxcore PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 
 # OpenVDB's part (issue 12): meshes voxelized into label volumes, VDB files. VTK-free too.
-add_library(svxvdb SHARED svx/vdb/MeshSurfacePlanes.cpp svx/vdb/MeshVoxelizer.cpp svx/vdb/VdbFile.cpp)
+add_library(svxvdb SHARED svx/vdb/MeshSurfacePlanes.cpp svx/vdb/MeshVoxelizer.cpp svx/vdb/MorphologicalClosing.cpp
+  svx/vdb/VdbFile.cpp)
 add_library(SplitVoxel::vdb ALIAS svxvdb)
 target_link_libraries(svxvdb PUBLIC svxcore PRIVATE svx_openvdb)
 target_compile_options(svxvdb PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

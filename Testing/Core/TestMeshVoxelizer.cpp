@@ -116,6 +116,13 @@ TEST(MeshVoxelizer, HolesNarrowerThanTheClosingAreSealedWiderOnesLeaveTheSurface
   const double area = 4.0 * 3.14159265 * (2.0 * Radius) * (2.0 * Radius);
   EXPECT_GT(static_cast<double>(open.voxels), 0.5 * area * 0.8);
   EXPECT_LT(static_cast<double>(open.voxels), 3.0 * area);
+  // The same on a grid coarser by 2.
+  options.fullResolutionClosing = 2;
+  const svx::vdb::MeshVoxelizer coarse({ small, wide }, halfUnitGrid(), options);
+  EXPECT_TRUE(coarse.reports()[0].sealed);
+  EXPECT_NEAR(static_cast<double>(coarse.reports()[0].voxels) * 0.125 / enclosedVolume(closed), 1.0, layer);
+  EXPECT_TRUE(coarse.reports()[1].surfaceOnly);
+  EXPECT_EQ(coarse.reports()[1].voxels, open.voxels);
 }
 
 /// An axis-aligned box from lo to hi, its faces split in two triangles; `open` leaves out the
@@ -156,6 +163,13 @@ TEST(MeshVoxelizer, ThinPartsOfAMeshWithHolesKeepTheirThickness)
   const double expected = 20.0 * 20.0 * 1.5;
   std::cout << "[ figures  ] thin plate with a hole: " << r.voxels * 0.125 / expected << " of its volume\n";
   EXPECT_NEAR(r.voxels * 0.125 / expected, 1.0, 0.05);
+  // Closed on a grid coarser by 2, where the plate is a voxel and a half thick.
+  options.fullResolutionClosing = 2;
+  const svx::vdb::MeshVoxelizer coarse({ plate }, halfUnitGrid(), options);
+  const svx::vdb::MeshReport& c = coarse.reports()[0];
+  EXPECT_TRUE(c.sealed);
+  std::cout << "[ figures  ] closed on a grid 2 coarser: " << c.voxels * 0.125 / expected << " of its volume\n";
+  EXPECT_NEAR(c.voxels * 0.125 / expected, 1.0, 0.05);
 }
 
 TEST(MeshVoxelizer, TheLaterMeshWinsAndSlabsAgree)
@@ -191,4 +205,62 @@ TEST(MeshVoxelizer, BadMeshesAreClearErrors)
   const svx::vdb::MeshVoxelizer v({ sphere(Centre, Radius) }, halfUnitGrid());
   std::vector<uint16_t> out(64 * 64);
   EXPECT_THROW(v.labelSlab(63, 65, out.data()), std::out_of_range);
+}
+
+TEST(MeshVoxelizer, ALargeClosingOnACoarserGridKeepsTheSurfaceAndSealsTheSame)
+{
+  // A sphere of 60 voxels with a hole of 6 (12 wide) sealed by a closing radius of 16, on a grid
+  // coarser by 4: against the sphere itself, and by the hole against the closing at full
+  // resolution.
+  svx::vdb::VoxelGrid grid;
+  grid.dims = svx::Dims(140);
+  const glm::vec3 centre(70.3f, 69.6f, 70.1f);
+  const float radius = 60.0f;
+  const TriangleMesh holed = sphere(centre, radius, 0.995f);
+  svx::vdb::VoxelizeOptions full;
+  full.closingRadius = 16;
+  full.fullResolutionClosing = 16;
+  svx::vdb::VoxelizeOptions coarse = full;
+  coarse.fullResolutionClosing = 4;
+  const svx::vdb::MeshVoxelizer exact({ holed }, grid, full);
+  const svx::vdb::MeshVoxelizer twoLevels({ holed }, grid, coarse);
+  ASSERT_TRUE(exact.reports()[0].sealed);
+  ASSERT_TRUE(twoLevels.reports()[0].sealed);
+  const std::vector<uint16_t> a = labels(exact), b = labels(twoLevels);
+  size_t lidDiffers = 0, wrong = 0, checked = 0, skinWrong[2] = { 0, 0 };
+  for (int z = 0; z < 140; ++z)
+    for (int y = 0; y < 140; ++y)
+      for (int x = 0; x < 140; ++x)
+      {
+        const size_t i = svx::linearIndex(grid.dims, x, y, z);
+        const glm::vec3 p(x, y, z);
+        if (p.z - centre.z > 0.9f * radius)
+        {
+          lidDiffers += a[i] != b[i] ? 1 : 0;
+          continue;
+        }
+        const float d = glm::length(p - centre) - radius;
+        const uint16_t truth = d < 0.0f ? 1 : 0;
+        if (std::abs(d) > 0.5f)
+        {
+          ++checked;
+          wrong += b[i] != truth ? 1 : 0;
+        }
+        else
+        {
+          skinWrong[0] += a[i] != truth ? 1 : 0;
+          skinWrong[1] += b[i] != truth ? 1 : 0;
+        }
+      }
+  const double area = 4.0 * 3.14159265 * radius * radius;
+  const double volume = enclosedVolume(sphere(centre, radius));
+  std::cout << "[ figures  ] closing 16, at full resolution / on a grid 4 coarser: "
+            << exact.reports()[0].voxels / volume << " / " << twoLevels.reports()[0].voxels / volume
+            << " of the sphere's volume; " << skinWrong[0] << " / " << skinWrong[1]
+            << " voxels within half a voxel of it on the wrong side; " << wrong << " of " << checked
+            << " further (coarser grid); by the hole, " << lidDiffers << " voxels differ\n";
+  EXPECT_EQ(wrong, 0u);
+  EXPECT_LT(static_cast<double>(skinWrong[1]), 0.02 * area);
+  EXPECT_NEAR(static_cast<double>(twoLevels.reports()[0].voxels) / volume, 1.0, 0.002);
+  EXPECT_LT(static_cast<double>(lidDiffers), 0.01 * area);
 }

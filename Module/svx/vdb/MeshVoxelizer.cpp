@@ -1,6 +1,7 @@
 #include "MeshVoxelizer.h"
 
 #include "GridFile.h"
+#include "MorphologicalClosing.h"
 
 #include <openvdb/io/Stream.h>
 #include <openvdb/openvdb.h>
@@ -27,13 +28,6 @@ namespace
 using openvdb::BoolGrid;
 using openvdb::Coord;
 using openvdb::CoordBBox;
-
-/// A mesh in the grid's index space (voxel centres at integers), as OpenVDB takes it.
-struct IndexMesh
-{
-  std::vector<openvdb::Vec3s> points;
-  std::vector<openvdb::Vec3I> triangles;
-};
 
 IndexMesh toIndexSpace(const TriangleMesh& mesh, const VoxelGrid& grid, size_t number)
 {
@@ -81,141 +75,6 @@ size_t boundaryEdges(const IndexMesh& m)
   return static_cast<size_t>(std::count_if(uses.begin(), uses.end(), [](const auto& u) { return u.second == 1; }));
 }
 
-/// The voxels within `distance` of the surface, from its unsigned distance.
-BoolGrid::Ptr below(const openvdb::FloatGrid& udf, float distance)
-{
-  BoolGrid::Ptr mask = BoolGrid::create(false);
-  auto to = mask->getAccessor();
-  for (auto it = udf.cbeginValueOn(); it; ++it)
-  {
-    if (*it < distance)
-    {
-      to.setValueOn(it.getCoord());
-    }
-  }
-  return mask;
-}
-
-/// The shell voxels at least `radius` from the outside (the voxels `enclosed` leaves out): the
-/// shell eroded from without, by a propagation of each voxel's nearest outside voxel from
-/// face neighbour to face neighbour within the shell (Danielsson's vector distance). The
-/// outside's boundary lies between voxels: `beyond` says how far past it an outside voxel is
-/// (the unsigned distance less the radius), which the distance through that voxel loses. With
-/// the cavity they make the mesh's morphological closing. `deeper` counts those more than a
-/// voxel further in (an open surface's shell leaves none: its middle is the radius from the
-/// outside on both sides).
-BoolGrid::Ptr innerShell(
-  const BoolGrid& shell, const BoolGrid& enclosed, const openvdb::FloatGrid& beyond, int radius, size_t& deeper)
-{
-  using openvdb::Vec3i;
-  const Vec3i none(std::numeric_limits<int>::max());
-  openvdb::Vec3IGrid::Ptr nearest = openvdb::Vec3IGrid::create(none);
-  auto near = nearest->getAccessor();
-  auto inShell = shell.getConstAccessor();
-  auto inEnclosed = enclosed.getConstAccessor();
-  const Coord steps[6] = { Coord(1, 0, 0), Coord(-1, 0, 0), Coord(0, 1, 0), Coord(0, -1, 0), Coord(0, 0, 1),
-    Coord(0, 0, -1) };
-  const auto distance2 = [](const Coord& c, const Vec3i& s)
-  {
-    const int64_t dx = c.x() - s.x(), dy = c.y() - s.y(), dz = c.z() - s.z();
-    return dx * dx + dy * dy + dz * dz;
-  };
-  std::vector<Coord> front;
-  for (auto it = shell.cbeginValueOn(); it; ++it)
-  {
-    const Coord c = it.getCoord();
-    for (const Coord& s : steps)
-    {
-      if (!inEnclosed.isValueOn(c + s))
-      {
-        near.setValue(c, Vec3i((c + s).x(), (c + s).y(), (c + s).z()));
-        front.push_back(c);
-        break;
-      }
-    }
-  }
-  // Reach no further than the radius: what lies beyond stays inside.
-  const int64_t reach = static_cast<int64_t>(radius + 3) * (radius + 3);
-  while (!front.empty())
-  {
-    std::vector<Coord> next;
-    for (const Coord& c : front)
-    {
-      const Vec3i s = near.getValue(c);
-      for (const Coord& step : steps)
-      {
-        const Coord n = c + step;
-        if (!inShell.isValueOn(n))
-        {
-          continue;
-        }
-        const int64_t d = distance2(n, s);
-        const Vec3i held = near.getValue(n);
-        if (d <= reach && (held == none || d < distance2(n, held)))
-        {
-          near.setValue(n, s);
-          next.push_back(n);
-        }
-      }
-    }
-    front.swap(next);
-  }
-  // Within the radius of the outside's boundary, a ball of the radius rolled outside covers the
-  // voxel: it is outside the closing.
-  auto past = beyond.getConstAccessor();
-  BoolGrid::Ptr inside = BoolGrid::create(false);
-  auto to = inside->getAccessor();
-  deeper = 0;
-  for (auto it = shell.cbeginValueOn(); it; ++it)
-  {
-    const Vec3i s = near.getValue(it.getCoord());
-    const double depth = s == none
-      ? radius + 2.0
-      : std::sqrt(static_cast<double>(distance2(it.getCoord(), s))) - past.getValue(Coord(s.x(), s.y(), s.z()));
-    if (depth > radius)
-    {
-      to.setValueOn(it.getCoord());
-      deeper += depth > radius + 1.0 ? 1 : 0;
-    }
-  }
-  return inside;
-}
-
-/// The interior of a mesh with holes (see the file's comment).
-BoolGrid::Ptr closedMorphologically(
-  const IndexMesh& m, const openvdb::math::Transform& xform, int radius, MeshReport& report)
-{
-  const std::vector<openvdb::Vec4I> noQuads;
-  const float r = static_cast<float>(radius);
-  openvdb::FloatGrid::Ptr udf =
-    openvdb::tools::meshToUnsignedDistanceField<openvdb::FloatGrid>(xform, m.points, m.triangles, noQuads, r + 2.0f);
-  BoolGrid::Ptr shell = below(*udf, r);
-  // The shell as a level set (negative inside it): what it encloses is its walls and the cavity.
-  for (auto it = udf->beginValueOn(); it; ++it)
-  {
-    it.setValue(*it - r);
-  }
-  BoolGrid::Ptr enclosed = openvdb::tools::extractEnclosedRegion(*udf, 0.0f);
-  BoolGrid::Ptr interior = enclosed->deepCopy();
-  interior->tree().topologyDifference(shell->tree()); // the cavity
-  size_t deeper = 0;
-  const size_t cavity = static_cast<size_t>(interior->tree().activeVoxelCount());
-  interior->tree().topologyUnion(innerShell(*shell, *enclosed, *udf, radius, deeper)->tree());
-  for (auto it = udf->beginValueOn(); it; ++it)
-  {
-    it.setValue(*it + r);
-  }
-  BoolGrid::Ptr skin = below(*udf, 0.866f); // the voxels the surface passes through
-  if ((cavity + deeper) * 10 < static_cast<size_t>(skin->tree().activeVoxelCount()))
-  {
-    // No cavity and hardly a voxel more than a voxel deep: the shell's middle sheet of an open
-    // surface. The holes were too wide to seal.
-    report.surfaceOnly = true;
-    return skin;
-  }
-  report.sealed = true;
-  return interior;
-}
 } // namespace
 
 struct MeshVoxelizer::Masks
@@ -289,7 +148,7 @@ MeshVoxelizer::MeshVoxelizer(size_t count, const std::function<TriangleMesh(size
     }
     else
     {
-      mask = closedMorphologically(m, *xform, std::max(options.closingRadius, 1), report);
+      mask = closeMorphologically(m, options.closingRadius, options.fullResolutionClosing, report);
     }
     mask->clip(inGrid);
     // Labels are read as values: true where active, false elsewhere (set operations leave

@@ -11,9 +11,10 @@
  * surface than the radius form a shell that seals every hole narrower than twice the radius;
  * the region the shell encloses, less what lies within the radius of the outside, is the
  * interior. Thin parts keep their thickness; concavities narrower than twice the radius (and
- * the holes) are filled. A mesh whose holes are wider cannot be closed: only its surface is
- * labelled (the voxels it passes through), and its report says so. Where meshes overlap, the
- * later one wins.
+ * the holes) are filled. A radius above `fullResolutionClosing` is closed on a coarser grid,
+ * the surface kept to the voxel (MorphologicalClosing.h): memory grows with the surface. A
+ * mesh whose holes are wider cannot be closed: only its surface is labelled (the voxels it
+ * passes through), and its report says so. Where meshes overlap, the later one wins.
  */
 #pragma once
 
@@ -50,6 +51,9 @@ struct VoxelizeOptions
 {
   /// Voxels: holes narrower than twice this are sealed.
   int closingRadius = 4;
+  /// Voxels: a larger closing radius is closed on a grid coarser by ceil(closingRadius / this),
+  /// the surface kept at full resolution.
+  int fullResolutionClosing = 12;
 };
 
 /// What became of one mesh.
