@@ -31,7 +31,9 @@ vtkStandardNewMacro(vtkSplitVoxelVoxelizer);
 struct vtkSplitVoxelVoxelizer::Internals
 {
   std::map<int, vtkSmartPointer<vtkAbstractTransform>> Transforms;
+  std::map<int, int> Labels;
   size_t MeshCount = 0;
+  int LargestLabel = 0;
   svx::vdb::VoxelGrid Grid;
   std::shared_ptr<const svx::vdb::MeshVoxelizer> Voxelizer;
   vtkMTimeType MeshesAt = 0;    ///< when MeshCount and Grid were taken
@@ -62,6 +64,31 @@ vtkAbstractTransform* vtkSplitVoxelVoxelizer::GetInputTransform(int connection)
   return it == this->Internal->Transforms.end() ? nullptr : it->second.Get();
 }
 
+void vtkSplitVoxelVoxelizer::SetInputLabel(int connection, int label)
+{
+  if (connection < 0 || label < 0 || label > 65535)
+  {
+    vtkErrorMacro("SetInputLabel: connection " << connection << " cannot have label " << label
+                                               << " (labels are 1 to 65535; 0 for the connection's place + 1)");
+    return;
+  }
+  if (label == 0)
+  {
+    this->Internal->Labels.erase(connection);
+  }
+  else
+  {
+    this->Internal->Labels[connection] = label;
+  }
+  this->Modified();
+}
+
+int vtkSplitVoxelVoxelizer::GetInputLabel(int connection)
+{
+  const auto it = this->Internal->Labels.find(connection);
+  return it == this->Internal->Labels.end() ? connection + 1 : it->second;
+}
+
 vtkMTimeType vtkSplitVoxelVoxelizer::GetMTime()
 {
   vtkMTimeType t = this->Superclass::GetMTime();
@@ -85,9 +112,9 @@ int vtkSplitVoxelVoxelizer::FillInputPortInformation(int, vtkInformation* info)
 namespace
 {
 /// The labels' array: bytes while they fit.
-vtkSmartPointer<vtkDataArray> labelArrayFor(size_t meshes)
+vtkSmartPointer<vtkDataArray> labelArrayFor(int largestLabel)
 {
-  if (meshes <= 255)
+  if (largestLabel <= 255)
   {
     return vtkSmartPointer<vtkUnsignedCharArray>::New();
   }
@@ -192,6 +219,11 @@ int vtkSplitVoxelVoxelizer::RequestInformation(
       addBounds(input, this->GetInputTransform(c), lo, hi);
     }
     in.MeshCount = static_cast<size_t>(connections);
+    in.LargestLabel = 0;
+    for (int c = 0; c < connections; ++c)
+    {
+      in.LargestLabel = std::max(in.LargestLabel, this->GetInputLabel(c));
+    }
     const double longest = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
     const double size = this->VoxelSize > 0.0 ? this->VoxelSize : longest / this->Resolution;
     if (!(size > 0.0) || !std::isfinite(size))
@@ -221,7 +253,8 @@ int vtkSplitVoxelVoxelizer::RequestInformation(
   outInfo->Set(vtkDataObject::ORIGIN(), in.Grid.origin.x, in.Grid.origin.y, in.Grid.origin.z);
   outInfo->Set(vtkDataObject::SPACING(), in.Grid.voxelSize, in.Grid.voxelSize, in.Grid.voxelSize);
   outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
-  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, in.MeshCount <= 255 ? VTK_UNSIGNED_CHAR : VTK_UNSIGNED_SHORT, 1);
+  vtkDataObject::SetPointDataActiveScalarInfo(
+    outInfo, in.LargestLabel <= 255 ? VTK_UNSIGNED_CHAR : VTK_UNSIGNED_SHORT, 1);
   return 1;
 }
 
@@ -250,6 +283,10 @@ int vtkSplitVoxelVoxelizer::RequestData(
     {
       svx::vdb::VoxelizeOptions options;
       options.closingRadius = this->ClosingRadius;
+      for (size_t c = 0; c < in.MeshCount && !in.Labels.empty(); ++c)
+      {
+        options.labels.push_back(static_cast<uint16_t>(this->GetInputLabel(static_cast<int>(c))));
+      }
       this->UpdateProgress(0.0);
       // One mesh's triangles at a time, read from the inputs (which the pipeline keeps).
       const auto meshAt = [&](size_t c)
@@ -278,8 +315,8 @@ int vtkSplitVoxelVoxelizer::RequestData(
     output->SetExtent(extent);
     output->SetOrigin(in.Grid.origin.x, in.Grid.origin.y, in.Grid.origin.z);
     output->SetSpacing(in.Grid.voxelSize, in.Grid.voxelSize, in.Grid.voxelSize);
-    // Bytes for up to 255 meshes, else shorts: half the slab the converter holds, usually.
-    const vtkSmartPointer<vtkDataArray> labels = labelArrayFor(in.MeshCount);
+    // Bytes for labels up to 255, else shorts: half the slab the converter holds, usually.
+    const vtkSmartPointer<vtkDataArray> labels = labelArrayFor(in.LargestLabel);
     labels->SetName("Labels");
     const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1, nz = extent[5] - extent[4] + 1;
     labels->SetNumberOfTuples(nx * ny * nz);

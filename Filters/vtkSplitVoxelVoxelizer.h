@@ -3,14 +3,14 @@
  * @brief Turns surface meshes into a label volume through OpenVDB, a slab at a time.
  *
  * Each connection of the input port is a vtkPolyData (its polygons triangulated) and gets the
- * label of its place: the first connection 1, the next 2, and so on; voxels outside every mesh
- * are 0, and where meshes overlap the later connection wins. SetInputTransform moves a mesh
- * (placing statues in a scene) before it is voxelized.
+ * label of its place: the first connection 1, the next 2, and so on, unless SetInputLabel gives
+ * another; voxels outside every mesh are 0, and where meshes overlap the later connection wins. SetInputTransform moves
+ * a mesh (placing statues in a scene) before it is voxelized.
  *
  * The grid covers the meshes' bounds and Padding voxels around: VoxelSize world units per
  * voxel, or, when VoxelSize is 0 (the default), Resolution voxels along the longest side of the
- * bounds. The output's "Labels" array is unsigned char for up to 255 meshes, else unsigned
- * short.
+ * bounds. The output's "Labels" array is unsigned char while the labels are at most 255, else
+ * unsigned short.
  *
  * Each mesh becomes a sparse OpenVDB mask once (memory grows with the surfaces); only the
  * requested update extent is labelled, so vtkSplitVoxelConverter streams a scene far too large
@@ -73,7 +73,15 @@ public:
   vtkAbstractTransform* GetInputTransform(int connection);
 
   ///@{
-  /// After an update: per mesh (label - 1), whether it was closed, sealed, or could only keep
+  /// The label of input connection `connection`, 1 to 65535 (0: connection + 1, the default).
+  /// Connections may share a label: a mesh too large for one level set (OpenVDB's costs memory
+  /// by the surface's area) voxelizes in pieces, each alone.
+  void SetInputLabel(int connection, int label);
+  int GetInputLabel(int connection);
+  ///@}
+
+  ///@{
+  /// After an update: per mesh (input connection), whether it was closed, sealed, or could only keep
   /// its surface, and how many voxels it holds before overlaps.
   bool GetMeshClosed(int mesh);
   bool GetMeshSealed(int mesh);

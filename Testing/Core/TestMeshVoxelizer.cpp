@@ -202,6 +202,11 @@ TEST(MeshVoxelizer, BadMeshesAreClearErrors)
   svx::vdb::VoxelGrid none = halfUnitGrid();
   none.dims = svx::Dims(0, 4, 4);
   EXPECT_THROW(svx::vdb::MeshVoxelizer({ sphere(Centre, Radius) }, none), std::invalid_argument);
+  svx::vdb::VoxelizeOptions labels;
+  labels.labels = { 3, 3 }; // two labels for one mesh
+  EXPECT_THROW(svx::vdb::MeshVoxelizer({ sphere(Centre, Radius) }, halfUnitGrid(), labels), std::invalid_argument);
+  labels.labels = { 0 }; // the label of the outside
+  EXPECT_THROW(svx::vdb::MeshVoxelizer({ sphere(Centre, Radius) }, halfUnitGrid(), labels), std::invalid_argument);
   const svx::vdb::MeshVoxelizer v({ sphere(Centre, Radius) }, halfUnitGrid());
   std::vector<uint16_t> out(64 * 64);
   EXPECT_THROW(v.labelSlab(63, 65, out.data()), std::out_of_range);

@@ -153,6 +153,47 @@ def test_slabs_transforms_and_overlaps():
     assert np.array_equal(labels_of(moved.GetOutput()), whole)
 
 
+
+def test_meshes_that_share_a_label_are_their_union():
+    # Two halves of a box, side by side, labelled 7 both: the whole box's voxels; a sphere keeps
+    # its own label, 300 (so the labels are shorts).
+    halves = []
+    for x0, x1 in ((0.0, 5.05), (5.05, 10.0)):
+        cube = vtk.vtkCubeSource()
+        cube.SetBounds(x0, x1, 0.0, 4.0, 0.0, 3.1)
+        welded = vtk.vtkCleanPolyData()
+        welded.SetInputConnection(cube.GetOutputPort())
+        welded.Update()
+        halves.append(welded.GetOutput())
+    voxelizer = splitvoxel.vtkSplitVoxelVoxelizer()
+    for mesh in halves + [sphere((-2.0, -2.0, -2.0), 1.5)]:
+        voxelizer.AddInputData(mesh)
+    voxelizer.SetVoxelSize(0.13)  # no voxel centre on a face
+    voxelizer.SetPadding(1)
+    voxelizer.SetInputLabel(0, 7)
+    voxelizer.SetInputLabel(1, 7)
+    voxelizer.SetInputLabel(2, 300)
+    assert voxelizer.GetInputLabel(1) == 7 and voxelizer.GetInputLabel(5) == 6
+    voxelizer.Update()
+    image = voxelizer.GetOutput()
+    assert image.GetPointData().GetScalars().GetDataTypeAsString() == "unsigned short"
+    labels = labels_of(image)
+    # Voxel centres inside the box, counted from the grid itself.
+    nx, ny, nz = image.GetDimensions()
+    o, h = image.GetOrigin(), image.GetSpacing()[0]
+    z, y, x = np.meshgrid(o[2] + h * np.arange(nz), o[1] + h * np.arange(ny), o[0] + h * np.arange(nx), indexing="ij")
+    box = (x > 0) & (x < 10) & (y > 0) & (y < 4) & (z > 0) & (z < 3.1)
+    assert np.array_equal(labels == 7, box)
+    assert voxelizer.GetMeshVoxels(0) + voxelizer.GetMeshVoxels(1) == box.sum()
+    assert (labels == 300).sum() == voxelizer.GetMeshVoxels(2) > 0
+    assert set(np.unique(labels)) == {0, 7, 300}
+    messages = vtk.vtkStringOutputWindow()
+    vtk.vtkOutputWindow.SetInstance(messages)
+    voxelizer.SetInputLabel(0, 70000)
+    assert "labels are 1 to 65535" in messages.GetOutput()
+    assert voxelizer.GetInputLabel(0) == 7
+
+
 def test_bad_meshes_are_clear_errors():
     lines = vtk.vtkLineSource()
     lines.Update()

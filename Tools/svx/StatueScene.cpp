@@ -14,6 +14,7 @@
 #include "vtkXMLPolyDataReader.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 namespace svxtool
@@ -76,13 +77,25 @@ const std::vector<StatueMesh>& statueMeshes()
 vtkSmartPointer<vtkSplitVoxelVoxelizer> statueScene(const std::string& meshes, int size, int closingRadius)
 {
   auto scene = vtkSmartPointer<vtkSplitVoxelVoxelizer>::New();
-  // The floor: a welded box (closed, so classified exactly).
-  vtkNew<vtkCubeSource> floor;
-  floor->SetBounds(0.0, 1.0, 0.0, 1.0, 0.0, FloorThickness);
-  vtkNew<vtkCleanPolyData> welded;
-  welded->SetInputConnection(floor->GetOutputPort());
-  welded->Update();
-  scene->AddInputData(welded->GetOutput());
+  // The floor: welded boxes (closed, so classified exactly), FloorTiles x FloorTiles of them
+  // sharing label 1: OpenVDB's level set of a surface costs memory by its area, and one box
+  // would take 1.9 GB at 2048 voxels wide. Their borders lie between voxel centres, so that each
+  // voxel is in one box.
+  const double voxel = 1.0 / std::max(size - 1, 1);
+  const auto border = [&](int k) {
+    return k == 0 ? 0.0 : k == FloorTiles ? 1.0 : (std::round(k * (size - 1.0) / FloorTiles) + 0.5) * voxel;
+  };
+  for (int j = 0; j < FloorTiles; ++j)
+    for (int i = 0; i < FloorTiles; ++i)
+    {
+      vtkNew<vtkCubeSource> tile;
+      tile->SetBounds(border(i), border(i + 1), border(j), border(j + 1), 0.0, FloorThickness);
+      vtkNew<vtkCleanPolyData> welded;
+      welded->SetInputConnection(tile->GetOutputPort());
+      welded->Update();
+      scene->AddInputData(welded->GetOutput());
+      scene->SetInputLabel(j * FloorTiles + i, 1);
+    }
   const double cell = 1.0 / GridCells;
   for (size_t i = 0; i < statueMeshes().size(); ++i)
   {
@@ -116,10 +129,11 @@ vtkSmartPointer<vtkSplitVoxelVoxelizer> statueScene(const std::string& meshes, i
     place->Scale(scale, scale, scale);
     place->Translate((column + 0.5) * cell, (row + 0.5) * cell, FloorThickness);
     scene->AddInputData(mesh);
-    scene->SetInputTransform(static_cast<int>(i) + 1, place);
+    scene->SetInputTransform(statueConnection(i), place);
+    scene->SetInputLabel(statueConnection(i), static_cast<int>(i) + 2);
   }
   scene->SetPadding(0);
-  scene->SetVoxelSize(1.0 / std::max(size - 1, 1));
+  scene->SetVoxelSize(voxel);
   scene->SetClosingRadius(closingRadius);
   return scene;
 }

@@ -4,7 +4,8 @@
  * voxelized statues): the scanned meshes of ../shared/data standing on a floor, one label each,
  * as a vtkSplitVoxelVoxelizer ready to stream into the converter.
  *
- * The layout: a square floor (label 1), a 32nd of the scene thick; on it a 4 x 4 grid of cells,
+ * The layout: a square floor (label 1, in FloorTiles x FloorTiles boxes), a 32nd of the scene
+ * thick; on it a 4 x 4 grid of cells,
  * the statues in the order of statueMeshes() (labels 2, 3, ...), each turned upright, scaled
  * to its height share of the space above the floor (at most 85 % of its cell's width), centred
  * in its cell and standing on the floor. The scene is a cube of `size` voxels per side.
@@ -30,6 +31,15 @@ struct StatueMesh
 
 /// The statues, in label order (label = place + 2).
 const std::vector<StatueMesh>& statueMeshes();
+
+/// The floor's boxes, per side: the scene's first FloorTiles^2 input connections.
+constexpr int FloorTiles = 4;
+
+/// The input connection of statue `place` (statueMeshes() order).
+inline int statueConnection(size_t place)
+{
+  return FloorTiles * FloorTiles + static_cast<int>(place);
+}
 
 /// The scene of `size` voxels per side from the meshes under `meshes` (statueMeshes() files).
 /// Throws CommandError when a mesh file is missing or unreadable.

@@ -63,13 +63,19 @@ void runStatues(const StatuesArguments& args)
   }
   nlohmann::json report = convertToStore(scene, args.output, settings);
   nlohmann::json statues = nlohmann::json::array();
-  statues.push_back({ { "label", 1 }, { "name", "floor" }, { "voxels", scene->GetMeshVoxels(0) } });
+  vtkIdType floor = 0;
+  for (int tile = 0; tile < statueConnection(0); ++tile)
+  {
+    floor += scene->GetMeshVoxels(tile);
+  }
+  statues.push_back({ { "label", 1 }, { "name", "floor" }, { "voxels", floor } });
   for (size_t i = 0; i < statueMeshes().size(); ++i)
   {
-    const int mesh = static_cast<int>(i) + 1;
-    statues.push_back({ { "label", mesh + 1 }, { "name", statueMeshes()[i].name }, { "file", statueMeshes()[i].file },
-      { "closed", scene->GetMeshClosed(mesh) }, { "sealed", scene->GetMeshSealed(mesh) },
-      { "surface_only", scene->GetMeshSurfaceOnly(mesh) }, { "voxels", scene->GetMeshVoxels(mesh) } });
+    const int mesh = statueConnection(i);
+    statues.push_back(
+      { { "label", scene->GetInputLabel(mesh) }, { "name", statueMeshes()[i].name }, { "file", statueMeshes()[i].file },
+        { "closed", scene->GetMeshClosed(mesh) }, { "sealed", scene->GetMeshSealed(mesh) },
+        { "surface_only", scene->GetMeshSurfaceOnly(mesh) }, { "voxels", scene->GetMeshVoxels(mesh) } });
   }
   report["statues"] = statues;
   report["mask_bytes"] = scene->GetMaskMemory();

@@ -112,9 +112,16 @@ MeshSurfacePlanes::MeshSurfacePlanes(
   {
     // Only a closed mesh's surface is its label's boundary: a sealed scan's runs where the
     // closing filled its holes and narrow hollows, and a surface-only one is a sheet.
-    if (m >= Labels->reports().size() || !Labels->reports()[m].closed)
+    if (m >= Labels->reports().size())
     {
-      Surfaces.push_back(nullptr);
+      break;
+    }
+    // By label; a label shared by several meshes has the last one's.
+    const size_t label = Labels->label(m);
+    Surfaces.resize(std::max(Surfaces.size(), label + 1));
+    if (!Labels->reports()[m].closed)
+    {
+      Surfaces[label] = nullptr;
       continue;
     }
     const TriangleMesh& mesh = meshes[m];
@@ -138,7 +145,7 @@ MeshSurfacePlanes::MeshSurfacePlanes(
             s->buckets[Surface::key(glm::ivec3(x, y, z))].push_back(static_cast<uint32_t>(t));
           }
     }
-    Surfaces.push_back(std::move(s));
+    Surfaces[label] = std::move(s);
   }
 }
 
@@ -147,14 +154,14 @@ MeshSurfacePlanes::~MeshSurfacePlanes() = default;
 std::optional<Plane> MeshSurfacePlanes::plane(const glm::dvec3& corner, double size, double back, double front) const
 {
   // The surface between the two: the later mesh's.
-  const int mesh = static_cast<int>(std::max(back, front)) - 1;
-  if (mesh < 0 || mesh >= static_cast<int>(Surfaces.size()) || !Surfaces[size_t(mesh)] || back == front)
+  const int label = static_cast<int>(std::max(back, front));
+  if (label < 1 || label >= static_cast<int>(Surfaces.size()) || !Surfaces[size_t(label)] || back == front)
   {
     return std::nullopt;
   }
   const glm::dvec3 centre = corner + 0.5 * size;
   glm::dvec3 at, facing;
-  if (!Surfaces[size_t(mesh)]->nearest(centre, 0.87 * size, at, facing) || glm::length(facing) == 0.0)
+  if (!Surfaces[size_t(label)]->nearest(centre, 0.87 * size, at, facing) || glm::length(facing) == 0.0)
   {
     return std::nullopt; // the surface does not cross this cell
   }

@@ -32,7 +32,7 @@ public:
 private:
   struct Surface;
   std::shared_ptr<const MeshVoxelizer> Labels;
-  std::vector<std::unique_ptr<Surface>> Surfaces;
+  std::vector<std::unique_ptr<Surface>> Surfaces; ///< by label
 };
 
 } // namespace svx::vdb

@@ -126,9 +126,26 @@ MeshVoxelizer::MeshVoxelizer(size_t count, const std::function<TriangleMesh(size
   {
     throw std::invalid_argument("a voxel grid needs at least one voxel and a positive voxel size");
   }
-  if (count > 65535)
+  if (options.labels.empty())
   {
-    throw std::invalid_argument("at most 65535 meshes (one label each)");
+    if (count > 65535)
+    {
+      throw std::invalid_argument("at most 65535 meshes (one label each)");
+    }
+    for (size_t i = 0; i < count; ++i)
+    {
+      Labels.push_back(static_cast<uint16_t>(i + 1));
+    }
+  }
+  else if (options.labels.size() != count ||
+    std::find(options.labels.begin(), options.labels.end(), uint16_t(0)) != options.labels.end())
+  {
+    throw std::invalid_argument("one label from 1 to 65535 per mesh: " + std::to_string(options.labels.size()) +
+      " labels for " + std::to_string(count) + " meshes, or a label 0 (outside every mesh)");
+  }
+  else
+  {
+    Labels = options.labels;
   }
   initializeOpenVdb();
   const openvdb::math::Transform::Ptr xform = openvdb::math::Transform::createLinearTransform(1.0);
@@ -207,7 +224,7 @@ void MeshVoxelizer::labelBox(const glm::ivec3& lo, const glm::ivec3& hi, uint16_
     }
     openvdb::tools::Dense<bool, openvdb::tools::LayoutXYZ> dense(box, false);
     openvdb::tools::copyToDense(*Interiors->masks[i], dense);
-    const uint16_t label = static_cast<uint16_t>(i + 1);
+    const uint16_t label = Labels[i];
     const Coord b0 = box.min(), b1 = box.max();
     for (int z = b0.z(); z <= b1.z(); ++z)
       for (int y = b0.y(); y <= b1.y(); ++y)
@@ -233,7 +250,7 @@ void MeshVoxelizer::writeVdb(const std::string& path) const
   auto to = labels->getAccessor();
   for (size_t i = 0; i < Interiors->masks.size(); ++i)
   {
-    const int label = static_cast<int>(i + 1);
+    const int label = Labels[i];
     for (auto it = Interiors->masks[i]->cbeginValueOn(); it; ++it)
     {
       if (it.isVoxelValue())

@@ -54,6 +54,9 @@ struct VoxelizeOptions
   /// Voxels: a larger closing radius is closed on a grid coarser by ceil(closingRadius / this),
   /// the surface kept at full resolution.
   int fullResolutionClosing = 12;
+  /// labels[i] for mesh i, 1 .. 65535; empty: i + 1. Meshes may share a label (a large mesh in
+  /// pieces, each voxelized alone: OpenVDB's level set of a surface costs memory by its area).
+  std::vector<uint16_t> labels;
 };
 
 /// What became of one mesh.
@@ -69,8 +72,9 @@ struct MeshReport
 class MeshVoxelizer
 {
 public:
-  /// meshes[i] gets label i + 1. Throws std::invalid_argument on an empty grid, a mesh
-  /// without triangles, or a triangle whose indices are out of range.
+  /// meshes[i] gets label i + 1, or options.labels[i]. Throws std::invalid_argument on an empty
+  /// grid, a mesh without triangles, a triangle whose indices are out of range, or labels that
+  /// are not one per mesh or include 0.
   MeshVoxelizer(const std::vector<TriangleMesh>& meshes, const VoxelGrid& grid, const VoxelizeOptions& options = {});
   /// The same, with the meshes made one at a time by meshAt(0 .. count - 1): only one mesh's
   /// triangles exist at a time beside the masks.
@@ -82,6 +86,8 @@ public:
 
   const VoxelGrid& grid() const { return Grid; }
   const std::vector<MeshReport>& reports() const { return Reports; }
+  /// The label of mesh i.
+  uint16_t label(size_t mesh) const { return Labels[mesh]; }
   /// Bytes the masks take.
   size_t memoryBytes() const;
 
@@ -100,6 +106,7 @@ private:
   struct Masks;
   VoxelGrid Grid;
   std::vector<MeshReport> Reports;
+  std::vector<uint16_t> Labels;
   std::unique_ptr<Masks> Interiors;
 };
 
