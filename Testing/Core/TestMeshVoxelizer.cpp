@@ -221,7 +221,17 @@ TEST(MeshVoxelizer, ALargeClosingOnACoarserGridKeepsTheSurfaceAndSealsTheSame)
   grid.dims = svx::Dims(140);
   const glm::vec3 centre(70.3f, 69.6f, 70.1f);
   const float radius = 60.0f;
-  const TriangleMesh holed = sphere(centre, radius, 0.995f);
+  TriangleMesh holed = sphere(centre, radius, 0.995f);
+  // Beside it, a square sheet of the same mesh (a scan's hollow shell, seen edge on): its voxels
+  // stay, a layer rays cannot pass.
+  const int first = static_cast<int>(holed.points.size());
+  for (const glm::vec2 corner :
+    { glm::vec2(131.5f, 40.0f), glm::vec2(139.0f, 40.0f), glm::vec2(139.0f, 100.0f), glm::vec2(131.5f, 100.0f) })
+  {
+    holed.points.emplace_back(corner.x, corner.y, 70.37f);
+  }
+  holed.triangles.emplace_back(first, first + 1, first + 2);
+  holed.triangles.emplace_back(first, first + 2, first + 3);
   svx::vdb::VoxelizeOptions full;
   full.closingRadius = 16;
   full.fullResolutionClosing = 16;
@@ -232,13 +242,19 @@ TEST(MeshVoxelizer, ALargeClosingOnACoarserGridKeepsTheSurfaceAndSealsTheSame)
   ASSERT_TRUE(exact.reports()[0].sealed);
   ASSERT_TRUE(twoLevels.reports()[0].sealed);
   const std::vector<uint16_t> a = labels(exact), b = labels(twoLevels);
-  size_t lidDiffers = 0, wrong = 0, checked = 0, skinWrong[2] = { 0, 0 };
+  size_t lidDiffers = 0, wrong = 0, checked = 0, skinWrong[2] = { 0, 0 }, sheet = 0, sheetFull = 0;
   for (int z = 0; z < 140; ++z)
     for (int y = 0; y < 140; ++y)
       for (int x = 0; x < 140; ++x)
       {
         const size_t i = svx::linearIndex(grid.dims, x, y, z);
         const glm::vec3 p(x, y, z);
+        if (x > 130)
+        {
+          sheet += b[i] == 1 ? 1 : 0;
+          sheetFull += a[i] == 1 ? 1 : 0;
+          continue; // the sheet
+        }
         if (p.z - centre.z > 0.9f * radius)
         {
           lidDiffers += a[i] != b[i] ? 1 : 0;
@@ -266,6 +282,18 @@ TEST(MeshVoxelizer, ALargeClosingOnACoarserGridKeepsTheSurfaceAndSealsTheSame)
             << " further (coarser grid); by the hole, " << lidDiffers << " voxels differ\n";
   EXPECT_EQ(wrong, 0u);
   EXPECT_LT(static_cast<double>(skinWrong[1]), 0.02 * area);
-  EXPECT_NEAR(static_cast<double>(twoLevels.reports()[0].voxels) / volume, 1.0, 0.002);
+  EXPECT_NEAR(static_cast<double>(count(b, 1) - sheet) / volume, 1.0, 0.002);
   EXPECT_LT(static_cast<double>(lidDiffers), 0.01 * area);
+  size_t open = 0;
+  for (int y = 42; y <= 98; ++y)
+    for (int x = 133; x <= 137; ++x)
+    {
+      bool covered = false;
+      for (int z = 69; z <= 71; ++z)
+      {
+        covered = covered || b[svx::linearIndex(grid.dims, x, y, z)] == 1;
+      }
+      open += covered ? 0 : 1;
+    }
+  EXPECT_EQ(open, 0u) << "columns through the sheet with no voxel of it";
 }

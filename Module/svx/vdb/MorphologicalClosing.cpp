@@ -238,8 +238,9 @@ void setInside(BoolGrid::Accessor& mask, const Coord& v, bool inside)
 /// the coarse closing's side; the others (but for the voxels the surface passes through) take
 /// the side of the nearest of those, through face neighbours none nearer the surface than half
 /// a voxel (a face step across the surface has an end that near it: the side does not cross
-/// it); those none reaches are enclosed by the surface, inside. A voxel that near the surface
-/// takes the side of the voxel a step further from the triangle nearest it.
+/// it); those none reaches are enclosed by the surface, inside. A voxel the surface passes
+/// through takes the side of the voxels a step further from the triangle nearest it, but for
+/// a sheet (outside on both sides), which keeps it.
 BoolGrid::Ptr refine(const IndexMesh& m, const BoolGrid& coarse, int factor, const BoolGrid* inner)
 {
   constexpr float Crossing = 0.5f;
@@ -302,33 +303,49 @@ BoolGrid::Ptr refine(const IndexMesh& m, const BoolGrid& coarse, int factor, con
   }
   reached.reset();
   auto triangle = nearest->getConstAccessor();
+  // The direction from the nearest point of the surface to a voxel (zero on the surface).
+  const auto awayFromSurface = [&](const Coord& v)
+  {
+    const Vec3I& t = m.triangles[static_cast<size_t>(triangle.getValue(v))];
+    Vec3d uvw;
+    Vec3d away = v.asVec3d() -
+      openvdb::math::closestPointOnTriangleToPoint(
+        Vec3d(m.points[t[0]]), Vec3d(m.points[t[1]]), Vec3d(m.points[t[2]]), v.asVec3d(), uvw);
+    return away.normalize(1e-6) ? away : Vec3d(0.0);
+  };
+  // The side of the first voxel a step or more along `direction` further than half a voxel
+  // from the surface (none in 3 voxels: inside).
+  const auto sideAlong = [&](const Coord& v, const Vec3d& direction)
+  {
+    for (double s = 1.0; s <= 3.0; s += 0.5)
+    {
+      const Coord q = Coord::round(v.asVec3d() + direction * s);
+      float d = 0.0f;
+      if (q != v && (!distance.probeValue(q, d) || d > Crossing))
+      {
+        return in.isValueOn(q);
+      }
+    }
+    return true;
+  };
+  // A voxel the surface passes through is outside when the voxels beyond it on its side are
+  // and those across the surface are inside; when both are outside, the surface is a sheet
+  // here (a scan's hollow shell), whose voxels are kept.
+  std::vector<std::pair<Coord, bool>> surfaceVoxels;
   for (auto it = udf->cbeginValueOn(); it; ++it)
   {
-    if (*it > Crossing)
+    if (*it >= SurfaceVoxel || (*it > Crossing && in.isValueOn(it.getCoord())))
     {
       continue;
     }
     const Coord v = it.getCoord();
-    const Vec3I& t = m.triangles[static_cast<size_t>(triangle.getValue(v))];
-    Vec3d uvw;
-    const Vec3d p = openvdb::math::closestPointOnTriangleToPoint(
-      Vec3d(m.points[t[0]]), Vec3d(m.points[t[1]]), Vec3d(m.points[t[2]]), v.asVec3d(), uvw);
-    Vec3d away = v.asVec3d() - p;
-    bool label = true; // on the surface
-    if (away.normalize(1e-6))
-    {
-      for (double s = 1.0; s <= 3.0; s += 0.5)
-      {
-        const Coord q = Coord::round(v.asVec3d() + away * s);
-        float d = 0.0f;
-        if (q != v && (!distance.probeValue(q, d) || d > Crossing))
-        {
-          label = in.isValueOn(q);
-          break;
-        }
-      }
-    }
-    setInside(in, v, label);
+    const Vec3d away = awayFromSurface(v);
+    const bool onSurface = away == Vec3d(0.0);
+    surfaceVoxels.emplace_back(v, onSurface || sideAlong(v, away) || !sideAlong(v, -away));
+  }
+  for (const auto& [v, inner] : surfaceVoxels)
+  {
+    setInside(in, v, inner);
   }
   return inside;
 }
