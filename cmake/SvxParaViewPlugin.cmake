@@ -1,4 +1,20 @@
-# The ParaView plugin, built from the same VTK modules.
+# The ParaView plugin, built from the same VTK modules and one that needs ParaView: the
+# representation (its own package: the plugin's modules are built under the plugin's name).
+vtk_module_scan(
+  MODULE_FILES "${CMAKE_SOURCE_DIR}/Plugin/Representations/vtk.module"
+  REQUEST_MODULES SplitVoxel::Representations
+  PROVIDES_MODULES svx_paraview_modules
+  ENABLE_TESTS OFF)
+vtk_module_build(
+  MODULES ${svx_paraview_modules}
+  PACKAGE SplitVoxelParaView
+  INSTALL_EXPORT SplitVoxelParaView
+  INSTALL_HEADERS OFF
+  ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/splitvoxel"
+  LICENSE_DESTINATION "${CMAKE_INSTALL_DATAROOTDIR}/licenses/splitvoxel")
 paraview_plugin_scan(
   PLUGIN_FILES "${CMAKE_SOURCE_DIR}/Plugin/paraview.plugin"
   PROVIDES_PLUGINS svx_plugins

@@ -11,6 +11,7 @@ if (SVX_PVBATCH)
       FAIL_REGULAR_EXPRESSION "${failure}" RESOURCE_LOCK ${SVX_XSERVER_LOCK})
   endfunction ()
   svx_add_pvbatch_test(paraview.plugin TestSplitVoxelPlugin.py "Traceback|ERR\\|")
+  svx_add_pvbatch_test(paraview.representation TestSplitVoxelRepresentation.py "Traceback|ERR\\|")
   # Errors are what this one expects (VTK prints them as ERR|): it fails on a crash or a
   # failed assertion only.
   svx_add_pvbatch_test(paraview.bad_stores TestSplitVoxelPluginBadStores.py "Traceback|Segmentation fault|Aborted")

@@ -1,0 +1,137 @@
+"""pvbatch: the "Split Voxel" representation draws image data with ParaView's colour map and
+opacity function, live.
+
+Intensities (the Wavelet source): the image follows the colour map and the opacity function
+(all transparent: the background alone), and agrees with ParaView's own Volume representation
+of the same data and transfer functions. Labels (svx generate shapes): categorical colours,
+each pixel one label's colour over the black background, never a blend of two. Its properties
+change the picture as they should.
+
+Arguments: the plugin library, then the svx tool.
+"""
+
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+from paraview.simple import (ColorBy, CreateRenderView, GetColorTransferFunction, GetOpacityTransferFunction,
+                             LoadPlugin, Render, SaveScreenshot, Show, Wavelet, XMLImageDataReader)
+from vtkmodules.util import numpy_support
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+plugin, svx = sys.argv[1], sys.argv[2]
+LoadPlugin(plugin, remote=False, ns=globals())
+tmp = tempfile.mkdtemp()
+SIZE = 300
+
+
+def view_of(background):
+    view = CreateRenderView()
+    view.ViewSize = [SIZE, SIZE]
+    view.OrientationAxesVisibility = 0
+    if hasattr(view, "UseColorPaletteForBackground"):
+        view.UseColorPaletteForBackground = 0
+    view.Background = background
+    return view
+
+
+def screenshot(view, name):
+    Render(view)
+    path = os.path.join(tmp, name + ".png")
+    SaveScreenshot(path, view, ImageResolution=[SIZE, SIZE])
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    pixels = numpy_support.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
+    return pixels.reshape(SIZE, SIZE, -1)[:, :, :3].astype(int)
+
+
+# Intensities.
+wavelet = Wavelet()
+wavelet.WholeExtent = [-40, 40, -40, 40, -40, 40]
+view = view_of([0.1, 0.1, 0.2])
+display = Show(wavelet, view)
+assert "Split Voxel" in display.Representation.Available, display.Representation.Available
+display.SetRepresentationType("Split Voxel")
+ColorBy(display, ("POINTS", "RTData"))
+lut = GetColorTransferFunction("RTData")
+opacity = GetOpacityTransferFunction("RTData")
+lut.ApplyPreset("Cool to Warm", True)
+view.ResetCamera()
+cool = screenshot(view, "cool")
+background = np.array([0.1, 0.1, 0.2]) * 255
+drawn = np.abs(cool - background).sum(axis=2) > 12
+print("intensities: %.3f of the pixels drawn" % drawn.mean())
+assert 0.2 < drawn.mean() < 0.95, drawn.mean()
+
+lut.ApplyPreset("Grayscale", True)
+gray = screenshot(view, "gray")
+change = np.abs(cool - gray).mean()
+print("colour map changed: mean difference %.1f" % change)
+assert change > 10, change
+assert (np.abs(gray[:, :, 0] - gray[:, :, 1]) <= 2).mean() > 0.99, "grayscale draws gray"
+
+# The properties reach the mapper: a coarser cut, the trilinear pyramid (converted again, with
+# it) draw other pictures, and the defaults the same one again.
+display.PixelTolerance = 64.0
+coarse = screenshot(view, "coarse")
+display.PixelTolerance = 1.0
+display.SplitVoxelReconstruction = "Linear"
+linear = screenshot(view, "linear")
+display.SplitVoxelReconstruction = "Split"
+coarser = (np.abs(coarse - gray).max(axis=2) > 2).mean()
+trilinear = (np.abs(linear - gray).max(axis=2) > 2).mean()
+print("pixels changed: %.3f at tolerance 64, %.3f linear" % (coarser, trilinear))
+assert coarser > 0.05 and trilinear > 0.02, (coarser, trilinear)
+assert np.abs(screenshot(view, "split") - gray).max() <= 1
+
+# ParaView's own volume rendering of the same data and transfer functions.
+display.SetRepresentationType("Volume")
+theirs = screenshot(view, "volume")
+display.SetRepresentationType("Split Voxel")
+ours = screenshot(view, "ours")
+against = np.abs(ours - theirs).mean()
+print("against ParaView's Volume representation: mean difference %.2f of 255" % against)
+assert against < 8, against
+
+points = list(opacity.Points)
+opacity.Points = [points[0], 0.0, 0.5, 0.0, points[-4], 0.0, 0.5, 0.0]
+clear = screenshot(view, "clear")
+assert (np.abs(clear - background) <= 1).all(), "fully transparent: only the background"
+opacity.Points = points
+assert np.abs(screenshot(view, "again") - ours).max() <= 1, "the opacity function restored, the same image"
+
+# Labels, categorical.
+volume = os.path.join(tmp, "shapes.vti")
+subprocess.run([svx, "generate", "shapes", volume, "--size", "48"], check=True)
+shapes = XMLImageDataReader(FileName=[volume])
+labels_view = view_of([0.0, 0.0, 0.0])
+labels = Show(shapes, labels_view)
+labels.SetRepresentationType("Split Voxel")
+labels.SplitVoxelInputKind = "Labels"
+ColorBy(labels, ("POINTS", "labels"))
+categories = GetColorTransferFunction("labels")
+categories.InterpretValuesAsCategories = 1
+colours = [(1, 0, 0), (0, 1, 0), (0, 0, 1), (1, 1, 0), (1, 0, 1), (0, 1, 1)]
+categories.Annotations = sum([[str(k + 1), "shape %d" % (k + 1)] for k in range(6)], [])
+categories.IndexedColors = sum([list(c) for c in colours], [])
+GetOpacityTransferFunction("labels").Points = [0, 0, 0.5, 0, 0.5, 1, 0.5, 0, 6, 1, 0.5, 0]
+labels_view.ResetCamera()
+shown = screenshot(labels_view, "labels")
+lit = shown.sum(axis=2) > 30
+assert lit.mean() > 0.05, lit.mean()
+# Each lit pixel is one label's colour, darkened by the black behind its edge: its channels
+# are near 0 or near a common level, in that colour's pattern.
+patterns = np.array(colours)
+level = shown.max(axis=2, keepdims=True)
+pattern = (shown > 0.5 * level).astype(int)
+matches = (pattern[:, :, None, :] == patterns[None, None, :, :]).all(axis=3).any(axis=2)
+pure = (np.abs(shown - pattern * level) <= 0.25 * level).all(axis=2)
+one_label = (matches & pure)[lit].mean()
+print("labels: %.4f of the lit pixels one label's colour" % one_label)
+assert one_label > 0.99, one_label
+for k, colour in enumerate(colours[:3]):
+    share = (matches & (pattern == np.array(colour)).all(axis=2))[lit].mean()
+    assert share > 0.02, "label %d drawn in its colour: %.3f" % (k + 1, share)
