@@ -2,6 +2,8 @@
 
 #include "svx/octree/VolumeSource.h"
 
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
@@ -11,8 +13,36 @@ vtkStandardNewMacro(vtkSplitVoxelImageData);
 vtkSplitVoxelImageData::vtkSplitVoxelImageData() = default;
 vtkSplitVoxelImageData::~vtkSplitVoxelImageData() = default;
 
+namespace
+{
+/// The values a volume's scalars take: its labels, or its intensities' range, in a small array
+/// named as the scalars.
+vtkSmartPointer<vtkDoubleArray> valuesOf(const svx::VolumeInfo& info)
+{
+  auto values = vtkSmartPointer<vtkDoubleArray>::New();
+  values->SetName(info.scalarsName.c_str());
+  if (info.kind() == svx::VolumeKind::Labels)
+  {
+    for (double label : info.codec.labelValues())
+    {
+      values->InsertNextValue(label);
+    }
+  }
+  else
+  {
+    values->InsertNextValue(info.codec.decode(0));
+    values->InsertNextValue(info.codec.decode(static_cast<uint16_t>(info.codec.codeCount() - 1)));
+  }
+  return values;
+}
+} // namespace
+
 void vtkSplitVoxelImageData::SetVolumeSource(std::shared_ptr<const svx::VolumeSource> source)
 {
+  if (this->Source)
+  {
+    this->GetFieldData()->RemoveArray(this->Source->info().scalarsName.c_str());
+  }
   this->Source = std::move(source);
   if (this->Source)
   {
@@ -20,6 +50,7 @@ void vtkSplitVoxelImageData::SetVolumeSource(std::shared_ptr<const svx::VolumeSo
     this->SetExtent(0, info.dims.x - 1, 0, info.dims.y - 1, 0, info.dims.z - 1);
     this->SetSpacing(info.spacing.x, info.spacing.y, info.spacing.z);
     this->SetOrigin(info.origin.x, info.origin.y, info.origin.z);
+    this->GetFieldData()->AddArray(valuesOf(info));
   }
   this->Modified();
 }

@@ -11,7 +11,10 @@
  * never modified once built).
  *
  * Levels are numbered as their cells: level L has cells of 2^L input voxels on a side. It holds
- * no point arrays: vtkSplitVoxelResampler turns a level back into image scalars.
+ * no point arrays: vtkSplitVoxelResampler turns a level back into image scalars. Its field data
+ * holds a small array named as the converted scalars, with the values they take (the labels,
+ * or the intensities' lowest and highest): what ParaView's colour map and opacity editors read
+ * to colour the volume by that name.
  */
 #ifndef vtkSplitVoxelImageData_h
 #define vtkSplitVoxelImageData_h

@@ -89,7 +89,17 @@ int vtkSplitVoxelRepresentation::ProcessViewRequest(
   }
   else if (requestType == vtkPVView::REQUEST_RENDER())
   {
-    this->Mapper->SetInputConnection(vtkPVRenderView::GetPieceProducer(inInfo, this, 0));
+    // The data this rank holds, as it is: the view's delivery would hand over a plain
+    // vtkImageData (ParaView makes data objects by type, and a split-voxel dataset is
+    // VTK_IMAGE_DATA), without the levels.
+    if (this->Cache->GetNumberOfPoints() > 0)
+    {
+      this->Mapper->SetInputData(this->Cache);
+    }
+    else
+    {
+      this->Mapper->SetInputConnection(vtkPVRenderView::GetPieceProducer(inInfo, this, 0));
+    }
     this->OutlineMapper->SetInputConnection(vtkPVRenderView::GetPieceProducer(inInfo, this, 1));
     this->UpdateColorArray();
   }
@@ -104,9 +114,11 @@ void vtkSplitVoxelRepresentation::UpdateColorArray()
     ? info->Get(vtkDataObject::FIELD_ASSOCIATION())
     : vtkDataObject::FIELD_ASSOCIATION_POINTS;
   this->Mapper->SelectScalarArray(name);
+  // A split-voxel dataset is coloured by the field array that names its values.
   this->Mapper->SetScalarMode(association == vtkDataObject::FIELD_ASSOCIATION_CELLS
       ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA
-      : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+      : association == vtkDataObject::FIELD_ASSOCIATION_NONE ? VTK_SCALAR_MODE_USE_FIELD_DATA
+                                                             : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
   // Nothing to draw until an array is coloured by (ParaView's "Solid Color").
   this->Actor->SetVisibility(this->GetVisibility() && name && name[0]);
 }

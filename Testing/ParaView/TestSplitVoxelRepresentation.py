@@ -17,7 +17,7 @@ import tempfile
 
 import numpy as np
 from paraview.simple import (ColorBy, CreateRenderView, GetColorTransferFunction, GetOpacityTransferFunction,
-                             LoadPlugin, Render, SaveScreenshot, Show, Wavelet, XMLImageDataReader)
+                             LoadPlugin, OpenDataFile, Render, SaveScreenshot, Show, Wavelet, XMLImageDataReader)
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkIOImage import vtkPNGReader
 
@@ -135,3 +135,19 @@ assert one_label > 0.99, one_label
 for k, colour in enumerate(colours[:3]):
     share = (matches & (pattern == np.array(colour)).all(axis=2))[lit].mean()
     assert share > 0.02, "label %d drawn in its colour: %.3f" % (k + 1, share)
+
+# A store, opened by extension: the reader's split-voxel dataset names its values in a field
+# array, which the colour map colours by; the same picture as the image data converted above.
+store = os.path.join(tmp, "shapes.svx")
+subprocess.run([svx, "convert", volume, store, "--kind", "labels"], check=True, stdout=subprocess.DEVNULL)
+stored = OpenDataFile(store)
+stored.UpdatePipeline()
+assert stored.FieldData["labels"].GetRange() == (0.0, 6.0), stored.FieldData["labels"].GetRange()
+store_view = view_of([0.0, 0.0, 0.0])
+from_store = Show(stored, store_view)
+from_store.SetRepresentationType("Split Voxel")
+ColorBy(from_store, ("FIELD", "labels"))
+store_view.ResetCamera()
+same = screenshot(store_view, "store")
+print("the store against the converted image: mean difference %.3f" % np.abs(same - shown).mean())
+assert np.abs(same - shown).mean() < 0.5
