@@ -21,7 +21,7 @@ packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config
   # ParaView 5.11 and its VTK 9.2, with what their CMake configuration asks for
-  paraview-dev python3-paraview python3-dev libopenmpi-dev
+  paraview-dev python3-paraview python3-dev libopenmpi-dev openmpi-bin
   qtbase5-dev qttools5-dev qttools5-dev-tools libqt5svg5-dev libqt5x11extras5-dev qtxmlpatterns5-dev-tools
   libdouble-conversion-dev libutfcpp-dev liblz4-dev liblzma-dev libexpat1-dev libfreetype-dev
   libgl2ps-dev libglew-dev libjpeg-dev libpng-dev libtiff-dev libxml2-dev zlib1g-dev libgl-dev

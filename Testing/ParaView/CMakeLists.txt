@@ -15,6 +15,28 @@ if (SVX_PVBATCH)
   # Errors are what this one expects (VTK prints them as ERR|): it fails on a crash or a
   # failed assertion only.
   svx_add_pvbatch_test(paraview.bad_stores TestSplitVoxelPluginBadStores.py "Traceback|Segmentation fault|Aborted")
+  # The client/server session: a pvserver on localhost (one process, and two under MPI) and
+  # pvpython as its client.
+  find_program(SVX_PVSERVER pvserver)
+  find_program(SVX_PVPYTHON pvpython)
+  find_program(SVX_MPIRUN mpirun)
+  if (SVX_PVSERVER AND SVX_PVPYTHON)
+    set(ranks_of_paraview.client_server 1)
+    set(ranks_of_paraview.parallel_server 2)
+    set(sessions paraview.client_server)
+    if (SVX_MPIRUN)
+      list(APPEND sessions paraview.parallel_server)
+    endif ()
+    foreach (session IN LISTS sessions)
+      add_test(NAME ${session}
+        COMMAND ${SVX_XVFB} /bin/sh "${CMAKE_CURRENT_SOURCE_DIR}/client_server.sh" ${ranks_of_${session}}
+          "${SVX_PVSERVER}" "${SVX_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestSplitVoxelClientServer.py"
+          "${SVX_PLUGIN_BUILD_DIR}/SplitVoxel.so" "$<TARGET_FILE:svx>")
+      set_tests_properties(${session} PROPERTIES LABELS paraview TIMEOUT 300
+        ENVIRONMENT "PV_PLUGIN_PATH=;LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib"
+        FAIL_REGULAR_EXPRESSION "Traceback|ERR\\|" RESOURCE_LOCK ${SVX_XSERVER_LOCK})
+    endforeach ()
+  endif ()
 else ()
   message(WARNING "SplitVoxel: pvbatch not found, the plugin test is not registered")
 endif ()

@@ -3,7 +3,8 @@ opacity function, live.
 
 Intensities (the Wavelet source): the image follows the colour map and the opacity function
 (all transparent: the background alone), and agrees with ParaView's own Volume representation
-of the same data and transfer functions. Labels (svx generate shapes): categorical colours,
+of the same data and transfer functions; it is coarser in interactive renders and refined in
+still ones. Labels (svx generate shapes): categorical colours,
 each pixel one label's colour over the black background, never a blend of two. Its properties
 change the picture as they should.
 
@@ -20,6 +21,7 @@ from paraview.simple import (ColorBy, CreateRenderView, GetColorTransferFunction
                              LoadPlugin, OpenDataFile, Render, SaveScreenshot, Show, Wavelet, XMLImageDataReader)
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
 plugin, svx = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -86,6 +88,26 @@ trilinear = (np.abs(linear - gray).max(axis=2) > 2).mean()
 print("pixels changed: %.3f at tolerance 64, %.3f linear" % (coarser, trilinear))
 assert coarser > 0.05 and trilinear > 0.02, (coarser, trilinear)
 assert np.abs(screenshot(view, "split") - gray).max() <= 1
+
+# While the user interacts (ParaView's interactive renders ask for 5 frames a second), the cut
+# is coarser; the still render that follows is the full picture again.
+def frame(view):
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(view.GetRenderWindow())
+    grab.ShouldRerenderOff()
+    grab.ReadFrontBufferOff()
+    grab.Update()
+    return numpy_support.vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).astype(int)
+
+
+view.StillRender()
+still = frame(view)
+view.InteractiveRender()
+moving = frame(view)
+view.StillRender()
+print("interactive render: %.3f of the pixels changed" % (np.abs(moving - still).max(axis=1) > 2).mean())
+assert (np.abs(moving - still).max(axis=1) > 2).mean() > 0.02
+assert np.abs(frame(view) - still).max() <= 1, "the still render refines again"
 
 # ParaView's own volume rendering of the same data and transfer functions.
 display.SetRepresentationType("Volume")

@@ -1,0 +1,36 @@
+#!/bin/sh
+# client_server.sh RANKS PVSERVER PVPYTHON SCRIPT ARGS...: starts PVSERVER on a free port of
+# localhost (on RANKS MPI processes when more than 1), runs "PVPYTHON SCRIPT PORT ARGS..." as its
+# client, and stops the server. The
+# whole run is tried again (up to 3 times in all) when an X connection could not be opened
+# (see pvbatch_retrying.sh); any other outcome is reported as it is.
+ranks=$1 server=$2 client=$3 script=$4
+shift 4
+log=$(mktemp)
+trap 'rm -f "$log" "$log.server"' EXIT
+for try in 1 2 3; do
+  port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("localhost", 0)); print(s.getsockname()[1])')
+  if [ "$ranks" -gt 1 ]; then
+    mpirun --allow-run-as-root --oversubscribe -np "$ranks" "$server" --server-port="$port" > "$log.server" 2>&1 &
+  else
+    "$server" --server-port="$port" > "$log.server" 2>&1 &
+  fi
+  pid=$!
+  waited=0
+  until grep -q "Accepting connection" "$log.server" || [ $waited -ge 60 ] || ! kill -0 $pid 2>/dev/null; do
+    sleep 0.5
+    waited=$((waited + 1))
+  done
+  "$client" "$script" "$port" "$@" > "$log" 2>&1
+  status=$?
+  kill $pid 2>/dev/null
+  wait $pid 2>/dev/null
+  if ! grep -q "bad X server connection" "$log" "$log.server"; then
+    break
+  fi
+  echo "pvpython or pvserver could not open an X connection (try $try of 3)" >&2
+done
+cat "$log"
+echo "--- the server:"
+cat "$log.server"
+exit $status
