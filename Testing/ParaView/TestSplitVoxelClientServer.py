@@ -11,36 +11,17 @@ import sys
 import tempfile
 
 import numpy as np
-from paraview.simple import (ColorBy, Connect, CreateRenderView, GetColorTransferFunction, LoadPlugin,
-                             OpenDataFile, Render, SaveScreenshot, Show, Wavelet)
-from vtkmodules.util import numpy_support
-from vtkmodules.vtkIOImage import vtkPNGReader
+from paraview.simple import ColorBy, Connect, GetColorTransferFunction, LoadPlugin, OpenDataFile, Show, Wavelet
+from views import screenshot, view_of
 
 port, plugin, svx = int(sys.argv[1]), sys.argv[2], sys.argv[3]
 assert Connect("localhost", port), "no server on port %d" % port
 LoadPlugin(plugin, remote=False, ns=globals())
 LoadPlugin(plugin, remote=True, ns=globals())
 tmp = tempfile.mkdtemp()
-SIZE = 300
 BACKGROUND = np.array([0.1, 0.1, 0.2])
 
-
-def screenshot(view, name):
-    Render(view)
-    path = os.path.join(tmp, name + ".png")
-    SaveScreenshot(path, view, ImageResolution=[SIZE, SIZE])
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    pixels = numpy_support.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
-    return pixels.reshape(SIZE, SIZE, -1)[:, :, :3].astype(int)
-
-
-view = CreateRenderView()
-view.ViewSize = [SIZE, SIZE]
-view.OrientationAxesVisibility = 0
-view.UseColorPaletteForBackground = 0
-view.Background = list(BACKGROUND)
+view = view_of(list(BACKGROUND))
 wavelet = Wavelet()
 wavelet.WholeExtent = [-40, 40, -40, 40, -40, 40]
 display = Show(wavelet, view)
@@ -48,10 +29,10 @@ display.SetRepresentationType("Split Voxel")
 ColorBy(display, ("POINTS", "RTData"))
 GetColorTransferFunction("RTData").ApplyPreset("Grayscale", True)
 view.ResetCamera()
-ours = screenshot(view, "ours")
+ours = screenshot(view, tmp, "ours")
 drawn = (np.abs(ours - BACKGROUND * 255).sum(axis=2) > 12).mean()
 display.SetRepresentationType("Volume")
-theirs = screenshot(view, "theirs")
+theirs = screenshot(view, tmp, "theirs")
 against = np.abs(ours - theirs).mean()
 print("client/server: %.3f of the pixels drawn; against ParaView's Volume: mean difference %.2f" % (drawn, against))
 assert 0.2 < drawn < 0.95, drawn
@@ -66,7 +47,7 @@ stored = Show(OpenDataFile(store), view)
 stored.SetRepresentationType("Split Voxel")
 ColorBy(stored, ("FIELD", "labels"))
 view.ResetCamera()
-labels = screenshot(view, "store")
+labels = screenshot(view, tmp, "store")
 lit = (np.abs(labels - BACKGROUND * 255).sum(axis=2) > 12).mean()
 print("a store on the server: %.3f of the pixels drawn" % lit)
 assert lit > 0.05, lit

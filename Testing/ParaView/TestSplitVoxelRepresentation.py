@@ -17,38 +17,15 @@ import sys
 import tempfile
 
 import numpy as np
-from paraview.simple import (ColorBy, CreateRenderView, GetColorTransferFunction, GetOpacityTransferFunction,
-                             LoadPlugin, OpenDataFile, Render, SaveScreenshot, Show, Wavelet, XMLImageDataReader)
+from paraview.simple import (ColorBy, GetColorTransferFunction, GetOpacityTransferFunction, LoadPlugin, OpenDataFile,
+                             Show, Wavelet, XMLImageDataReader)
+from views import screenshot, view_of
 from vtkmodules.util import numpy_support
-from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
 plugin, svx = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin, remote=False, ns=globals())
 tmp = tempfile.mkdtemp()
-SIZE = 300
-
-
-def view_of(background):
-    view = CreateRenderView()
-    view.ViewSize = [SIZE, SIZE]
-    view.OrientationAxesVisibility = 0
-    if hasattr(view, "UseColorPaletteForBackground"):
-        view.UseColorPaletteForBackground = 0
-    view.Background = background
-    return view
-
-
-def screenshot(view, name):
-    Render(view)
-    path = os.path.join(tmp, name + ".png")
-    SaveScreenshot(path, view, ImageResolution=[SIZE, SIZE])
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    pixels = numpy_support.vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
-    return pixels.reshape(SIZE, SIZE, -1)[:, :, :3].astype(int)
-
 
 # Intensities.
 wavelet = Wavelet()
@@ -62,14 +39,14 @@ lut = GetColorTransferFunction("RTData")
 opacity = GetOpacityTransferFunction("RTData")
 lut.ApplyPreset("Cool to Warm", True)
 view.ResetCamera()
-cool = screenshot(view, "cool")
+cool = screenshot(view, tmp, "cool")
 background = np.array([0.1, 0.1, 0.2]) * 255
 drawn = np.abs(cool - background).sum(axis=2) > 12
 print("intensities: %.3f of the pixels drawn" % drawn.mean())
 assert 0.2 < drawn.mean() < 0.95, drawn.mean()
 
 lut.ApplyPreset("Grayscale", True)
-gray = screenshot(view, "gray")
+gray = screenshot(view, tmp, "gray")
 change = np.abs(cool - gray).mean()
 print("colour map changed: mean difference %.1f" % change)
 assert change > 10, change
@@ -78,16 +55,16 @@ assert (np.abs(gray[:, :, 0] - gray[:, :, 1]) <= 2).mean() > 0.99, "grayscale dr
 # The properties reach the mapper: a coarser cut, the trilinear pyramid (converted again, with
 # it) draw other pictures, and the defaults the same one again.
 display.PixelTolerance = 64.0
-coarse = screenshot(view, "coarse")
+coarse = screenshot(view, tmp, "coarse")
 display.PixelTolerance = 1.0
 display.SplitVoxelReconstruction = "Linear"
-linear = screenshot(view, "linear")
+linear = screenshot(view, tmp, "linear")
 display.SplitVoxelReconstruction = "Split"
 coarser = (np.abs(coarse - gray).max(axis=2) > 2).mean()
 trilinear = (np.abs(linear - gray).max(axis=2) > 2).mean()
 print("pixels changed: %.3f at tolerance 64, %.3f linear" % (coarser, trilinear))
 assert coarser > 0.05 and trilinear > 0.02, (coarser, trilinear)
-assert np.abs(screenshot(view, "split") - gray).max() <= 1
+assert np.abs(screenshot(view, tmp, "split") - gray).max() <= 1
 
 # While the user interacts (ParaView's interactive renders ask for 5 frames a second), the cut
 # is coarser; the still render that follows is the full picture again.
@@ -111,19 +88,19 @@ assert np.abs(frame(view) - still).max() <= 1, "the still render refines again"
 
 # ParaView's own volume rendering of the same data and transfer functions.
 display.SetRepresentationType("Volume")
-theirs = screenshot(view, "volume")
+theirs = screenshot(view, tmp, "volume")
 display.SetRepresentationType("Split Voxel")
-ours = screenshot(view, "ours")
+ours = screenshot(view, tmp, "ours")
 against = np.abs(ours - theirs).mean()
 print("against ParaView's Volume representation: mean difference %.2f of 255" % against)
 assert against < 8, against
 
 points = list(opacity.Points)
 opacity.Points = [points[0], 0.0, 0.5, 0.0, points[-4], 0.0, 0.5, 0.0]
-clear = screenshot(view, "clear")
+clear = screenshot(view, tmp, "clear")
 assert (np.abs(clear - background) <= 1).all(), "fully transparent: only the background"
 opacity.Points = points
-assert np.abs(screenshot(view, "again") - ours).max() <= 1, "the opacity function restored, the same image"
+assert np.abs(screenshot(view, tmp, "again") - ours).max() <= 1, "the opacity function restored, the same image"
 
 # Labels, categorical.
 volume = os.path.join(tmp, "shapes.vti")
@@ -141,7 +118,7 @@ categories.Annotations = sum([[str(k + 1), "shape %d" % (k + 1)] for k in range(
 categories.IndexedColors = sum([list(c) for c in colours], [])
 GetOpacityTransferFunction("labels").Points = [0, 0, 0.5, 0, 0.5, 1, 0.5, 0, 6, 1, 0.5, 0]
 labels_view.ResetCamera()
-shown = screenshot(labels_view, "labels")
+shown = screenshot(labels_view, tmp, "labels")
 lit = shown.sum(axis=2) > 30
 assert lit.mean() > 0.05, lit.mean()
 # Each lit pixel is one label's colour, darkened by the black behind its edge: its channels
@@ -170,6 +147,6 @@ from_store = Show(stored, store_view)
 from_store.SetRepresentationType("Split Voxel")
 ColorBy(from_store, ("FIELD", "labels"))
 store_view.ResetCamera()
-same = screenshot(store_view, "store")
+same = screenshot(store_view, tmp, "store")
 print("the store against the converted image: mean difference %.3f" % np.abs(same - shown).mean())
 assert np.abs(same - shown).mean() < 0.5
