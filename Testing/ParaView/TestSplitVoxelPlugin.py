@@ -3,6 +3,7 @@
 Arguments: the plugin library, then the svx tool (used to generate the input volume).
 """
 
+import json
 import os
 import subprocess
 import sys
@@ -95,4 +96,44 @@ with tempfile.TemporaryDirectory() as tmp:
     grid = servermanager.Fetch(opened)
     assert grid.GetDimensions() == original.GetDimensions()
     assert (numpy_support.vtk_to_numpy(grid.GetPointData().GetArray("labels")) == a).all()
+
+    # Cancelled as ParaView's progress bar cancels (AbortExecute from a progress event): the
+    # store is left incomplete, never broken, and converting again finishes it, as a conversion
+    # never cancelled would.
+    large = os.path.join(tmp, "large.vti")
+    subprocess.run([svx, "generate", "shapes", large, "--size", "160"], check=True, stdout=subprocess.DEVNULL)
+    cancelled = os.path.join(tmp, "cancelled.svx")
+    converting = SplitVoxelConverter(Input=XMLImageDataReader(FileName=[large]))
+    converting.Kind = "Labels"
+    converting.StoreFile = cancelled
+    algorithm = converting.GetClientSideObject()
+    seen = []
+
+    def cancel(caller, event):
+        seen.append(caller.GetProgress())
+        if caller.GetProgress() > 0.2:
+            caller.SetAbortExecute(1)
+
+    tag = algorithm.AddObserver("ProgressEvent", cancel)
+    converting.UpdatePipeline()
+    algorithm.RemoveObserver(tag)
+    algorithm.SetAbortExecute(0)
+    # The pipeline ends every execution with a progress of 1.
+    stopped = max(p for p in seen if p < 1.0)
+    print("cancelled at progress %.2f after %d progress events" % (stopped, len(seen)))
+    assert len(seen) >= 3 and seen == sorted(seen) and stopped < 0.3, seen
+
+    def info(store):
+        out = subprocess.run([svx, "info", store, "--json"], check=True, capture_output=True, text=True).stdout
+        return json.loads(out)
+
+    assert not info(cancelled)["complete"], "a cancelled conversion's store says it is incomplete"
+    converting.SMProxy.MarkModified(converting.SMProxy)
+    converting.UpdatePipeline()
+    finished = info(cancelled)
+    whole = os.path.join(tmp, "whole.svx")
+    subprocess.run([svx, "convert", large, whole, "--kind", "labels"], check=True, stdout=subprocess.DEVNULL)
+    reference = info(whole)
+    assert finished["complete"]
+    assert [l["split_voxels"] for l in finished["levels"]] == [l["split_voxels"] for l in reference["levels"]]
 print("plugin test passed")
