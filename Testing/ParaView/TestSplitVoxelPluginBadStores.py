@@ -1,5 +1,6 @@
-"""pvbatch: the plugin's store reader on a damaged and an incomplete store: VTK errors and an
-empty output, never a crash; ReadIncomplete opens the incomplete one.
+"""pvbatch: the plugin's store reader on a damaged and an incomplete store and on a text file
+named .svx: VTK errors and an empty output, never a crash, also when shown with the Split Voxel
+representation; ReadIncomplete opens the incomplete one.
 
 Arguments: the plugin library, then the svx tool (used to make the stores).
 """
@@ -10,7 +11,7 @@ import subprocess
 import sys
 import tempfile
 
-from paraview.simple import LoadPlugin
+from paraview.simple import ColorBy, CreateRenderView, Hide, LoadPlugin, OpenDataFile, Render, Show
 
 plugin, svx = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -47,4 +48,31 @@ with tempfile.TemporaryDirectory() as tmp:
     partial = SplitVoxelStoreReader(FileName=incomplete, ReadIncomplete=1)
     partial.UpdatePipeline()
     assert partial.GetDataInformation().GetNumberOfPoints() == 96 ** 3
+
+    # A text file named .svx: opened by extension, no reader takes it (the store reader's
+    # CanReadFile says no), and ParaView says so; read by the store reader itself, an error and
+    # no data.
+    text = os.path.join(tmp, "notes.svx")
+    with open(text, "w") as f:
+        f.write("not a store\n")
+    try:
+        OpenDataFile(text)
+        raise AssertionError("a text file opened as a store")
+    except RuntimeError as e:
+        assert "No reader found" in str(e), e
+    opened = SplitVoxelStoreReader(FileName=text)
+    opened.UpdatePipeline()
+    assert opened.GetDataInformation().GetNumberOfPoints() == 0
+
+    # Shown with the Split Voxel representation: the empty ones draw nothing, the incomplete
+    # store opened anyway draws its levels.
+    view = CreateRenderView()
+    view.ViewSize = [200, 200]
+    for source in (broken, refused, opened, partial):
+        display = Show(source, view)
+        display.SetRepresentationType("Split Voxel")
+        if source is partial:
+            ColorBy(display, ("FIELD", "labels"))
+        Render(view)
+        Hide(source, view)
 print("bad store test passed")
