@@ -7,11 +7,12 @@ if (SVX_PVBATCH)
       COMMAND ${SVX_XVFB} /bin/sh "${CMAKE_CURRENT_SOURCE_DIR}/pvbatch_retrying.sh" "${SVX_PVBATCH}"
         "${CMAKE_CURRENT_SOURCE_DIR}/${script}" "${SVX_PLUGIN_BUILD_DIR}/SplitVoxel.so" "$<TARGET_FILE:svx>")
     set_tests_properties(${name} PROPERTIES LABELS paraview TIMEOUT 300
-      ENVIRONMENT "PV_PLUGIN_PATH=;LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib"
-      FAIL_REGULAR_EXPRESSION "${failure}" RESOURCE_LOCK ${SVX_XSERVER_LOCK})
+      ENVIRONMENT "PV_PLUGIN_PATH=;LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib;SVX_DATA_DIR=${SVX_DATA_DIR}"
+      FAIL_REGULAR_EXPRESSION "${failure}" RESOURCE_LOCK ${SVX_XSERVER_LOCK} SKIP_RETURN_CODE 125)
   endfunction ()
   svx_add_pvbatch_test(paraview.plugin TestSplitVoxelPlugin.py "Traceback|ERR\\|")
   svx_add_pvbatch_test(paraview.representation TestSplitVoxelRepresentation.py "Traceback|ERR\\|")
+  svx_add_pvbatch_test(paraview.frog TestSplitVoxelFrog.py "Traceback|ERR\\|")
   # Errors are what this one expects (VTK prints them as ERR|): it fails on a crash or a
   # failed assertion only.
   svx_add_pvbatch_test(paraview.bad_stores TestSplitVoxelPluginBadStores.py "Traceback|Segmentation fault|Aborted")

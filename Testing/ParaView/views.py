@@ -1,5 +1,5 @@
 """What the representation's pvbatch and pvpython tests share: a square render view over a plain
-background, and its screenshots as arrays."""
+background, without anti-aliasing, and its screenshots as arrays."""
 
 import os
 
@@ -14,6 +14,7 @@ def view_of(background):
     view = CreateRenderView()
     view.ViewSize = [SIZE, SIZE]
     view.OrientationAxesVisibility = 0
+    view.UseFXAA = 0  # its edge smoothing would blend neighbouring colours
     if hasattr(view, "UseColorPaletteForBackground"):
         view.UseColorPaletteForBackground = 0
     view.Background = background
