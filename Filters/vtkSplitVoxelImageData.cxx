@@ -6,6 +6,7 @@
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
 
 vtkStandardNewMacro(vtkSplitVoxelImageData);
@@ -35,6 +36,39 @@ vtkSmartPointer<vtkDoubleArray> valuesOf(const svx::VolumeInfo& info)
   }
   return values;
 }
+
+/// The field arrays that show the levels in ParaView's Information panel: one tuple, a
+/// component per split level (finest first), of the level numbers and of the split fractions.
+constexpr const char* LevelsArray = "SplitVoxelLevels";
+constexpr const char* FractionsArray = "SplitFractions";
+
+void addLevelArrays(vtkFieldData* fields, const svx::VolumeSource& source)
+{
+  const std::vector<int> levels = source.splitLevels();
+  if (levels.empty())
+  {
+    return;
+  }
+  auto numbers = vtkSmartPointer<vtkIntArray>::New();
+  auto fractions = vtkSmartPointer<vtkDoubleArray>::New();
+  numbers->SetName(LevelsArray);
+  fractions->SetName(FractionsArray);
+  numbers->SetNumberOfComponents(static_cast<int>(levels.size()));
+  fractions->SetNumberOfComponents(static_cast<int>(levels.size()));
+  numbers->SetNumberOfTuples(1);
+  fractions->SetNumberOfTuples(1);
+  for (size_t i = 0; i < levels.size(); ++i)
+  {
+    const std::string name = "level " + std::to_string(levels[i]);
+    const svx::LevelSummary* level = source.find(svx::Representation::Split, levels[i]);
+    numbers->SetComponentName(static_cast<vtkIdType>(i), name.c_str());
+    fractions->SetComponentName(static_cast<vtkIdType>(i), name.c_str());
+    numbers->SetTypedComponent(0, static_cast<int>(i), levels[i]);
+    fractions->SetTypedComponent(0, static_cast<int>(i), level ? level->splitFraction() : 0.0);
+  }
+  fields->AddArray(numbers);
+  fields->AddArray(fractions);
+}
 } // namespace
 
 void vtkSplitVoxelImageData::SetVolumeSource(std::shared_ptr<const svx::VolumeSource> source)
@@ -42,6 +76,8 @@ void vtkSplitVoxelImageData::SetVolumeSource(std::shared_ptr<const svx::VolumeSo
   if (this->Source)
   {
     this->GetFieldData()->RemoveArray(this->Source->info().scalarsName.c_str());
+    this->GetFieldData()->RemoveArray(LevelsArray);
+    this->GetFieldData()->RemoveArray(FractionsArray);
   }
   this->Source = std::move(source);
   if (this->Source)
@@ -51,6 +87,7 @@ void vtkSplitVoxelImageData::SetVolumeSource(std::shared_ptr<const svx::VolumeSo
     this->SetSpacing(info.spacing.x, info.spacing.y, info.spacing.z);
     this->SetOrigin(info.origin.x, info.origin.y, info.origin.z);
     this->GetFieldData()->AddArray(valuesOf(info));
+    addLevelArrays(this->GetFieldData(), *this->Source);
   }
   this->Modified();
 }

@@ -14,7 +14,8 @@
  * no point arrays: vtkSplitVoxelResampler turns a level back into image scalars. Its field data
  * holds a small array named as the converted scalars, with the values they take (the labels,
  * or the intensities' lowest and highest): what ParaView's colour map and opacity editors read
- * to colour the volume by that name.
+ * to colour the volume by that name; and, for its Information panel, "SplitVoxelLevels" and
+ * "SplitFractions", one tuple of a component per split level (finest first).
  */
 #ifndef vtkSplitVoxelImageData_h
 #define vtkSplitVoxelImageData_h

@@ -55,6 +55,16 @@ with tempfile.TemporaryDirectory() as tmp:
     converter.UpdatePipeline()
     assert os.path.getsize(store) > 0
     stored = SplitVoxelStoreReader(FileName=store)
+    stored.UpdatePipeline()
+    # The Information panel's view of the levels: field arrays of a component per split level.
+    described = json.loads(subprocess.run([svx, "info", store, "--json"], check=True, capture_output=True,
+                                          text=True).stdout)["levels"]
+    numbers, fractions = stored.FieldData["SplitVoxelLevels"], stored.FieldData["SplitFractions"]
+    assert numbers.GetNumberOfComponents() == len(described) > 1, (numbers.GetNumberOfComponents(), described)
+    for c, level in enumerate(described):
+        assert numbers.GetRange(c)[0] == level["level"], (c, numbers.GetRange(c), level["level"])
+        assert abs(fractions.GetRange(c)[0] - level["split_fraction"]) < 1e-12, (c, fractions.GetRange(c))
+    print("levels in the Information panel: %s" % [(l["level"], round(l["split_fraction"], 4)) for l in described])
     coarse = SplitVoxelResampler(Input=stored)
     coarse.Representation = "Nearest"
     coarse.Level = 2
