@@ -6,7 +6,8 @@ Intensities (the Wavelet source): the image follows the colour map and the opaci
 of the same data and transfer functions; it is coarser in interactive renders and refined in
 still ones. Labels (svx generate shapes): categorical colours,
 each pixel one label's colour over the black background, never a blend of two. Its properties
-change the picture as they should.
+change the picture as they should. The wavelet in gray and the categorical shapes match their
+baseline images (Testing/Baselines/paraview_*.png; SVX_WRITE_BASELINES=1 writes them).
 
 Arguments: the plugin library, then the svx tool.
 """
@@ -19,7 +20,7 @@ import tempfile
 import numpy as np
 from paraview.simple import (ColorBy, GetColorTransferFunction, GetOpacityTransferFunction, LoadPlugin, OpenDataFile,
                              Show, Wavelet, XMLImageDataReader)
-from views import screenshot, view_of
+from views import matches_baseline, screenshot, view_of
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
@@ -46,11 +47,12 @@ print("intensities: %.3f of the pixels drawn" % drawn.mean())
 assert 0.2 < drawn.mean() < 0.95, drawn.mean()
 
 lut.ApplyPreset("Grayscale", True)
-gray = screenshot(view, tmp, "gray")
+gray = screenshot(view, tmp, "wavelet_gray")
 change = np.abs(cool - gray).mean()
 print("colour map changed: mean difference %.1f" % change)
 assert change > 10, change
 assert (np.abs(gray[:, :, 0] - gray[:, :, 1]) <= 2).mean() > 0.99, "grayscale draws gray"
+assert matches_baseline(svx, tmp, "wavelet_gray")
 
 # The properties reach the mapper: a coarser cut, the trilinear pyramid (converted again, with
 # it) draw other pictures, and the defaults the same one again.
@@ -118,7 +120,8 @@ categories.Annotations = sum([[str(k + 1), "shape %d" % (k + 1)] for k in range(
 categories.IndexedColors = sum([list(c) for c in colours], [])
 GetOpacityTransferFunction("labels").Points = [0, 0, 0.5, 0, 0.5, 1, 0.5, 0, 6, 1, 0.5, 0]
 labels_view.ResetCamera()
-shown = screenshot(labels_view, tmp, "labels")
+shown = screenshot(labels_view, tmp, "shapes_categorical")
+assert matches_baseline(svx, tmp, "shapes_categorical")
 lit = shown.sum(axis=2) > 30
 assert lit.mean() > 0.05, lit.mean()
 # Each lit pixel is one label's colour, darkened by the black behind its edge: its channels
