@@ -4,7 +4,7 @@ opacity function, live.
 Intensities (the Wavelet source): the image follows the colour map and the opacity function
 (all transparent: the background alone), and agrees with ParaView's own Volume representation
 of the same data and transfer functions; it is coarser in interactive renders and refined in
-still ones. Labels (svx generate shapes): categorical colours,
+still ones, and meets the view's surfaces by depth. Labels (svx generate shapes): categorical colours,
 each pixel one label's colour over the black background, never a blend of two. Its properties
 change the picture as they should. The wavelet in gray and the categorical shapes match their
 baseline images (Testing/Baselines/paraview_*.png; SVX_WRITE_BASELINES=1 writes them).
@@ -18,8 +18,8 @@ import sys
 import tempfile
 
 import numpy as np
-from paraview.simple import (ColorBy, GetColorTransferFunction, GetOpacityTransferFunction, LoadPlugin, OpenDataFile,
-                             Show, Wavelet, XMLImageDataReader)
+from paraview.simple import (ColorBy, GetColorTransferFunction, GetOpacityTransferFunction, Hide, LoadPlugin,
+                             OpenDataFile, Show, Sphere, Wavelet, XMLImageDataReader)
 from views import matches_baseline, screenshot, view_of
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
@@ -103,6 +103,22 @@ clear = screenshot(view, tmp, "clear")
 assert (np.abs(clear - background) <= 1).all(), "fully transparent: only the background"
 opacity.Points = points
 assert np.abs(screenshot(view, tmp, "again") - ours).max() <= 1, "the opacity function restored, the same image"
+
+# Depth against the other geometry of the view: a sphere in front of the volume hides it, one
+# behind it is drawn over.
+for z, in_front in ((60.0, True), (-60.0, False)):
+    ball = Sphere(Center=[0.0, 0.0, z], Radius=12.0, ThetaResolution=32, PhiResolution=32)
+    surface = Show(ball, view)
+    display.Visibility = 0
+    alone = screenshot(view, tmp, "sphere_alone")
+    display.Visibility = 1
+    together = screenshot(view, tmp, "sphere_with_volume")
+    Hide(ball, view)
+    covered = np.abs(alone - background).sum(axis=2) > 30
+    same = (np.abs(together - alone).max(axis=2) <= 2)[covered].mean()
+    print("sphere %s the volume: %.3f of its pixels as drawn alone" % ("in front of" if in_front else "behind", same))
+    assert covered.mean() > 0.005
+    assert same > 0.99 if in_front else same < 0.2, same
 
 # Labels, categorical.
 volume = os.path.join(tmp, "shapes.vti")
