@@ -23,7 +23,7 @@ vtkSplitVoxelRepresentation::vtkSplitVoxelRepresentation()
   // Where this rank holds no data (a client), the actor draws the bounds' outline.
   this->Actor->SetLODMapper(this->OutlineMapper);
   this->Actor->SetMapper(this->Mapper);
-  // ParaView's volume representation shades by default off: so does this one, until asked.
+  // Unshaded until asked, as ParaView's Volume representation.
   this->Property->SetShade(0);
   this->DefaultMemoryBudget = this->Mapper->GetMemoryBudget();
 }
