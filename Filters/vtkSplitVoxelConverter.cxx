@@ -190,8 +190,17 @@ void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo)
   {
     run->info.scalarsName = chosen->Get(vtkDataObject::FIELD_NAME());
   }
-  if (vtkInformation* field = vtkDataObject::GetActiveFieldInformation(
-        inInfo, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS))
+  // The chosen array's own information, else the active scalars'.
+  vtkInformation* field = chosen && chosen->Has(vtkDataObject::FIELD_NAME())
+    ? vtkDataObject::GetNamedFieldInformation(
+        inInfo, vtkDataObject::FIELD_ASSOCIATION_POINTS, chosen->Get(vtkDataObject::FIELD_NAME()))
+    : nullptr;
+  if (!field)
+  {
+    field = vtkDataObject::GetActiveFieldInformation(
+      inInfo, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+  }
+  if (field)
   {
     if (field->Has(vtkDataObject::FIELD_NAME()) && !(chosen && chosen->Has(vtkDataObject::FIELD_NAME())))
     {
@@ -214,6 +223,19 @@ void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo)
     if (scalars && scalars->GetName() && !(chosen && chosen->Has(vtkDataObject::FIELD_NAME())))
     {
       run->info.scalarsName = scalars->GetName();
+    }
+    // ...and holds the chosen array, whose type the pipeline information may not tell.
+    vtkDataArray* named = chosen && chosen->Has(vtkDataObject::FIELD_NAME())
+      ? data->GetPointData()->GetArray(chosen->Get(vtkDataObject::FIELD_NAME()))
+      : nullptr;
+    if (named)
+    {
+      vtkSplitVoxelScalarTypes::Dispatch(named->GetDataType(),
+        [&](auto zero)
+        {
+          run->info.scalarType = svx::scalarTypeOf<decltype(zero)>();
+          run->typeKnown = true;
+        });
     }
   }
   if (!this->FileName.empty())

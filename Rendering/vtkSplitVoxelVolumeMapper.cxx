@@ -5,10 +5,11 @@
 #include "vtkSplitVoxelImageData.h"
 #include "vtkSplitVoxelTransferFunction.h"
 
-#include "svx/octree/VolumeSource.h"
 #include "svx/cuda/BackendChoice.h"
+#include "svx/octree/VolumeSource.h"
 #include "svx/render/Renderer.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -18,15 +19,14 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRayCastImageDisplayHelper.h"
 #include "vtkPointData.h"
-#include "vtkCallbackCommand.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
-#include "vtkWeakPointer.h"
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
+#include "vtkWeakPointer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -43,6 +43,7 @@ struct vtkSplitVoxelVolumeMapper::Internals
   vtkNew<vtkSplitVoxelConverter> Converter;
   vtkSmartPointer<vtkSplitVoxelImageData> Converted;
   vtkMTimeType ConvertedAt = 0;
+  std::string ConvertedArray; ///< the point array converted ("": the active scalars)
   // The renderer of the current volume, and the transfer function sampled for it.
   std::shared_ptr<const svx::VolumeSource> Source;
   std::unique_ptr<svx::Renderer> Renderer;
@@ -160,10 +161,26 @@ vtkSplitVoxelImageData* vtkSplitVoxelVolumeMapper::GetSplitVoxelInput()
   }
   Internals& in = *this->Internal;
   const bool baselines = this->ReconstructionMode != SPLIT;
+  // The point array SelectScalarArray names (ParaView's coloured array), else the active scalars.
+  const std::string array = this->ScalarMode == VTK_SCALAR_MODE_USE_POINT_FIELD_DATA &&
+      this->ArrayAccessMode == VTK_GET_ARRAY_BY_NAME && this->ArrayName
+    ? this->ArrayName
+    : "";
   const bool stale = !in.Converted || input->GetMTime() > in.ConvertedAt ||
-    in.Converter->GetKind() != this->InputKind || (baselines && !in.Converted->HasBaselines());
+    in.Converter->GetKind() != this->InputKind || (baselines && !in.Converted->HasBaselines()) ||
+    array != in.ConvertedArray;
   if (stale)
   {
+    if (array.empty())
+    {
+      in.Converter->SetInputArrayToProcess(
+        0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+    }
+    else
+    {
+      in.Converter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, array.c_str());
+    }
+    in.ConvertedArray = array;
     in.Converter->SetInputData(input);
     in.Converter->SetKind(this->InputKind);
     in.Converter->SetBaselines(baselines);
@@ -379,10 +396,9 @@ void vtkSplitVoxelVolumeMapper::RecordFrame(const svx::RenderedImage& image, dou
   in.LastBackend = image.backend;
   if (image.coarsened && !in.WarnedCoarsened)
   {
-    vtkWarningMacro("the cut at pixel tolerance " << tolerance << " does not fit the memory budget of "
-                                                  << this->MemoryBudget << " MiB: drawn at tolerance "
-                                                  << image.pixelTolerance << " (level " << image.forcedLevel
-                                                  << "); raise MemoryBudget for the full detail");
+    vtkWarningMacro("the cut at pixel tolerance "
+      << tolerance << " does not fit the memory budget of " << this->MemoryBudget << " MiB: drawn at tolerance "
+      << image.pixelTolerance << " (level " << image.forcedLevel << "); raise MemoryBudget for the full detail");
     in.WarnedCoarsened = true;
   }
 }
@@ -403,7 +419,8 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
     in.Source = data->GetVolumeSource();
     try
     {
-      in.Renderer = std::make_unique<svx::Renderer>(in.Source, svx::makeBackend(static_cast<svx::Backend>(this->Backend)));
+      in.Renderer =
+        std::make_unique<svx::Renderer>(in.Source, svx::makeBackend(static_cast<svx::Backend>(this->Backend)));
     }
     catch (const std::exception& e)
     {

@@ -18,8 +18,8 @@ import sys
 import tempfile
 
 import numpy as np
-from paraview.simple import (ColorBy, GetColorTransferFunction, GetOpacityTransferFunction, Hide, LoadPlugin,
-                             OpenDataFile, Show, Sphere, Wavelet, XMLImageDataReader)
+from paraview.simple import (Calculator, ColorBy, GetColorTransferFunction, GetOpacityTransferFunction, Hide,
+                             LoadPlugin, OpenDataFile, Show, Sphere, Wavelet, XMLImageDataReader)
 from views import matches_baseline, screenshot, view_of
 from vtkmodules.util import numpy_support
 from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
@@ -119,6 +119,28 @@ for z, in_front in ((60.0, True), (-60.0, False)):
     print("sphere %s the volume: %.3f of its pixels as drawn alone" % ("in front of" if in_front else "behind", same))
     assert covered.mean() > 0.005
     assert same > 0.99 if in_front else same < 0.2, same
+
+# The coloured array is the one drawn: a second array, 400 - RTData, coloured with the mirrored
+# colour map and opacity, draws the same picture as RTData.
+mirrored = Calculator(Input=wavelet, ResultArrayName="mirrored", Function="400 - RTData")
+mirror_view = view_of([0.0, 0.0, 0.0])
+both = Show(mirrored, mirror_view)
+both.SetRepresentationType("Split Voxel")
+ColorBy(both, ("POINTS", "RTData"))
+lut.RescaleTransferFunction(40.0, 280.0)
+opacity.Points = [40.0, 0.0, 0.5, 0.0, 280.0, 0.8, 0.5, 0.0]
+mirror_view.ResetCamera()
+direct = screenshot(mirror_view, tmp, "direct")
+ColorBy(both, ("POINTS", "mirrored"))
+flipped = GetColorTransferFunction("mirrored")
+flipped.ApplyPreset("Grayscale", True)
+flipped.RescaleTransferFunction(120.0, 360.0)
+flipped.InvertTransferFunction()
+GetOpacityTransferFunction("mirrored").Points = [120.0, 0.8, 0.5, 0.0, 360.0, 0.0, 0.5, 0.0]
+through_mirror = screenshot(mirror_view, tmp, "mirrored")
+print("the mirrored array against RTData: mean difference %.2f" % np.abs(through_mirror - direct).mean())
+assert direct.mean() > 10 and np.abs(through_mirror - direct).mean() < 1.5
+opacity.Points = points
 
 # Labels, categorical.
 volume = os.path.join(tmp, "shapes.vti")

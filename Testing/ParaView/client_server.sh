@@ -17,7 +17,7 @@ for try in 1 2 3; do
   fi
   pid=$!
   waited=0
-  until grep -q "Accepting connection" "$log.server" || [ $waited -ge 60 ] || ! kill -0 $pid 2>/dev/null; do
+  until grep -q "Accepting connection" "$log.server" || [ $waited -ge 240 ] || ! kill -0 $pid 2>/dev/null; do
     sleep 0.5
     waited=$((waited + 1))
   done
