@@ -283,9 +283,12 @@ int vtkSplitVoxelVoxelizer::RequestData(
     {
       svx::vdb::VoxelizeOptions options;
       options.closingRadius = this->ClosingRadius;
-      for (size_t c = 0; c < in.MeshCount && !in.Labels.empty(); ++c)
+      if (!in.Labels.empty())
       {
-        options.labels.push_back(static_cast<uint16_t>(this->GetInputLabel(static_cast<int>(c))));
+        for (size_t c = 0; c < in.MeshCount; ++c)
+        {
+          options.labels.push_back(static_cast<uint16_t>(this->GetInputLabel(static_cast<int>(c))));
+        }
       }
       this->UpdateProgress(0.0);
       // One mesh's triangles at a time, read from the inputs (which the pipeline keeps).

@@ -14,7 +14,6 @@
 #include <malloc.h>
 #endif
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>

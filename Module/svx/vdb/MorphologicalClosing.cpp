@@ -170,7 +170,7 @@ BoolGrid::Ptr closeAtFullResolution(
   return interior;
 }
 
-/// The voxels of a grid coarser by `factor` (see coarser) as voxels of the full grid.
+/// The voxels of a grid coarser by `factor` (see CoarseSide) as voxels of the full grid.
 BoolGrid::Ptr finer(const BoolGrid& coarse, int factor)
 {
   BoolGrid::Ptr fine = BoolGrid::create(false);
@@ -343,9 +343,9 @@ BoolGrid::Ptr refine(const IndexMesh& m, const BoolGrid& coarse, int factor, con
     const bool onSurface = away == Vec3d(0.0);
     surfaceVoxels.emplace_back(v, onSurface || sideAlong(v, away) || !sideAlong(v, -away));
   }
-  for (const auto& [v, inner] : surfaceVoxels)
+  for (const auto& [v, isInside] : surfaceVoxels)
   {
-    setInside(in, v, inner);
+    setInside(in, v, isInside);
   }
   return inside;
 }
@@ -354,7 +354,8 @@ BoolGrid::Ptr refine(const IndexMesh& m, const BoolGrid& coarse, int factor, con
 BoolGrid::Ptr closeMorphologically(const IndexMesh& mesh, int radius, int fullResolutionRadius, MeshReport& report)
 {
   radius = std::max(radius, 1);
-  const int factor = (radius + std::max(fullResolutionRadius, 1) - 1) / std::max(fullResolutionRadius, 1);
+  fullResolutionRadius = std::max(fullResolutionRadius, 1);
+  const int factor = (radius + fullResolutionRadius - 1) / fullResolutionRadius;
   if (factor <= 1)
   {
     return closeAtFullResolution(mesh.points, mesh.triangles, radius, report);

@@ -12,10 +12,11 @@
  * are a size in the world): closed at full resolution, the shell would grow with the volume.
  * A radius above `fullResolutionRadius` is closed on a grid coarser by f = ceil(radius /
  * fullResolutionRadius), which decides what is sealed and where the holes' lids lie (to the
- * coarse voxel). At full resolution only a band of about 1.5 f voxels about the surface is
- * kept: its voxels take the side of the surface they are on, from the coarse closing beyond
- * the band, spread through the band without crossing the surface. The surface stays where the
- * mesh is, to the voxel; memory grows with the surface.
+ * coarse voxel). At full resolution only a band of 2 f + 2 voxels about the surface is kept:
+ * its voxels take the side of the surface they are on, from the coarse closing beyond the band,
+ * spread through the band without crossing the surface, and from the closing at
+ * `fullResolutionRadius` (which keeps parts too thin for the coarse grid). The surface stays
+ * where the mesh is, to the voxel; memory grows with the surface.
  */
 #pragma once
 
