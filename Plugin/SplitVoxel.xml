@@ -94,6 +94,7 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Split Voxel" />
+        <RepresentationType view="RenderView" type="Split Voxel" />
       </Hints>
     </SourceProxy>
 
@@ -196,6 +197,7 @@
       </IntVectorProperty>
       <Hints>
         <ReaderFactory extensions="svx" file_description="Split-voxel store" />
+        <RepresentationType view="RenderView" type="Split Voxel" />
       </Hints>
     </SourceProxy>
     <SourceProxy name="SplitVoxelVDBReader" class="vtkSplitVoxelVDBReader" label="OpenVDB Grid Reader">

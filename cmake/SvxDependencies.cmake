@@ -33,9 +33,10 @@ if (SVX_ENABLE_VTK)
     # Only the components a plugin needs: asking for all of ParaView pulls in every optional
     # dependency of its VTK (HDF5, NetCDF, GDAL, FFmpeg, ...).
     find_package(ParaView QUIET COMPONENTS RemotingCore RemotingClientServerStream RemotingServerManager
-      RemotingViews)
+      RemotingViews OPTIONAL_COMPONENTS pqCore pqComponents)
     if (ParaView_FOUND)
       set(SVX_HAVE_PARAVIEW ON)
+      include("${CMAKE_CURRENT_LIST_DIR}/SvxParaViewQt.cmake")
     else ()
       message(STATUS "SplitVoxel: ParaView not found, building without the plugin")
     endif ()

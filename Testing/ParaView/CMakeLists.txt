@@ -38,6 +38,17 @@ if (SVX_PVBATCH)
         FAIL_REGULAR_EXPRESSION "Traceback|ERR\\|" RESOURCE_LOCK ${SVX_XSERVER_LOCK})
     endforeach ()
   endif ()
+  # The GUI, played by ParaView's own test player: File > Open, Apply, the representation and
+  # colouring toolbars (the plugin's GUI part, Plugin/Client).
+  find_program(SVX_PARAVIEW paraview)
+  if (SVX_PARAVIEW AND SVX_HAVE_PARAVIEW_QT)
+    add_test(NAME paraview.gui
+      COMMAND ${SVX_XVFB} /bin/sh "${CMAKE_CURRENT_SOURCE_DIR}/gui.sh" "${SVX_PARAVIEW}" "${SVX_PLUGIN_BUILD_DIR}"
+        "$<TARGET_FILE:svx>" "${CMAKE_CURRENT_SOURCE_DIR}/TestSplitVoxelGUI.xml")
+    set_tests_properties(paraview.gui PROPERTIES LABELS paraview TIMEOUT 300
+      ENVIRONMENT "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib" FAIL_REGULAR_EXPRESSION "Traceback|ERR\\|"
+      RESOURCE_LOCK ${SVX_XSERVER_LOCK})
+  endif ()
 else ()
   message(WARNING "SplitVoxel: pvbatch not found, the plugin test is not registered")
 endif ()

@@ -4,6 +4,7 @@
 # it to draw, clicks at the given screen positions (a menu, then one of its entries), saves the
 # whole screen as OUT.png and closes it all. Uses the build's plugin (. build/env.sh first) and
 # settings of its own (no welcome dialog; the user's settings are left alone).
+# PYTHON3 names a Python with NumPy and VTK (default: python3).
 script=$1 out=$2 wait=${3:-40}
 shift 2
 [ $# -gt 0 ] && shift
@@ -21,8 +22,11 @@ export DISPLAY=":$(cat "$work/display")"
 paraview -geometry 1400x900+0+0 --script="$script" > "$work/paraview.log" 2>&1 &
 gui=$!
 sleep "$wait"
-[ $# -gt 0 ] && python3 "$here/x_click.py" "$@" && sleep 3
-python3 "$here/xwd_to_png.py" "$work/fb/Xvfb_screen0" "$out"
+clicks=
+while [ $# -ge 2 ]; do clicks="$clicks click $1 $2"; shift 2; done
+# shellcheck disable=SC2086 # the clicks are words
+[ -n "$clicks" ] && "${PYTHON3:-python3}" "$here/x_input.py" $clicks && sleep 3
+"${PYTHON3:-python3}" "$here/xwd_to_png.py" "$work/fb/Xvfb_screen0" "$out"
 kill $gui $server
 wait $gui $server 2> /dev/null
 rm -rf "$work"
