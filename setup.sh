@@ -4,6 +4,7 @@
 #   ./setup.sh test   the same, then run every test; then the core's tests under ASan and UBSan
 #                     and a short run of every fuzz target, in a second build folder
 #   ./setup.sh build  install and build only
+#   ./setup.sh package  install, build, make the Debian package (build/splitvoxel_*.deb)
 #   ./setup.sh bench  install, build, run the benchmarks (docs/benchmarks/)
 #   ./setup.sh fuzz [SECONDS]  install, build the sanitizer build only, run every fuzz target for
 #                     SECONDS each (default 600) on its corpus in that build's fuzz-corpus/
@@ -106,6 +107,11 @@ case "${action}" in
     install_packages
     configure_and_build
     ;;
+  package)
+    install_packages
+    configure_and_build
+    (cd "${build}" && cpack -G DEB)
+    ;;
   bench)
     install_packages
     configure_and_build
@@ -123,7 +129,7 @@ case "${action}" in
     "${here}/Testing/Fuzz/run_fuzzers.sh" "${sanitize_build}" "${2:-600}" "${sanitize_build}/fuzz-corpus"
     ;;
   *)
-    echo "usage: ./setup.sh [demo|test|build|bench|fuzz [SECONDS]]" >&2
+    echo "usage: ./setup.sh [demo|test|build|package|bench|fuzz [SECONDS]]" >&2
     exit 2
     ;;
 esac

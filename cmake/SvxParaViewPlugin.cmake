@@ -23,8 +23,9 @@ paraview_plugin_scan(
 paraview_plugin_build(
   PLUGINS ${svx_plugins}
   RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
-  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-  LIBRARY_SUBDIRECTORY "paraview-plugins"
+  LIBRARY_DESTINATION "${SVX_PLUGIN_LIBRARY_DESTINATION}"
+  LIBRARY_SUBDIRECTORY "${SVX_PLUGIN_SUBDIRECTORY}"
   PLUGINS_FILE_NAME "splitvoxel.plugins.xml"
   INSTALL_HEADERS OFF)
-set(SVX_PLUGIN_BUILD_DIR "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-plugins/SplitVoxel")
+# In the build folder it is under lib/ itself (the libraries' output folder).
+set(SVX_PLUGIN_BUILD_DIR "${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/${SVX_PLUGIN_SUBDIRECTORY}/SplitVoxel")

@@ -9,7 +9,7 @@ vtk_module_scan(
 vtk_module_build(
   MODULES ${svx_vtk_modules}
   INSTALL_EXPORT SplitVoxel
-  INSTALL_HEADERS OFF
+  INSTALL_HEADERS ON
   ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
@@ -19,7 +19,6 @@ vtk_module_build(
 
 set(SVX_PYTHON_BUILD_DIR "")
 if (TARGET VTK::WrappingPythonCore)
-  set(SVX_PYTHON_MODULE_DESTINATION "lib/python3/site-packages")
   vtk_module_wrap_python(
     MODULES ${svx_vtk_modules}
     TARGET SplitVoxel::Python
@@ -32,6 +31,8 @@ if (TARGET VTK::WrappingPythonCore)
   # vtk-dicom's pattern: a package __init__ that loads vtkmodules, then the wrapped modules.
   configure_file("${CMAKE_SOURCE_DIR}/Python/splitvoxel/__init__.py"
     "${SVX_PYTHON_BUILD_DIR}/splitvoxel/__init__.py" COPYONLY)
+  install(FILES "${CMAKE_SOURCE_DIR}/Python/splitvoxel/__init__.py"
+    DESTINATION "${SVX_PYTHON_MODULE_DESTINATION}/splitvoxel")
 else ()
   message(STATUS "SplitVoxel: this VTK has no Python wrapping; the splitvoxel package is not built")
 endif ()

@@ -13,7 +13,7 @@ work=$(mktemp -d)
 mkdir -p "$work/home/.config/ParaView" "$work/fb"
 printf '[General]\nGeneralSettings.ShowWelcomeDialog=false\n' > "$work/home/.config/ParaView/ParaView5.11.0.ini"
 export HOME="$work/home" XDG_CONFIG_HOME="$work/home/.config" PV_PLUGIN_PATH=
-export SVX_PLUGIN="${SVX_PLUGIN:-$here/../../build/lib/paraview-plugins/SplitVoxel/SplitVoxel.so}"
+export SVX_PLUGIN="${SVX_PLUGIN:-$here/../../build/lib/paraview-5.11/plugins/SplitVoxel/SplitVoxel.so}"
 export SVX_DATA_DIR="${SVX_DATA_DIR:-$here/../../../shared/data}"
 Xvfb -displayfd 3 -ac -screen 0 1400x900x24 -fbdir "$work/fb" 3> "$work/display" 2> "$work/xvfb.log" &
 server=$!

@@ -1,0 +1,22 @@
+"""show(window, png): the examples' last step. With a PNG name, draw the window offscreen and
+save it there; without, open it with an interactor (turn it with the mouse; q quits)."""
+
+import vtk
+
+
+def show(window, png=None, interactor=None):
+    if png:
+        window.SetOffScreenRendering(1)
+        window.Render()
+        grab = vtk.vtkWindowToImageFilter()
+        grab.SetInput(window)
+        writer = vtk.vtkPNGWriter()
+        writer.SetInputConnection(grab.GetOutputPort())
+        writer.SetFileName(png)
+        writer.Write()
+        print("wrote", png)
+        return
+    interactor = interactor or vtk.vtkRenderWindowInteractor()
+    interactor.SetRenderWindow(window)
+    window.Render()
+    interactor.Start()
