@@ -2,6 +2,8 @@
 
 import json
 import os
+import pathlib
+import re
 import sqlite3
 
 import pytest
@@ -26,6 +28,13 @@ def test_help_documents_every_command_and_option():
                    "--force", "--json"):
         assert option in convert, option
     assert "--json" in svx("info", "--help").stdout
+
+
+def test_version_is_the_projects():
+    """svx --version prints the version that the top CMakeLists.txt gives the project."""
+    top = pathlib.Path(__file__).resolve().parents[2] / "CMakeLists.txt"
+    version = re.search(r"project\(SplitVoxel VERSION ([0-9.]+)", top.read_text()).group(1)
+    assert svx("--version").stdout.strip() == "svx " + version
 
 
 def bricks_of(store):

@@ -17,6 +17,7 @@ int main(int argc, char** argv)
     "svx");
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Print the help of every command");
+  app.set_version_flag("--version", "svx " SVX_VERSION);
   svxtool::addConvertCommand(app);
   svxtool::addInfoCommand(app);
   svxtool::addResampleCommand(app);
@@ -38,6 +39,10 @@ int main(int argc, char** argv)
     return app.exit(e);
   }
   catch (const CLI::CallForAllHelp& e)
+  {
+    return app.exit(e);
+  }
+  catch (const CLI::CallForVersion& e)
   {
     return app.exit(e);
   }
