@@ -128,7 +128,8 @@ void pqSplitVoxelColoringBehavior::colourLater(vtkSMProxy* proxy)
         return; // deleted meanwhile
       }
       vtkSMProxy* display = representation->getProxy();
-      if (std::strcmp(vtkSMPropertyHelper(display, "Representation").GetAsString(), RepresentationName) != 0 ||
+      const char* type = vtkSMPropertyHelper(display, "Representation").GetAsString();
+      if (!type || std::strcmp(type, RepresentationName) != 0 ||
         vtkSMPVRepresentationProxy::GetUsingScalarColoring(display))
       {
         return;
