@@ -184,58 +184,48 @@ void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo)
   run->slabThickness = this->BrickSize * this->BlockSize;
   run->options.threads = this->NumberOfThreads;
 
-  // The scalars' type and name, when the input's information tells them (readers do).
+  // The scalars' name and type, when the input's information tells them (readers do): the
+  // chosen array's, else the active scalars'.
+  const auto setType = [&](int vtkType)
+  {
+    vtkSplitVoxelScalarTypes::Dispatch(vtkType,
+      [&](auto zero)
+      {
+        run->info.scalarType = svx::scalarTypeOf<decltype(zero)>();
+        run->typeKnown = true;
+      });
+  };
   vtkInformation* chosen = this->GetInputArrayInformation(0);
-  if (chosen && chosen->Has(vtkDataObject::FIELD_NAME()))
+  const char* chosenName =
+    chosen && chosen->Has(vtkDataObject::FIELD_NAME()) ? chosen->Get(vtkDataObject::FIELD_NAME()) : nullptr;
+  vtkInformation* field = chosenName
+    ? vtkDataObject::GetNamedFieldInformation(inInfo, vtkDataObject::FIELD_ASSOCIATION_POINTS, chosenName)
+    : vtkDataObject::GetActiveFieldInformation(
+        inInfo, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+  if (chosenName)
   {
-    run->info.scalarsName = chosen->Get(vtkDataObject::FIELD_NAME());
+    run->info.scalarsName = chosenName;
   }
-  // The chosen array's own information, else the active scalars'.
-  vtkInformation* field = chosen && chosen->Has(vtkDataObject::FIELD_NAME())
-    ? vtkDataObject::GetNamedFieldInformation(
-        inInfo, vtkDataObject::FIELD_ASSOCIATION_POINTS, chosen->Get(vtkDataObject::FIELD_NAME()))
-    : nullptr;
-  if (!field)
+  else if (field && field->Has(vtkDataObject::FIELD_NAME()))
   {
-    field = vtkDataObject::GetActiveFieldInformation(
-      inInfo, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+    run->info.scalarsName = field->Get(vtkDataObject::FIELD_NAME());
   }
-  if (field)
+  if (field && field->Has(vtkDataObject::FIELD_ARRAY_TYPE()))
   {
-    if (field->Has(vtkDataObject::FIELD_NAME()) && !(chosen && chosen->Has(vtkDataObject::FIELD_NAME())))
-    {
-      run->info.scalarsName = field->Get(vtkDataObject::FIELD_NAME());
-    }
-    if (field->Has(vtkDataObject::FIELD_ARRAY_TYPE()))
-    {
-      vtkSplitVoxelScalarTypes::Dispatch(field->Get(vtkDataObject::FIELD_ARRAY_TYPE()),
-        [&](auto zero)
-        {
-          run->info.scalarType = svx::scalarTypeOf<decltype(zero)>();
-          run->typeKnown = true;
-        });
-    }
+    setType(field->Get(vtkDataObject::FIELD_ARRAY_TYPE()));
   }
-  // An image given with SetInputData names its arrays itself.
+  // An image given with SetInputData names its arrays itself, and holds the chosen array, whose
+  // type the pipeline information may not tell.
   if (auto* data = vtkImageData::SafeDownCast(inInfo->Get(vtkDataObject::DATA_OBJECT())))
   {
     vtkDataArray* scalars = data->GetPointData()->GetScalars();
-    if (scalars && scalars->GetName() && !(chosen && chosen->Has(vtkDataObject::FIELD_NAME())))
+    if (!chosenName && scalars && scalars->GetName())
     {
       run->info.scalarsName = scalars->GetName();
     }
-    // ...and holds the chosen array, whose type the pipeline information may not tell.
-    vtkDataArray* named = chosen && chosen->Has(vtkDataObject::FIELD_NAME())
-      ? data->GetPointData()->GetArray(chosen->Get(vtkDataObject::FIELD_NAME()))
-      : nullptr;
-    if (named)
+    if (vtkDataArray* named = chosenName ? data->GetPointData()->GetArray(chosenName) : nullptr)
     {
-      vtkSplitVoxelScalarTypes::Dispatch(named->GetDataType(),
-        [&](auto zero)
-        {
-          run->info.scalarType = svx::scalarTypeOf<decltype(zero)>();
-          run->typeKnown = true;
-        });
+      setType(named->GetDataType());
     }
   }
   if (!this->FileName.empty())

@@ -15,8 +15,9 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # The package's own libraries need no package to provide them.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS
   "${CMAKE_BINARY_DIR}/lib")
+# What dpkg-shlibdeps cannot see: the Python modules the package imports (paraview itself it finds).
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-  "paraview (>= ${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}), python3-paraview (>= ${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}), python3-numpy")
+  "python3-paraview (>= ${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}), python3-numpy")
 # The package alone (never cmake --install) adds /etc/profile.d/splitvoxel.sh: ParaView then
 # loads the plugin at start-up in every login session (PV_PLUGIN_PATH). Its own component,
 # left out of a plain install; CPack installs it after everything else.

@@ -1,6 +1,7 @@
 """The installed tree, used as another project would (run by /usr/bin/python3 under xvfb-run):
 cmake --install into a temporary prefix; no installed file's run path, and no installed text
-file, names the build folder; Examples/Cxx configured with find_package(SplitVoxel) against the
+file, names the build folder; a project asking for SplitVoxel alone builds (VTK comes with it);
+Examples/Cxx configured with find_package(SplitVoxel) against the
 prefix, built and run offscreen; the Python examples run with only the prefix's package folder
 on the Python path; the ParaView example in pvpython with the installed plugin. Their pictures
 are compared with baselines in Testing/Baselines (SVX_WRITE_BASELINES=1 rewrites them), and the
@@ -50,7 +51,24 @@ for path in prefix.rglob("*"):
     elif str(build).encode() in data:
         raise AssertionError("%s names the build folder" % path)
 
-# 2. The C++ example, a project of its own.
+# 2. The CMake package alone brings VTK: a project that asks for nothing else builds against it.
+alone = work / "alone"
+alone.mkdir()
+(alone / "CMakeLists.txt").write_text("""cmake_minimum_required(VERSION 3.16)
+project(Alone LANGUAGES C CXX)
+find_package(SplitVoxel 0.1 REQUIRED)
+add_executable(alone alone.cxx)
+target_link_libraries(alone PRIVATE SplitVoxel::Rendering)
+""")
+(alone / "alone.cxx").write_text("""#include <vtkNew.h>
+#include <vtkSplitVoxelVolumeMapper.h>
+int main() { vtkNew<vtkSplitVoxelVolumeMapper> mapper; return mapper->GetPixelTolerance() > 0 ? 0 : 1; }
+""")
+run(["cmake", "-S", alone, "-B", alone / "build", "-G", "Ninja", "-DCMAKE_PREFIX_PATH=%s" % prefix])
+run(["cmake", "--build", alone / "build"])
+run([alone / "build" / "alone"])
+
+# 3. The C++ example, a project of its own.
 volume = work / "shapes.vti"
 run([svx, "generate", "shapes", volume, "--size", "64"])
 example = work / "cxx"
@@ -59,7 +77,7 @@ run(["cmake", "--build", example])
 cxx_png = work / "cxx.png"
 run([example / "RenderVolume", volume, "--labels", "--offscreen", cxx_png])
 
-# 3. The Python examples, with only the prefix's package folder on the path.
+# 4. The Python examples, with only the prefix's package folder on the path.
 packages = [p for p in prefix.glob("lib/python3*/dist-packages") if (p / "splitvoxel").is_dir()]
 assert len(packages) == 1, packages
 python = {"PYTHONPATH": str(packages[0])}
@@ -70,7 +88,7 @@ labels_png, live_png = work / "label_colours.png", work / "live.png"
 run([sys.executable, examples / "label_colours.py", "--offscreen", labels_png], **python)
 run([sys.executable, examples / "live_transfer_function.py", "--offscreen", live_png], **python)
 
-# 4. The ParaView example, with the installed plugin.
+# 5. The ParaView example, with the installed plugin.
 store = work / "shapes.svx"
 run([svx, "convert", volume, store, "--kind", "labels"])
 plugin = next(prefix.glob("lib/*/paraview-*/plugins/SplitVoxel/SplitVoxel.so"))
