@@ -27,6 +27,7 @@
 #include <vtkWindowToImageFilter.h>
 #include <vtkXMLImageDataReader.h>
 
+#include <cstdlib>
 #include <iostream>
 #include <string>
 
@@ -91,6 +92,14 @@ int main(int argc, char* argv[])
   {
     std::cerr << "usage: " << argv[0] << " VOLUME [--labels] [--offscreen OUT.png]\n";
     return 2;
+  }
+  // Debian's VTK draws through X, offscreen too: without a display it would abort.
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    std::cerr << argv[0] << ": no X display (DISPLAY is not set); VTK draws through X even offscreen: run it under "
+              << "xvfb-run -a\n";
+    return 1;
   }
 
   // 1. Read the volume.

@@ -88,6 +88,16 @@ labels_png, live_png = work / "label_colours.png", work / "live.png"
 run([sys.executable, examples / "label_colours.py", "--offscreen", labels_png], **python)
 run([sys.executable, examples / "live_transfer_function.py", "--offscreen", live_png], **python)
 
+# Without an X display the examples say what to do instead of aborting in VTK.
+for command, extra in (([example / "RenderVolume", volume, "--offscreen", work / "none.png"], {}),
+                       ([sys.executable, examples / "render_volume.py", volume, "--offscreen", work / "none.png"],
+                        python)):
+    env = {k: v for k, v in {**clean, **extra}.items() if k != "DISPLAY"}
+    refused = subprocess.run([str(c) for c in command], env=env, capture_output=True, text=True)
+    assert refused.returncode == 1 and "xvfb-run" in refused.stderr, (command, refused.returncode, refused.stderr)
+    assert not (work / "none.png").exists()
+print("without a display: refused with a message")
+
 # 5. The ParaView example, with the installed plugin.
 store = work / "shapes.svx"
 run([svx, "convert", volume, store, "--kind", "labels"])
