@@ -90,6 +90,7 @@ vtkSplitVoxelConverter::vtkSplitVoxelConverter()
   this->MaxIterations = defaults.maxIterations;
   this->FitStatistics = static_cast<int>(defaults.statistics);
   this->CoarseFit = static_cast<int>(defaults.coarseFit);
+  this->IntensityValue = static_cast<int>(defaults.intensityValue);
   this->BrickSize = svx::DefaultBrickSize;
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
 }
@@ -177,6 +178,7 @@ void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo)
   }
   run->kind = this->Kind == LABELS ? svx::VolumeKind::Labels : svx::VolumeKind::Intensity;
   run->info.fit.coarseFit = static_cast<svx::CoarseFit>(this->CoarseFit);
+  run->info.fit.intensityValue = static_cast<svx::IntensityValue>(this->IntensityValue);
   run->info.fit = run->info.fit.forKind(run->kind);
   // VTK 9.2's vtkMetaImageReader writes past its output when asked for a sub-extent.
   vtkAlgorithm* upstream = this->GetInputAlgorithm();
@@ -507,6 +509,8 @@ void vtkSplitVoxelConverter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FitStatistics: " << svx::fitStatisticsName(static_cast<svx::FitStatistics>(this->FitStatistics))
      << "\n";
   os << indent << "CoarseFit: " << svx::coarseFitName(static_cast<svx::CoarseFit>(this->CoarseFit)) << "\n";
+  os << indent << "IntensityValue: " << svx::intensityValueName(static_cast<svx::IntensityValue>(this->IntensityValue))
+     << "\n";
   os << indent << "BrickSize: " << this->BrickSize << "\n";
   os << indent << "Baselines: " << this->Baselines << "\n";
   os << indent << "FileName: " << this->FileName << "\n";

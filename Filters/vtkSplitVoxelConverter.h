@@ -103,6 +103,22 @@ public:
   void SetCoarseFitToDirect() { this->SetCoarseFit(DIRECT); }
   ///@}
 
+  enum IntensityValueTypes
+  {
+    MEDIAN = 0,
+    MEAN = 1
+  };
+
+  ///@{
+  /// Intensities: the value each cluster of a split voxel, and each uniform voxel, keeps of its
+  /// voxels: their mean (MEAN, the default: the least squared error, sharper pictures at coarse
+  /// levels) or their lower median (MEDIAN, the paper's).
+  vtkSetClampMacro(IntensityValue, int, MEDIAN, MEAN);
+  vtkGetMacro(IntensityValue, int);
+  void SetIntensityValueToMedian() { this->SetIntensityValue(MEDIAN); }
+  void SetIntensityValueToMean() { this->SetIntensityValue(MEAN); }
+  ///@}
+
   ///@{
   /// Classes whose barycentres are closer than this many cells give a uniform split voxel.
   /// Default 0.25.
@@ -188,6 +204,7 @@ protected:
   int MaxIterations;
   int FitStatistics;
   int CoarseFit;
+  int IntensityValue;
   int BrickSize;
   bool Baselines = false;
   std::string FileName;

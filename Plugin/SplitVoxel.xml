@@ -59,6 +59,14 @@
         each cell (keeps thin structures), or the split voxels of the level below (the paper's). Intensities always
         use the hierarchy.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="IntensityValue" command="SetIntensityValue" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="1" text="Mean" />
+          <Entry value="0" text="Median (paper)" />
+        </EnumerationDomain>
+        <Documentation>Intensities: what each cluster of a split voxel, and each uniform voxel, keeps of its voxels:
+        their mean (the least squared error) or their median (the paper's).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="SeparationThreshold" command="SetSeparationThreshold" number_of_elements="1"
         default_values="0.25">
         <DoubleRangeDomain name="range" min="0" />

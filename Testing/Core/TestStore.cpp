@@ -3,12 +3,13 @@
 #include "SameVolumes.h"
 #include "StoreBuild.h"
 
-#include "svx/octree/Conversion.h"
 #include "svx/input/Phantoms.h"
+#include "svx/octree/Conversion.h"
 #include "svx/store/BrickRecords.h"
 #include "svx/store/Store.h"
 #include "svx/store/StoreReader.h"
 #include "svx/store/StoreSchema.h"
+#include "svx/store/VolumeInfoJson.h"
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
@@ -60,9 +61,9 @@ protected:
     execute(sql);
     svx::SqliteDatabase db(Path, svx::SqliteDatabase::Mode::Create);
     svx::SqliteTransaction transaction(db);
-    svx::SqliteStatement rows = db.prepare(
-      "SELECT representation, level, bx, by, bz, min_code, max_code, empty, uniform_code, split_voxels, "
-      "COALESCE(LENGTH(data), -1) FROM bricks");
+    svx::SqliteStatement rows =
+      db.prepare("SELECT representation, level, bx, by, bz, min_code, max_code, empty, uniform_code, split_voxels, "
+                 "COALESCE(LENGTH(data), -1) FROM bricks");
     svx::SqliteStatement update = db.prepare(
       "UPDATE bricks SET checksum = ? WHERE representation = ? AND level = ? AND bx = ? AND by = ? AND bz = ?");
     while (rows.step())
@@ -127,8 +128,8 @@ TEST_F(StoreTest, EachBrickReadAloneIsItsPartOfTheLevel)
         {
           const svx::Dims b(bx, by, bz);
           const svx::BrickBox box = svx::brickBox(level.dims, reader.info().brickSize, b);
-          const std::vector<svx::SplitVoxel> cells = split ? reader.readSplitBrick(level.level, b)
-                                                           : std::vector<svx::SplitVoxel>{};
+          const std::vector<svx::SplitVoxel> cells =
+            split ? reader.readSplitBrick(level.level, b) : std::vector<svx::SplitVoxel>{};
           const std::vector<uint16_t> codes =
             split ? std::vector<uint16_t>{} : reader.readValueBrick(level.representation, level.level, b);
           ASSERT_EQ(split ? cells.size() : codes.size(), box.count());
@@ -418,4 +419,25 @@ TEST_F(StoreTest, OtherSqliteDatabase)
   fs::remove(Path);
   execute("CREATE TABLE photos(id INTEGER)");
   expectError("not a split-voxel store");
+}
+
+TEST(StoreMetadata, TheIntensityValueIsKeptAndOlderStoresKeptMedians)
+{
+  const svx::Dims dims(24, 20, 16);
+  std::vector<uint8_t> values(svx::voxelCount(dims));
+  for (size_t i = 0; i < values.size(); ++i)
+    values[i] = static_cast<uint8_t>((i * 37) % 200);
+  svx::OctreeOptions options;
+  options.fit.intensityValue = svx::IntensityValue::Median;
+  const svx::SplitVoxelVolume volume = svx::buildOctree(values.data(), dims, svx::VolumeKind::Intensity, options);
+  EXPECT_EQ(volume.info.fit.intensityValue, svx::IntensityValue::Median);
+  svx::VolumeInfo info = volume.info;
+  info.fit.intensityValue = svx::IntensityValue::Mean;
+  std::string meta = svx::volumeInfoToJson(info);
+  const std::string entry = "\"intensity_value\":\"mean\",";
+  ASSERT_NE(meta.find(entry), std::string::npos) << meta;
+  EXPECT_EQ(svx::volumeInfoFromJson(meta).fit.intensityValue, svx::IntensityValue::Mean);
+  // Metadata written before the choice existed describes medians.
+  meta.erase(meta.find(entry), entry.size());
+  EXPECT_EQ(svx::volumeInfoFromJson(meta).fit.intensityValue, svx::IntensityValue::Median);
 }

@@ -24,7 +24,7 @@ def test_help_documents_every_command_and_option():
         assert command in top
     convert = svx("convert", "--help").stdout
     for option in ("--kind", "--block", "--overlap", "--threads", "--separation", "--intensity-threshold",
-                   "--max-iterations", "--fit", "--coarse-fit", "--brick", "--baselines", "--array", "--verify",
+                   "--max-iterations", "--fit", "--coarse-fit", "--intensity-value", "--brick", "--baselines", "--array", "--verify",
                    "--force", "--json"):
         assert option in convert, option
     assert "--json" in svx("info", "--help").stdout
@@ -115,6 +115,27 @@ def test_coarse_fit_is_chosen_and_recorded(shapes, tmp_path):
     svx("convert", shapes, tmp_path / "intensity.svx", "--kind", "intensity", "--brick", "4", "--coarse-fit", "direct")
     info = json.loads(svx("info", tmp_path / "intensity.svx", "--json").stdout)
     assert info["fit"]["coarse_fit"] == "hierarchy"
+
+
+def test_intensity_value_is_chosen_and_recorded(tmp_path):
+    """--intensity-value: the clusters' means (the default) or medians, recorded in the store; the
+    planes are the same, the values differ; a value of neither is refused."""
+    volume = tmp_path / "phantom.vti"
+    svx("generate", "phantom", volume, "--size", "48")
+    stores = {}
+    for value in ("mean", "median"):
+        store = stores[value] = tmp_path / (value + ".svx")
+        out = svx("convert", volume, store, "--kind", "intensity", "--intensity-value", value).stdout
+        assert "values the clusters' %ss" % value in out
+        assert json.loads(svx("info", store, "--json").stdout)["fit"]["intensity_value"] == value
+    default = tmp_path / "default.svx"
+    svx("convert", volume, default, "--kind", "intensity")
+    assert bricks_of(default) == bricks_of(stores["mean"])
+    assert bricks_of(stores["mean"]) != bricks_of(stores["median"])
+    refused = svx("convert", volume, tmp_path / "mode.svx", "--kind", "intensity", "--intensity-value", "mode",
+                  check=False)
+    assert refused.returncode != 0 and "--intensity-value" in refused.stderr
+    assert not (tmp_path / "mode.svx").exists()
 
 
 def test_streamed_metaimage_equals_the_whole_volume(tmp_path):

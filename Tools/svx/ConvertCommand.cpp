@@ -100,6 +100,14 @@ void addConvertCommand(CLI::App& app)
       "always use the hierarchy")
     ->check(CLI::IsMember({ "direct", "hierarchy" }))
     ->default_str(svx::coarseFitName(svx::FitParameters{}.coarseFit));
+  cmd
+    ->add_option_function<std::string>(
+      "--intensity-value",
+      [args](const std::string& v) { args->settings.fit.intensityValue = svx::intensityValueFromName(v); },
+      "Intensities: what each cluster of a split voxel, and each uniform voxel, keeps of its voxels: mean (the "
+      "least squared error) or median (the paper's)")
+    ->check(CLI::IsMember({ "mean", "median" }))
+    ->default_str(svx::intensityValueName(svx::FitParameters{}.intensityValue));
   cmd->add_option("--brick", s.brickSize, "Cells per brick edge: the unit of storage and of the octree")
     ->capture_default_str()
     ->check(CLI::Range(2, svx::MaxBrickSize));

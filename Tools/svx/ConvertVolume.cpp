@@ -89,6 +89,7 @@ nlohmann::json convertToStore(vtkAlgorithm* source, const std::string& output, c
   converter->SetFitStatistics(static_cast<int>(settings.fit.statistics));
   converter->SetSurfacePlanes(settings.surfacePlanes);
   converter->SetCoarseFit(static_cast<int>(settings.fit.coarseFit));
+  converter->SetIntensityValue(static_cast<int>(settings.fit.intensityValue));
   converter->SetBrickSize(settings.brickSize);
   converter->SetBaselines(settings.baselines);
   converter->SetNumberOfThreads(settings.threads);

@@ -51,7 +51,8 @@ json storeReport(const std::string& path, const svx::StoreInfo& info)
       { { "block", v.fit.blockSize }, { "overlap", v.fit.overlap },
         { "separation_threshold", v.fit.separationThreshold }, { "intensity_threshold", v.fit.intensityThreshold },
         { "max_iterations", v.fit.maxIterations }, { "statistics", svx::fitStatisticsName(v.fit.statistics) },
-        { "coarse_fit", svx::coarseFitName(v.fit.coarseFit) } } },
+        { "coarse_fit", svx::coarseFitName(v.fit.coarseFit) },
+        { "intensity_value", svx::intensityValueName(v.fit.intensityValue) } } },
     { "brick_size", info.brickSize },
     { "raw_bytes", svx::voxelCount(v.dims) * static_cast<size_t>(svx::scalarTypeBytes(v.scalarType)) },
   };
@@ -167,8 +168,12 @@ void printReport(std::ostream& out, const json& r)
     out << ", " << r["label_count"].get<int>() << " labels";
   }
   out << "\n  fit: block " << r["fit"]["block"].get<int>() << ", overlap " << r["fit"]["overlap"].get<int>()
-      << ", coarse levels from the " << (r["fit"]["coarse_fit"] == "direct" ? "input's statistics" : "level below")
-      << "; split voxels of " << 4 + 2 * r["value_bytes"].get<int>() << " bytes\n";
+      << ", coarse levels from the " << (r["fit"]["coarse_fit"] == "direct" ? "input's statistics" : "level below");
+  if (r["kind"] == "intensity")
+  {
+    out << ", values the clusters' " << r["fit"]["intensity_value"].get<std::string>() << "s";
+  }
+  out << "; split voxels of " << 4 + 2 * r["value_bytes"].get<int>() << " bytes\n";
   out << "  store: " << megabytes(r["file_bytes"].get<double>()) << (r["complete"].get<bool>() ? "" : " (INCOMPLETE)")
       << ", bricks of " << r["brick_size"].get<int>() << "^3\n";
   for (const json& level : r["levels"])

@@ -3,6 +3,8 @@
 #include "WindowKernels.h"
 
 #include <algorithm>
+#include <cmath>
+#include <tuple>
 
 namespace svx
 {
@@ -227,7 +229,7 @@ SplitVoxel BlockFitter::chooseLabels(const FitWindow& window)
   return makeSplitVoxel(plane, first.code, Tallies[1].code);
 }
 
-uint16_t BlockFitter::blockMedian(const FitWindow& window)
+uint16_t BlockFitter::blockValue(const FitWindow& window)
 {
   BlockCodes.clear();
   const std::vector<uint16_t>& codes = window.codes();
@@ -235,7 +237,7 @@ uint16_t BlockFitter::blockMedian(const FitWindow& window)
   {
     BlockCodes.push_back(codes[i]);
   }
-  return blockCodesMedian();
+  return blockCodesValue();
 }
 
 SplitVoxel BlockFitter::uniformBlock(const SlabView<uint16_t>& codes, const Dims& block, int blockSize)
@@ -251,11 +253,21 @@ SplitVoxel BlockFitter::uniformBlock(const SlabView<uint16_t>& codes, const Dims
       BlockCodes.insert(BlockCodes.end(), row + lo.x, row + hi.x);
     }
   }
-  return makeUniformVoxel(blockCodesMedian());
+  return makeUniformVoxel(blockCodesValue());
 }
 
-uint16_t BlockFitter::blockCodesMedian()
+uint16_t BlockFitter::blockCodesValue()
 {
+  if (Params.intensityValue == IntensityValue::Mean)
+  {
+    uint64_t sum = 0;
+    for (const uint16_t c : BlockCodes)
+    {
+      sum += c;
+    }
+    const uint64_t n = BlockCodes.size();
+    return n == 0 ? 0 : static_cast<uint16_t>((sum + n / 2) / n);
+  }
   if (BlockCodes.size() > 64)
   {
     const auto mid = BlockCodes.begin() + (BlockCodes.size() - 1) / 2;
@@ -357,10 +369,17 @@ bool BlockFitter::clusterIntensities(const FitWindow& window, IntensityClusters&
   {
     return false;
   }
-  const auto [low, high] = clusterMedians(codes, lowest, highest, cut, lowCount);
   clusters.cut = cut;
-  clusters.low = low;
-  clusters.high = high;
+  if (Params.intensityValue == IntensityValue::Mean)
+  {
+    // The loop's last means are those of the final cut's clusters.
+    clusters.low = static_cast<uint16_t>(std::lround(meanLow));
+    clusters.high = static_cast<uint16_t>(std::lround(meanHigh));
+  }
+  else
+  {
+    std::tie(clusters.low, clusters.high) = clusterMedians(codes, lowest, highest, cut, lowCount);
+  }
   // Barycentres in exact integer sums, without branches: the high class's sums, and the low
   // class's by difference.
   const glm::ivec4 above = kernels::sumsAbove(codes.data(), window.xs(), window.ys(), window.zs(), n, cut);
@@ -383,7 +402,7 @@ SplitVoxel BlockFitter::fitIntensity(const FitWindow& window)
   if (!clusterIntensities(window, clusters) ||
     !planeFromMoments(clusters.highMoments, clusters.lowMoments, minSeparation, plane))
   {
-    return makeUniformVoxel(blockMedian(window));
+    return makeUniformVoxel(blockValue(window));
   }
   return makeSplitVoxel(plane, clusters.high, clusters.low);
 }
@@ -397,7 +416,7 @@ SplitVoxel BlockFitter::fitIntensityBlockInWindow(const FitWindow& window)
   }
   if (!clusterIntensities(window, clusters))
   {
-    return makeUniformVoxel(blockMedian(window));
+    return makeUniformVoxel(blockValue(window));
   }
   // The window's classes and values, which the noise of a few voxels cannot sway; where the
   // boundary crosses the block from the block's own voxels of each class.
@@ -428,13 +447,13 @@ SplitVoxel BlockFitter::fitIntensityBlockInWindow(const FitWindow& window)
   const bool windowDirection = planeFromMoments(clusters.highMoments, clusters.lowMoments, minSeparation, direction);
   if (high.count == 0 || low.count == 0)
   {
-    const uint16_t value = blockMedian(window);
+    const uint16_t value = blockValue(window);
     return windowDirection ? uniformNear(value, direction) : makeUniformVoxel(value);
   }
   Plane place;
   if (!planeFromMoments(high, low, 0.0f, place))
   {
-    return makeUniformVoxel(blockMedian(window));
+    return makeUniformVoxel(blockValue(window));
   }
   return makeSplitVoxel(steadied(place, direction, windowDirection, high, low), clusters.high, clusters.low);
 }

@@ -4,16 +4,17 @@
  *
  * Labels: the two most frequent labels of the window among those present in the block itself
  * (so that a block never takes values it does not hold), their barycentres and counts give
- * the plane. Intensities: a 1-D 2-means from the window's min and max, the cluster medians
- * as values, and the plane from the clusters' barycentres as for labels.
+ * the plane. Intensities: a 1-D 2-means from the window's min and max, the clusters' means
+ * (or, the paper's, medians: FitParameters::intensityValue) as values, and the plane from the clusters' barycentres as
+ * for labels.
  */
 #pragma once
 
+#include "../SplitVoxel.h"
+#include "../encoding/PlaneCode.h"
+#include "../encoding/ValueCodec.h"
 #include "FitParameters.h"
 #include "FitWindow.h"
-#include "../encoding/PlaneCode.h"
-#include "../SplitVoxel.h"
-#include "../encoding/ValueCodec.h"
 
 #include <glm/glm.hpp>
 
@@ -74,7 +75,7 @@ public:
   /// the plane the window fit sees. Intensities: the window's clusters and values (noise cannot
   /// sway them).
   SplitVoxel fitBlockInWindow(const FitWindow& window);
-  /// The uniform voxel of an intensity block: the median of its own codes (as fitIntensity
+  /// The uniform voxel of an intensity block: the mean or median of its own codes (as fitIntensity
   /// gives for a window whose range is under the threshold).
   SplitVoxel uniformBlock(const SlabView<uint16_t>& codes, const Dims& block, int blockSize);
   SplitVoxel fitLabels(const FitWindow& window);
@@ -87,16 +88,17 @@ private:
   struct IntensityClusters
   {
     uint32_t cut = 0;           ///< codes above it are high
-    uint16_t low = 0, high = 0; ///< the clusters' lower medians
+    uint16_t low = 0, high = 0; ///< the clusters' values (FitParameters::intensityValue)
     ClassMoments lowMoments, highMoments;
   };
   bool clusterIntensities(const FitWindow& window, IntensityClusters& clusters);
   SplitVoxel fitIntensityBlockInWindow(const FitWindow& window);
-  uint16_t blockMedian(const FitWindow& window);
+  /// The value of the block's own codes (FitParameters::intensityValue).
+  uint16_t blockValue(const FitWindow& window);
   /// The split or uniform voxel of the labels tallied in Tallies.
   SplitVoxel chooseLabels(const FitWindow& window);
-  /// The lower median of BlockCodes.
-  uint16_t blockCodesMedian();
+  /// The value of BlockCodes: their rounded mean, or their lower median.
+  uint16_t blockCodesValue();
   /// The lower medians of the codes <= cut (lowCount of them) and of the others: a walk over
   /// a histogram for small code ranges, selection otherwise.
   std::pair<uint16_t, uint16_t> clusterMedians(

@@ -44,6 +44,24 @@ CoarseFit coarseFitFromName(const std::string& name)
   throw std::invalid_argument("the coarse fit must be \"hierarchy\" or \"direct\", got \"" + name + "\"");
 }
 
+const char* intensityValueName(IntensityValue value)
+{
+  return value == IntensityValue::Median ? "median" : "mean";
+}
+
+IntensityValue intensityValueFromName(const std::string& name)
+{
+  if (name == "median")
+  {
+    return IntensityValue::Median;
+  }
+  if (name == "mean")
+  {
+    return IntensityValue::Mean;
+  }
+  throw std::invalid_argument("the intensity value must be \"median\" or \"mean\", got \"" + name + "\"");
+}
+
 FitParameters FitParameters::forKind(VolumeKind kind) const
 {
   FitParameters used = *this;
@@ -83,6 +101,10 @@ std::string FitParameters::validate() const
   if (coarseFit != CoarseFit::Hierarchy && coarseFit != CoarseFit::Direct)
   {
     return "unknown coarse fit " + std::to_string(static_cast<int>(coarseFit));
+  }
+  if (intensityValue != IntensityValue::Median && intensityValue != IntensityValue::Mean)
+  {
+    return "unknown intensity value " + std::to_string(static_cast<int>(intensityValue));
   }
   return {};
 }

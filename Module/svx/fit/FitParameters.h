@@ -40,6 +40,21 @@ const char* coarseFitName(CoarseFit fit);
 /// "hierarchy" or "direct"; throws std::invalid_argument for anything else.
 CoarseFit coarseFitFromName(const std::string& name);
 
+/// Intensities: the value a cluster of a split voxel, or a uniform voxel, keeps of its voxels.
+enum class IntensityValue : int
+{
+  /// The paper's: the lower median, which a few outlying voxels cannot sway.
+  Median = 0,
+  /// The mean: the value of least squared error, which is what a picture's error adds up. On the
+  /// intensity volumes of the rendering evaluation it gains up to 1.8 dB at coarse levels
+  /// (docs/benchmarks/rendering.md).
+  Mean = 1
+};
+
+const char* intensityValueName(IntensityValue value);
+/// "median" or "mean"; throws std::invalid_argument for anything else.
+IntensityValue intensityValueFromName(const std::string& name);
+
 struct FitParameters
 {
   /// N: edge of the block that one split voxel replaces, in input voxels.
@@ -55,6 +70,7 @@ struct FitParameters
   int maxIterations = 16;
   FitStatistics statistics = FitStatistics::Block;
   CoarseFit coarseFit = CoarseFit::Direct;
+  IntensityValue intensityValue = IntensityValue::Mean;
 
   /// An empty string when the parameters are usable, otherwise what is wrong with them.
   std::string validate() const;

@@ -49,8 +49,8 @@ std::string volumeInfoToJson(const VolumeInfo& info)
       { { "block", info.fit.blockSize }, { "overlap", info.fit.overlap },
         { "separation_threshold", info.fit.separationThreshold },
         { "intensity_threshold", info.fit.intensityThreshold }, { "max_iterations", info.fit.maxIterations },
-        { "statistics", fitStatisticsName(info.fit.statistics) },
-        { "coarse_fit", coarseFitName(info.fit.coarseFit) } } },
+        { "statistics", fitStatisticsName(info.fit.statistics) }, { "coarse_fit", coarseFitName(info.fit.coarseFit) },
+        { "intensity_value", intensityValueName(info.fit.intensityValue) } } },
   };
   return j.dump();
 }
@@ -88,6 +88,8 @@ VolumeInfo volumeInfoFromJson(const std::string& text)
     info.fit.statistics = fitStatisticsFromName(fit.value("statistics", std::string("window")));
     // ... and fitted the coarse levels to the hierarchy.
     info.fit.coarseFit = coarseFitFromName(fit.value("coarse_fit", std::string("hierarchy")));
+    // ... and kept the clusters' medians.
+    info.fit.intensityValue = intensityValueFromName(fit.value("intensity_value", std::string("median")));
     // What a reader then trusts: a grid it can draw, a fit it can name.
     if (glm::any(glm::lessThan(info.dims, Dims(1))))
     {
