@@ -3,8 +3,8 @@
 #include "SameVolumes.h"
 #include "StoreBuild.h"
 
-#include "svx/input/Phantoms.h"
 #include "svx/octree/Conversion.h"
+#include "svx/input/Phantoms.h"
 #include "svx/store/BrickRecords.h"
 #include "svx/store/Store.h"
 #include "svx/store/StoreReader.h"
@@ -61,9 +61,9 @@ protected:
     execute(sql);
     svx::SqliteDatabase db(Path, svx::SqliteDatabase::Mode::Create);
     svx::SqliteTransaction transaction(db);
-    svx::SqliteStatement rows =
-      db.prepare("SELECT representation, level, bx, by, bz, min_code, max_code, empty, uniform_code, split_voxels, "
-                 "COALESCE(LENGTH(data), -1) FROM bricks");
+    svx::SqliteStatement rows = db.prepare(
+      "SELECT representation, level, bx, by, bz, min_code, max_code, empty, uniform_code, split_voxels, "
+      "COALESCE(LENGTH(data), -1) FROM bricks");
     svx::SqliteStatement update = db.prepare(
       "UPDATE bricks SET checksum = ? WHERE representation = ? AND level = ? AND bx = ? AND by = ? AND bz = ?");
     while (rows.step())
@@ -128,8 +128,8 @@ TEST_F(StoreTest, EachBrickReadAloneIsItsPartOfTheLevel)
         {
           const svx::Dims b(bx, by, bz);
           const svx::BrickBox box = svx::brickBox(level.dims, reader.info().brickSize, b);
-          const std::vector<svx::SplitVoxel> cells =
-            split ? reader.readSplitBrick(level.level, b) : std::vector<svx::SplitVoxel>{};
+          const std::vector<svx::SplitVoxel> cells = split ? reader.readSplitBrick(level.level, b)
+                                                           : std::vector<svx::SplitVoxel>{};
           const std::vector<uint16_t> codes =
             split ? std::vector<uint16_t>{} : reader.readValueBrick(level.representation, level.level, b);
           ASSERT_EQ(split ? cells.size() : codes.size(), box.count());

@@ -5,16 +5,16 @@
  * Labels: the two most frequent labels of the window among those present in the block itself
  * (so that a block never takes values it does not hold), their barycentres and counts give
  * the plane. Intensities: a 1-D 2-means from the window's min and max, the clusters' means
- * (or, the paper's, medians: FitParameters::intensityValue) as values, and the plane from the clusters' barycentres as
- * for labels.
+ * (or the paper's medians: FitParameters::intensityValue) as values, and the plane from the
+ * clusters' barycentres as for labels.
  */
 #pragma once
 
-#include "../SplitVoxel.h"
-#include "../encoding/PlaneCode.h"
-#include "../encoding/ValueCodec.h"
 #include "FitParameters.h"
 #include "FitWindow.h"
+#include "../encoding/PlaneCode.h"
+#include "../SplitVoxel.h"
+#include "../encoding/ValueCodec.h"
 
 #include <glm/glm.hpp>
 

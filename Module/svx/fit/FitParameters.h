@@ -46,7 +46,7 @@ enum class IntensityValue : int
   /// The paper's: the lower median, which a few outlying voxels cannot sway.
   Median = 0,
   /// The mean: the value of least squared error, which is what a picture's error adds up. On the
-  /// intensity volumes of the rendering evaluation it gains up to 1.8 dB at coarse levels
+  /// intensity volumes of the rendering evaluation it gained at 39 of 44 levels, up to 2.2 dB
   /// (docs/benchmarks/rendering.md).
   Mean = 1
 };
