@@ -38,7 +38,7 @@
         <IntRangeDomain name="range" min="1" max="64" />
         <Documentation>N: input voxels per split-voxel edge.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Overlap" command="SetOverlap" number_of_elements="1" default_values="2">
+      <IntVectorProperty name="Overlap" command="SetOverlap" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="0" max="8" />
         <Documentation>M: layers of neighbouring voxels used around each block by the fit.</Documentation>
       </IntVectorProperty>

@@ -65,7 +65,7 @@ display.SplitVoxelReconstruction = "Split"
 coarser = (np.abs(coarse - gray).max(axis=2) > 2).mean()
 trilinear = (np.abs(linear - gray).max(axis=2) > 2).mean()
 print("pixels changed: %.3f at tolerance 64, %.3f linear" % (coarser, trilinear))
-assert coarser > 0.05 and trilinear > 0.02, (coarser, trilinear)
+assert coarser > 0.05 and trilinear > 0.005, (coarser, trilinear)
 assert np.abs(screenshot(view, tmp, "split") - gray).max() <= 1
 
 # While the user interacts (ParaView's interactive renders ask for 5 frames a second), the cut

@@ -84,17 +84,25 @@ def test_noisy_intensities_keep_the_two_materials():
     z, y, x = np.indices((32, 32, 32)) + 0.5
     clean = np.where(x + 0.5 * y > 20.0, 180.0, 60.0)
     noisy = np.clip(clean + rng.normal(0.0, 6.0, clean.shape), 0, 255).astype(np.uint8)
-    converter = splitvoxel.vtkSplitVoxelConverter()
-    converter.SetInputData(image_from(noisy))
-    converter.SetKindToIntensity()
-    converter.SetNumberOfThreads(2)
-    resampler = splitvoxel.vtkSplitVoxelResampler()
-    resampler.SetInputConnection(converter.GetOutputPort())
-    resampler.Update()
-    back = scalars_of(resampler.GetOutput()).astype(float)
-    # The representation denoises: it is closer to the clean volume than the input is.
-    assert np.abs(back - clean).mean() < 0.6 * np.abs(noisy - clean).mean()
-    assert np.abs(back - clean).mean() < 6.0
+
+    def error_of(overlap):
+        converter = splitvoxel.vtkSplitVoxelConverter()
+        converter.SetInputData(image_from(noisy))
+        converter.SetKindToIntensity()
+        if overlap is not None:
+            converter.SetOverlap(overlap)
+        converter.SetNumberOfThreads(2)
+        resampler = splitvoxel.vtkSplitVoxelResampler()
+        resampler.SetInputConnection(converter.GetOutputPort())
+        resampler.Update()
+        return np.abs(scalars_of(resampler.GetOutput()).astype(float) - clean).mean()
+
+    # The representation denoises: it is closer to the clean volume than the input is, and the
+    # paper's wider window (M = 2) averages more voxels than the default (M = 1).
+    noise = np.abs(noisy - clean).mean()
+    default, wide = error_of(None), error_of(2)
+    assert default < 0.7 * noise and default < 6.0
+    assert wide < 0.6 * noise and wide < default
 
 
 def test_copies_carry_the_split_voxels():
