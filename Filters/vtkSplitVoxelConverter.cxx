@@ -91,6 +91,7 @@ vtkSplitVoxelConverter::vtkSplitVoxelConverter()
   this->FitStatistics = static_cast<int>(defaults.statistics);
   this->CoarseFit = static_cast<int>(defaults.coarseFit);
   this->IntensityValue = static_cast<int>(defaults.intensityValue);
+  this->PlanePlacement = static_cast<int>(defaults.planePlacement);
   this->BrickSize = svx::DefaultBrickSize;
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
 }
@@ -179,6 +180,7 @@ void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo)
   run->kind = this->Kind == LABELS ? svx::VolumeKind::Labels : svx::VolumeKind::Intensity;
   run->info.fit.coarseFit = static_cast<svx::CoarseFit>(this->CoarseFit);
   run->info.fit.intensityValue = static_cast<svx::IntensityValue>(this->IntensityValue);
+  run->info.fit.planePlacement = static_cast<svx::PlanePlacement>(this->PlanePlacement);
   run->info.fit = run->info.fit.forKind(run->kind);
   // VTK 9.2's vtkMetaImageReader writes past its output when asked for a sub-extent.
   vtkAlgorithm* upstream = this->GetInputAlgorithm();
@@ -510,6 +512,8 @@ void vtkSplitVoxelConverter::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "CoarseFit: " << svx::coarseFitName(static_cast<svx::CoarseFit>(this->CoarseFit)) << "\n";
   os << indent << "IntensityValue: " << svx::intensityValueName(static_cast<svx::IntensityValue>(this->IntensityValue))
+     << "\n";
+  os << indent << "PlanePlacement: " << svx::planePlacementName(static_cast<svx::PlanePlacement>(this->PlanePlacement))
      << "\n";
   os << indent << "BrickSize: " << this->BrickSize << "\n";
   os << indent << "Baselines: " << this->Baselines << "\n";

@@ -119,6 +119,22 @@ public:
   void SetIntensityValueToMean() { this->SetIntensityValue(MEAN); }
   ///@}
 
+  enum PlanePlacementTypes
+  {
+    BARYCENTRES = 0,
+    VOLUME = 1
+  };
+
+  ///@{
+  /// Where a split voxel's plane crosses its cell: where each side holds its class's share of the
+  /// cell's voxels (VOLUME, the default: thin structures stay thin at coarse levels), or between
+  /// the classes' barycentres, divided by their counts (BARYCENTRES, the paper's).
+  vtkSetClampMacro(PlanePlacement, int, BARYCENTRES, VOLUME);
+  vtkGetMacro(PlanePlacement, int);
+  void SetPlanePlacementToBarycentres() { this->SetPlanePlacement(BARYCENTRES); }
+  void SetPlanePlacementToVolume() { this->SetPlanePlacement(VOLUME); }
+  ///@}
+
   ///@{
   /// Classes whose barycentres are closer than this many cells give a uniform split voxel.
   /// Default 0.25.
@@ -205,6 +221,7 @@ protected:
   int FitStatistics;
   int CoarseFit;
   int IntensityValue;
+  int PlanePlacement;
   int BrickSize;
   bool Baselines = false;
   std::string FileName;

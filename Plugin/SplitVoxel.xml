@@ -67,6 +67,15 @@
         <Documentation>Intensities: what each cluster of a split voxel, and each uniform voxel, keeps of its voxels:
         their mean (the least squared error) or their median (the paper's).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="PlanePlacement" command="SetPlanePlacement" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="1" text="Volume" />
+          <Entry value="0" text="Barycentres (paper)" />
+        </EnumerationDomain>
+        <Documentation>Where a split voxel's plane crosses its cell: where each side holds its class's share of the
+        cell's voxels (thin structures stay thin at coarse levels), or between the classes' barycentres (the
+        paper's).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="SeparationThreshold" command="SetSeparationThreshold" number_of_elements="1"
         default_values="0.25">
         <DoubleRangeDomain name="range" min="0" />

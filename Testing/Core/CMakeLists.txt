@@ -15,6 +15,7 @@ add_executable(svxCoreTests
   TestVdbFile.cpp
   TestPhantoms.cpp
   TestPlaneCode.cpp
+  TestPlanePlacement.cpp
   TestRayCaster.cpp
   TestSplitField.cpp
   TestSurfacePlanes.cpp

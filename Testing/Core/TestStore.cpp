@@ -441,3 +441,20 @@ TEST(StoreMetadata, TheIntensityValueIsKeptAndOlderStoresKeptMedians)
   meta.erase(meta.find(entry), entry.size());
   EXPECT_EQ(svx::volumeInfoFromJson(meta).fit.intensityValue, svx::IntensityValue::Median);
 }
+
+TEST(StoreMetadata, ThePlanePlacementIsKeptAndOlderStoresPlacedByBarycentres)
+{
+  svx::VolumeInfo info;
+  info.dims = svx::Dims(8);
+  EXPECT_EQ(info.fit.planePlacement, svx::PlanePlacement::Volume);
+  std::string meta = svx::volumeInfoToJson(info);
+  const std::string entry = "\"plane_placement\":\"volume\",";
+  ASSERT_NE(meta.find(entry), std::string::npos) << meta;
+  EXPECT_EQ(svx::volumeInfoFromJson(meta).fit.planePlacement, svx::PlanePlacement::Volume);
+  info.fit.planePlacement = svx::PlanePlacement::Barycentres;
+  EXPECT_EQ(svx::volumeInfoFromJson(svx::volumeInfoToJson(info)).fit.planePlacement, svx::PlanePlacement::Barycentres);
+  // Metadata written before the choice existed describes the paper's placement.
+  meta.erase(meta.find(entry), entry.size());
+  EXPECT_EQ(svx::volumeInfoFromJson(meta).fit.planePlacement, svx::PlanePlacement::Barycentres);
+  EXPECT_THROW(svx::planePlacementFromName("middle"), std::invalid_argument);
+}

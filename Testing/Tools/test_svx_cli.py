@@ -24,7 +24,7 @@ def test_help_documents_every_command_and_option():
         assert command in top
     convert = svx("convert", "--help").stdout
     for option in ("--kind", "--block", "--overlap", "--threads", "--separation", "--intensity-threshold",
-                   "--max-iterations", "--fit", "--coarse-fit", "--intensity-value", "--brick", "--baselines", "--array", "--verify",
+                   "--max-iterations", "--fit", "--coarse-fit", "--intensity-value", "--plane-placement", "--brick", "--baselines", "--array", "--verify",
                    "--force", "--json"):
         assert option in convert, option
     assert "--json" in svx("info", "--help").stdout
@@ -117,25 +117,38 @@ def test_coarse_fit_is_chosen_and_recorded(shapes, tmp_path):
     assert info["fit"]["coarse_fit"] == "hierarchy"
 
 
-def test_intensity_value_is_chosen_and_recorded(tmp_path):
-    """--intensity-value: the clusters' means (the default) or medians, recorded in the store; the
-    planes are the same, the values differ; a value of neither is refused."""
+def check_fit_choice(tmp_path, option, key, choices, said, refused_choice):
+    """A fit choice of convert: each of `choices` (the default first) is recorded in the store
+    under fit[key] and said as `said % choice`; the default is what no option gives; the choices
+    give different bricks; anything else is refused, and writes nothing."""
     volume = tmp_path / "phantom.vti"
     svx("generate", "phantom", volume, "--size", "48")
     stores = {}
-    for value in ("mean", "median"):
-        store = stores[value] = tmp_path / (value + ".svx")
-        out = svx("convert", volume, store, "--kind", "intensity", "--intensity-value", value).stdout
-        assert "values the clusters' %ss" % value in out
-        assert json.loads(svx("info", store, "--json").stdout)["fit"]["intensity_value"] == value
+    for choice in choices:
+        store = stores[choice] = tmp_path / (choice + ".svx")
+        out = svx("convert", volume, store, "--kind", "intensity", option, choice).stdout
+        assert said % choice in out
+        assert json.loads(svx("info", store, "--json").stdout)["fit"][key] == choice
     default = tmp_path / "default.svx"
     svx("convert", volume, default, "--kind", "intensity")
-    assert bricks_of(default) == bricks_of(stores["mean"])
-    assert bricks_of(stores["mean"]) != bricks_of(stores["median"])
-    refused = svx("convert", volume, tmp_path / "mode.svx", "--kind", "intensity", "--intensity-value", "mode",
+    assert bricks_of(default) == bricks_of(stores[choices[0]])
+    assert bricks_of(stores[choices[0]]) != bricks_of(stores[choices[1]])
+    refused = svx("convert", volume, tmp_path / "refused.svx", "--kind", "intensity", option, refused_choice,
                   check=False)
-    assert refused.returncode != 0 and "--intensity-value" in refused.stderr
-    assert not (tmp_path / "mode.svx").exists()
+    assert refused.returncode != 0 and option in refused.stderr
+    assert not (tmp_path / "refused.svx").exists()
+
+
+def test_plane_placement_is_chosen_and_recorded(tmp_path):
+    """--plane-placement: volume (the default) or the paper's barycentres; the planes differ."""
+    check_fit_choice(tmp_path, "--plane-placement", "plane_placement", ("volume", "barycentres"),
+                     "planes placed by %s", "middle")
+
+
+def test_intensity_value_is_chosen_and_recorded(tmp_path):
+    """--intensity-value: the clusters' means (the default) or medians; the values differ."""
+    check_fit_choice(tmp_path, "--intensity-value", "intensity_value", ("mean", "median"),
+                     "values the clusters' %ss", "mode")
 
 
 def test_streamed_metaimage_equals_the_whole_volume(tmp_path):

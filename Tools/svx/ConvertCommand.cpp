@@ -108,6 +108,15 @@ void addConvertCommand(CLI::App& app)
       "least squared error) or median (the paper's)")
     ->check(CLI::IsMember({ "mean", "median" }))
     ->default_str(svx::intensityValueName(svx::FitParameters{}.intensityValue));
+  cmd
+    ->add_option_function<std::string>(
+      "--plane-placement",
+      [args](const std::string& v) { args->settings.fit.planePlacement = svx::planePlacementFromName(v); },
+      "Where a split voxel's plane crosses its cell: volume (each side holds its class's share of the cell's "
+      "voxels, so that thin structures stay thin at coarse levels) or barycentres (between the classes' "
+      "barycentres, divided by their counts: the paper's)")
+    ->check(CLI::IsMember({ "volume", "barycentres" }))
+    ->default_str(svx::planePlacementName(svx::FitParameters{}.planePlacement));
   cmd->add_option("--brick", s.brickSize, "Cells per brick edge: the unit of storage and of the octree")
     ->capture_default_str()
     ->check(CLI::Range(2, svx::MaxBrickSize));

@@ -90,6 +90,7 @@ nlohmann::json convertToStore(vtkAlgorithm* source, const std::string& output, c
   converter->SetSurfacePlanes(settings.surfacePlanes);
   converter->SetCoarseFit(static_cast<int>(settings.fit.coarseFit));
   converter->SetIntensityValue(static_cast<int>(settings.fit.intensityValue));
+  converter->SetPlanePlacement(static_cast<int>(settings.fit.planePlacement));
   converter->SetBrickSize(settings.brickSize);
   converter->SetBaselines(settings.baselines);
   converter->SetNumberOfThreads(settings.threads);

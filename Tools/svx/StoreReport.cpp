@@ -52,7 +52,8 @@ json storeReport(const std::string& path, const svx::StoreInfo& info)
         { "separation_threshold", v.fit.separationThreshold }, { "intensity_threshold", v.fit.intensityThreshold },
         { "max_iterations", v.fit.maxIterations }, { "statistics", svx::fitStatisticsName(v.fit.statistics) },
         { "coarse_fit", svx::coarseFitName(v.fit.coarseFit) },
-        { "intensity_value", svx::intensityValueName(v.fit.intensityValue) } } },
+        { "intensity_value", svx::intensityValueName(v.fit.intensityValue) },
+        { "plane_placement", svx::planePlacementName(v.fit.planePlacement) } } },
     { "brick_size", info.brickSize },
     { "raw_bytes", svx::voxelCount(v.dims) * static_cast<size_t>(svx::scalarTypeBytes(v.scalarType)) },
   };
@@ -173,6 +174,7 @@ void printReport(std::ostream& out, const json& r)
   {
     out << ", values the clusters' " << r["fit"]["intensity_value"].get<std::string>() << "s";
   }
+  out << ", planes placed by " << (r["fit"]["plane_placement"] == "volume" ? "volume" : "barycentres");
   out << "; split voxels of " << 4 + 2 * r["value_bytes"].get<int>() << " bytes\n";
   out << "  store: " << megabytes(r["file_bytes"].get<double>()) << (r["complete"].get<bool>() ? "" : " (INCOMPLETE)")
       << ", bricks of " << r["brick_size"].get<int>() << "^3\n";

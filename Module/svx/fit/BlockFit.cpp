@@ -30,6 +30,80 @@ bool planeFromMoments(const ClassMoments& front, const ClassMoments& back, float
   return true;
 }
 
+namespace
+{
+/// The unit cube cut by planes of one normal: with every component made positive (mirroring
+/// the cube), the front of n . (x - 0.5) + d > 0 is a . y > sum(a) / 2 - d.
+struct CubeCut
+{
+  double a[3];
+  double halfSum = 0.0;
+
+  explicit CubeCut(const glm::vec3& normal)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      // A component of 0 would divide by 0 below; 1e-3 moves the share by at most 1e-3.
+      a[i] = std::max(static_cast<double>(glm::abs(normal[i])), 1e-3);
+      halfSum += 0.5 * a[i];
+    }
+  }
+
+  /// The share of the cube in front of the plane of offset d, and its derivative in d (the
+  /// plane's area in the cube): inclusion-exclusion over the cube's corners.
+  std::pair<double, double> front(double d) const
+  {
+    const double t = halfSum - d;
+    double below = 0.0, area = 0.0;
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      double s = t;
+      int bits = 0;
+      for (int i = 0; i < 3; ++i)
+      {
+        if (corner & (1 << i))
+        {
+          s -= a[i];
+          ++bits;
+        }
+      }
+      if (s > 0.0)
+      {
+        const double sign = bits % 2 ? -1.0 : 1.0;
+        below += sign * s * s * s;
+        area += sign * s * s;
+      }
+    }
+    const double product = a[0] * a[1] * a[2];
+    return { 1.0 - std::clamp(below / (6.0 * product), 0.0, 1.0), std::max(area / (2.0 * product), 0.0) };
+  }
+};
+} // namespace
+
+Plane keepingShares(const Plane& plane, float frontShare)
+{
+  // Newton's method on the share, which grows with d, kept inside a bracket that halves
+  // whenever a step would leave it.
+  const CubeCut cut(plane.normal);
+  const double support = cubeSupport(plane.normal);
+  double lo = -support, hi = support, d = 0.0;
+  for (int i = 0; i < 40; ++i)
+  {
+    const auto [share, slope] = cut.front(d);
+    const double error = share - frontShare;
+    if (std::abs(error) < 1e-6)
+    {
+      break;
+    }
+    (error < 0.0 ? lo : hi) = d;
+    const double step = slope > 0.0 ? d - error / slope : lo - 1.0;
+    d = step > lo && step < hi ? step : 0.5 * (lo + hi);
+  }
+  Plane kept = plane;
+  kept.offset = static_cast<float>(d);
+  return kept;
+}
+
 SplitVoxel uniformNear(uint16_t code, const Plane& plane)
 {
   return glm::abs(plane.offset) <= cubeSupport(plane.normal) ? makeUniformVoxel(code, plane) : makeUniformVoxel(code);
@@ -128,6 +202,22 @@ BlockFitter::BlockFitter(VolumeKind kind, const FitParameters& params, double in
 {
 }
 
+Plane placedByVolume(const Plane& plane, const ClassMoments& front, const ClassMoments& back)
+{
+  Plane kept = keepingShares(plane, static_cast<float>(front.count) / static_cast<float>(front.count + back.count));
+  // The offsets of the planes through either barycentre (the front's is the smaller one when
+  // the normal points from the back barycentre to the front one).
+  const float throughFront = -glm::dot(plane.normal, front.barycentre() - glm::vec3(0.5f));
+  const float throughBack = -glm::dot(plane.normal, back.barycentre() - glm::vec3(0.5f));
+  kept.offset = glm::clamp(kept.offset, std::min(throughFront, throughBack), std::max(throughFront, throughBack));
+  return kept;
+}
+
+Plane BlockFitter::placed(const Plane& plane, const ClassMoments& front, const ClassMoments& back) const
+{
+  return Params.planePlacement == PlanePlacement::Volume ? placedByVolume(plane, front, back) : plane;
+}
+
 SplitVoxel BlockFitter::fit(const FitWindow& window)
 {
   return Kind == VolumeKind::Labels ? fitLabels(window) : fitIntensity(window);
@@ -157,7 +247,8 @@ SplitVoxel BlockFitter::fitBlockInWindow(const FitWindow& window)
     return own;
   }
   const bool windowDirection = planeFromMoments(windowFront, windowBack, minSeparation, direction);
-  return makeSplitVoxel(steadied(place, direction, windowDirection, blockFront, blockBack), own.front, own.back);
+  return makeSplitVoxel(placed(steadied(place, direction, windowDirection, blockFront, blockBack), blockFront, blockBack),
+    own.front, own.back);
 }
 
 SplitVoxel BlockFitter::fitLabels(const FitWindow& window)
@@ -455,7 +546,8 @@ SplitVoxel BlockFitter::fitIntensityBlockInWindow(const FitWindow& window)
   {
     return makeUniformVoxel(blockValue(window));
   }
-  return makeSplitVoxel(steadied(place, direction, windowDirection, high, low), clusters.high, clusters.low);
+  return makeSplitVoxel(
+    placed(steadied(place, direction, windowDirection, high, low), high, low), clusters.high, clusters.low);
 }
 
 } // namespace svx

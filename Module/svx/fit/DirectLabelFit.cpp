@@ -116,7 +116,8 @@ SplitVoxel uniformWithNeighbours(const CellLabelSums& around, uint16_t code, int
 
 } // namespace
 
-SplitVoxel fitCellLabels(const LabelMoment* labels, int count, int level, float minSeparation)
+SplitVoxel fitCellLabels(
+  const LabelMoment* labels, int count, int level, float minSeparation, PlanePlacement placement)
 {
   if (count == 0)
   {
@@ -135,15 +136,19 @@ SplitVoxel fitCellLabels(const LabelMoment* labels, int count, int level, float 
   {
     return makeUniformVoxel(first.code);
   }
+  if (placement == PlanePlacement::Volume)
+  {
+    plane = placedByVolume(plane, moments(first), moments(second));
+  }
   return makeSplitVoxel(plane, first.code, second.code);
 }
 
 std::vector<SplitVoxel> fitLabelRows(const LabelStatisticsRows& statistics, int rowBegin, int rowEnd,
-  double separationThreshold, const TaskOptions& options)
+  const FitParameters& fit, const TaskOptions& options)
 {
   const Dims rows(statistics.dims.x, statistics.dims.y, rowEnd - rowBegin);
   std::vector<SplitVoxel> voxels(voxelCount(rows));
-  const float minSeparation = static_cast<float>(separationThreshold / static_cast<double>(1 << statistics.level));
+  const float minSeparation = static_cast<float>(fit.separationThreshold / static_cast<double>(1 << statistics.level));
   parallelForRows(rows.y, rows.z, options,
     [&](int y, int row)
     {
@@ -153,7 +158,7 @@ std::vector<SplitVoxel> fitLabelRows(const LabelStatisticsRows& statistics, int 
       {
         const size_t c = statistics.cell(x, y, z);
         SplitVoxel voxel =
-          fitCellLabels(statistics.labels(c), statistics.labelCount(c), statistics.level, minSeparation);
+          fitCellLabels(statistics.labels(c), statistics.labelCount(c), statistics.level, minSeparation, fit.planePlacement);
         // Split cells keep their own planes: turning them to the neighbourhood's direction (as
         // BlockFitter::fitBlockInWindow does) steadies normals but misplaces thin and curved
         // structures (label disagreement up by a third on labels_frog).

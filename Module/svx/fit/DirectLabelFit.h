@@ -12,6 +12,7 @@
  */
 #pragma once
 
+#include "FitParameters.h"
 #include "LabelStatistics.h"
 #include "../Parallel.h"
 #include "../SplitVoxel.h"
@@ -23,12 +24,13 @@ namespace svx
 
 /// The split voxel of one cell of `level` from its labels, most frequent first (no shading
 /// plane). minSeparation: in the cell's local units.
-SplitVoxel fitCellLabels(const LabelMoment* labels, int count, int level, float minSeparation);
+SplitVoxel fitCellLabels(
+  const LabelMoment* labels, int count, int level, float minSeparation, PlanePlacement placement);
 
 /// Cell rows [rowBegin, rowEnd) of the level of `statistics`, which holds them and, where the
-/// level has them, the neighbouring rows rowBegin - 1 and rowEnd (for the shading planes).
-/// separationThreshold: in input voxels (FitParameters).
+/// level has them, the neighbouring rows rowBegin - 1 and rowEnd (for the shading planes), with
+/// fit's separation threshold and plane placement.
 std::vector<SplitVoxel> fitLabelRows(const LabelStatisticsRows& statistics, int rowBegin, int rowEnd,
-  double separationThreshold, const TaskOptions& options = {});
+  const FitParameters& fit, const TaskOptions& options = {});
 
 } // namespace svx

@@ -62,6 +62,24 @@ IntensityValue intensityValueFromName(const std::string& name)
   throw std::invalid_argument("the intensity value must be \"median\" or \"mean\", got \"" + name + "\"");
 }
 
+const char* planePlacementName(PlanePlacement placement)
+{
+  return placement == PlanePlacement::Barycentres ? "barycentres" : "volume";
+}
+
+PlanePlacement planePlacementFromName(const std::string& name)
+{
+  if (name == "barycentres")
+  {
+    return PlanePlacement::Barycentres;
+  }
+  if (name == "volume")
+  {
+    return PlanePlacement::Volume;
+  }
+  throw std::invalid_argument("the plane placement must be \"barycentres\" or \"volume\", got \"" + name + "\"");
+}
+
 FitParameters FitParameters::forKind(VolumeKind kind) const
 {
   FitParameters used = *this;
@@ -105,6 +123,10 @@ std::string FitParameters::validate() const
   if (intensityValue != IntensityValue::Median && intensityValue != IntensityValue::Mean)
   {
     return "unknown intensity value " + std::to_string(static_cast<int>(intensityValue));
+  }
+  if (planePlacement != PlanePlacement::Barycentres && planePlacement != PlanePlacement::Volume)
+  {
+    return "unknown plane placement " + std::to_string(static_cast<int>(planePlacement));
   }
   return {};
 }

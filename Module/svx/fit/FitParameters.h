@@ -55,6 +55,22 @@ const char* intensityValueName(IntensityValue value);
 /// "median" or "mean"; throws std::invalid_argument for anything else.
 IntensityValue intensityValueFromName(const std::string& name);
 
+/// Where a split voxel's plane crosses its cell, along the normal its classes' barycentres give.
+/// FitStatistics::Window always places it between the window's barycentres (the paper's fit).
+enum class PlanePlacement : int
+{
+  /// The paper's: through the point that divides the classes' barycentres by their counts.
+  Barycentres = 0,
+  /// Where each side of the plane holds its class's share of the cell's voxels, as far as it
+  /// can without passing either class's barycentre, so that a thin structure in a coarse cell
+  /// stays thin rather than filling the cell up to its barycentre (BlockFit.h placedByVolume).
+  Volume = 1
+};
+
+const char* planePlacementName(PlanePlacement placement);
+/// "barycentres" or "volume"; throws std::invalid_argument for anything else.
+PlanePlacement planePlacementFromName(const std::string& name);
+
 struct FitParameters
 {
   /// N: edge of the block that one split voxel replaces, in input voxels.
@@ -73,6 +89,7 @@ struct FitParameters
   FitStatistics statistics = FitStatistics::Block;
   CoarseFit coarseFit = CoarseFit::Direct;
   IntensityValue intensityValue = IntensityValue::Mean;
+  PlanePlacement planePlacement = PlanePlacement::Volume;
 
   /// An empty string when the parameters are usable, otherwise what is wrong with them.
   std::string validate() const;

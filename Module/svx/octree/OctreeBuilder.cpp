@@ -261,7 +261,7 @@ std::vector<SplitVoxel> OctreeBuilder::directRows(
     }
     const TaskOptions chunk = stage(begin + (end - begin) * (c0 - rowBegin) / (rowEnd - rowBegin),
       begin + (end - begin) * (c1 - rowBegin) / (rowEnd - rowBegin));
-    const std::vector<SplitVoxel> fitted = fitLabelRows(window, c0, c1, Info.fit.separationThreshold, chunk);
+    const std::vector<SplitVoxel> fitted = fitLabelRows(window, c0, c1, Info.fit, chunk);
     voxels.insert(voxels.end(), fitted.begin(), fitted.end());
     if (level < RootLevel)
     {

@@ -50,7 +50,8 @@ std::string volumeInfoToJson(const VolumeInfo& info)
         { "separation_threshold", info.fit.separationThreshold },
         { "intensity_threshold", info.fit.intensityThreshold }, { "max_iterations", info.fit.maxIterations },
         { "statistics", fitStatisticsName(info.fit.statistics) }, { "coarse_fit", coarseFitName(info.fit.coarseFit) },
-        { "intensity_value", intensityValueName(info.fit.intensityValue) } } },
+        { "intensity_value", intensityValueName(info.fit.intensityValue) },
+        { "plane_placement", planePlacementName(info.fit.planePlacement) } } },
   };
   return j.dump();
 }
@@ -90,6 +91,7 @@ VolumeInfo volumeInfoFromJson(const std::string& text)
     info.fit.coarseFit = coarseFitFromName(fit.value("coarse_fit", std::string("hierarchy")));
     // ... and kept the clusters' medians.
     info.fit.intensityValue = intensityValueFromName(fit.value("intensity_value", std::string("median")));
+    info.fit.planePlacement = planePlacementFromName(fit.value("plane_placement", std::string("barycentres")));
     // What a reader then trusts: a grid it can draw, a fit it can name.
     if (glm::any(glm::lessThan(info.dims, Dims(1))))
     {
