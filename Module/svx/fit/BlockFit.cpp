@@ -104,6 +104,17 @@ Plane keepingShares(const Plane& plane, float frontShare)
   return kept;
 }
 
+Plane placedByVolume(const Plane& plane, const ClassMoments& front, const ClassMoments& back)
+{
+  Plane kept = keepingShares(plane, static_cast<float>(front.count) / static_cast<float>(front.count + back.count));
+  // The offsets of the planes through either barycentre (the front's is the smaller one when
+  // the normal points from the back barycentre to the front one).
+  const float throughFront = -glm::dot(plane.normal, front.barycentre() - glm::vec3(0.5f));
+  const float throughBack = -glm::dot(plane.normal, back.barycentre() - glm::vec3(0.5f));
+  kept.offset = glm::clamp(kept.offset, std::min(throughFront, throughBack), std::max(throughFront, throughBack));
+  return kept;
+}
+
 SplitVoxel uniformNear(uint16_t code, const Plane& plane)
 {
   return glm::abs(plane.offset) <= cubeSupport(plane.normal) ? makeUniformVoxel(code, plane) : makeUniformVoxel(code);
@@ -202,17 +213,6 @@ BlockFitter::BlockFitter(VolumeKind kind, const FitParameters& params, double in
 {
 }
 
-Plane placedByVolume(const Plane& plane, const ClassMoments& front, const ClassMoments& back)
-{
-  Plane kept = keepingShares(plane, static_cast<float>(front.count) / static_cast<float>(front.count + back.count));
-  // The offsets of the planes through either barycentre (the front's is the smaller one when
-  // the normal points from the back barycentre to the front one).
-  const float throughFront = -glm::dot(plane.normal, front.barycentre() - glm::vec3(0.5f));
-  const float throughBack = -glm::dot(plane.normal, back.barycentre() - glm::vec3(0.5f));
-  kept.offset = glm::clamp(kept.offset, std::min(throughFront, throughBack), std::max(throughFront, throughBack));
-  return kept;
-}
-
 Plane BlockFitter::placed(const Plane& plane, const ClassMoments& front, const ClassMoments& back) const
 {
   return Params.planePlacement == PlanePlacement::Volume ? placedByVolume(plane, front, back) : plane;
@@ -247,8 +247,9 @@ SplitVoxel BlockFitter::fitBlockInWindow(const FitWindow& window)
     return own;
   }
   const bool windowDirection = planeFromMoments(windowFront, windowBack, minSeparation, direction);
-  return makeSplitVoxel(placed(steadied(place, direction, windowDirection, blockFront, blockBack), blockFront, blockBack),
-    own.front, own.back);
+  return makeSplitVoxel(
+    placed(steadied(place, direction, windowDirection, blockFront, blockBack), blockFront, blockBack), own.front,
+    own.back);
 }
 
 SplitVoxel BlockFitter::fitLabels(const FitWindow& window)

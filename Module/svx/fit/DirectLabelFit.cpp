@@ -116,8 +116,7 @@ SplitVoxel uniformWithNeighbours(const CellLabelSums& around, uint16_t code, int
 
 } // namespace
 
-SplitVoxel fitCellLabels(
-  const LabelMoment* labels, int count, int level, float minSeparation, PlanePlacement placement)
+SplitVoxel fitCellLabels(const LabelMoment* labels, int count, int level, float minSeparation, PlanePlacement placement)
 {
   if (count == 0)
   {
@@ -143,8 +142,8 @@ SplitVoxel fitCellLabels(
   return makeSplitVoxel(plane, first.code, second.code);
 }
 
-std::vector<SplitVoxel> fitLabelRows(const LabelStatisticsRows& statistics, int rowBegin, int rowEnd,
-  const FitParameters& fit, const TaskOptions& options)
+std::vector<SplitVoxel> fitLabelRows(
+  const LabelStatisticsRows& statistics, int rowBegin, int rowEnd, const FitParameters& fit, const TaskOptions& options)
 {
   const Dims rows(statistics.dims.x, statistics.dims.y, rowEnd - rowBegin);
   std::vector<SplitVoxel> voxels(voxelCount(rows));
@@ -157,8 +156,8 @@ std::vector<SplitVoxel> fitLabelRows(const LabelStatisticsRows& statistics, int 
       for (int x = 0; x < rows.x; ++x)
       {
         const size_t c = statistics.cell(x, y, z);
-        SplitVoxel voxel =
-          fitCellLabels(statistics.labels(c), statistics.labelCount(c), statistics.level, minSeparation, fit.planePlacement);
+        SplitVoxel voxel = fitCellLabels(
+          statistics.labels(c), statistics.labelCount(c), statistics.level, minSeparation, fit.planePlacement);
         // Split cells keep their own planes: turning them to the neighbourhood's direction (as
         // BlockFitter::fitBlockInWindow does) steadies normals but misplaces thin and curved
         // structures (label disagreement up by a third on labels_frog).
