@@ -76,8 +76,8 @@ struct FitParameters
   /// N: edge of the block that one split voxel replaces, in input voxels.
   int blockSize = 2;
   /// M: layers of neighbouring voxels added around the block for the fit. The paper's is 2;
-  /// 1 gained on 39 of the 44 levels of the intensity volumes of the rendering evaluation, up
-  /// to 4 dB, and left the label volumes' pictures as they were (docs/benchmarks/rendering.md).
+  /// 1 gained on 39 of the 44 intensity levels of the rendering evaluation, up to 1.8 dB (README
+  /// "Fitting"), and left the label volumes' coarse levels as they were.
   int overlap = 1;
   /// Two classes whose barycentres are closer than this (in input voxels) make a uniform voxel.
   double separationThreshold = 0.25;
