@@ -174,7 +174,7 @@ void printReport(std::ostream& out, const json& r)
   {
     out << ", values the clusters' " << r["fit"]["intensity_value"].get<std::string>() << "s";
   }
-  out << ", planes placed by " << (r["fit"]["plane_placement"] == "volume" ? "volume" : "barycentres");
+  out << ", planes placed by " << r["fit"]["plane_placement"].get<std::string>();
   out << "; split voxels of " << 4 + 2 * r["value_bytes"].get<int>() << " bytes\n";
   out << "  store: " << megabytes(r["file_bytes"].get<double>()) << (r["complete"].get<bool>() ? "" : " (INCOMPLETE)")
       << ", bricks of " << r["brick_size"].get<int>() << "^3\n";

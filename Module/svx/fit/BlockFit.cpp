@@ -104,8 +104,12 @@ Plane keepingShares(const Plane& plane, float frontShare)
   return kept;
 }
 
-Plane placedByVolume(const Plane& plane, const ClassMoments& front, const ClassMoments& back)
+Plane placedBy(PlanePlacement placement, const Plane& plane, const ClassMoments& front, const ClassMoments& back)
 {
+  if (placement == PlanePlacement::Barycentres)
+  {
+    return plane;
+  }
   Plane kept = keepingShares(plane, static_cast<float>(front.count) / static_cast<float>(front.count + back.count));
   // The offsets of the planes through either barycentre (the front's is the smaller one when
   // the normal points from the back barycentre to the front one).
@@ -213,11 +217,6 @@ BlockFitter::BlockFitter(VolumeKind kind, const FitParameters& params, double in
 {
 }
 
-Plane BlockFitter::placed(const Plane& plane, const ClassMoments& front, const ClassMoments& back) const
-{
-  return Params.planePlacement == PlanePlacement::Volume ? placedByVolume(plane, front, back) : plane;
-}
-
 SplitVoxel BlockFitter::fit(const FitWindow& window)
 {
   return Kind == VolumeKind::Labels ? fitLabels(window) : fitIntensity(window);
@@ -247,9 +246,8 @@ SplitVoxel BlockFitter::fitBlockInWindow(const FitWindow& window)
     return own;
   }
   const bool windowDirection = planeFromMoments(windowFront, windowBack, minSeparation, direction);
-  return makeSplitVoxel(
-    placed(steadied(place, direction, windowDirection, blockFront, blockBack), blockFront, blockBack), own.front,
-    own.back);
+  const Plane plane = steadied(place, direction, windowDirection, blockFront, blockBack);
+  return makeSplitVoxel(placedBy(Params.planePlacement, plane, blockFront, blockBack), own.front, own.back);
 }
 
 SplitVoxel BlockFitter::fitLabels(const FitWindow& window)
@@ -547,8 +545,8 @@ SplitVoxel BlockFitter::fitIntensityBlockInWindow(const FitWindow& window)
   {
     return makeUniformVoxel(blockValue(window));
   }
-  return makeSplitVoxel(
-    placed(steadied(place, direction, windowDirection, high, low), high, low), clusters.high, clusters.low);
+  const Plane plane = steadied(place, direction, windowDirection, high, low);
+  return makeSplitVoxel(placedBy(Params.planePlacement, plane, high, low), clusters.high, clusters.low);
 }
 
 } // namespace svx

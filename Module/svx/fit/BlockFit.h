@@ -44,14 +44,14 @@ struct ClassMoments
 /// are closer than minSeparation (in the block's local units).
 bool planeFromMoments(const ClassMoments& front, const ClassMoments& back, float minSeparation, Plane& plane);
 
-/// The plane moved along its normal until frontShare of the unit cube lies on its front side
-/// (PlanePlacement::Volume).
+/// The plane moved along its normal until frontShare of the unit cube lies on its front side.
 Plane keepingShares(const Plane& plane, float frontShare);
-/// PlanePlacement::Volume: the plane moved along its normal until each side holds its class's
-/// share of the block (keepingShares), but never past either class's barycentre, which stays on
-/// its own side: a thin structure in the middle of a cell is neither thickened to half the cell
-/// nor moved to its corner.
-Plane placedByVolume(const Plane& plane, const ClassMoments& front, const ClassMoments& back);
+/// A split voxel's plane between the cell's own classes as `placement` puts it: Barycentres
+/// leaves it as planeFromMoments placed it; Volume moves it along its normal until each side
+/// holds its class's share of the cell (keepingShares), but never past either class's
+/// barycentre, which stays on its own side: a thin structure in the middle of a cell is neither
+/// thickened to half the cell nor moved to its corner.
+Plane placedBy(PlanePlacement placement, const Plane& plane, const ClassMoments& front, const ClassMoments& back);
 
 /// A uniform voxel that keeps, for shading, the plane of a boundary seen around it, when the
 /// plane touches the cell (a boundary on its face, typically). Planes further away would shade
@@ -106,9 +106,6 @@ private:
   uint16_t blockValue(const FitWindow& window);
   /// The split or uniform voxel of the labels tallied in Tallies.
   SplitVoxel chooseLabels(const FitWindow& window);
-  /// A split voxel's plane where FitParameters::planePlacement puts it, frontShare of the
-  /// block's voxels on its front side.
-  Plane placed(const Plane& plane, const ClassMoments& front, const ClassMoments& back) const;
   /// The value of BlockCodes: their rounded mean, or their lower median.
   uint16_t blockCodesValue();
   /// The lower medians of the codes <= cut (lowCount of them) and of the others: a walk over

@@ -129,17 +129,14 @@ SplitVoxel fitCellLabels(const LabelMoment* labels, int count, int level, float 
   const LabelMoment& first = labels[0];
   const LabelMoment& second = labels[1];
   const double unit = countUnit(first.count + second.count);
-  const auto moments = [&](const LabelMoment& m) { return momentsOf(m.count, m.columns, level, unit); };
+  const ClassMoments front = momentsOf(first.count, first.columns, level, unit);
+  const ClassMoments back = momentsOf(second.count, second.columns, level, unit);
   Plane plane;
-  if (!planeFromMoments(moments(first), moments(second), minSeparation, plane))
+  if (!planeFromMoments(front, back, minSeparation, plane))
   {
     return makeUniformVoxel(first.code);
   }
-  if (placement == PlanePlacement::Volume)
-  {
-    plane = placedByVolume(plane, moments(first), moments(second));
-  }
-  return makeSplitVoxel(plane, first.code, second.code);
+  return makeSplitVoxel(placedBy(placement, plane, front, back), first.code, second.code);
 }
 
 std::vector<SplitVoxel> fitLabelRows(
