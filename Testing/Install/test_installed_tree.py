@@ -103,7 +103,9 @@ store = work / "shapes.svx"
 run([svx, "convert", volume, store, "--kind", "labels"])
 plugin = next(prefix.glob("lib/*/paraview-*/plugins/SplitVoxel/SplitVoxel.so"))
 paraview_png = work / "paraview.png"
-run([shutil.which("pvpython"), source / "Examples" / "ParaView" / "store_screenshot.py", store, paraview_png, plugin])
+# Through the ParaView tests' retry of Debian's occasional "bad X server connection".
+run(["/bin/sh", source / "Testing" / "ParaView" / "pvbatch_retrying.sh", shutil.which("pvpython"),
+     source / "Examples" / "ParaView" / "store_screenshot.py", store, paraview_png, plugin])
 
 
 def compare(a, b):

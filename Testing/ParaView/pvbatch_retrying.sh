@@ -1,6 +1,6 @@
 #!/bin/sh
-# Runs pvbatch with the given arguments, again (up to 3 times in all) when it aborts with
-# "bad X server connection": on Xvfb, Debian 12's pvbatch fails to open its second X
+# Runs pvbatch (or pvpython) with the given arguments, again (up to 3 times in all) when it aborts
+# with "bad X server connection": on Xvfb, Debian 12's pvbatch fails to open its second X
 # connection about once in six runs, even against a server that has been up for a while
 # (strace shows the connect succeed and XOpenDisplay fail after it). Any other outcome, pass
 # or fail, is reported as it is.
