@@ -144,7 +144,7 @@ public:
 
   ///@{
   /// Intensities: 2-means clusters whose means differ by less than this (in data units) give a
-  /// uniform split voxel. Default 10.
+  /// uniform split voxel. Default 20.
   vtkSetClampMacro(IntensityThreshold, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(IntensityThreshold, double);
   ///@}

@@ -82,7 +82,7 @@
         <Documentation>Classes whose barycentres are closer than this (in voxels) give a uniform voxel.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="IntensityThreshold" command="SetIntensityThreshold" number_of_elements="1"
-        default_values="10">
+        default_values="20">
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>Intensity: clusters whose means differ by less than this give a uniform voxel.</Documentation>
       </DoubleVectorProperty>

@@ -87,7 +87,7 @@ TEST(IntensityFit, ConstantBlockIsUniform)
 
 TEST(IntensityFit, ContrastBelowTheThresholdIsUniformWithTheBlockValue)
 {
-  // A step of 6 under the default threshold of 10: one value, the mean (or the paper's median)
+  // A step of 6 under the default threshold of 20: one value, the mean (or the paper's median)
   // of the block's voxels.
   const svx::FitWindow window = windowOf({}, [](const glm::vec3& x) { return x.x > 0.6f ? 106 : 100; });
   const svx::SplitVoxel fit = fitIntensity(window);

@@ -322,9 +322,10 @@ def test_interactive_frames_use_constant_cells():
     mapper.SetEdgeWidth(0.0)
     constant, _ = headless(mapper, renderer, volume, 121, 90)
     rms = lambda shown, rgba: float(np.sqrt(np.mean((shown - 255 * rgba[:, :, :3]) ** 2)))
-    # Each window frame is the headless image of its settings (up to the texture's filtering),
-    # and far from the other's.
-    assert rms(still, smooth) < 2.0 and rms(moving, constant) < 2.0, (rms(still, smooth), rms(moving, constant))
+    # Each window frame is the headless image of its settings (up to the texture's filtering,
+    # which blends the rows where a constant cell's sharp edge crosses a pixel: about 2 of 255
+    # here, against 0.9 for the smooth field), and far from the other's.
+    assert rms(still, smooth) < 2.5 and rms(moving, constant) < 2.5, (rms(still, smooth), rms(moving, constant))
     assert rms(still, constant) > 3.0 * rms(still, smooth)
     assert rms(moving, smooth) > 3.0 * rms(moving, constant)
 

@@ -82,8 +82,11 @@ struct FitParameters
   /// Two classes whose barycentres are closer than this (in input voxels) make a uniform voxel.
   double separationThreshold = 0.25;
   /// Intensities: two 2-means clusters whose means are closer than this (in data units) make
-  /// a uniform voxel.
-  double intensityThreshold = 10.0;
+  /// a uniform voxel. 20 rather than 10, which split 77 % of the level-1 cells of a noisy 8-bit
+  /// micro-CT (31 % at 20): on the rendering evaluation's eleven intensity volumes the stores
+  /// shrank by 6-44 % (README "Fitting") and no level lost more than 0.11 dB of its PSNR over
+  /// linear.
+  double intensityThreshold = 20.0;
   /// Intensities: the cap on 2-means iterations.
   int maxIterations = 16;
   FitStatistics statistics = FitStatistics::Block;
