@@ -121,10 +121,7 @@ def markdown(report):
     lines.append("")
     lines.append("The first view shows the whole volume, so the cut of every orbit view holds about the same "
                  "bricks: once the first is complete, the orbit of the labels loads none. The phantom at 256 MiB "
-                 "is coarsened to tolerance 1.5 and its orbit's views change the cut's bricks by a few per frame. "
-                 "On this machine, `svx generate shapes --size 2048` (streamed, 8 GiB) took 2 min 21 s and its "
-                 "conversion 5 min 40 s; the phantom's 1024^3 took 3 min 25 s (before generation was parallel) and "
-                 "46 s.")
+                 "is coarsened to tolerance 1.5 and its orbit's views change the cut's bricks by a few per frame.")
     dense = report.get("dense")
     lines.append("")
     lines.append("## Against the dense renderer")
