@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(svxCoreTests
   TestBrickCache.cpp
   TestBrickPool.cpp
+  TestBrickSlot.cpp
   TestDevicePool.cpp
   TestConversion.cpp
   TestDirectLabelFit.cpp

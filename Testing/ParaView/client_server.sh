@@ -2,13 +2,14 @@
 # client_server.sh RANKS PVSERVER PVPYTHON SCRIPT ARGS...: starts PVSERVER on a free port of
 # localhost (on RANKS MPI processes when more than 1), runs "PVPYTHON SCRIPT PORT ARGS..." as its
 # client, and stops the server. The
-# whole run is tried again (up to 3 times in all) when an X connection could not be opened
+# whole run is tried again (up to 5 times in all: the client and the server each open one, so a
+# try fails about three times in ten) when an X connection could not be opened
 # (see pvbatch_retrying.sh); any other outcome is reported as it is.
 ranks=$1 server=$2 client=$3 script=$4
 shift 4
 log=$(mktemp)
 trap 'rm -f "$log" "$log.server"' EXIT
-for try in 1 2 3; do
+for try in 1 2 3 4 5; do
   port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("localhost", 0)); print(s.getsockname()[1])')
   if [ "$ranks" -gt 1 ]; then
     mpirun --allow-run-as-root --oversubscribe -np "$ranks" "$server" --server-port="$port" > "$log.server" 2>&1 &
@@ -28,7 +29,7 @@ for try in 1 2 3; do
   if ! grep -q "bad X server connection" "$log" "$log.server"; then
     break
   fi
-  echo "pvpython or pvserver could not open an X connection (try $try of 3)" >&2
+  echo "pvpython or pvserver could not open an X connection (try $try of 5)" >&2
 done
 cat "$log"
 echo "--- the server:"

@@ -38,6 +38,77 @@ void codesOf(const SlotLayout& layout, const uint8_t* cells, size_t i, uint16_t&
   }
   lo = hi = reinterpret_cast<const uint16_t*>(cells)[i];
 }
+
+/// The smallest and largest code of each cell of a box, x fastest.
+struct CellRanges
+{
+  explicit CellRanges(size_t n)
+    : low(n)
+    , high(n)
+  {
+  }
+  std::vector<uint16_t> low;
+  std::vector<uint16_t> high;
+};
+
+/// Each cell's range widened by those of its two neighbours along `axis` that the box holds.
+void dilateAlong(CellRanges& cells, const Dims& extent, int axis)
+{
+  const size_t stride =
+    axis == 0 ? 1 : (axis == 1 ? static_cast<size_t>(extent.x) : static_cast<size_t>(extent.x) * extent.y);
+  const size_t length = static_cast<size_t>(extent[axis]);
+  const CellRanges before = cells;
+  // Runs of `stride` cells, one per step along the axis, `length` steps a block.
+  for (size_t block = 0; block < cells.low.size(); block += stride * length)
+    for (size_t along = 0; along < length; ++along)
+    {
+      const size_t run = block + along * stride;
+      if (along > 0)
+      {
+        for (size_t i = run; i < run + stride; ++i)
+        {
+          cells.low[i] = std::min(cells.low[i], before.low[i - stride]);
+          cells.high[i] = std::max(cells.high[i], before.high[i - stride]);
+        }
+      }
+      if (along + 1 < length)
+      {
+        for (size_t i = run; i < run + stride; ++i)
+        {
+          cells.low[i] = std::min(cells.low[i], before.low[i + stride]);
+          cells.high[i] = std::max(cells.high[i], before.high[i + stride]);
+        }
+      }
+    }
+}
+
+/// Folds the ranges of the box's cells (whose first is `first`) into the macro cells of the
+/// slot that hold them; empty macro cells keep low > high.
+void foldIntoMacroCells(const SlotLayout& layout, const CellRanges& cells, const Dims& first, const Dims& extent,
+  const Dims& macroFirst, uint16_t* low, uint16_t* high)
+{
+  const Dims macroDims(layout.macroCells);
+  std::fill(low, low + layout.macroCount(), uint16_t(0xFFFF));
+  std::fill(high, high + layout.macroCount(), uint16_t(0));
+  size_t i = 0;
+  for (int z = 0; z < extent.z; ++z)
+    for (int y = 0; y < extent.y; ++y)
+    {
+      const Dims rowMacro = Dims(first.x, first.y + y, first.z + z) / MacroCellEdge - macroFirst;
+      const bool rowInside = rowMacro.y >= 0 && rowMacro.y < macroDims.y && rowMacro.z >= 0 && rowMacro.z < macroDims.z;
+      for (int x = 0; x < extent.x; ++x, ++i)
+      {
+        const int mx = (first.x + x) / MacroCellEdge - macroFirst.x;
+        if (!rowInside || mx < 0 || mx >= macroDims.x)
+        {
+          continue;
+        }
+        const size_t m = linearIndex(macroDims, mx, rowMacro.y, rowMacro.z);
+        low[m] = std::min(low[m], cells.low[i]);
+        high[m] = std::max(high[m], cells.high[i]);
+      }
+    }
+}
 } // namespace
 
 SlotPoolView SlotLayout::view(const uint8_t* poolBytes, int macroApron) const
@@ -126,43 +197,26 @@ void fillSlot(const SlotLayout& layout, const Dims& levelDims, const Dims& coord
     }
   }
   // Macro ranges: every cell's codes folded into the macro cells within `apron` cells of it
-  // (clamped at the level's faces), here those of the brick.
-  const Dims macroFirst = (origin + SlotApron) / MacroCellEdge;
-  const Dims macroDims(layout.macroCells);
-  for (int apron = 0; apron <= 1; ++apron)
-  {
-    uint16_t* low = ranges(layout, slot, apron, 0);
-    uint16_t* high = ranges(layout, slot, apron, 1);
-    std::fill(low, low + layout.macroCount(), uint16_t(0xFFFF));
-    for (int z = first.z; z < last.z; ++z)
-    {
-      const int mz0 = std::max(std::max(z - apron, 0) / MacroCellEdge, macroFirst.z);
-      const int mz1 = std::min(std::min(z + apron, levelDims.z - 1) / MacroCellEdge, macroFirst.z + macroDims.z - 1);
-      for (int y = first.y; y < last.y; ++y)
+  // (clamped at the level's faces), here those of the brick. With one cell of apron, that is
+  // each macro cell's own cells, each holding the range of the 3^3 cells around it: the ranges
+  // are dilated first, one axis at a time, over the cells the level has.
+  const Dims extent = last - first;
+  CellRanges cells(voxelCount(extent));
+  for (int z = first.z; z < last.z; ++z)
+    for (int y = first.y; y < last.y; ++y)
+      for (int x = first.x; x < last.x; ++x)
       {
-        const int my0 = std::max(std::max(y - apron, 0) / MacroCellEdge, macroFirst.y);
-        const int my1 =
-          std::min(std::min(y + apron, levelDims.y - 1) / MacroCellEdge, macroFirst.y + macroDims.y - 1);
-        for (int x = first.x; x < last.x; ++x)
-        {
-          const int mx0 = std::max(std::max(x - apron, 0) / MacroCellEdge, macroFirst.x);
-          const int mx1 =
-            std::min(std::min(x + apron, levelDims.x - 1) / MacroCellEdge, macroFirst.x + macroDims.x - 1);
-          uint16_t lo, hi;
-          const Dims s = Dims(x, y, z) - origin;
-          codesOf(layout, slot, linearIndex(stored, s.x, s.y, s.z), lo, hi);
-          for (int mz = mz0; mz <= mz1; ++mz)
-            for (int my = my0; my <= my1; ++my)
-              for (int mx = mx0; mx <= mx1; ++mx)
-              {
-                const size_t m = linearIndex(macroDims, mx - macroFirst.x, my - macroFirst.y, mz - macroFirst.z);
-                low[m] = std::min(low[m], lo);
-                high[m] = std::max(high[m], hi);
-              }
-        }
+        const Dims s = Dims(x, y, z) - origin;
+        const size_t i = linearIndex(extent, x - first.x, y - first.y, z - first.z);
+        codesOf(layout, slot, linearIndex(stored, s.x, s.y, s.z), cells.low[i], cells.high[i]);
       }
-    }
+  const Dims macroFirst = (origin + SlotApron) / MacroCellEdge;
+  foldIntoMacroCells(layout, cells, first, extent, macroFirst, ranges(layout, slot, 0, 0), ranges(layout, slot, 0, 1));
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    dilateAlong(cells, extent, axis);
   }
+  foldIntoMacroCells(layout, cells, first, extent, macroFirst, ranges(layout, slot, 1, 0), ranges(layout, slot, 1, 1));
 }
 
 void updateVisibility(const SlotLayout& layout, const VisibleCodes& visible, uint8_t* slot)
