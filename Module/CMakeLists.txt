@@ -11,12 +11,14 @@ set(svx_sources
   svx/cache/BrickSlot.cpp
   svx/encoding/BrickCoding.cpp
   svx/encoding/ValueCodec.cpp
+  svx/encoding/VoxelSplitCode.cpp
   svx/fit/BlockFit.cpp
   svx/fit/BlockRanges.cpp
   svx/fit/DirectLabelFit.cpp
   svx/fit/FitParameters.cpp
   svx/fit/FitWindow.cpp
   svx/fit/LabelStatistics.cpp
+  svx/fit/VoxelSplits.cpp
   svx/fit/WindowKernels.cpp
   svx/input/Phantoms.cpp
   svx/input/VolumeHeader.cpp

@@ -24,7 +24,8 @@ add_executable(svxCoreTests
   TestStore.cpp
   TestStoreIntegrity.cpp
   TestValueCodec.cpp
-  TestVolumeHeader.cpp)
+  TestVolumeHeader.cpp
+  TestVoxelSplitCode.cpp)
 target_link_libraries(svxCoreTests PRIVATE svxcore svxvdb svximageio svx_openvdb svx_openimageio GTest::gtest_main SQLite::SQLite3)
 svx_exempt_from_alignment_checks(svxCoreTests) # it makes OpenVDB grids itself
 gtest_discover_tests(svxCoreTests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS core)

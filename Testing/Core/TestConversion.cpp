@@ -190,8 +190,11 @@ TEST(Conversion, BlockStatisticsKeepThinStructuresTheWindowBlurs)
     wrong[static_cast<int>(statistics)] = w;
   }
   // One plane cannot hold a sheet that runs through the middle of a block, with background on
-  // both sides, so neither fit is exact (about 4 % stays wrong); the window, which places
-  // every plane by its own counts, loses much more.
-  EXPECT_LT(wrong[1], 0.7 * wrong[0]);
-  EXPECT_LT(wrong[1], 0.05);
+  // both sides, so neither fit is exact. Level 1 takes the split of each cell's own voxels
+  // wherever a plane makes it (VoxelSplits.h), which leaves 1.7 % wrong with block statistics
+  // and 2.1 % with the window's (3.4 % and 6.0 % with the fitted planes); the window, which
+  // chooses the labels of a cell by its own counts, still loses more.
+  EXPECT_LT(wrong[1], 0.85 * wrong[0]);
+  EXPECT_LT(wrong[1], 0.025);
+  EXPECT_LT(wrong[0], 0.03);
 }

@@ -183,8 +183,11 @@ TEST(Octree, HalfSpacePlanesAgreeAcrossLevels)
                 << " deg, worst " << worst << " deg; cell centres on the wrong side " << 100.0 * wrongCells / cells
                 << " %\n";
       ASSERT_GT(split, 0u);
-      EXPECT_LT(total / split, 7.0) << "level " << level.levelNumber();
-      EXPECT_LT(worst, 12.0) << "level " << level.levelNumber();
+      // Level 1 of labels holds the canonical plane of each cell's split of its eight voxels
+      // (VoxelSplits.h), whose normals are lattice directions of up to 2 steps.
+      const bool voxelSplits = kind == svx::VolumeKind::Labels && level.blockSize == 2;
+      EXPECT_LT(total / split, voxelSplits ? 16.0 : 7.0) << "level " << level.levelNumber();
+      EXPECT_LT(worst, voxelSplits ? 30.0 : 12.0) << "level " << level.levelNumber();
       // Only cells the plane crosses can be wrong, and few of them are.
       EXPECT_LT(static_cast<double>(wrongCells), 0.2 * static_cast<double>(level.splitCount()));
     }

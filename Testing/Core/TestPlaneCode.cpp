@@ -3,25 +3,15 @@
 #include "svx/encoding/PlaneCode.h"
 #include "svx/SplitVoxel.h"
 
+#include "RandomVectors.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <iostream>
 #include <random>
 
-namespace
-{
-glm::vec3 randomUnitVector(std::mt19937& random)
-{
-  std::normal_distribution<float> normal;
-  glm::vec3 v;
-  do
-  {
-    v = glm::vec3(normal(random), normal(random), normal(random));
-  } while (glm::length(v) < 1e-3f);
-  return glm::normalize(v);
-}
-} // namespace
+using svx::test::randomUnitVector;
 
 TEST(PlaneCode, QuantisationErrorOverRandomPlanes)
 {

@@ -154,6 +154,14 @@ TEST(SurfacePlanes, ABallTakesTheSpheresPlanesAtEveryLevel)
     }
     EXPECT_LT(b[l].meanDegrees, 0.5); // the plane code's 11-bit normals
     EXPECT_GT(a[l].meanDegrees, 2.0 * b[l].meanDegrees);
+    if (l == 0)
+    {
+      // Level 1 takes the split of each cell's voxels (VoxelSplits.h): exact, where the
+      // sphere's planes trade the voxels its tangent planes miss for the true normal.
+      EXPECT_EQ(a[l].wrongLabels, 0u);
+      EXPECT_LE(b[l].wrongLabels, t[l].wrongLabels);
+      continue;
+    }
     EXPECT_LE(b[l].wrongLabels, a[l].wrongLabels);
   }
 }
@@ -236,6 +244,13 @@ TEST(SurfacePlanes, ASphereMeshGivesItsPlanes)
               << "\n";
     EXPECT_LT(b[l].meanDegrees, 1.5); // facets of 2.25 degrees
     EXPECT_LT(b[l].meanDegrees, a[l].meanDegrees);
-    EXPECT_LE(b[l].wrongLabels, a[l].wrongLabels);
+    if (l == 0)
+    {
+      EXPECT_EQ(a[l].wrongLabels, 0u); // level 1's voxel splits are exact (as above)
+    }
+    else
+    {
+      EXPECT_LE(b[l].wrongLabels, a[l].wrongLabels);
+    }
   }
 }

@@ -1,9 +1,13 @@
 #include "BrickCoding.h"
 
+#include "VoxelSplitCode.h"
+
 #define ZSTD_STATIC_LINKING_ONLY // ZSTD_getFrameHeader
 #include <zstd.h>
 
+#include <algorithm>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -91,6 +95,34 @@ std::vector<uint8_t> decompressBytes(const std::vector<uint8_t>& frame, size_t m
 std::vector<uint8_t> encodeBrick(const std::vector<SplitVoxel>& voxels, int valueBytes)
 {
   const size_t n = voxels.size();
+  std::vector<uint8_t> codes(n);
+  size_t splits = 0;
+  bool coded = true;
+  for (size_t i = 0; i < n && coded; ++i)
+  {
+    const std::optional<uint8_t> code = voxel_split::encode(voxels[i]);
+    coded = code.has_value();
+    codes[i] = code.value_or(0);
+    splits += voxels[i].isSplit() ? 1 : 0;
+  }
+  if (coded)
+  {
+    // Plane codes, front codes, then back codes of the split voxels only.
+    std::vector<uint8_t> raw(n * static_cast<size_t>(1 + valueBytes) + splits * static_cast<size_t>(valueBytes));
+    std::copy(codes.begin(), codes.end(), raw.begin());
+    uint8_t* fronts = raw.data() + n;
+    uint8_t* backs = fronts + static_cast<size_t>(valueBytes) * n;
+    for (size_t i = 0; i < n; ++i)
+    {
+      putLittleEndian(fronts + valueBytes * i, voxels[i].front, valueBytes);
+      if (voxels[i].isSplit())
+      {
+        putLittleEndian(backs, voxels[i].back, valueBytes);
+        backs += valueBytes;
+      }
+    }
+    return compress(raw);
+  }
   std::vector<uint8_t> raw(n * static_cast<size_t>(4 + 2 * valueBytes));
   uint8_t* planes = raw.data();
   uint8_t* fronts = planes + 4 * n;
@@ -116,16 +148,61 @@ std::vector<uint8_t> encodeValueBrick(const std::vector<uint16_t>& codes, int va
 
 std::vector<SplitVoxel> decodeBrick(const std::vector<uint8_t>& bytes, size_t count, int valueBytes)
 {
-  const std::vector<uint8_t> raw = decompress(bytes, count * static_cast<size_t>(4 + 2 * valueBytes));
+  const size_t wordBytes = count * static_cast<size_t>(4 + 2 * valueBytes);
+  const unsigned long long size = ZSTD_getFrameContentSize(bytes.data(), bytes.size());
   std::vector<SplitVoxel> voxels(count);
-  const uint8_t* planes = raw.data();
-  const uint8_t* fronts = planes + 4 * count;
+  if (size == wordBytes)
+  {
+    const std::vector<uint8_t> raw = decompress(bytes, wordBytes);
+    const uint8_t* planes = raw.data();
+    const uint8_t* fronts = planes + 4 * count;
+    const uint8_t* backs = fronts + static_cast<size_t>(valueBytes) * count;
+    for (size_t i = 0; i < count; ++i)
+    {
+      voxels[i].plane = getLittleEndian(planes + 4 * i, 4);
+      voxels[i].front = static_cast<uint16_t>(getLittleEndian(fronts + valueBytes * i, valueBytes));
+      voxels[i].back = static_cast<uint16_t>(getLittleEndian(backs + valueBytes * i, valueBytes));
+    }
+    return voxels;
+  }
+  // Plane codes (VoxelSplitCode.h): a smaller frame, whose size its codes give.
+  const size_t smallest = count * static_cast<size_t>(1 + valueBytes);
+  if (size == ZSTD_CONTENTSIZE_ERROR || size == ZSTD_CONTENTSIZE_UNKNOWN || size < smallest ||
+    size > smallest + count * static_cast<size_t>(valueBytes))
+  {
+    throw std::runtime_error("brick data is corrupted (not a zstd frame of the expected size)");
+  }
+  const std::vector<uint8_t> raw = decompress(bytes, static_cast<size_t>(size));
+  size_t splits = 0;
+  for (size_t i = 0; i < count; ++i)
+  {
+    const std::optional<voxel_split::Decoded> plane = voxel_split::decode(raw[i]);
+    if (!plane)
+    {
+      throw std::runtime_error("brick data is corrupted (a plane code out of range)");
+    }
+    voxels[i].plane = plane->word;
+    splits += plane->split ? 1 : 0;
+  }
+  if (raw.size() != smallest + splits * static_cast<size_t>(valueBytes))
+  {
+    throw std::runtime_error("brick data is corrupted (its size does not match its plane codes)");
+  }
+  const uint8_t* fronts = raw.data() + count;
   const uint8_t* backs = fronts + static_cast<size_t>(valueBytes) * count;
   for (size_t i = 0; i < count; ++i)
   {
-    voxels[i].plane = getLittleEndian(planes + 4 * i, 4);
     voxels[i].front = static_cast<uint16_t>(getLittleEndian(fronts + valueBytes * i, valueBytes));
-    voxels[i].back = static_cast<uint16_t>(getLittleEndian(backs + valueBytes * i, valueBytes));
+    voxels[i].back = voxels[i].front;
+    if (raw[i] >= voxel_split::FirstSplitCode)
+    {
+      voxels[i].back = static_cast<uint16_t>(getLittleEndian(backs, valueBytes));
+      backs += valueBytes;
+      if (voxels[i].back == voxels[i].front)
+      {
+        throw std::runtime_error("brick data is corrupted (a split voxel with one value)");
+      }
+    }
   }
   return voxels;
 }

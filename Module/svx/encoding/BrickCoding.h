@@ -1,8 +1,11 @@
 /**
  * @file BrickCoding.h
- * @brief The byte form of a brick, compressed with zstd. Split voxels: planes, then front
- * codes, then back codes (4 + 2 * valueBytes bytes a voxel, little-endian). Pyramid cells:
- * their codes (valueBytes each, little-endian).
+ * @brief The byte form of a brick, compressed with zstd. Split voxels whose planes all have
+ * a code (VoxelSplitCode.h, the cells of level 1 of a label volume): the plane codes, one
+ * byte each, then front codes, then the back codes of the split voxels only. Other split
+ * voxels: planes, then front codes, then back codes (4 + 2 * valueBytes bytes a voxel). The
+ * frame's size tells the two apart. Pyramid cells: their codes (valueBytes each). Codes are
+ * little-endian.
  */
 #pragma once
 

@@ -3,6 +3,7 @@
 #include "../fit/BlockFit.h"
 #include "../fit/BlockRanges.h"
 #include "../fit/FitWindow.h"
+#include "../fit/VoxelSplits.h"
 #include "MemoryLevels.h"
 #include "OctreeBuilder.h"
 
@@ -35,6 +36,7 @@ std::vector<SplitVoxel> fitRows(const SlabView<uint16_t>& codes, const ValueCode
   const BlockRanges ranges(codes, params.blockSize, rowBegin - reach, rowEnd + reach, quiet);
   const bool labels = codec.kind() == VolumeKind::Labels;
   const bool blockStatistics = params.statistics == FitStatistics::Block;
+  const bool voxelSplits = labels && params.blockSize == 2;
   parallelForRows(rows.y, rows.z, options,
     [&](int by, int row)
     {
@@ -56,6 +58,10 @@ std::vector<SplitVoxel> fitRows(const SlabView<uint16_t>& codes, const ValueCode
         }
         s.window.gather(codes, block, params);
         out = blockStatistics ? s.fitter.fitBlockInWindow(s.window) : s.fitter.fit(s.window);
+        if (voxelSplits)
+        {
+          out = asVoxelSplit(out, s.window);
+        }
       }
     });
   return voxels;

@@ -2,7 +2,7 @@
  * @file Store.h
  * @brief The on-disk store: one SQLite file per dataset (DESIGN section 5), and what it holds.
  *
- * Schema version 3 (docs/FORMAT.md):
+ * Schema version 4 (docs/FORMAT.md):
  *  - meta(key, value): format = "splitvoxel", schema_version, complete (0/1), brick_size,
  *    baselines (0/1), volume (JSON: dims, spacing, origin, scalar type, kind, value codec,
  *    fit parameters), input (what the build was made from), progress (JSON: brick rows done
@@ -34,7 +34,7 @@ namespace svx
 
 class VolumeSource;
 
-constexpr int StoreSchemaVersion = 3;
+constexpr int StoreSchemaVersion = 4;
 
 struct LevelSummary
 {
