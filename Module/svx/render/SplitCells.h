@@ -72,54 +72,6 @@ SVX_HOSTDEV inline Light splitLevelLight(const RenderScene& scene, const CellGri
   return {};
 }
 
-/// The plane a label cell of level 1 is shaded with. That level holds the canonical plane of
-/// each cell's split of its eight voxels (encoding/VoxelSplitCode.h), whose normals are
-/// lattice directions; shaded as they are, a smooth surface comes out in patches. Its light
-/// takes the normal of the boundary around the cell instead: the mean of the planes of its 3^3
-/// cells, each turned to point to the cell's front label (a neighbour holding neither of the
-/// cell's labels does not count). Other levels keep their fitted planes.
-SVX_HOSTDEV inline Plane labelShadingPlane(
-  const RenderScene& scene, const CellGridView& g, const Dims& cell, const SplitVoxel& v, const Plane& plane)
-{
-  if (!scene.labels || !scene.shading.enabled || g.edge() != 2)
-  {
-    return plane;
-  }
-  Neighbourhood nb(g, cell);
-  glm::vec3 sum(0.0f);
-  for (int s = 0; s < 27; ++s)
-  {
-    const SplitVoxel& c = nb.cells[s];
-    if (!c.hasPlane())
-    {
-      continue;
-    }
-    const Plane& p = nb.plane(s);
-    // Its normal points to its front label (a split neighbour's), or towards its label where
-    // its offset puts the cell on the plane's front side (a uniform one's).
-    const bool hasTowards = c.isSplit() || p.offset > 0.0f;
-    const bool hasAway = c.isSplit() || !(p.offset > 0.0f);
-    const uint16_t towards = c.front;
-    const uint16_t away = c.isSplit() ? c.back : c.front;
-    if ((hasTowards && towards == v.front) || (v.isSplit() && hasAway && away == v.back))
-    {
-      sum += p.normal;
-    }
-    else if ((hasAway && away == v.front) || (v.isSplit() && hasTowards && towards == v.back))
-    {
-      sum -= p.normal;
-    }
-  }
-  const float length = glm::length(sum);
-  if (!(length > 1e-3f))
-  {
-    return plane;
-  }
-  Plane shaded = plane;
-  shaded.normal = sum / length;
-  return shaded;
-}
-
 /// A uniform cell crossed on [t0, t1].
 SVX_HOSTDEV inline void addUniformCell(const RenderScene& scene, const CellGridView& g, const Dims& cell,
   const SplitVoxel& v, const VoxelRay& r, float t0, float t1, Accumulator& acc)
@@ -130,7 +82,7 @@ SVX_HOSTDEV inline void addUniformCell(const RenderScene& scene, const CellGridV
   {
     if (visibleCode(scene, v.front))
     {
-      const Plane kept = v.hasPlane() ? labelShadingPlane(scene, g, cell, v, decodePlane(v.plane)) : Plane{};
+      const Plane kept = v.hasPlane() ? decodePlane(v.plane) : Plane{};
       const Light light = splitLevelLight(scene, g, middle, r.towardsEye, v.hasPlane() ? &kept : nullptr, false, 0.0f);
       addLitCode(scene, v.front, light, t0, t1, acc);
     }
@@ -317,9 +269,8 @@ SVX_HOSTDEV inline void addSplitLevelCell(const RenderScene& scene, const CellGr
     return;
   }
   const glm::vec3 middle = (r.o + 0.5f * (t0 + t1) * r.d) / edge;
-  const Plane shaded = labelShadingPlane(scene, g, cell, v, plane);
   addSharpSplitCell(
-    scene, v, splitLevelLight(scene, g, middle, r.towardsEye, &shaded, true, splitJump(scene, g, v)), a, b, t0, t1, acc);
+    scene, v, splitLevelLight(scene, g, middle, r.towardsEye, &plane, true, splitJump(scene, g, v)), a, b, t0, t1, acc);
 }
 
 } // namespace raycast
