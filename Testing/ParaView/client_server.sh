@@ -4,7 +4,9 @@
 # client, and stops the server. The
 # whole run is tried again (up to 5 times in all: the client and the server each open one, so a
 # try fails about three times in ten) when an X connection could not be opened
-# (see pvbatch_retrying.sh); any other outcome is reported as it is.
+# (see pvbatch_retrying.sh), or when the client found the server unable to render ("require
+# remote rendering which, however, is not available": then ParaView's own representations come
+# out as empty as ours, seen once in a loaded CI run); any other outcome is reported as it is.
 ranks=$1 server=$2 client=$3 script=$4
 shift 4
 log=$(mktemp)
@@ -26,10 +28,11 @@ for try in 1 2 3 4 5; do
   status=$?
   kill $pid 2>/dev/null
   wait $pid 2>/dev/null
-  if ! grep -q "bad X server connection" "$log" "$log.server"; then
+  if ! grep -q -e "bad X server connection" -e "require remote rendering which, however, is not available" \
+    "$log" "$log.server"; then
     break
   fi
-  echo "pvpython or pvserver could not open an X connection (try $try of 5)" >&2
+  echo "pvpython or pvserver could not open an X connection or render (try $try of 5)" >&2
 done
 cat "$log"
 echo "--- the server:"
