@@ -173,16 +173,16 @@ std::vector<SplitVoxel> decodeBrick(const std::vector<uint8_t>& bytes, size_t co
     throw std::runtime_error("brick data is corrupted (not a zstd frame of the expected size)");
   }
   const std::vector<uint8_t> raw = decompress(bytes, static_cast<size_t>(size));
+  const std::array<uint32_t, voxel_split::CodeCount>& words = voxel_split::codeWords();
   size_t splits = 0;
   for (size_t i = 0; i < count; ++i)
   {
-    const std::optional<voxel_split::Decoded> plane = voxel_split::decode(raw[i]);
-    if (!plane)
+    if (raw[i] >= voxel_split::CodeCount)
     {
       throw std::runtime_error("brick data is corrupted (a plane code out of range)");
     }
-    voxels[i].plane = plane->word;
-    splits += plane->split ? 1 : 0;
+    voxels[i].plane = words[raw[i]];
+    splits += raw[i] >= voxel_split::FirstSplitCode ? 1 : 0;
   }
   if (raw.size() != smallest + splits * static_cast<size_t>(valueBytes))
   {

@@ -175,13 +175,9 @@ std::optional<uint8_t> encode(const SplitVoxel& voxel)
   return find(voxel.isSplit() ? tables().split : tables().uniform, voxel.plane);
 }
 
-std::optional<Decoded> decode(uint8_t code)
+const std::array<uint32_t, CodeCount>& codeWords()
 {
-  if (code >= CodeCount)
-  {
-    return std::nullopt;
-  }
-  return Decoded{ tables().words[code], code >= FirstSplitCode };
+  return tables().words;
 }
 
 } // namespace svx::voxel_split

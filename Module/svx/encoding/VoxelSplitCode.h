@@ -22,6 +22,7 @@
 
 #include "../SplitVoxel.h"
 
+#include <array>
 #include <cstdint>
 #include <optional>
 
@@ -48,13 +49,8 @@ uint32_t uniformWord(const glm::vec3& normal, float offset);
 /// The code of a split voxel's plane; nothing when its word is not a canonical one.
 std::optional<uint8_t> encode(const SplitVoxel& voxel);
 
-/// The plane word of a code, and whether it is a split cell's; nothing for a code past
-/// CodeCount.
-struct Decoded
-{
-  uint32_t word = 0;
-  bool split = false;
-};
-std::optional<Decoded> decode(uint8_t code);
+/// The plane word of every code (a code from FirstSplitCode on is a split cell's); one table,
+/// so that decoding a brick indexes it instead of calling per cell.
+const std::array<uint32_t, CodeCount>& codeWords();
 
 } // namespace svx::voxel_split
