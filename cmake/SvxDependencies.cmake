@@ -48,9 +48,12 @@ if (SVX_ENABLE_VTK)
       list(GET _svx_pv_vtk 0 VTK_DIR)
     endif ()
   endif ()
+  # Every component a target here links, so that VTK finds their own dependencies (X11 for
+  # RenderingOpenGL2) without ParaView's config having done it first.
   find_package(VTK 9.1 REQUIRED COMPONENTS
-    CommonCore CommonDataModel CommonExecutionModel IOImage IOXML IOLegacy
-    RenderingCore RenderingVolume ImagingCore FiltersCore
+    CommonCore CommonDataModel CommonExecutionModel IOImage IOXML IOLegacy IOGeometry IOPLY
+    RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2 InteractionStyle
+    ImagingCore FiltersCore FiltersGeneral FiltersSources
     OPTIONAL_COMPONENTS WrappingPythonCore Python)
   set(SVX_HAVE_VTK ON)
   find_package(Python3 COMPONENTS Interpreter)
