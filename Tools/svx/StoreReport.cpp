@@ -180,9 +180,9 @@ void printReport(std::ostream& out, const json& r)
       << ", bricks of " << r["brick_size"].get<int>() << "^3\n";
   for (const json& level : r["levels"])
   {
-    out << "  level " << level["level"].get<int>() << ": " << dims(level["dims"]) << " split voxels, " << std::fixed
-        << std::setprecision(2) << 100.0 * level["split_fraction"].get<double>() << " % split, "
-        << megabytes(level["bytes"].get<double>()) << " encoded, " << megabytes(level["stored_bytes"].get<double>())
+    out << "  level " << level["level"].get<int>() << ": " << dims(level["dims"]) << " split voxels ("
+        << megabytes(level["bytes"].get<double>()) << "), " << std::fixed << std::setprecision(2)
+        << 100.0 * level["split_fraction"].get<double>() << " % split, " << megabytes(level["stored_bytes"].get<double>())
         << " stored, " << level["bricks"].get<size_t>() << " bricks (" << level["uniform_bricks"].get<size_t>()
         << " uniform)\n";
     out.unsetf(std::ios::fixed);
