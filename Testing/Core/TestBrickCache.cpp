@@ -118,6 +118,9 @@ TEST(BrickCache, MissingBricksAreDrawnFromAncestorsUntilTheCutIsComplete)
   // A cold cache has the root alone: every other brick of the cut is an ancestor's part.
   EXPECT_FALSE(frame.complete);
   EXPECT_GT(frame.bricksMissing, 0u);
+  // Idle loading threads are asked for the missing bricks once the frame is drawn, not while
+  // it is: only the root's brick was read for it.
+  EXPECT_EQ(frame.bricksLoaded, 1u);
   // No holes: where the complete picture is nearly opaque, the coarse one shows something.
   size_t opaque = 0, shown = 0;
   for (size_t i = 0; i < complete.rgba.size(); ++i)

@@ -219,18 +219,27 @@ RenderedImage Renderer::render(
     }
     return missing;
   };
+  const auto requestMissing = [&]
+  { cache.request(loadingOrder(cut.leaves, slots, representation, brickSize, camera, origin, spacing)); };
   size_t missing = resolve();
   while (missing && settings.waitForBricks)
   {
-    cache.request(loadingOrder(cut.leaves, slots, representation, brickSize, camera, origin, spacing));
+    requestMissing();
     cache.waitForLoaded(FrameInterval);
     cache.rethrowLoadingError();
     missing = resolve();
   }
+  // The missing bricks, best first. Loading threads at work get the new order now; idle ones
+  // start once the frame is drawn, so as not to slow the frame that stands in for the bricks
+  // (the first after opening, or after a jump).
+  const bool requestAfterDrawing = missing && cache.idle();
   if (missing)
   {
     cache.rethrowLoadingError();
-    cache.request(loadingOrder(cut.leaves, slots, representation, brickSize, camera, origin, spacing));
+    if (!requestAfterDrawing)
+    {
+      requestMissing();
+    }
   }
 
   RenderScene scene;
@@ -320,6 +329,10 @@ RenderedImage Renderer::render(
   image.residentBytesPeak = cache.residentBytesPeak();
   image.bricksLoaded = cache.bricksLoaded();
   image.bricksEvicted = cache.bricksEvicted();
+  if (requestAfterDrawing)
+  {
+    requestMissing();
+  }
   return image;
 }
 

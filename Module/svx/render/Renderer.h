@@ -48,7 +48,8 @@ struct RenderSettings
   /// coarsened (a larger pixel tolerance, or a coarser forced level) until it does.
   size_t memoryBudget = 0;
   /// Wait until every brick of the cut is resident (the complete picture); otherwise draw what
-  /// is resident, ancestors for the rest, and leave the loading threads at work.
+  /// is resident, ancestors for the rest, and leave the loading threads at work (idle ones are
+  /// given the missing bricks once the frame is drawn, so that they do not slow it).
   bool waitForBricks = true;
   int loadingThreads = 2;
   /// Bytes the device pool may take; 0: half the device's free memory. The cut fits both.
