@@ -159,7 +159,7 @@ class Model:
         at, want = [], []
         for view in views:
             reference, reference_voxel = view.first_hits(self.labels)
-            hits, voxel = view.first_hits(fitted)
+            _, voxel = view.first_hits(fitted)
             drawn = voxel >= 0
             at += [voxel[drawn], reference_voxel[~drawn & (reference >= 0)]]
             want += [np.maximum(reference[drawn], 0), reference[~drawn & (reference >= 0)]]
@@ -207,6 +207,13 @@ def main():
     parser.add_argument("--level", type=int, default=4)
     args = parser.parse_args()
     labels = read_labels(args.volume)
+    # Every view holds a sample per voxel of the cube around the volume's diagonal (int32).
+    view_bytes = (2 * int(math.ceil(np.linalg.norm(labels.shape) / 2.0)) + 1) ** 3 * 4
+    needed = view_bytes * (len(MEASURED_VIEWS) + len(OTHER_VIEWS))
+    if needed > 4 << 30:
+        parser.error("%s is %s voxels: its views would take %.0f GiB; the model is for volumes of a few "
+                     "million voxels (the label volumes of ../shared/data)" % (args.volume, labels.shape[::-1],
+                                                                               needed / float(1 << 30)))
     model = Model(labels, args.level)
     print("%s, %s voxels (z, y, x), %d labels, level %d: cells of %d^3" % (
         os.path.basename(os.path.dirname(args.volume)), labels.shape, len(np.unique(labels)), args.level, model.edge))
