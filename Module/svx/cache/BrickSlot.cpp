@@ -109,6 +109,56 @@ void foldIntoMacroCells(const SlotLayout& layout, const CellRanges& cells, const
       }
     }
 }
+/// Per stored cell the octants (bit o: towards +a where bit a of o is set) whose blend meets no
+/// plane: the cell and the 7 others of the octant (clamped at the level's faces) hold none.
+void markPlaneFreeOctants(
+  const SlotLayout& layout, const Dims& levelDims, const Dims& origin, const Dims& first, const Dims& last, uint8_t* slot)
+{
+  const Dims stored(layout.stored);
+  const SplitVoxel* cells = reinterpret_cast<const SplitVoxel*>(slot);
+  uint8_t* planeFree = slot + layout.planeFreeOffset;
+  const auto planed = [&](const Dims& c)
+  {
+    const Dims s = c - origin;
+    const SplitVoxel& v = cells[linearIndex(stored, s.x, s.y, s.z)];
+    return v.isSplit() || v.hasPlane();
+  };
+  for (int z = first.z; z < last.z; ++z)
+    for (int y = first.y; y < last.y; ++y)
+      for (int x = first.x; x < last.x; ++x)
+      {
+        const Dims home(x, y, z);
+        uint8_t bits = 0;
+        if (!planed(home))
+        {
+          // Bit b of `around`: block cell b (x fastest, 0..26) holds a plane.
+          uint32_t around = 0;
+          for (int k = 0; k < 3; ++k)
+            for (int j = 0; j < 3; ++j)
+              for (int i = 0; i < 3; ++i)
+              {
+                // Clamped at the level's faces as rays read it (and, for the apron's own cells,
+                // which no ray blends around, at the slot's).
+                const Dims c = glm::clamp(glm::clamp(home + Dims(i - 1, j - 1, k - 1), Dims(0), levelDims - 1), first, last - 1);
+                around |= static_cast<uint32_t>(planed(c)) << ((k * 3 + j) * 3 + i);
+              }
+          for (int o = 0; o < 8; ++o)
+          {
+            bool free = true;
+            for (int k = 0; k < 2; ++k)
+              for (int j = 0; j < 2; ++j)
+                for (int i = 0; i < 2; ++i)
+                {
+                  const int b = ((((o >> 2) & 1) + k) * 3 + (((o >> 1) & 1) + j)) * 3 + ((o & 1) + i);
+                  free = free && !((around >> b) & 1u);
+                }
+            bits |= static_cast<uint8_t>(free) << o;
+          }
+        }
+        const Dims s = home - origin;
+        planeFree[linearIndex(stored, s.x, s.y, s.z)] = bits;
+      }
+}
 } // namespace
 
 SlotPoolView SlotLayout::view(const uint8_t* poolBytes, int macroApron) const
@@ -117,6 +167,8 @@ SlotPoolView SlotLayout::view(const uint8_t* poolBytes, int macroApron) const
   v.bytes = poolBytes;
   v.slotBytes = bytes;
   v.meansOffset = meansOffset;
+  v.blockRangesOffset = blockRangesOffset;
+  v.planeFreeOffset = planeFreeOffset;
   v.visibleOffset = visibleOffsetFor(macroApron);
   v.stored = stored;
   v.apron = SlotApron;
@@ -139,6 +191,10 @@ SlotLayout slotLayout(Representation representation, int brickSize, bool means)
   {
     l.meansOffset = offset;
     offset = aligned(offset + l.storedCells() * sizeof(float), 16);
+    l.blockRangesOffset = offset;
+    offset = aligned(offset + l.storedCells() * 2 * sizeof(uint16_t), 16);
+    l.planeFreeOffset = offset;
+    offset = aligned(offset + l.storedCells(), 16);
   }
   l.rangesOffset = offset;
   offset += 2 * 2 * l.macroCount() * sizeof(uint16_t);
@@ -195,6 +251,7 @@ void fillSlot(const SlotLayout& layout, const Dims& levelDims, const Dims& coord
     {
       means[i] = raycast::cellMean(cells[i]);
     }
+    markPlaneFreeOctants(layout, levelDims, origin, first, last, slot);
   }
   // Macro ranges: every cell's codes folded into the macro cells within `apron` cells of it
   // (clamped at the level's faces), here those of the brick. With one cell of apron, that is
@@ -217,6 +274,20 @@ void fillSlot(const SlotLayout& layout, const Dims& levelDims, const Dims& coord
     dilateAlong(cells, extent, axis);
   }
   foldIntoMacroCells(layout, cells, first, extent, macroFirst, ranges(layout, slot, 1, 0), ranges(layout, slot, 1, 1));
+  if (layout.blockRangesOffset)
+  {
+    uint16_t* block = reinterpret_cast<uint16_t*>(slot + layout.blockRangesOffset);
+    for (int z = first.z; z < last.z; ++z)
+      for (int y = first.y; y < last.y; ++y)
+        for (int x = first.x; x < last.x; ++x)
+        {
+          const Dims s = Dims(x, y, z) - origin;
+          const size_t to = linearIndex(stored, s.x, s.y, s.z);
+          const size_t from = linearIndex(extent, x - first.x, y - first.y, z - first.z);
+          block[2 * to] = cells.low[from];
+          block[2 * to + 1] = cells.high[from];
+        }
+  }
 }
 
 void updateVisibility(const SlotLayout& layout, const VisibleCodes& visible, uint8_t* slot)

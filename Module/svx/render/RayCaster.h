@@ -8,8 +8,8 @@
 #pragma once
 
 #include "../HostDevice.h"
-#include "../resample/ValueSampling.h"
 #include "Camera.h"
+#include "CellBlock.h"
 #include "RaySegments.h"
 #include "RenderScene.h"
 #include "SplitCells.h"
@@ -41,26 +41,30 @@ SVX_HOSTDEV inline glm::vec3 cellGradient(const CellGridView& g, const Dims& c)
 
 /// Linear mode: samples samplesPerCell to a cell over [t0, t1], at fixed places along the ray
 /// (multiples of the step from t = 0, whatever leaf or macro cell the span belongs to), values
-/// and gradients interpolated.
+/// and gradients interpolated from the 27 cells around the cell of the sample (CellBlock.h),
+/// read again only when the sample moves to another cell.
 SVX_HOSTDEV inline void addLinearSpan(
   const RenderScene& scene, const CellGridView& g, const VoxelRay& r, float t0, float t1, Accumulator& acc)
 {
-  const ValueLevelView view{ g.values, g.dims, g.edge(), g.origin, g.stored };
   const float edge = static_cast<float>(g.edge());
   const float h = edge * scene.minSpacing / scene.reconstruction.samplesPerCell;
+  Dims home(-1);
+  float values[27];
   float t = t0;
   for (float k = glm::floor(t0 / h) + 1.0f; t < t1 && !acc.saturated(scene.earlyTermination); k += 1.0f)
   {
     const float tEnd = glm::min(glm::max(k * h, nudged(r, t)), t1);
-    const glm::vec3 p = r.o + 0.5f * (t + tEnd) * r.d;
-    glm::vec3 gradient;
-    for (int a = 0; a < 3; ++a)
+    const glm::vec3 q = (r.o + 0.5f * (t + tEnd) * r.d) / edge;
+    const Dims cell = glm::clamp(Dims(glm::floor(q)), Dims(0), g.dims - 1);
+    if (cell != home)
     {
-      glm::vec3 offset(0.0f);
-      offset[a] = 0.5f * edge;
-      gradient[a] = (view.sampleLinearValue(p + offset) - view.sampleLinearValue(p - offset)) / edge;
+      CellBlock(g, cell).read(g.values, values);
+      home = cell;
     }
-    addCode(scene, view.sampleLinear(p), gradient, glm::length(gradient), r.towardsEye, t, tEnd, acc);
+    const BlockPoint p = blockPoint(q, cell);
+    const glm::vec3 gradient = blockGradient(values, p) / edge;
+    addCode(scene, static_cast<uint16_t>(blockValue(values, p) + 0.5f), gradient, glm::length(gradient), r.towardsEye,
+      t, tEnd, acc);
     t = tEnd;
   }
 }

@@ -85,8 +85,11 @@ struct CellGridView
 {
   const SplitVoxel* split = nullptr; ///< RenderMode::Split
   const uint16_t* values = nullptr;  ///< Nearest and Linear
-  /// Split levels of intensities: each cell's mean value (cellMean, SplitField.h).
+  /// Split levels of intensities: each cell's mean value (cellMean, SplitField.h), the low and
+  /// high code of its 3^3 cells, and the octants whose blend meets no plane (BrickSlot.h).
   const float* means = nullptr;
+  const uint16_t* blockRanges = nullptr;
+  const uint8_t* planeFree = nullptr;
   Dims dims{ 0 }; ///< the level's cells per axis
   int level = 0;  ///< cells of 2^level voxels
   Dims origin{ 0 }; ///< the level cell of the slot's first stored cell
@@ -156,7 +159,9 @@ struct SlotPoolView
 {
   const uint8_t* bytes = nullptr;
   size_t slotBytes = 0;
-  size_t meansOffset = 0;   ///< 0: no means
+  size_t meansOffset = 0;   ///< 0: no means, block ranges nor plane-free octants
+  size_t blockRangesOffset = 0;
+  size_t planeFreeOffset = 0;
   size_t visibleOffset = 0; ///< the macro cells' visibility for the scene's macro apron
   int stored = 0;           ///< cells per axis a slot stores
   int apron = 0;            ///< cells of the apron
@@ -198,7 +203,12 @@ SVX_HOSTDEV inline CellGridView leafCells(const RenderScene& scene, const Leaf& 
   if (scene.mode == RenderMode::Split)
   {
     g.split = reinterpret_cast<const SplitVoxel*>(slot);
-    g.means = pool.meansOffset ? reinterpret_cast<const float*>(slot + pool.meansOffset) : nullptr;
+    if (pool.meansOffset)
+    {
+      g.means = reinterpret_cast<const float*>(slot + pool.meansOffset);
+      g.blockRanges = reinterpret_cast<const uint16_t*>(slot + pool.blockRangesOffset);
+      g.planeFree = slot + pool.planeFreeOffset;
+    }
   }
   else
   {

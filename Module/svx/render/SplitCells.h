@@ -50,10 +50,31 @@ SVX_HOSTDEV inline float splitJump(const RenderScene& scene, const CellGridView&
     glm::max(scene.reconstruction.edgeWidth, static_cast<float>(g.edge()));
 }
 
-/// The light at q (cell units) of a cell of a split level. `plane`: the split cell's plane, or
-/// the plane a uniform cell kept, or null; `jump`: splitJump for a split cell, else 0.
-SVX_HOSTDEV inline Light splitLevelLight(const RenderScene& scene, const CellGridView& g, const glm::vec3& q,
-  const glm::vec3& towardsEye, const Plane* plane, bool split, float jump)
+/// The light of a sample whose gradient of the cells' means is `gradient` (codes per cell), of
+/// a split cell whose jump is `jump` (else 0).
+SVX_HOSTDEV inline Light gradientLight(const RenderScene& scene, const CellGridView& g, const glm::vec3& gradient,
+  const glm::vec3& towardsEye, float jump)
+{
+  const float strength = glm::max(glm::length(gradient) / static_cast<float>(g.edge()), jump);
+  return lightAt(gradient, strength, scene.spacing, towardsEye, scene.shading);
+}
+
+/// The light of a cell shaded by a plane: a split cell's, or the plane a uniform cell kept (or
+/// null), as the scene's shading says.
+SVX_HOSTDEV inline Light planeLight(const RenderScene& scene, const glm::vec3& towardsEye, const Plane* plane, bool split)
+{
+  if (scene.shading.enabled && plane && (split || scene.reconstruction.shading != SplitShading::Paper))
+  {
+    return lightAt(plane->normal, BoundaryStrength, scene.spacing, towardsEye, scene.shading);
+  }
+  return {};
+}
+
+/// The light at q (cell units) of a cell of a split level with constant cells. `plane`: the
+/// split cell's plane, or the plane a uniform cell kept, or null; `jump`: splitJump for a split
+/// cell, else 0.
+SVX_HOSTDEV inline Light splitLevelLight(const RenderScene& scene, const CellGridView& g, const Dims& cell,
+  const glm::vec3& q, const glm::vec3& towardsEye, const Plane* plane, bool split, float jump)
 {
   if (!scene.shading.enabled)
   {
@@ -61,15 +82,9 @@ SVX_HOSTDEV inline Light splitLevelLight(const RenderScene& scene, const CellGri
   }
   if (gradientShading(scene))
   {
-    const glm::vec3 gradient = centreGradient(g, q);
-    const float strength = glm::max(glm::length(gradient) / static_cast<float>(g.edge()), jump);
-    return lightAt(gradient, strength, scene.spacing, towardsEye, scene.shading);
+    return gradientLight(scene, g, meanGradient(g, cell, q), towardsEye, jump);
   }
-  if (plane && (split || scene.reconstruction.shading != SplitShading::Paper))
-  {
-    return lightAt(plane->normal, BoundaryStrength, scene.spacing, towardsEye, scene.shading);
-  }
-  return {};
+  return planeLight(scene, towardsEye, plane, split);
 }
 
 /// A uniform cell crossed on [t0, t1].
@@ -77,40 +92,51 @@ SVX_HOSTDEV inline void addUniformCell(const RenderScene& scene, const CellGridV
   const SplitVoxel& v, const VoxelRay& r, float t0, float t1, Accumulator& acc)
 {
   const float edge = static_cast<float>(g.edge());
-  const glm::vec3 middle = (r.o + 0.5f * (t0 + t1) * r.d) / edge;
   if (!smoothField(scene))
   {
     if (visibleCode(scene, v.front))
     {
+      const glm::vec3 middle = (r.o + 0.5f * (t0 + t1) * r.d) / edge;
       const Plane kept = v.hasPlane() ? decodePlane(v.plane) : Plane{};
-      const Light light = splitLevelLight(scene, g, middle, r.towardsEye, v.hasPlane() ? &kept : nullptr, false, 0.0f);
+      const Light light =
+        splitLevelLight(scene, g, cell, middle, r.towardsEye, v.hasPlane() ? &kept : nullptr, false, 0.0f);
       addLitCode(scene, v.front, light, t0, t1, acc);
     }
     return;
   }
-  Neighbourhood nb(g, cell);
+  const size_t stored = g.index(cell);
   uint16_t low, high;
-  nb.range(low, high);
+  blockRange(g, stored, low, high);
   if (!scene.visible.any(low, high))
   {
     return;
   }
-  HomeCell home = homeCell(nb, cell);
+  Neighbourhood nb(g, cell);
+  HomeCell home = homeCell(v);
   const Plane* kept = home.hasPlane ? &home.plane : nullptr;
+  const bool gradient = scene.shading.enabled && gradientShading(scene);
+  const Light keptLight = gradient ? Light{} : planeLight(scene, r.towardsEye, kept, false);
   if (low == high)
   {
     // A homogeneous neighbourhood: the blend is the cell's value throughout.
-    addLitCode(scene, v.front, splitLevelLight(scene, g, middle, r.towardsEye, kept, false, 0.0f), t0, t1, acc);
+    const glm::vec3 middle = (r.o + 0.5f * (t0 + t1) * r.d) / edge;
+    const Light light =
+      gradient ? gradientLight(scene, g, blockGradient(nb.means, blockPoint(middle, cell)), r.towardsEye, 0.0f) : keptLight;
+    addLitCode(scene, v.front, light, t0, t1, acc);
     return;
   }
+  const uint8_t planeFree = g.planeFree[stored];
   sampleSpan(scene, acc, t0, t1, edge * scene.minSpacing / scene.reconstruction.samplesPerCell,
     [&](float a, float b, float t)
     {
       const glm::vec3 q = (r.o + t * r.d) / edge;
-      const uint16_t code = roundedCode(blendedValue(g, nb, q, home));
+      const BlockPoint p = blockPoint(q, cell);
+      const uint16_t code = roundedCode(uniformCellValue(g, nb, planeFree, p, q, home));
       if (visibleCode(scene, code))
       {
-        addLitCode(scene, code, splitLevelLight(scene, g, q, r.towardsEye, kept, false, 0.0f), a, b, acc);
+        const Light light =
+          gradient ? gradientLight(scene, g, blockGradient(nb.means, p), r.towardsEye, 0.0f) : keptLight;
+        addLitCode(scene, code, light, a, b, acc);
       }
     });
 }
@@ -151,17 +177,21 @@ SVX_HOSTDEV inline float edgeWidthAt(const RenderScene& scene, const CellGridVie
 
 /// A split intensity cell crossed on [t0, t1], sampled: the parts beside the ramp as the cell's
 /// level is, the ramp as level 0 is. sideAt(q, front) gives the value of one side at q (cell
-/// units); across the ramp, a few voxels long, both sides are taken at its ends and
-/// interpolated, and its light at its middle.
-template<class SideAt>
+/// units), gradientAt(q) the gradient of the means there (gradient shading); across the ramp,
+/// a few voxels long, both sides are taken at its ends and interpolated, and its light at its
+/// middle.
+template<class SideAt, class GradientAt>
 SVX_HOSTDEV inline void addSampledSplitCell(const RenderScene& scene, const CellGridView& g, const SplitVoxel& v,
-  const Plane& plane, const VoxelRay& r, float s0, float ds, float t0, float t1, Accumulator& acc, SideAt&& sideAt)
+  const Plane& plane, const VoxelRay& r, float s0, float ds, float t0, float t1, Accumulator& acc, SideAt&& sideAt,
+  GradientAt&& gradientAt)
 {
   const float edge = static_cast<float>(g.edge());
   const float jump = splitJump(scene, g, v);
   const auto at = [&](float t) { return (r.o + t * r.d) / edge; };
-  const auto lightAtT = [&](float t) { return splitLevelLight(scene, g, at(t), r.towardsEye, &plane, true, jump); };
-  const Light planeLight = gradientShading(scene) ? Light{} : lightAtT(t0);
+  const bool gradient = scene.shading.enabled && gradientShading(scene);
+  const auto lightAtT = [&](float t)
+  { return gradient ? gradientLight(scene, g, gradientAt(at(t)), r.towardsEye, jump) : Light{}; };
+  const Light byPlane = gradientShading(scene) ? Light{} : planeLight(scene, r.towardsEye, &plane, true);
   const auto add = [&](float value, const Light& light, float a, float b)
   {
     const uint16_t code = roundedCode(value);
@@ -171,7 +201,7 @@ SVX_HOSTDEV inline void addSampledSplitCell(const RenderScene& scene, const Cell
     }
   };
   const auto outside = [&](float a, float b, float t)
-  { add(sideAt(at(t), s0 + ds * (t - t0) > 0.0f), gradientShading(scene) ? lightAtT(t) : planeLight, a, b); };
+  { add(sideAt(at(t), s0 + ds * (t - t0) > 0.0f), gradientShading(scene) ? lightAtT(t) : byPlane, a, b); };
   float r0, r1;
   const float width = edgeWidthAt(scene, g);
   rampSpan(s0, ds, 0.5f * width, t0, t1, r0, r1);
@@ -181,7 +211,7 @@ SVX_HOSTDEV inline void addSampledSplitCell(const RenderScene& scene, const Cell
   {
     const glm::vec2 first(sideAt(at(r0), false), sideAt(at(r0), true));
     const glm::vec2 last(sideAt(at(r1), false), sideAt(at(r1), true));
-    const Light rampLight = gradientShading(scene) ? lightAtT(0.5f * (r0 + r1)) : planeLight;
+    const Light rampLight = gradientShading(scene) ? lightAtT(0.5f * (r0 + r1)) : byPlane;
     sampleSpan(scene, acc, r0, r1, scene.minSpacing / scene.reconstruction.samplesPerCell,
       [&](float a, float b, float t)
       {
@@ -243,18 +273,21 @@ SVX_HOSTDEV inline void addSplitLevelCell(const RenderScene& scene, const CellGr
   const float b = glm::dot(plane.normal, r.d) / edge;
   if (smoothField(scene))
   {
-    Neighbourhood nb(g, cell);
     uint16_t low, high;
-    nb.range(low, high);
+    blockRange(g, g.index(cell), low, high);
     if (!scene.visible.any(low, high))
     {
       return;
     }
+    Neighbourhood nb(g, cell);
     // Each side blends with the neighbours on its side; the ramp joins the two.
-    HomeCell front = splitSide(v, plane, cell, true);
-    HomeCell back = splitSide(v, plane, cell, false);
-    addSampledSplitCell(scene, g, v, plane, r, a * edge, b * edge, t0, t1, acc,
-      [&](const glm::vec3& q, bool onFront) { return blendedValue(g, nb, q, onFront ? front : back); });
+    HomeCell front = splitSide(v, plane, true);
+    HomeCell back = splitSide(v, plane, false);
+    addSampledSplitCell(
+      scene, g, v, plane, r, a * edge, b * edge, t0, t1, acc,
+      [&](const glm::vec3& q, bool onFront)
+      { return blendedValue(g, nb, blockPoint(q, cell), q, onFront ? front : back); },
+      [&](const glm::vec3& q) { return blockGradient(nb.means, blockPoint(q, cell)); });
     return;
   }
   if (!visibleCode(scene, v.front) && !visibleCode(scene, v.back))
@@ -264,13 +297,14 @@ SVX_HOSTDEV inline void addSplitLevelCell(const RenderScene& scene, const CellGr
   if (!scene.labels && scene.reconstruction.edgeWidth > 0.0f)
   {
     const float f = static_cast<float>(v.front), k = static_cast<float>(v.back);
-    addSampledSplitCell(scene, g, v, plane, r, a * edge, b * edge, t0, t1, acc,
-      [&](const glm::vec3&, bool onFront) { return onFront ? f : k; });
+    addSampledSplitCell(
+      scene, g, v, plane, r, a * edge, b * edge, t0, t1, acc, [&](const glm::vec3&, bool onFront) { return onFront ? f : k; },
+      [&](const glm::vec3& q) { return meanGradient(g, cell, q); });
     return;
   }
   const glm::vec3 middle = (r.o + 0.5f * (t0 + t1) * r.d) / edge;
-  addSharpSplitCell(
-    scene, v, splitLevelLight(scene, g, middle, r.towardsEye, &plane, true, splitJump(scene, g, v)), a, b, t0, t1, acc);
+  addSharpSplitCell(scene, v,
+    splitLevelLight(scene, g, cell, middle, r.towardsEye, &plane, true, splitJump(scene, g, v)), a, b, t0, t1, acc);
 }
 
 } // namespace raycast

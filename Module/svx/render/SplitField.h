@@ -10,11 +10,19 @@
  * Shading takes its direction from the gradient of the cells' mean values, with no plane
  * stopping it: next to a boundary it points across the boundary, as the gradient of the input
  * does, where the plane-aware blend is flat.
+ *
+ * Cost. A visit of a cell reads the 27 means around it (CellBlock.h). Where the octant of a
+ * sample blends no plane (its bit in the slot's plane-free octants, BrickSlot.h: the home and
+ * the octant's 7 other cells hold none), the blend is that of the means, about 60
+ * multiply-adds with the gradient and no further read. Elsewhere the visit reads the 27 split
+ * voxels once, and each of the sample's 8 corners follows the rules above: a plane test for a
+ * neighbour that holds a plane (decoded once per visit), nothing for the others.
  */
 #pragma once
 
 #include "../HostDevice.h"
 #include "../SplitVoxel.h"
+#include "CellBlock.h"
 #include "RenderScene.h"
 
 #include <glm/glm.hpp>
@@ -23,112 +31,6 @@ namespace svx
 {
 namespace raycast
 {
-
-/// The 3^3 cells around a home cell, read once per visit of the home cell; their planes are
-/// decoded when a blend first needs them (a sample's 8 corners always lie among them).
-struct Neighbourhood
-{
-  Dims lo{ 0 }; ///< the home cell - 1
-  SplitVoxel cells[27];
-  Plane planes[27];
-  uint32_t decoded = 0; ///< bit per slot
-
-  SVX_HOSTDEV Neighbourhood(const CellGridView& g, const Dims& home)
-    : lo(home - 1)
-  {
-    const StoredCells3 at(g, lo);
-    for (int k = 0; k < 3; ++k)
-      for (int j = 0; j < 3; ++j)
-        for (int i = 0; i < 3; ++i)
-        {
-          cells[(k * 3 + j) * 3 + i] = g.split[at.at(i, j, k)];
-        }
-  }
-  /// The slot of a cell within one of the home cell.
-  SVX_HOSTDEV int slot(const Dims& c) const
-  {
-    const Dims o = c - lo;
-    return (o.z * 3 + o.y) * 3 + o.x;
-  }
-  SVX_HOSTDEV const Plane& plane(int s)
-  {
-    if (!((decoded >> s) & 1u))
-    {
-      planes[s] = decodePlane(cells[s].plane);
-      decoded |= 1u << s;
-    }
-    return planes[s];
-  }
-  /// The smallest and largest value among the cells: what a blend in the home cell can take.
-  SVX_HOSTDEV void range(uint16_t& low, uint16_t& high) const
-  {
-    low = 0xFFFF;
-    high = 0;
-    for (const SplitVoxel& v : cells)
-    {
-      low = glm::min(low, glm::min(v.front, v.back));
-      high = glm::max(high, glm::max(v.front, v.back));
-    }
-  }
-};
-
-/// The material whose field is blended: a uniform cell's, or one side of a split cell's. It
-/// remembers which neighbours its plane puts on the other side, as it meets them.
-struct HomeCell
-{
-  Dims cell;
-  float value;
-  bool hasPlane;                   ///< a plane bounds the material: nothing beyond it blends in
-  Plane plane;                     ///< in the home cell's frame
-  bool frontSide;                  ///< the material lies on the plane's front side
-  uint32_t tested = 0, beyond = 0; ///< bits per neighbourhood slot
-
-  SVX_HOSTDEV bool isBeyond(int s, const Dims& c)
-  {
-    if (!hasPlane)
-    {
-      return false;
-    }
-    if (!((tested >> s) & 1u))
-    {
-      const bool far = (planeDistance(plane, glm::vec3(c - cell) + 0.5f) > 0.0f) != frontSide;
-      beyond |= static_cast<uint32_t>(far) << s;
-      tested |= 1u << s;
-    }
-    return (beyond >> s) & 1u;
-  }
-};
-
-/// The value that cell c contributes at point q (cell units) to the blend of `home`.
-SVX_HOSTDEV inline float contribution(Neighbourhood& nb, const Dims& c, const glm::vec3& q, HomeCell& home)
-{
-  if (c == home.cell)
-  {
-    return home.value;
-  }
-  const int s = nb.slot(c);
-  // The home material's plane puts this neighbour on the other side.
-  if (home.isBeyond(s, c))
-  {
-    return home.value;
-  }
-  const SplitVoxel& v = nb.cells[s];
-  if (v.isSplit())
-  {
-    return static_cast<float>(planeDistance(nb.plane(s), q - glm::vec3(c)) > 0.0f ? v.front : v.back);
-  }
-  // The neighbour's own kept boundary lies between its centre and the point: a kept plane
-  // misses its cell, whose centre lies on the side of its offset's sign.
-  if (v.hasPlane())
-  {
-    const Plane& p = nb.plane(s);
-    if ((planeDistance(p, q - glm::vec3(c)) > 0.0f) != (p.offset > 0.0f))
-    {
-      return home.value;
-    }
-  }
-  return static_cast<float>(v.front);
-}
 
 /// A cell's mean value: for a split cell its two values weighted by the share of the cell on
 /// each side of the plane (taken linear in the plane's offset, exact for axis-aligned planes).
@@ -143,94 +45,164 @@ SVX_HOSTDEV inline float cellMean(const SplitVoxel& v)
   return static_cast<float>(v.back) + front * (static_cast<float>(v.front) - static_cast<float>(v.back));
 }
 
-/// Trilinear blend of 8 corner values (x fastest) at t in [0, 1]^3.
-SVX_HOSTDEV inline float trilinear(const float* v, const glm::vec3& t)
+/// What the samples of one visit of a cell read around it: the 27 means at once, the 27 split
+/// voxels and their planes when a blend first meets a plane.
+struct Neighbourhood
 {
-  const float x00 = v[0] + t.x * (v[1] - v[0]), x10 = v[2] + t.x * (v[3] - v[2]);
-  const float x01 = v[4] + t.x * (v[5] - v[4]), x11 = v[6] + t.x * (v[7] - v[6]);
-  const float y0 = x00 + t.y * (x10 - x00), y1 = x01 + t.y * (x11 - x01);
-  return y0 + t.z * (y1 - y0);
+  CellBlock block;
+  float means[27];
+  bool cellsRead = false;
+  SplitVoxel cells[27]; ///< by block index (a clamped position holds the cell really read)
+  Plane planes[27];
+  uint32_t decoded = 0; ///< bit per block index
+
+  SVX_HOSTDEV Neighbourhood(const CellGridView& g, const Dims& home)
+    : block(g, home)
+  {
+    block.read(g.means, means);
+  }
+  SVX_HOSTDEV void readCells(const CellGridView& g)
+  {
+    if (cellsRead)
+    {
+      return;
+    }
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i)
+        {
+          cells[blockIndex(i, j, k)] = g.split[block.at.at(i, j, k)];
+        }
+    cellsRead = true;
+  }
+  SVX_HOSTDEV const Plane& plane(int b)
+  {
+    if (!((decoded >> b) & 1u))
+    {
+      planes[b] = decodePlane(cells[b].plane);
+      decoded |= 1u << b;
+    }
+    return planes[b];
+  }
+};
+
+/// The low and high code of the 3^3 cells around a cell: what a blend in it can take.
+SVX_HOSTDEV inline void blockRange(const CellGridView& g, size_t stored, uint16_t& low, uint16_t& high)
+{
+  low = g.blockRanges[2 * stored];
+  high = g.blockRanges[2 * stored + 1];
 }
 
-/// The plane-aware blend at q of the 8 cells whose centres surround it (clamped at the level's
-/// faces), all within the home cell's neighbourhood.
-SVX_HOSTDEV inline float blendedValue(const CellGridView& g, Neighbourhood& nb, const glm::vec3& q, HomeCell& home)
+/// The material whose field is blended: a uniform cell's, or one side of a split cell's. It
+/// remembers which neighbours its plane puts on the other side, as it meets them.
+struct HomeCell
 {
-  const glm::vec3 shifted = q - 0.5f;
-  const glm::vec3 base = glm::floor(shifted);
-  const Dims c0 = Dims(base);
+  float value;
+  bool hasPlane;                   ///< a plane bounds the material: nothing beyond it blends in
+  Plane plane;                     ///< in the home cell's frame
+  bool frontSide;                  ///< the material lies on the plane's front side
+  uint32_t tested = 0, beyond = 0; ///< bits per block index
+
+  /// Whether the plane puts the block's cell b, `offset` from the home cell, on the other side.
+  SVX_HOSTDEV bool isBeyond(int b, const Dims& offset)
+  {
+    if (!hasPlane)
+    {
+      return false;
+    }
+    if (!((tested >> b) & 1u))
+    {
+      const bool far = (planeDistance(plane, glm::vec3(offset) + 0.5f) > 0.0f) != frontSide;
+      beyond |= static_cast<uint32_t>(far) << b;
+      tested |= 1u << b;
+    }
+    return (beyond >> b) & 1u;
+  }
+};
+
+/// The value that the block's cell b, `offset` from the home cell, contributes at q (cell
+/// units, `local` = q less that cell's corner) to the blend of `home`.
+SVX_HOSTDEV inline float contribution(Neighbourhood& nb, int b, const Dims& offset, const glm::vec3& local, HomeCell& home)
+{
+  if (b == blockIndex(1, 1, 1) || home.isBeyond(b, offset))
+  {
+    // The home cell itself, or a neighbour that the home material's plane puts beyond.
+    return home.value;
+  }
+  const SplitVoxel& v = nb.cells[b];
+  if (v.isSplit())
+  {
+    return static_cast<float>(planeDistance(nb.plane(b), local) > 0.0f ? v.front : v.back);
+  }
+  // The neighbour's own kept boundary lies between its centre and the point: a kept plane
+  // misses its cell, whose centre lies on the side of its offset's sign.
+  if (v.hasPlane())
+  {
+    const Plane& p = nb.plane(b);
+    if ((planeDistance(p, local) > 0.0f) != (p.offset > 0.0f))
+    {
+      return home.value;
+    }
+  }
+  return static_cast<float>(v.front);
+}
+
+/// The plane-aware blend at q (cell units, at p in the block) of the 8 cells whose centres
+/// surround it.
+SVX_HOSTDEV inline float blendedValue(
+  const CellGridView& g, Neighbourhood& nb, const BlockPoint& p, const glm::vec3& q, HomeCell& home)
+{
+  nb.readCells(g);
+  const glm::vec3 homeCorner(nb.block.home);
   float v[8];
   for (int k = 0; k < 2; ++k)
     for (int j = 0; j < 2; ++j)
       for (int i = 0; i < 2; ++i)
       {
-        const Dims c = glm::clamp(c0 + Dims(i, j, k), Dims(0), g.dims - 1);
-        v[(k * 2 + j) * 2 + i] = contribution(nb, c, q, home);
+        const int b = nb.block.realIndex(p.lo[0] + i, p.lo[1] + j, p.lo[2] + k);
+        const Dims offset = nb.block.realOffset(p.lo[0] + i, p.lo[1] + j, p.lo[2] + k);
+        v[(k * 2 + j) * 2 + i] = contribution(nb, b, offset, q - homeCorner - glm::vec3(offset), home);
       }
-  return trilinear(v, shifted - base);
+  return trilinear(v, p.t);
 }
 
-/// The gradient of the cells' mean values (g.means) at q, in codes per cell: central
-/// differences half a cell either way of their trilinear blend, as the linear mode takes them.
-/// The six blends share the 3^3 cells around q, read once.
-SVX_HOSTDEV inline glm::vec3 centreGradient(const CellGridView& g, const glm::vec3& q)
+/// The blend of a uniform home cell at q: that of the means where the octant blends no plane.
+SVX_HOSTDEV inline float uniformCellValue(const CellGridView& g, Neighbourhood& nb, uint8_t planeFree,
+  const BlockPoint& p, const glm::vec3& q, HomeCell& home)
 {
-  const Dims c0 = Dims(glm::floor(q - 1.0f)); // the lowest cell any of the six blends reads
-  float m[27];
-  const StoredCells3 at(g, c0);
-  for (int k = 0; k < 3; ++k)
-    for (int j = 0; j < 3; ++j)
-      for (int i = 0; i < 3; ++i)
-      {
-        m[(k * 3 + j) * 3 + i] = g.means[at.at(i, j, k)];
-      }
-  const auto blend = [&](const glm::vec3& p)
-  {
-    const glm::vec3 shifted = p - 0.5f;
-    const glm::vec3 base = glm::floor(shifted);
-    const Dims o = Dims(base) - c0; // 0 or 1 per axis
-    float v[8];
-    for (int k = 0; k < 2; ++k)
-      for (int j = 0; j < 2; ++j)
-        for (int i = 0; i < 2; ++i)
-        {
-          v[(k * 2 + j) * 2 + i] = m[((o.z + k) * 3 + (o.y + j)) * 3 + (o.x + i)];
-        }
-    return trilinear(v, shifted - base);
-  };
-  glm::vec3 gradient;
-  for (int a = 0; a < 3; ++a)
-  {
-    glm::vec3 d(0.0f);
-    d[a] = 0.5f;
-    gradient[a] = blend(q + d) - blend(q - d);
-  }
-  return gradient;
+  return (planeFree >> p.octant()) & 1u ? blockValue(nb.means, p) : blendedValue(g, nb, p, q, home);
 }
 
-SVX_HOSTDEV inline HomeCell homeCell(Neighbourhood& nb, const Dims& cell)
+/// A uniform cell as the material of a blend.
+SVX_HOSTDEV inline HomeCell homeCell(const SplitVoxel& v)
 {
-  const int s = nb.slot(cell);
-  const SplitVoxel& v = nb.cells[s];
   HomeCell h;
-  h.cell = cell;
   h.value = static_cast<float>(v.front);
   h.hasPlane = v.hasPlane();
-  h.plane = h.hasPlane ? nb.plane(s) : Plane{};
+  h.plane = h.hasPlane ? decodePlane(v.plane) : Plane{};
   h.frontSide = h.plane.offset > 0.0f; // a kept plane misses the cell: its centre's side
   return h;
 }
 
 /// One side of a split cell, as the material of a blend.
-SVX_HOSTDEV inline HomeCell splitSide(const SplitVoxel& v, const Plane& plane, const Dims& cell, bool front)
+SVX_HOSTDEV inline HomeCell splitSide(const SplitVoxel& v, const Plane& plane, bool front)
 {
   HomeCell h;
-  h.cell = cell;
   h.value = static_cast<float>(front ? v.front : v.back);
   h.hasPlane = true;
   h.plane = plane;
   h.frontSide = front;
   return h;
+}
+
+/// The gradient of the cells' mean values at q (cell units), in codes per cell, for a point
+/// whose visit holds no neighbourhood (the constant reconstruction's gradient shading).
+SVX_HOSTDEV inline glm::vec3 meanGradient(const CellGridView& g, const Dims& home, const glm::vec3& q)
+{
+  const CellBlock block(g, home);
+  float means[27];
+  block.read(g.means, means);
+  return blockGradient(means, blockPoint(q, home));
 }
 
 } // namespace raycast
