@@ -167,6 +167,7 @@ SlotPoolView SlotLayout::view(const uint8_t* poolBytes, int macroApron) const
   v.bytes = poolBytes;
   v.slotBytes = bytes;
   v.meansOffset = meansOffset;
+  v.planesOffset = planesOffset;
   v.blockRangesOffset = blockRangesOffset;
   v.planeFreeOffset = planeFreeOffset;
   v.visibleOffset = visibleOffsetFor(macroApron);
@@ -191,6 +192,8 @@ SlotLayout slotLayout(Representation representation, int brickSize, bool means)
   {
     l.meansOffset = offset;
     offset = aligned(offset + l.storedCells() * sizeof(float), 16);
+    l.planesOffset = offset;
+    offset = aligned(offset + l.storedCells() * sizeof(RayPlane), 16);
     l.blockRangesOffset = offset;
     offset = aligned(offset + l.storedCells() * 2 * sizeof(uint16_t), 16);
     l.planeFreeOffset = offset;
@@ -247,9 +250,11 @@ void fillSlot(const SlotLayout& layout, const Dims& levelDims, const Dims& coord
   {
     const SplitVoxel* cells = reinterpret_cast<const SplitVoxel*>(slot);
     float* means = reinterpret_cast<float*>(slot + layout.meansOffset);
+    RayPlane* planes = reinterpret_cast<RayPlane*>(slot + layout.planesOffset);
     for (size_t i = 0; i < layout.storedCells(); ++i)
     {
       means[i] = raycast::cellMean(cells[i]);
+      planes[i] = raycast::rayPlane(cells[i]);
     }
     markPlaneFreeOctants(layout, levelDims, origin, first, last, slot);
   }

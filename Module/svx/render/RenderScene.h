@@ -22,6 +22,21 @@
 namespace svx
 {
 
+/// A cell's plane as rays test it (the slots of split levels of intensities keep one per
+/// cell, decoded): the unit normal and the offset (PlaneCode.h); a cell without a plane has
+/// (0, 0, 0, 1), every point in front.
+struct RayPlane
+{
+  glm::vec3 n;
+  float offset;
+};
+
+/// The distance of a point of the cell's frame ([0, 1]^3) from the plane.
+SVX_HOSTDEV inline float rayPlaneDistance(const RayPlane& p, const glm::vec3& local)
+{
+  return glm::dot(p.n, local - 0.5f) + p.offset;
+}
+
 enum class RenderMode : int
 {
   Split = 0,   ///< split voxels: two values and a plane per cell
@@ -85,9 +100,11 @@ struct CellGridView
 {
   const SplitVoxel* split = nullptr; ///< RenderMode::Split
   const uint16_t* values = nullptr;  ///< Nearest and Linear
-  /// Split levels of intensities: each cell's mean value (cellMean, SplitField.h), the low and
-  /// high code of its 3^3 cells, and the octants whose blend meets no plane (BrickSlot.h).
+  /// Split levels of intensities: each cell's mean value (cellMean, SplitField.h), its plane as
+  /// rays test it, the low and high code of its 3^3 cells, and the octants whose blend meets no
+  /// plane (BrickSlot.h).
   const float* means = nullptr;
+  const RayPlane* planes = nullptr;
   const uint16_t* blockRanges = nullptr;
   const uint8_t* planeFree = nullptr;
   Dims dims{ 0 }; ///< the level's cells per axis
@@ -160,6 +177,7 @@ struct SlotPoolView
   const uint8_t* bytes = nullptr;
   size_t slotBytes = 0;
   size_t meansOffset = 0;   ///< 0: no means, block ranges nor plane-free octants
+  size_t planesOffset = 0;
   size_t blockRangesOffset = 0;
   size_t planeFreeOffset = 0;
   size_t visibleOffset = 0; ///< the macro cells' visibility for the scene's macro apron
@@ -206,6 +224,7 @@ SVX_HOSTDEV inline CellGridView leafCells(const RenderScene& scene, const Leaf& 
     if (pool.meansOffset)
     {
       g.means = reinterpret_cast<const float*>(slot + pool.meansOffset);
+      g.planes = reinterpret_cast<const RayPlane*>(slot + pool.planesOffset);
       g.blockRanges = reinterpret_cast<const uint16_t*>(slot + pool.blockRangesOffset);
       g.planeFree = slot + pool.planeFreeOffset;
     }

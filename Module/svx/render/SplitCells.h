@@ -112,10 +112,14 @@ SVX_HOSTDEV inline void addUniformCell(const RenderScene& scene, const CellGridV
     return;
   }
   Neighbourhood nb(g, cell);
-  HomeCell home = homeCell(v);
-  const Plane* kept = home.hasPlane ? &home.plane : nullptr;
+  const HomeCell home = homeCell(v, g.planes[stored]);
   const bool gradient = scene.shading.enabled && gradientShading(scene);
-  const Light keptLight = gradient ? Light{} : planeLight(scene, r.towardsEye, kept, false);
+  Light keptLight;
+  if (!gradient && home.hasPlane)
+  {
+    const Plane kept = decodePlane(v.plane);
+    keptLight = planeLight(scene, r.towardsEye, &kept, false);
+  }
   if (low == high)
   {
     // A homogeneous neighbourhood: the blend is the cell's value throughout.
@@ -176,13 +180,13 @@ SVX_HOSTDEV inline float edgeWidthAt(const RenderScene& scene, const CellGridVie
 }
 
 /// A split intensity cell crossed on [t0, t1], sampled: the parts beside the ramp as the cell's
-/// level is, the ramp as level 0 is. sideAt(q, front) gives the value of one side at q (cell
-/// units), gradientAt(q) the gradient of the means there (gradient shading); across the ramp,
-/// a few voxels long, both sides are taken at its ends and interpolated, and its light at its
-/// middle.
-template<class SideAt, class GradientAt>
+/// level is, the ramp as level 0 is. sidesAt(q) gives the values of both sides at q (cell
+/// units; x the back's, y the front's), gradientAt(q) the gradient of the means there (gradient
+/// shading); across the ramp, a few voxels long, both sides are taken at its ends and
+/// interpolated, and its light at its middle.
+template<class SidesAt, class GradientAt>
 SVX_HOSTDEV inline void addSampledSplitCell(const RenderScene& scene, const CellGridView& g, const SplitVoxel& v,
-  const Plane& plane, const VoxelRay& r, float s0, float ds, float t0, float t1, Accumulator& acc, SideAt&& sideAt,
+  const Plane& plane, const VoxelRay& r, float s0, float ds, float t0, float t1, Accumulator& acc, SidesAt&& sidesAt,
   GradientAt&& gradientAt)
 {
   const float edge = static_cast<float>(g.edge());
@@ -201,7 +205,10 @@ SVX_HOSTDEV inline void addSampledSplitCell(const RenderScene& scene, const Cell
     }
   };
   const auto outside = [&](float a, float b, float t)
-  { add(sideAt(at(t), s0 + ds * (t - t0) > 0.0f), gradientShading(scene) ? lightAtT(t) : byPlane, a, b); };
+  {
+    const glm::vec2 sides = sidesAt(at(t));
+    add(s0 + ds * (t - t0) > 0.0f ? sides.y : sides.x, gradientShading(scene) ? lightAtT(t) : byPlane, a, b);
+  };
   float r0, r1;
   const float width = edgeWidthAt(scene, g);
   rampSpan(s0, ds, 0.5f * width, t0, t1, r0, r1);
@@ -209,8 +216,8 @@ SVX_HOSTDEV inline void addSampledSplitCell(const RenderScene& scene, const Cell
   sampleSpan(scene, acc, t0, r0, coarse, outside);
   if (r1 > r0 && !acc.saturated(scene.earlyTermination))
   {
-    const glm::vec2 first(sideAt(at(r0), false), sideAt(at(r0), true));
-    const glm::vec2 last(sideAt(at(r1), false), sideAt(at(r1), true));
+    const glm::vec2 first = sidesAt(at(r0));
+    const glm::vec2 last = sidesAt(at(r1));
     const Light rampLight = gradientShading(scene) ? lightAtT(0.5f * (r0 + r1)) : byPlane;
     sampleSpan(scene, acc, r0, r1, scene.minSpacing / scene.reconstruction.samplesPerCell,
       [&](float a, float b, float t)
@@ -279,14 +286,13 @@ SVX_HOSTDEV inline void addSplitLevelCell(const RenderScene& scene, const CellGr
     {
       return;
     }
-    Neighbourhood nb(g, cell);
     // Each side blends with the neighbours on its side; the ramp joins the two.
-    HomeCell front = splitSide(v, plane, true);
-    HomeCell back = splitSide(v, plane, false);
+    const Neighbourhood nb(g, cell);
+    const RayPlane& tested = g.planes[g.index(cell)];
+    const float front = static_cast<float>(v.front), back = static_cast<float>(v.back);
     addSampledSplitCell(
       scene, g, v, plane, r, a * edge, b * edge, t0, t1, acc,
-      [&](const glm::vec3& q, bool onFront)
-      { return blendedValue(g, nb, blockPoint(q, cell), q, onFront ? front : back); },
+      [&](const glm::vec3& q) { return blendedSides(g, nb, blockPoint(q, cell), q, tested, back, front); },
       [&](const glm::vec3& q) { return blockGradient(nb.means, blockPoint(q, cell)); });
     return;
   }
@@ -298,7 +304,7 @@ SVX_HOSTDEV inline void addSplitLevelCell(const RenderScene& scene, const CellGr
   {
     const float f = static_cast<float>(v.front), k = static_cast<float>(v.back);
     addSampledSplitCell(
-      scene, g, v, plane, r, a * edge, b * edge, t0, t1, acc, [&](const glm::vec3&, bool onFront) { return onFront ? f : k; },
+      scene, g, v, plane, r, a * edge, b * edge, t0, t1, acc, [&](const glm::vec3&) { return glm::vec2(k, f); },
       [&](const glm::vec3& q) { return meanGradient(g, cell, q); });
     return;
   }

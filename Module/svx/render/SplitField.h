@@ -45,44 +45,16 @@ SVX_HOSTDEV inline float cellMean(const SplitVoxel& v)
   return static_cast<float>(v.back) + front * (static_cast<float>(v.front) - static_cast<float>(v.back));
 }
 
-/// What the samples of one visit of a cell read around it: the 27 means at once, the 27 split
-/// voxels and their planes when a blend first meets a plane.
+/// What the samples of one visit of a cell read around it at once: the 27 means.
 struct Neighbourhood
 {
   CellBlock block;
   float means[27];
-  bool cellsRead = false;
-  SplitVoxel cells[27]; ///< by block index (a clamped position holds the cell really read)
-  Plane planes[27];
-  uint32_t decoded = 0; ///< bit per block index
 
   SVX_HOSTDEV Neighbourhood(const CellGridView& g, const Dims& home)
     : block(g, home)
   {
     block.read(g.means, means);
-  }
-  SVX_HOSTDEV void readCells(const CellGridView& g)
-  {
-    if (cellsRead)
-    {
-      return;
-    }
-    for (int k = 0; k < 3; ++k)
-      for (int j = 0; j < 3; ++j)
-        for (int i = 0; i < 3; ++i)
-        {
-          cells[blockIndex(i, j, k)] = g.split[block.at.at(i, j, k)];
-        }
-    cellsRead = true;
-  }
-  SVX_HOSTDEV const Plane& plane(int b)
-  {
-    if (!((decoded >> b) & 1u))
-    {
-      planes[b] = decodePlane(cells[b].plane);
-      decoded |= 1u << b;
-    }
-    return planes[b];
   }
 };
 
@@ -93,106 +65,118 @@ SVX_HOSTDEV inline void blockRange(const CellGridView& g, size_t stored, uint16_
   high = g.blockRanges[2 * stored + 1];
 }
 
-/// The material whose field is blended: a uniform cell's, or one side of a split cell's. It
-/// remembers which neighbours its plane puts on the other side, as it meets them.
+/// The material whose field is blended: a uniform cell's, bounded by the plane it kept or not.
 struct HomeCell
 {
   float value;
-  bool hasPlane;                   ///< a plane bounds the material: nothing beyond it blends in
-  Plane plane;                     ///< in the home cell's frame
-  bool frontSide;                  ///< the material lies on the plane's front side
-  uint32_t tested = 0, beyond = 0; ///< bits per block index
-
-  /// Whether the plane puts the block's cell b, `offset` from the home cell, on the other side.
-  SVX_HOSTDEV bool isBeyond(int b, const Dims& offset)
-  {
-    if (!hasPlane)
-    {
-      return false;
-    }
-    if (!((tested >> b) & 1u))
-    {
-      const bool far = (planeDistance(plane, glm::vec3(offset) + 0.5f) > 0.0f) != frontSide;
-      beyond |= static_cast<uint32_t>(far) << b;
-      tested |= 1u << b;
-    }
-    return (beyond >> b) & 1u;
-  }
+  bool hasPlane; ///< a plane bounds the material: nothing beyond it blends in
+  RayPlane plane;
+  bool frontSide; ///< the material lies on the plane's front side (a kept plane: the centre's)
 };
 
-/// The value that the block's cell b, `offset` from the home cell, contributes at q (cell
-/// units, `local` = q less that cell's corner) to the blend of `home`.
-SVX_HOSTDEV inline float contribution(Neighbourhood& nb, int b, const Dims& offset, const glm::vec3& local, HomeCell& home)
+/// What a neighbour (split voxel v, plane as rays test it) contributes by its own plane at
+/// `local` (its frame) to the blend of a material of value `home`: a split neighbour the value
+/// of its side there; one whose kept boundary lies between its centre and the point, `home`
+/// (a kept plane misses its cell, whose centre lies on the side of its offset's sign); any
+/// other its value.
+SVX_HOSTDEV inline float ownValue(const SplitVoxel& v, const RayPlane& plane, const glm::vec3& local, float home)
 {
-  if (b == blockIndex(1, 1, 1) || home.isBeyond(b, offset))
-  {
-    // The home cell itself, or a neighbour that the home material's plane puts beyond.
-    return home.value;
-  }
-  const SplitVoxel& v = nb.cells[b];
+  const bool front = rayPlaneDistance(plane, local) > 0.0f;
   if (v.isSplit())
   {
-    return static_cast<float>(planeDistance(nb.plane(b), local) > 0.0f ? v.front : v.back);
+    return static_cast<float>(front ? v.front : v.back);
   }
-  // The neighbour's own kept boundary lies between its centre and the point: a kept plane
-  // misses its cell, whose centre lies on the side of its offset's sign.
-  if (v.hasPlane())
-  {
-    const Plane& p = nb.plane(b);
-    if ((planeDistance(p, local) > 0.0f) != (p.offset > 0.0f))
-    {
-      return home.value;
-    }
-  }
-  return static_cast<float>(v.front);
+  return front == (plane.offset > 0.0f) ? static_cast<float>(v.front) : home;
+}
+
+/// Whether a plane of the home cell puts the centre of the neighbour `offset` from it on its
+/// front side.
+SVX_HOSTDEV inline bool inFront(const RayPlane& plane, const Dims& offset)
+{
+  return rayPlaneDistance(plane, glm::vec3(offset) + 0.5f) > 0.0f;
 }
 
 /// The plane-aware blend at q (cell units, at p in the block) of the 8 cells whose centres
-/// surround it.
+/// surround it, for a uniform home cell.
 SVX_HOSTDEV inline float blendedValue(
-  const CellGridView& g, Neighbourhood& nb, const BlockPoint& p, const glm::vec3& q, HomeCell& home)
+  const CellGridView& g, const Neighbourhood& nb, const BlockPoint& p, const glm::vec3& q, const HomeCell& home)
 {
-  nb.readCells(g);
-  const glm::vec3 homeCorner(nb.block.home);
+  const glm::vec3 corner = q - glm::vec3(nb.block.home);
   float v[8];
   for (int k = 0; k < 2; ++k)
     for (int j = 0; j < 2; ++j)
       for (int i = 0; i < 2; ++i)
       {
-        const int b = nb.block.realIndex(p.lo[0] + i, p.lo[1] + j, p.lo[2] + k);
         const Dims offset = nb.block.realOffset(p.lo[0] + i, p.lo[1] + j, p.lo[2] + k);
-        v[(k * 2 + j) * 2 + i] = contribution(nb, b, offset, q - homeCorner - glm::vec3(offset), home);
+        float& value = v[(k * 2 + j) * 2 + i];
+        if (offset == Dims(0) || (home.hasPlane && inFront(home.plane, offset) != home.frontSide))
+        {
+          // The home cell itself, or a neighbour beyond the plane that bounds it.
+          value = home.value;
+          continue;
+        }
+        const size_t s = nb.block.at.at(p.lo[0] + i, p.lo[1] + j, p.lo[2] + k);
+        value = ownValue(g.split[s], g.planes[s], corner - glm::vec3(offset), home.value);
       }
   return trilinear(v, p.t);
 }
 
+/// The blends at q of a split home cell's two sides (x: the back's, y: the front's), each of the
+/// side's value and the neighbours on its side of the plane: a neighbour blends into one side,
+/// the other takes its own value there.
+SVX_HOSTDEV inline glm::vec2 blendedSides(const CellGridView& g, const Neighbourhood& nb, const BlockPoint& p,
+  const glm::vec3& q, const RayPlane& plane, float back, float front)
+{
+  const glm::vec3 corner = q - glm::vec3(nb.block.home);
+  float b[8], f[8];
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i)
+      {
+        const int c = (k * 2 + j) * 2 + i;
+        const Dims offset = nb.block.realOffset(p.lo[0] + i, p.lo[1] + j, p.lo[2] + k);
+        if (offset == Dims(0))
+        {
+          b[c] = back;
+          f[c] = front;
+          continue;
+        }
+        const bool onFront = inFront(plane, offset);
+        const size_t s = nb.block.at.at(p.lo[0] + i, p.lo[1] + j, p.lo[2] + k);
+        const float own = ownValue(g.split[s], g.planes[s], corner - glm::vec3(offset), onFront ? front : back);
+        f[c] = onFront ? own : front;
+        b[c] = onFront ? back : own;
+      }
+  return { trilinear(b, p.t), trilinear(f, p.t) };
+}
+
 /// The blend of a uniform home cell at q: that of the means where the octant blends no plane.
-SVX_HOSTDEV inline float uniformCellValue(const CellGridView& g, Neighbourhood& nb, uint8_t planeFree,
-  const BlockPoint& p, const glm::vec3& q, HomeCell& home)
+SVX_HOSTDEV inline float uniformCellValue(const CellGridView& g, const Neighbourhood& nb, uint8_t planeFree,
+  const BlockPoint& p, const glm::vec3& q, const HomeCell& home)
 {
   return (planeFree >> p.octant()) & 1u ? blockValue(nb.means, p) : blendedValue(g, nb, p, q, home);
 }
 
-/// A uniform cell as the material of a blend.
-SVX_HOSTDEV inline HomeCell homeCell(const SplitVoxel& v)
+/// A uniform cell, whose plane rays test is `plane`, as the material of a blend.
+SVX_HOSTDEV inline HomeCell homeCell(const SplitVoxel& v, const RayPlane& plane)
 {
   HomeCell h;
   h.value = static_cast<float>(v.front);
   h.hasPlane = v.hasPlane();
-  h.plane = h.hasPlane ? decodePlane(v.plane) : Plane{};
-  h.frontSide = h.plane.offset > 0.0f; // a kept plane misses the cell: its centre's side
+  h.plane = plane;
+  h.frontSide = plane.offset > 0.0f; // a kept plane misses the cell: its centre's side
   return h;
 }
 
-/// One side of a split cell, as the material of a blend.
-SVX_HOSTDEV inline HomeCell splitSide(const SplitVoxel& v, const Plane& plane, bool front)
+/// A cell's plane as rays test it.
+inline RayPlane rayPlane(const SplitVoxel& v)
 {
-  HomeCell h;
-  h.value = static_cast<float>(front ? v.front : v.back);
-  h.hasPlane = true;
-  h.plane = plane;
-  h.frontSide = front;
-  return h;
+  if (!v.isSplit() && !v.hasPlane())
+  {
+    return { glm::vec3(0.0f), 1.0f };
+  }
+  const Plane p = decodePlane(v.plane);
+  return { p.normal, p.offset };
 }
 
 /// The gradient of the cells' mean values at q (cell units), in codes per cell, for a point
