@@ -157,19 +157,19 @@ TEST(Lighting, ShadingFollowsTheGradientsStrength)
 {
   svx::Shading s;
   s.fullShadingGradient = 16.0f;
-  const glm::vec3 normal(1, 0, 0), eye(1, 0, 0), spacing(1.0f);
+  const glm::vec3 normal(1, 0, 0), eye(1, 0, 0), inverseSpacing(1.0f);
   const float shaded = s.ambient + s.diffuse;
   // Half the full strength: half way between unshaded and shaded.
-  const svx::raycast::Light half = svx::raycast::lightAt(normal, 8.0f, spacing, eye, s);
+  const svx::raycast::Light half = svx::raycast::lightAt(normal, 8.0f, inverseSpacing, eye, s);
   EXPECT_NEAR(half.diffuse, 0.5f + 0.5f * shaded, 1e-6f);
   EXPECT_NEAR(half.specular, 0.5f * s.specular, 1e-6f);
-  const svx::raycast::Light full = svx::raycast::lightAt(normal, 40.0f, spacing, eye, s);
+  const svx::raycast::Light full = svx::raycast::lightAt(normal, 40.0f, inverseSpacing, eye, s);
   EXPECT_NEAR(full.diffuse, shaded, 1e-6f);
-  const svx::raycast::Light none = svx::raycast::lightAt(normal, 0.0f, spacing, eye, s);
+  const svx::raycast::Light none = svx::raycast::lightAt(normal, 0.0f, inverseSpacing, eye, s);
   EXPECT_EQ(none.diffuse, 1.0f);
   EXPECT_EQ(none.specular, 0.0f);
   s.fullShadingGradient = 0.0f; // VTK's rule: any direction shades fully
-  EXPECT_NEAR(svx::raycast::lightAt(normal, 1e-3f, spacing, eye, s).diffuse, shaded, 1e-6f);
+  EXPECT_NEAR(svx::raycast::lightAt(normal, 1e-3f, inverseSpacing, eye, s).diffuse, shaded, 1e-6f);
 }
 
 TEST(SplitField, HomogeneousCellsStayUnshadedAndSlopesAreShaded)

@@ -50,9 +50,7 @@ struct CellBlock
         real[a][i] = glm::clamp(h[a] + i - 1, 0, g.dims[a] - 1) - h[a] + 1;
       }
   }
-  /// The block index of the cell really read at block position (i, j, k).
-  SVX_HOSTDEV int realIndex(int i, int j, int k) const { return blockIndex(real[0][i], real[1][j], real[2][k]); }
-  /// The offset of that cell from the home cell.
+  /// The offset from the home cell of the cell really read at block position (i, j, k).
   SVX_HOSTDEV Dims realOffset(int i, int j, int k) const
   {
     return Dims(real[0][i] - 1, real[1][j] - 1, real[2][k] - 1);
@@ -107,48 +105,56 @@ SVX_HOSTDEV inline float trilinear(const float* v, const float* t)
   return y0 + t[2] * (y1 - y0);
 }
 
+/// The block index of the first of the 8 cells whose centres surround p.
+SVX_HOSTDEV inline int blockBase(const BlockPoint& p)
+{
+  return blockIndex(p.lo[0], p.lo[1], p.lo[2]);
+}
+
 /// The blend at p of the block's values (x fastest, 27).
 SVX_HOSTDEV inline float blockValue(const float* v, const BlockPoint& p)
 {
-  float corners[8];
-  for (int k = 0; k < 2; ++k)
-    for (int j = 0; j < 2; ++j)
-      for (int i = 0; i < 2; ++i)
-      {
-        corners[(k * 2 + j) * 2 + i] = v[blockIndex(p.lo[0] + i, p.lo[1] + j, p.lo[2] + k)];
-      }
+  const float* c = v + blockBase(p);
+  const float corners[8] = { c[0], c[1], c[3], c[4], c[9], c[10], c[12], c[13] };
   return trilinear(corners, p.t);
 }
 
+/// The difference of the blends half a cell either way along one axis, of three cells along it
+/// (a, b, c: the cell before the point's, its own, the one after) at the point's fraction f.
+SVX_HOSTDEV inline float centralDifference(float a, float b, float c, float f)
+{
+  const float below = b - a;
+  return below + f * (c - b - below);
+}
+
 /// The gradient at p of the blend of the block's values, in values per cell: per axis the
-/// difference of the blends half a cell either way.
+/// difference of the blends half a cell either way, over the 2 x 2 rows along that axis that
+/// the value blends.
 SVX_HOSTDEV inline glm::vec3 blockGradient(const float* v, const BlockPoint& p)
 {
-  glm::vec3 gradient;
-  for (int a = 0; a < 3; ++a)
-  {
-    // The other two axes, and the weights along each (as the value's).
-    const int b = a == 0 ? 1 : 0;
-    const int c = a == 2 ? 1 : 2;
-    float sum = 0.0f;
-    for (int k = 0; k < 2; ++k)
-      for (int j = 0; j < 2; ++j)
-      {
-        const float w = (j ? p.t[b] : 1.0f - p.t[b]) * (k ? p.t[c] : 1.0f - p.t[c]);
-        int index[3];
-        index[b] = p.lo[b] + j;
-        index[c] = p.lo[c] + k;
-        float along[3];
-        for (int i = 0; i < 3; ++i)
-        {
-          index[a] = i;
-          along[i] = v[blockIndex(index[0], index[1], index[2])];
-        }
-        const float below = along[1] - along[0];
-        sum += w * (below + p.f[a] * (along[2] - along[1] - below));
-      }
-    gradient[a] = sum;
-  }
+  const float wx[2] = { 1.0f - p.t[0], p.t[0] };
+  const float wy[2] = { 1.0f - p.t[1], p.t[1] };
+  const float wz[2] = { 1.0f - p.t[2], p.t[2] };
+  const int bx = p.lo[0], by = 3 * p.lo[1], bz = 9 * p.lo[2];
+  glm::vec3 gradient(0.0f);
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+    {
+      const float* row = v + by + 3 * j + bz + 9 * k; // along x, from x = 0
+      gradient.x += wy[j] * wz[k] * centralDifference(row[0], row[1], row[2], p.f[0]);
+    }
+  for (int k = 0; k < 2; ++k)
+    for (int i = 0; i < 2; ++i)
+    {
+      const float* column = v + bx + i + bz + 9 * k; // along y, from y = 0
+      gradient.y += wx[i] * wz[k] * centralDifference(column[0], column[3], column[6], p.f[1]);
+    }
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i)
+    {
+      const float* pillar = v + bx + i + by + 3 * j; // along z, from z = 0
+      gradient.z += wx[i] * wy[j] * centralDifference(pillar[0], pillar[9], pillar[18], p.f[2]);
+    }
   return gradient;
 }
 

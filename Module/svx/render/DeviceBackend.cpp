@@ -13,6 +13,33 @@
 namespace svx
 {
 
+namespace
+{
+// The per-ray code compiled twice, for x86-64 and for x86-64-v3 (AVX2, FMA: floor in one
+// instruction, fused multiply-adds), the second taken where the CPU has it. flatten inlines
+// everything the row calls into each clone, so that all of it is compiled for its target.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(SVX_NO_CPU_CLONES)
+#define SVX_CPU_CLONES __attribute__((target_clones("arch=x86-64-v3", "default"), flatten))
+#else
+#define SVX_CPU_CLONES
+#endif
+
+/// The rays of one row of pixels.
+SVX_CPU_CLONES void castRow(const RenderScene& scene, const PixelRays& rays, const float* rayLimits, int y, int width,
+  uint8_t* marks, const RayOutputs& out)
+{
+  for (int x = 0; x < width; ++x)
+  {
+    const size_t p = static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x);
+    const float limit = rayLimits ? rayLimits[p] : raycast::Infinity;
+    const RayResult r = castRay(scene, rays(x, y), limit, marks);
+    out.rgba[p] = glm::vec4(r.color, r.alpha);
+    out.hitDepth[p] = r.hitT;
+    out.hitCode[p] = r.hitCode;
+  }
+}
+} // namespace
+
 void castRaysOnCpu(const RenderScene& scene, const Camera& camera, const float* rayLimits, const TaskOptions& task,
   const RayOutputs& out)
 {
@@ -27,16 +54,7 @@ void castRaysOnCpu(const RenderScene& scene, const Camera& camera, const float* 
   parallelForRows(camera.height, 1, task,
     [&](int y, int)
     {
-      uint8_t* marks = touched.local().data();
-      for (int x = 0; x < camera.width; ++x)
-      {
-        const size_t p = static_cast<size_t>(y) * static_cast<size_t>(camera.width) + static_cast<size_t>(x);
-        const float limit = rayLimits ? rayLimits[p] : raycast::Infinity;
-        const RayResult r = castRay(scene, rays(x, y), limit, marks);
-        out.rgba[p] = glm::vec4(r.color, r.alpha);
-        out.hitDepth[p] = r.hitT;
-        out.hitCode[p] = r.hitCode;
-      }
+      castRow(scene, rays, rayLimits, y, camera.width, touched.local().data(), out);
     });
   if (out.touched)
   {

@@ -54,20 +54,21 @@ SVX_HOSTDEV inline float shadingWeight(float strength, const Shading& s)
 }
 
 /// The light at a point whose field has `voxelNormal` (a gradient or a plane normal in voxel
-/// space, any length; zero: no direction) and a gradient of `strength` codes per input voxel.
-SVX_HOSTDEV inline Light lightAt(
-  const glm::vec3& voxelNormal, float strength, const glm::vec3& spacing, const glm::vec3& towardsEye, const Shading& s)
+/// space, any length; zero: no direction) and a gradient of `strength` codes per input voxel;
+/// inverseSpacing is 1 / the volume's spacing.
+SVX_HOSTDEV inline Light lightAt(const glm::vec3& voxelNormal, float strength, const glm::vec3& inverseSpacing,
+  const glm::vec3& towardsEye, const Shading& s)
 {
   // A voxel-space normal is covariant: to world space it divides by the spacing.
-  const glm::vec3 normal = voxelNormal / spacing;
-  const float length = glm::length(normal);
-  if (!s.enabled || !(length > 0.0f))
+  const glm::vec3 normal = voxelNormal * inverseSpacing;
+  const float length2 = glm::dot(normal, normal);
+  if (!s.enabled || !(length2 > 0.0f))
   {
     return {};
   }
   const float w = shadingWeight(strength, s);
   // Two-sided: a split voxel's normal points to its front value, not necessarily outwards.
-  const float cosine = glm::abs(glm::dot(normal / length, towardsEye));
+  const float cosine = glm::abs(glm::dot(normal, towardsEye)) / glm::sqrt(length2);
   return { 1.0f - w + w * (s.ambient + s.diffuse * cosine), w * s.specular * specularTerm(cosine, s.specularPower) };
 }
 

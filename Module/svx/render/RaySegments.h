@@ -132,6 +132,13 @@ SVX_HOSTDEV inline void addLitCode(
   }
 }
 
+/// A segment of one code whose transfer function entry (rgb, extinction > 0) is at hand.
+SVX_HOSTDEV inline void addLitEntry(const RenderScene& scene, const glm::vec4& entry, uint16_t code, const Light& light,
+  float t0, float t1, Accumulator& acc)
+{
+  acc.add(light.on(glm::vec3(entry)), entry.a, t0, t1, code, scene.hitOpacity);
+}
+
 /// A segment of one code whose field has a voxel-space gradient (or normal) and strength.
 SVX_HOSTDEV inline void addCode(const RenderScene& scene, uint16_t code, const glm::vec3& voxelGradient, float strength,
   const glm::vec3& towardsEye, float t0, float t1, Accumulator& acc)
@@ -139,7 +146,7 @@ SVX_HOSTDEV inline void addCode(const RenderScene& scene, uint16_t code, const g
   const glm::vec4 entry = scene.transfer.lookup(code);
   if (entry.a > 0.0f)
   {
-    const Light light = lightAt(voxelGradient, strength, scene.spacing, towardsEye, scene.shading);
+    const Light light = lightAt(voxelGradient, strength, scene.inverseSpacing, towardsEye, scene.shading);
     acc.add(light.on(glm::vec3(entry)), entry.a, t0, t1, code, scene.hitOpacity);
   }
 }

@@ -191,6 +191,7 @@ struct RenderScene
   Dims volumeDims{ 0 };
   glm::vec3 origin{ 0.0f };
   glm::vec3 spacing{ 1.0f };
+  glm::vec3 inverseSpacing{ 1.0f }; ///< 1 / spacing
   float minSpacing = 1.0f; ///< the smallest of spacing's components
   RenderMode mode = RenderMode::Split;
   SlotPoolView pool;

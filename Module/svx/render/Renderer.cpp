@@ -269,6 +269,7 @@ RenderedImage Renderer::render(
   scene.volumeDims = info.dims;
   scene.origin = origin;
   scene.spacing = spacing;
+  scene.inverseSpacing = 1.0f / spacing;
   scene.minSpacing = glm::min(spacing.x, glm::min(spacing.y, spacing.z));
   scene.mode = settings.mode;
   scene.leaves = leaves.data();

@@ -56,7 +56,7 @@ SVX_HOSTDEV inline Light gradientLight(const RenderScene& scene, const CellGridV
   const glm::vec3& towardsEye, float jump)
 {
   const float strength = glm::max(glm::length(gradient) / static_cast<float>(g.edge()), jump);
-  return lightAt(gradient, strength, scene.spacing, towardsEye, scene.shading);
+  return lightAt(gradient, strength, scene.inverseSpacing, towardsEye, scene.shading);
 }
 
 /// The light of a cell shaded by a plane: a split cell's, or the plane a uniform cell kept (or
@@ -65,7 +65,7 @@ SVX_HOSTDEV inline Light planeLight(const RenderScene& scene, const glm::vec3& t
 {
   if (scene.shading.enabled && plane && (split || scene.reconstruction.shading != SplitShading::Paper))
   {
-    return lightAt(plane->normal, BoundaryStrength, scene.spacing, towardsEye, scene.shading);
+    return lightAt(plane->normal, BoundaryStrength, scene.inverseSpacing, towardsEye, scene.shading);
   }
   return {};
 }
@@ -136,11 +136,12 @@ SVX_HOSTDEV inline void addUniformCell(const RenderScene& scene, const CellGridV
       const glm::vec3 q = (r.o + t * r.d) / edge;
       const BlockPoint p = blockPoint(q, cell);
       const uint16_t code = roundedCode(uniformCellValue(g, nb, planeFree, p, q, home));
-      if (visibleCode(scene, code))
+      const glm::vec4 entry = scene.transfer.lookup(code);
+      if (entry.a > 0.0f)
       {
         const Light light =
           gradient ? gradientLight(scene, g, blockGradient(nb.means, p), r.towardsEye, 0.0f) : keptLight;
-        addLitCode(scene, code, light, a, b, acc);
+        addLitEntry(scene, entry, code, light, a, b, acc);
       }
     });
 }
@@ -196,14 +197,7 @@ SVX_HOSTDEV inline void addSampledSplitCell(const RenderScene& scene, const Cell
   const auto lightAtT = [&](float t)
   { return gradient ? gradientLight(scene, g, gradientAt(at(t)), r.towardsEye, jump) : Light{}; };
   const Light byPlane = gradientShading(scene) ? Light{} : planeLight(scene, r.towardsEye, &plane, true);
-  const auto add = [&](float value, const Light& light, float a, float b)
-  {
-    const uint16_t code = roundedCode(value);
-    if (visibleCode(scene, code))
-    {
-      addLitCode(scene, code, light, a, b, acc);
-    }
-  };
+  const auto add = [&](float value, const Light& light, float a, float b) { addLitCode(scene, roundedCode(value), light, a, b, acc); };
   const auto outside = [&](float a, float b, float t)
   {
     const glm::vec2 sides = sidesAt(at(t));
@@ -219,7 +213,7 @@ SVX_HOSTDEV inline void addSampledSplitCell(const RenderScene& scene, const Cell
     const glm::vec2 first = sidesAt(at(r0));
     const glm::vec2 last = sidesAt(at(r1));
     const Light rampLight = gradientShading(scene) ? lightAtT(0.5f * (r0 + r1)) : byPlane;
-    sampleSpan(scene, acc, r0, r1, scene.minSpacing / scene.reconstruction.samplesPerCell,
+    sampleSpan(scene, acc, r0, r1, scene.minSpacing,
       [&](float a, float b, float t)
       {
         const glm::vec2 sides = glm::mix(first, last, (t - r0) / (r1 - r0));
