@@ -33,6 +33,7 @@ set(svx_sources
   svx/render/DeviceBackend.cpp
   svx/render/DevicePool.cpp
   svx/render/LeafPlacement.cpp
+  svx/render/SplitFieldCells.cpp
   svx/render/Renderer.cpp
   svx/render/CutSelection.cpp
   svx/render/TransferFunctionTable.cpp

@@ -1,6 +1,7 @@
 #include "BrickSlot.h"
 
 #include "../render/SplitField.h"
+#include "../render/SplitFieldCells.h"
 
 #include <algorithm>
 #include <cstring>
@@ -109,56 +110,6 @@ void foldIntoMacroCells(const SlotLayout& layout, const CellRanges& cells, const
       }
     }
 }
-/// Per stored cell the octants (bit o: towards +a where bit a of o is set) whose blend meets no
-/// plane: the cell and the 7 others of the octant (clamped at the level's faces) hold none.
-void markPlaneFreeOctants(
-  const SlotLayout& layout, const Dims& levelDims, const Dims& origin, const Dims& first, const Dims& last, uint8_t* slot)
-{
-  const Dims stored(layout.stored);
-  const SplitVoxel* cells = reinterpret_cast<const SplitVoxel*>(slot);
-  uint8_t* planeFree = slot + layout.planeFreeOffset;
-  const auto planed = [&](const Dims& c)
-  {
-    const Dims s = c - origin;
-    const SplitVoxel& v = cells[linearIndex(stored, s.x, s.y, s.z)];
-    return v.isSplit() || v.hasPlane();
-  };
-  for (int z = first.z; z < last.z; ++z)
-    for (int y = first.y; y < last.y; ++y)
-      for (int x = first.x; x < last.x; ++x)
-      {
-        const Dims home(x, y, z);
-        uint8_t bits = 0;
-        if (!planed(home))
-        {
-          // Bit b of `around`: block cell b (x fastest, 0..26) holds a plane.
-          uint32_t around = 0;
-          for (int k = 0; k < 3; ++k)
-            for (int j = 0; j < 3; ++j)
-              for (int i = 0; i < 3; ++i)
-              {
-                // Clamped at the level's faces as rays read it (and, for the apron's own cells,
-                // which no ray blends around, at the slot's).
-                const Dims c = glm::clamp(glm::clamp(home + Dims(i - 1, j - 1, k - 1), Dims(0), levelDims - 1), first, last - 1);
-                around |= static_cast<uint32_t>(planed(c)) << ((k * 3 + j) * 3 + i);
-              }
-          for (int o = 0; o < 8; ++o)
-          {
-            bool free = true;
-            for (int k = 0; k < 2; ++k)
-              for (int j = 0; j < 2; ++j)
-                for (int i = 0; i < 2; ++i)
-                {
-                  const int b = ((((o >> 2) & 1) + k) * 3 + (((o >> 1) & 1) + j)) * 3 + ((o & 1) + i);
-                  free = free && !((around >> b) & 1u);
-                }
-            bits |= static_cast<uint8_t>(free) << o;
-          }
-        }
-        const Dims s = home - origin;
-        planeFree[linearIndex(stored, s.x, s.y, s.z)] = bits;
-      }
-}
 } // namespace
 
 SlotPoolView SlotLayout::view(const uint8_t* poolBytes, int macroApron) const
@@ -168,7 +119,7 @@ SlotPoolView SlotLayout::view(const uint8_t* poolBytes, int macroApron) const
   v.slotBytes = bytes;
   v.meansOffset = meansOffset;
   v.planesOffset = planesOffset;
-  v.blockRangesOffset = blockRangesOffset;
+  v.fieldRangesOffset = fieldRangesOffset;
   v.planeFreeOffset = planeFreeOffset;
   v.visibleOffset = visibleOffsetFor(macroApron);
   v.stored = stored;
@@ -194,7 +145,7 @@ SlotLayout slotLayout(Representation representation, int brickSize, bool means)
     offset = aligned(offset + l.storedCells() * sizeof(float), 16);
     l.planesOffset = offset;
     offset = aligned(offset + l.storedCells() * sizeof(RayPlane), 16);
-    l.blockRangesOffset = offset;
+    l.fieldRangesOffset = offset;
     offset = aligned(offset + l.storedCells() * 2 * sizeof(uint16_t), 16);
     l.planeFreeOffset = offset;
     offset = aligned(offset + l.storedCells(), 16);
@@ -256,42 +207,52 @@ void fillSlot(const SlotLayout& layout, const Dims& levelDims, const Dims& coord
       means[i] = raycast::cellMean(cells[i]);
       planes[i] = raycast::rayPlane(cells[i]);
     }
-    markPlaneFreeOctants(layout, levelDims, origin, first, last, slot);
+    StoredSplitCells split;
+    split.cells = cells;
+    split.planes = planes;
+    split.stored = stored;
+    split.origin = origin;
+    split.first = first;
+    split.last = last;
+    split.levelDims = levelDims;
+    describeSplitFieldCells(split, reinterpret_cast<uint16_t*>(slot + layout.fieldRangesOffset),
+      slot + layout.planeFreeOffset);
   }
   // Macro ranges: every cell's codes folded into the macro cells within `apron` cells of it
   // (clamped at the level's faces), here those of the brick. With one cell of apron, that is
-  // each macro cell's own cells, each holding the range of the 3^3 cells around it: the ranges
-  // are dilated first, one axis at a time, over the cells the level has.
+  // each macro cell's own cells, each holding the range of what rays can draw in it: the field's
+  // (split levels of intensities) or the 3^3 cells around it (dilated one axis at a time).
   const Dims extent = last - first;
   CellRanges cells(voxelCount(extent));
-  for (int z = first.z; z < last.z; ++z)
-    for (int y = first.y; y < last.y; ++y)
-      for (int x = first.x; x < last.x; ++x)
-      {
-        const Dims s = Dims(x, y, z) - origin;
-        const size_t i = linearIndex(extent, x - first.x, y - first.y, z - first.z);
-        codesOf(layout, slot, linearIndex(stored, s.x, s.y, s.z), cells.low[i], cells.high[i]);
-      }
-  const Dims macroFirst = (origin + SlotApron) / MacroCellEdge;
-  foldIntoMacroCells(layout, cells, first, extent, macroFirst, ranges(layout, slot, 0, 0), ranges(layout, slot, 0, 1));
-  for (int axis = 0; axis < 3; ++axis)
+  const uint16_t* field = reinterpret_cast<const uint16_t*>(slot + layout.fieldRangesOffset);
+  for (int pass = 0; pass < 2; ++pass)
   {
-    dilateAlong(cells, extent, axis);
-  }
-  foldIntoMacroCells(layout, cells, first, extent, macroFirst, ranges(layout, slot, 1, 0), ranges(layout, slot, 1, 1));
-  if (layout.blockRangesOffset)
-  {
-    uint16_t* block = reinterpret_cast<uint16_t*>(slot + layout.blockRangesOffset);
     for (int z = first.z; z < last.z; ++z)
       for (int y = first.y; y < last.y; ++y)
         for (int x = first.x; x < last.x; ++x)
         {
           const Dims s = Dims(x, y, z) - origin;
-          const size_t to = linearIndex(stored, s.x, s.y, s.z);
-          const size_t from = linearIndex(extent, x - first.x, y - first.y, z - first.z);
-          block[2 * to] = cells.low[from];
-          block[2 * to + 1] = cells.high[from];
+          const size_t i = linearIndex(extent, x - first.x, y - first.y, z - first.z);
+          const size_t at = linearIndex(stored, s.x, s.y, s.z);
+          if (pass == 0 || !layout.fieldRangesOffset)
+          {
+            codesOf(layout, slot, at, cells.low[i], cells.high[i]);
+          }
+          else
+          {
+            cells.low[i] = field[2 * at];
+            cells.high[i] = field[2 * at + 1];
+          }
         }
+    if (pass == 1 && !layout.fieldRangesOffset)
+    {
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        dilateAlong(cells, extent, axis);
+      }
+    }
+    foldIntoMacroCells(layout, cells, first, extent, (origin + SlotApron) / MacroCellEdge,
+      ranges(layout, slot, pass, 0), ranges(layout, slot, pass, 1));
   }
 }
 

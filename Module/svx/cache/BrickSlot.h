@@ -4,8 +4,8 @@
  * the brick's cells and an apron of SlotApron cells from its neighbours of the same level, so
  * that rays read the 3^3 cells around any cell of the brick (the smooth field, gradients,
  * trilinear samples) from the slot alone; for split levels of intensities, per stored cell its
- * mean value, its plane as rays test it, the code range of the 3^3 cells around it and which of
- * its octants blend no plane (SplitField.h); per macro cell of the brick, its code range and whether the transfer function
+ * mean value, its plane as rays test it, the range of codes its smooth field can take and which
+ * of its octants blend no plane (SplitFieldCells.h); per macro cell of the brick, its code range and whether the transfer function
  * shows any of it, without and with one cell of apron. Everything is bytes at fixed offsets, so
  * the slots can be copied to a device as they are.
  */
@@ -35,7 +35,7 @@ struct SlotLayout
   size_t cellBytes = 0;
   size_t meansOffset = 0; ///< 0 when the slot holds no means (nor the two arrays below)
   size_t planesOffset = 0; ///< per stored cell: its RayPlane
-  size_t blockRangesOffset = 0; ///< per stored cell: the low and high code of its 3^3 cells
+  size_t fieldRangesOffset = 0; ///< per stored cell: the low and high code its field can take
   size_t planeFreeOffset = 0; ///< per stored cell: bit o set where its octant o blends no plane
   size_t rangesOffset = 0; ///< per macro apron (0, 1): low codes, then high codes
   size_t visibleOffset = 0; ///< per macro apron (0, 1): 1 where visible

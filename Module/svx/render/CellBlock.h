@@ -31,29 +31,41 @@ SVX_HOSTDEV constexpr int blockIndex(int i, int j, int k)
   return (k * 3 + j) * 3 + i;
 }
 
-/// The block around a home cell: where each of its cells is stored in a slot (clamped at the
-/// level's faces, as the slot's apron is) and, per axis, which block index the clamped cell has
-/// (1 for the home cell itself), so that rules comparing cells see the cell that is really read.
+/// The block around a home cell: per axis, for each of its three cells (clamped at the level's
+/// faces, as the slot's apron is), its part of the slot index and its offset from the home cell
+/// (0 for a clamped one that is the home cell itself, so that rules comparing cells see the
+/// cell that is really read).
 struct CellBlock
 {
   Dims home;
-  StoredCells3 at;
-  int real[3][3]; ///< per axis a and block index i, the block index of the clamped cell
+  size_t stored[3][3]; ///< per axis: the index part (x, y times the row, z times the slice)
+  float offset[3][3];  ///< per axis: the cell's offset from the home cell
 
   SVX_HOSTDEV CellBlock(const CellGridView& g, const Dims& h)
     : home(h)
-    , at(g, h - 1)
   {
+    const size_t stride[3] = { 1, static_cast<size_t>(g.stored.x),
+      static_cast<size_t>(g.stored.x) * static_cast<size_t>(g.stored.y) };
     for (int a = 0; a < 3; ++a)
+    {
+      const int first = h[a] - g.origin[a] - 1; // the slot's apron holds a brick cell's neighbours
+      if (h[a] > 0 && h[a] < g.dims[a] - 1)
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          offset[a][i] = static_cast<float>(i - 1);
+          stored[a][i] = static_cast<size_t>(first + i) * stride[a];
+        }
+        continue;
+      }
       for (int i = 0; i < 3; ++i)
       {
-        real[a][i] = glm::clamp(h[a] + i - 1, 0, g.dims[a] - 1) - h[a] + 1;
+        // At the level's face: the cell beyond it is the face's own.
+        const int c = glm::clamp(h[a] + i - 1, 0, g.dims[a] - 1);
+        offset[a][i] = static_cast<float>(c - h[a]);
+        stored[a][i] = static_cast<size_t>(glm::clamp(c - g.origin[a], 0, g.stored[a] - 1)) * stride[a];
       }
-  }
-  /// The offset from the home cell of the cell really read at block position (i, j, k).
-  SVX_HOSTDEV Dims realOffset(int i, int j, int k) const
-  {
-    return Dims(real[0][i] - 1, real[1][j] - 1, real[2][k] - 1);
+    }
   }
 
   /// The 27 values of a per-cell array of the slot, x fastest.
@@ -62,10 +74,13 @@ struct CellBlock
   {
     for (int k = 0; k < 3; ++k)
       for (int j = 0; j < 3; ++j)
+      {
+        const T* row = values + stored[1][j] + stored[2][k];
         for (int i = 0; i < 3; ++i)
         {
-          out[blockIndex(i, j, k)] = static_cast<float>(values[at.at(i, j, k)]);
+          out[blockIndex(i, j, k)] = static_cast<float>(row[stored[0][i]]);
         }
+      }
   }
 };
 
@@ -87,11 +102,11 @@ SVX_HOSTDEV inline BlockPoint blockPoint(const glm::vec3& q, const Dims& home)
   BlockPoint p;
   for (int a = 0; a < 3; ++a)
   {
-    const float shifted = q[a] - 0.5f;
-    const float base = glm::floor(shifted);
-    p.lo[a] = glm::clamp(static_cast<int>(base) - home[a] + 1, 0, 1);
-    p.t[a] = shifted - base;
-    p.f[a] = glm::clamp(q[a] - static_cast<float>(home[a]), 0.0f, 1.0f);
+    // Exact: q and the cell's corner are floats of the same magnitude.
+    const float f = glm::clamp(q[a] - static_cast<float>(home[a]), 0.0f, 1.0f);
+    p.lo[a] = f >= 0.5f ? 1 : 0;
+    p.t[a] = f >= 0.5f ? f - 0.5f : f + 0.5f;
+    p.f[a] = f;
   }
   return p;
 }

@@ -101,11 +101,11 @@ struct CellGridView
   const SplitVoxel* split = nullptr; ///< RenderMode::Split
   const uint16_t* values = nullptr;  ///< Nearest and Linear
   /// Split levels of intensities: each cell's mean value (cellMean, SplitField.h), its plane as
-  /// rays test it, the low and high code of its 3^3 cells, and the octants whose blend meets no
+  /// rays test it, the low and high code its field can take, and the octants whose blend meets no
   /// plane (BrickSlot.h).
   const float* means = nullptr;
   const RayPlane* planes = nullptr;
-  const uint16_t* blockRanges = nullptr;
+  const uint16_t* fieldRanges = nullptr;
   const uint8_t* planeFree = nullptr;
   Dims dims{ 0 }; ///< the level's cells per axis
   int level = 0;  ///< cells of 2^level voxels
@@ -128,27 +128,6 @@ struct CellGridView
     const Dims s = m - macroOrigin;
     return macroVisible[linearIndex(macroDims, s.x, s.y, s.z)] != 0;
   }
-};
-
-/// Where the 3^3 cells from c0 on (each clamped at the level's faces) are stored in a slot:
-/// per axis the offsets of its three cells, summed; as CellGridView::index, a third the work.
-struct StoredCells3
-{
-  size_t x[3];
-  size_t y[3];
-  size_t z[3];
-
-  SVX_HOSTDEV StoredCells3(const CellGridView& g, const Dims& c0)
-  {
-    for (int i = 0; i < 3; ++i)
-    {
-      const Dims s = glm::clamp(glm::clamp(c0 + i, Dims(0), g.dims - 1) - g.origin, Dims(0), g.stored - 1);
-      x[i] = static_cast<size_t>(s.x);
-      y[i] = static_cast<size_t>(s.y) * static_cast<size_t>(g.stored.x);
-      z[i] = static_cast<size_t>(s.z) * static_cast<size_t>(g.stored.x) * static_cast<size_t>(g.stored.y);
-    }
-  }
-  SVX_HOSTDEV size_t at(int i, int j, int k) const { return x[i] + y[j] + z[k]; }
 };
 
 /// One leaf of the cut as rays see it: the cells [lo, hi) of a level, from one slot of the brick
@@ -178,7 +157,7 @@ struct SlotPoolView
   size_t slotBytes = 0;
   size_t meansOffset = 0;   ///< 0: no means, block ranges nor plane-free octants
   size_t planesOffset = 0;
-  size_t blockRangesOffset = 0;
+  size_t fieldRangesOffset = 0;
   size_t planeFreeOffset = 0;
   size_t visibleOffset = 0; ///< the macro cells' visibility for the scene's macro apron
   int stored = 0;           ///< cells per axis a slot stores
@@ -226,7 +205,7 @@ SVX_HOSTDEV inline CellGridView leafCells(const RenderScene& scene, const Leaf& 
     {
       g.means = reinterpret_cast<const float*>(slot + pool.meansOffset);
       g.planes = reinterpret_cast<const RayPlane*>(slot + pool.planesOffset);
-      g.blockRanges = reinterpret_cast<const uint16_t*>(slot + pool.blockRangesOffset);
+      g.fieldRanges = reinterpret_cast<const uint16_t*>(slot + pool.fieldRangesOffset);
       g.planeFree = slot + pool.planeFreeOffset;
     }
   }

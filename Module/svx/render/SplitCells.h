@@ -106,7 +106,7 @@ SVX_HOSTDEV inline void addUniformCell(const RenderScene& scene, const CellGridV
   }
   const size_t stored = g.index(cell);
   uint16_t low, high;
-  blockRange(g, stored, low, high);
+  fieldRange(g, stored, low, high);
   if (!scene.visible.any(low, high))
   {
     return;
@@ -120,13 +120,12 @@ SVX_HOSTDEV inline void addUniformCell(const RenderScene& scene, const CellGridV
     const Plane kept = decodePlane(v.plane);
     keptLight = planeLight(scene, r.towardsEye, &kept, false);
   }
-  if (low == high)
+  // A field of one value is the cell's own throughout: no blend, and one light unless the
+  // gradient of the means shades it.
+  const bool constant = low == high;
+  if (constant && !gradient)
   {
-    // A homogeneous neighbourhood: the blend is the cell's value throughout.
-    const glm::vec3 middle = (r.o + 0.5f * (t0 + t1) * r.d) / edge;
-    const Light light =
-      gradient ? gradientLight(scene, g, blockGradient(nb.means, blockPoint(middle, cell)), r.towardsEye, 0.0f) : keptLight;
-    addLitCode(scene, v.front, light, t0, t1, acc);
+    addLitCode(scene, v.front, keptLight, t0, t1, acc);
     return;
   }
   const uint8_t planeFree = g.planeFree[stored];
@@ -135,7 +134,7 @@ SVX_HOSTDEV inline void addUniformCell(const RenderScene& scene, const CellGridV
     {
       const glm::vec3 q = (r.o + t * r.d) / edge;
       const BlockPoint p = blockPoint(q, cell);
-      const uint16_t code = roundedCode(uniformCellValue(g, nb, planeFree, p, q, home));
+      const uint16_t code = constant ? v.front : roundedCode(uniformCellValue(g, nb, planeFree, p, q, home));
       const glm::vec4 entry = scene.transfer.lookup(code);
       if (entry.a > 0.0f)
       {
@@ -275,7 +274,7 @@ SVX_HOSTDEV inline void addSplitLevelCell(const RenderScene& scene, const CellGr
   if (smoothField(scene))
   {
     uint16_t low, high;
-    blockRange(g, g.index(cell), low, high);
+    fieldRange(g, g.index(cell), low, high);
     if (!scene.visible.any(low, high))
     {
       return;

@@ -58,11 +58,11 @@ struct Neighbourhood
   }
 };
 
-/// The low and high code of the 3^3 cells around a cell: what a blend in it can take.
-SVX_HOSTDEV inline void blockRange(const CellGridView& g, size_t stored, uint16_t& low, uint16_t& high)
+/// The low and high code the field can take in a cell (SplitFieldCells.h).
+SVX_HOSTDEV inline void fieldRange(const CellGridView& g, size_t stored, uint16_t& low, uint16_t& high)
 {
-  low = g.blockRanges[2 * stored];
-  high = g.blockRanges[2 * stored + 1];
+  low = g.fieldRanges[2 * stored];
+  high = g.fieldRanges[2 * stored + 1];
 }
 
 /// The material whose field is blended: a uniform cell's, bounded by the plane it kept or not.
@@ -74,26 +74,64 @@ struct HomeCell
   bool frontSide; ///< the material lies on the plane's front side (a kept plane: the centre's)
 };
 
-/// What a neighbour (split voxel v, plane as rays test it) contributes by its own plane at
-/// `local` (its frame) to the blend of a material of value `home`: a split neighbour the value
-/// of its side there; one whose kept boundary lies between its centre and the point, `home`
-/// (a kept plane misses its cell, whose centre lies on the side of its offset's sign); any
-/// other its value.
-SVX_HOSTDEV inline float ownValue(const SplitVoxel& v, const RayPlane& plane, const glm::vec3& local, float home)
+/// The 2 x 2 x 2 cells of the block that a blend at p reads, per axis: their offsets from the
+/// home cell and their parts of the slot index; and which of them is the home cell (bit
+/// (k * 2 + j) * 2 + i; more than one at the level's faces, where clamped cells repeat it).
+struct BlendCells
 {
-  const bool front = rayPlaneDistance(plane, local) > 0.0f;
+  float offset[3][2];
+  size_t stored[3][2];
+  uint32_t home;
+
+  SVX_HOSTDEV BlendCells(const CellBlock& block, const BlockPoint& p)
+  {
+    // Per axis, the corners (bit c of the mask) whose cell is the home cell's along it.
+    constexpr uint32_t Along[3][2] = { { 0x55u, 0xAAu }, { 0x33u, 0xCCu }, { 0x0Fu, 0xF0u } };
+    home = 0xFFu;
+    for (int a = 0; a < 3; ++a)
+    {
+      uint32_t homeAlong = 0;
+      for (int i = 0; i < 2; ++i)
+      {
+        offset[a][i] = block.offset[a][p.lo[a] + i];
+        stored[a][i] = block.stored[a][p.lo[a] + i];
+        homeAlong |= offset[a][i] == 0.0f ? Along[a][i] : 0u;
+      }
+      home &= homeAlong;
+    }
+  }
+  SVX_HOSTDEV size_t storedOf(int i, int j, int k) const { return stored[0][i] + stored[1][j] + stored[2][k]; }
+  /// Per axis and corner, a plane of the home cell's normal times the corner's offset: summed,
+  /// with the plane's offset, the distance of the corner's centre from the plane.
+  SVX_HOSTDEV void centreTerms(const RayPlane& plane, float terms[3][2]) const
+  {
+    for (int a = 0; a < 3; ++a)
+      for (int i = 0; i < 2; ++i)
+      {
+        terms[a][i] = plane.n[a] * offset[a][i];
+      }
+  }
+  /// The distance from corner (i, j, k)'s own plane of the point that lies at `centred` from
+  /// the home cell's centre.
+  SVX_HOSTDEV float pointDistance(const RayPlane& plane, const glm::vec3& centred, int i, int j, int k) const
+  {
+    return plane.n.x * (centred.x - offset[0][i]) + plane.n.y * (centred.y - offset[1][j]) +
+      plane.n.z * (centred.z - offset[2][k]) + plane.offset;
+  }
+};
+
+/// What a neighbour contributes by its own plane (at distance `distance` from the point) to the
+/// blend of a material of value `home`: a split neighbour the value of its side; one whose kept
+/// boundary lies between its centre and the point, `home` (a kept plane misses its cell, whose
+/// centre lies on the side of its offset's sign); any other its value.
+SVX_HOSTDEV inline float ownValue(const SplitVoxel& v, float distance, float planeOffset, float home)
+{
+  const bool front = distance > 0.0f;
   if (v.isSplit())
   {
     return static_cast<float>(front ? v.front : v.back);
   }
-  return front == (plane.offset > 0.0f) ? static_cast<float>(v.front) : home;
-}
-
-/// Whether a plane of the home cell puts the centre of the neighbour `offset` from it on its
-/// front side.
-SVX_HOSTDEV inline bool inFront(const RayPlane& plane, const Dims& offset)
-{
-  return rayPlaneDistance(plane, glm::vec3(offset) + 0.5f) > 0.0f;
+  return front == (planeOffset > 0.0f) ? static_cast<float>(v.front) : home;
 }
 
 /// The plane-aware blend at q (cell units, at p in the block) of the 8 cells whose centres
@@ -101,22 +139,26 @@ SVX_HOSTDEV inline bool inFront(const RayPlane& plane, const Dims& offset)
 SVX_HOSTDEV inline float blendedValue(
   const CellGridView& g, const Neighbourhood& nb, const BlockPoint& p, const glm::vec3& q, const HomeCell& home)
 {
-  const glm::vec3 corner = q - glm::vec3(nb.block.home);
+  const BlendCells cells(nb.block, p);
+  const glm::vec3 centred = q - glm::vec3(nb.block.home) - 0.5f;
+  float terms[3][2];
+  cells.centreTerms(home.plane, terms);
   float v[8];
   for (int k = 0; k < 2; ++k)
     for (int j = 0; j < 2; ++j)
       for (int i = 0; i < 2; ++i)
       {
-        const Dims offset = nb.block.realOffset(p.lo[0] + i, p.lo[1] + j, p.lo[2] + k);
-        float& value = v[(k * 2 + j) * 2 + i];
-        if (offset == Dims(0) || (home.hasPlane && inFront(home.plane, offset) != home.frontSide))
+        const int c = (k * 2 + j) * 2 + i;
+        if (((cells.home >> c) & 1u) ||
+          (home.hasPlane && (terms[0][i] + terms[1][j] + terms[2][k] + home.plane.offset > 0.0f) != home.frontSide))
         {
           // The home cell itself, or a neighbour beyond the plane that bounds it.
-          value = home.value;
+          v[c] = home.value;
           continue;
         }
-        const size_t s = nb.block.at.at(p.lo[0] + i, p.lo[1] + j, p.lo[2] + k);
-        value = ownValue(g.split[s], g.planes[s], corner - glm::vec3(offset), home.value);
+        const size_t s = cells.storedOf(i, j, k);
+        const RayPlane& plane = g.planes[s];
+        v[c] = ownValue(g.split[s], cells.pointDistance(plane, centred, i, j, k), plane.offset, home.value);
       }
   return trilinear(v, p.t);
 }
@@ -125,25 +167,29 @@ SVX_HOSTDEV inline float blendedValue(
 /// side's value and the neighbours on its side of the plane: a neighbour blends into one side,
 /// the other takes its own value there.
 SVX_HOSTDEV inline glm::vec2 blendedSides(const CellGridView& g, const Neighbourhood& nb, const BlockPoint& p,
-  const glm::vec3& q, const RayPlane& plane, float back, float front)
+  const glm::vec3& q, const RayPlane& homePlane, float back, float front)
 {
-  const glm::vec3 corner = q - glm::vec3(nb.block.home);
+  const BlendCells cells(nb.block, p);
+  const glm::vec3 centred = q - glm::vec3(nb.block.home) - 0.5f;
+  float terms[3][2];
+  cells.centreTerms(homePlane, terms);
   float b[8], f[8];
   for (int k = 0; k < 2; ++k)
     for (int j = 0; j < 2; ++j)
       for (int i = 0; i < 2; ++i)
       {
         const int c = (k * 2 + j) * 2 + i;
-        const Dims offset = nb.block.realOffset(p.lo[0] + i, p.lo[1] + j, p.lo[2] + k);
-        if (offset == Dims(0))
+        if ((cells.home >> c) & 1u)
         {
           b[c] = back;
           f[c] = front;
           continue;
         }
-        const bool onFront = inFront(plane, offset);
-        const size_t s = nb.block.at.at(p.lo[0] + i, p.lo[1] + j, p.lo[2] + k);
-        const float own = ownValue(g.split[s], g.planes[s], corner - glm::vec3(offset), onFront ? front : back);
+        const bool onFront = terms[0][i] + terms[1][j] + terms[2][k] + homePlane.offset > 0.0f;
+        const size_t s = cells.storedOf(i, j, k);
+        const RayPlane& plane = g.planes[s];
+        const float own =
+          ownValue(g.split[s], cells.pointDistance(plane, centred, i, j, k), plane.offset, onFront ? front : back);
         f[c] = onFront ? own : front;
         b[c] = onFront ? back : own;
       }
