@@ -139,7 +139,7 @@ SVX_HOSTDEV inline void addUniformCell(const RenderScene& scene, const CellGridV
       if (entry.a > 0.0f)
       {
         const Light light =
-          gradient ? gradientLight(scene, g, blockGradient(nb.means, p), r.towardsEye, 0.0f) : keptLight;
+          gradient ? gradientLight(scene, g, blockGradient(nb.means(), p), r.towardsEye, 0.0f) : keptLight;
         addLitEntry(scene, entry, code, light, a, b, acc);
       }
     });
@@ -196,11 +196,21 @@ SVX_HOSTDEV inline void addSampledSplitCell(const RenderScene& scene, const Cell
   const auto lightAtT = [&](float t)
   { return gradient ? gradientLight(scene, g, gradientAt(at(t)), r.towardsEye, jump) : Light{}; };
   const Light byPlane = gradientShading(scene) ? Light{} : planeLight(scene, r.towardsEye, &plane, true);
-  const auto add = [&](float value, const Light& light, float a, float b) { addLitCode(scene, roundedCode(value), light, a, b, acc); };
+  // A segment of a value, lit by light() only when the transfer function shows it.
+  const auto add = [&](float value, float a, float b, auto&& light)
+  {
+    const uint16_t code = roundedCode(value);
+    const glm::vec4 entry = scene.transfer.lookup(code);
+    if (entry.a > 0.0f)
+    {
+      addLitEntry(scene, entry, code, light(), a, b, acc);
+    }
+  };
   const auto outside = [&](float a, float b, float t)
   {
     const glm::vec2 sides = sidesAt(at(t));
-    add(s0 + ds * (t - t0) > 0.0f ? sides.y : sides.x, gradientShading(scene) ? lightAtT(t) : byPlane, a, b);
+    add(s0 + ds * (t - t0) > 0.0f ? sides.y : sides.x, a, b,
+      [&] { return gradientShading(scene) ? lightAtT(t) : byPlane; });
   };
   float r0, r1;
   const float width = edgeWidthAt(scene, g);
@@ -211,12 +221,22 @@ SVX_HOSTDEV inline void addSampledSplitCell(const RenderScene& scene, const Cell
   {
     const glm::vec2 first = sidesAt(at(r0));
     const glm::vec2 last = sidesAt(at(r1));
-    const Light rampLight = gradientShading(scene) ? lightAtT(0.5f * (r0 + r1)) : byPlane;
+    bool lit = false;
+    Light rampLight = byPlane;
+    const auto ramp = [&]
+    {
+      if (!lit && gradientShading(scene))
+      {
+        rampLight = lightAtT(0.5f * (r0 + r1));
+      }
+      lit = true;
+      return rampLight;
+    };
     sampleSpan(scene, acc, r0, r1, scene.minSpacing,
       [&](float a, float b, float t)
       {
         const glm::vec2 sides = glm::mix(first, last, (t - r0) / (r1 - r0));
-        add(sides.x + frontShare(width, s0 + ds * (t - t0)) * (sides.y - sides.x), rampLight, a, b);
+        add(sides.x + frontShare(width, s0 + ds * (t - t0)) * (sides.y - sides.x), a, b, ramp);
       });
   }
   sampleSpan(scene, acc, r1, t1, coarse, outside);
@@ -280,13 +300,13 @@ SVX_HOSTDEV inline void addSplitLevelCell(const RenderScene& scene, const CellGr
       return;
     }
     // Each side blends with the neighbours on its side; the ramp joins the two.
-    const Neighbourhood nb(g, cell);
+    Neighbourhood nb(g, cell);
     const RayPlane& tested = g.planes[g.index(cell)];
     const float front = static_cast<float>(v.front), back = static_cast<float>(v.back);
     addSampledSplitCell(
       scene, g, v, plane, r, a * edge, b * edge, t0, t1, acc,
       [&](const glm::vec3& q) { return blendedSides(g, nb, blockPoint(q, cell), q, tested, back, front); },
-      [&](const glm::vec3& q) { return blockGradient(nb.means, blockPoint(q, cell)); });
+      [&](const glm::vec3& q) { return blockGradient(nb.means(), blockPoint(q, cell)); });
     return;
   }
   if (!visibleCode(scene, v.front) && !visibleCode(scene, v.back))

@@ -45,16 +45,28 @@ SVX_HOSTDEV inline float cellMean(const SplitVoxel& v)
   return static_cast<float>(v.back) + front * (static_cast<float>(v.front) - static_cast<float>(v.back));
 }
 
-/// What the samples of one visit of a cell read around it at once: the 27 means.
+/// What the samples of one visit of a cell read around it: the block, and its 27 means once a
+/// sample first needs them (a visible one's gradient, a blend of the means).
 struct Neighbourhood
 {
   CellBlock block;
-  float means[27];
+  const float* slotMeans;
+  bool meansRead = false;
+  float values[27];
 
   SVX_HOSTDEV Neighbourhood(const CellGridView& g, const Dims& home)
     : block(g, home)
+    , slotMeans(g.means)
   {
-    block.read(g.means, means);
+  }
+  SVX_HOSTDEV const float* means()
+  {
+    if (!meansRead)
+    {
+      block.read(slotMeans, values);
+      meansRead = true;
+    }
+    return values;
   }
 };
 
@@ -197,10 +209,10 @@ SVX_HOSTDEV inline glm::vec2 blendedSides(const CellGridView& g, const Neighbour
 }
 
 /// The blend of a uniform home cell at q: that of the means where the octant blends no plane.
-SVX_HOSTDEV inline float uniformCellValue(const CellGridView& g, const Neighbourhood& nb, uint8_t planeFree,
+SVX_HOSTDEV inline float uniformCellValue(const CellGridView& g, Neighbourhood& nb, uint8_t planeFree,
   const BlockPoint& p, const glm::vec3& q, const HomeCell& home)
 {
-  return (planeFree >> p.octant()) & 1u ? blockValue(nb.means, p) : blendedValue(g, nb, p, q, home);
+  return (planeFree >> p.octant()) & 1u ? blockValue(nb.means(), p) : blendedValue(g, nb, p, q, home);
 }
 
 /// A uniform cell, whose plane rays test is `plane`, as the material of a blend.
