@@ -30,6 +30,7 @@ set(svx_sources
   svx/octree/SplitVoxelLevel.cpp
   svx/octree/SplitVoxelVolume.cpp
   svx/octree/VolumeSource.cpp
+  svx/render/CpuRays.cpp
   svx/render/DeviceBackend.cpp
   svx/render/DevicePool.cpp
   svx/render/LeafPlacement.cpp

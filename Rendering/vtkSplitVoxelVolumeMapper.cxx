@@ -81,6 +81,9 @@ vtkSplitVoxelVolumeMapper::vtkSplitVoxelVolumeMapper()
   : Internal(new Internals)
 {
   // The core's defaults.
+  const svx::RenderSettings settings;
+  this->ImageSampleThreshold = settings.imageThreshold;
+  this->InteractiveImageSampleThreshold = settings.interactiveImageThreshold;
   const svx::Reconstruction defaults;
   this->SplitReconstruction = static_cast<int>(defaults.split);
   this->SplitShading = static_cast<int>(defaults.shading);
@@ -225,6 +228,10 @@ void vtkSplitVoxelVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // batch screenshot) each frame is complete.
   vtkRenderWindowInteractor* interactor = window ? window->GetInteractor() : nullptr;
   frame.settings.waitForBricks = !this->ProgressiveRendering || !interactor || !interactor->GetInitialized();
+  if (interactive)
+  {
+    frame.settings.imageThreshold = static_cast<float>(this->InteractiveImageSampleThreshold);
+  }
   if (interactive && this->InteractiveConstantCells)
   {
     // The smooth field costs several times the constant cells with plane shading and sharp
@@ -467,6 +474,8 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
   frame.settings.reconstruction.shading = static_cast<svx::SplitShading>(this->SplitShading);
   frame.settings.reconstruction.edgeWidth = static_cast<float>(this->EdgeWidth);
   frame.settings.reconstruction.samplesPerCell = static_cast<float>(this->SamplesPerCell);
+  frame.settings.imageStep = this->ImageSampleDistance;
+  frame.settings.imageThreshold = static_cast<float>(this->ImageSampleThreshold);
   frame.settings.task.threads = this->NumberOfThreads;
   frame.settings.memoryBudget = static_cast<size_t>(this->MemoryBudget) << 20;
   frame.settings.deviceMemoryBudget = static_cast<size_t>(this->DeviceMemoryBudget) << 20;
@@ -503,6 +512,9 @@ void vtkSplitVoxelVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InteractiveUpdateRate: " << this->InteractiveUpdateRate << "\n";
   os << indent << "InteractiveToleranceFactor: " << this->InteractiveToleranceFactor << "\n";
   os << indent << "InteractiveConstantCells: " << this->InteractiveConstantCells << "\n";
+  os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+  os << indent << "ImageSampleThreshold: " << this->ImageSampleThreshold << "\n";
+  os << indent << "InteractiveImageSampleThreshold: " << this->InteractiveImageSampleThreshold << "\n";
   os << indent << "MemoryBudget: " << this->MemoryBudget << " MiB\n";
   os << indent << "Backend: " << svx::backendName(static_cast<svx::Backend>(this->Backend)) << "\n";
   os << indent << "DeviceMemoryBudget: " << this->DeviceMemoryBudget << " MiB\n";

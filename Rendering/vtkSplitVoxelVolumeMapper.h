@@ -10,9 +10,13 @@
  * and specular power; label volumes are sampled at their exact label values.
  *
  * PixelTolerance picks the octree cut: a brick is refined while its cells project larger than
- * that many pixels. While the user interacts (the render window asks for more than
+ * that many pixels. It bounds the work in image space too: rays are cast on a grid every
+ * ImageSampleDistance pixels (by default the largest power of two within the tolerance) and,
+ * between four of them, only where they differ by more than ImageSampleThreshold; elsewhere the
+ * pixels are blended. While the user interacts (the render window asks for more than
  * InteractiveUpdateRate frames per second) the tolerance is multiplied by
- * InteractiveToleranceFactor, and the still frame that follows refines it again.
+ * InteractiveToleranceFactor and the threshold is InteractiveImageSampleThreshold; the still
+ * frame that follows refines both again.
  *
  * The octree's bricks live in a cache of MemoryBudget MiB, filled from the store by background
  * threads while rays run. With ProgressiveRendering (the default) and an interactor, a frame
@@ -152,6 +156,19 @@ public:
   ///@}
 
   ///@{
+  /// Image-space level of detail: pixels between the rays of the first grid (0, the default:
+  /// the largest power of two within the pixel tolerance, at most 16; 1: a ray per pixel), and
+  /// the difference of premultiplied colour (0 to 1) between neighbouring rays above which the
+  /// pixels between them get their own rays (default 0.25; 0.5 while interacting).
+  vtkSetClampMacro(ImageSampleDistance, int, 0, 16);
+  vtkGetMacro(ImageSampleDistance, int);
+  vtkSetClampMacro(ImageSampleThreshold, double, 0.0, 1.0);
+  vtkGetMacro(ImageSampleThreshold, double);
+  vtkSetClampMacro(InteractiveImageSampleThreshold, double, 0.0, 1.0);
+  vtkGetMacro(InteractiveImageSampleThreshold, double);
+  ///@}
+
+  ///@{
   /// Interaction: above this desired update rate the tolerance is multiplied by the factor.
   vtkSetClampMacro(InteractiveUpdateRate, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(InteractiveUpdateRate, double);
@@ -274,6 +291,9 @@ protected:
   int InputKind = INTENSITY;
   double InteractiveUpdateRate = 1.0;
   double InteractiveToleranceFactor = 4.0;
+  int ImageSampleDistance = 0;
+  double ImageSampleThreshold; ///< these two from svx::RenderSettings' defaults
+  double InteractiveImageSampleThreshold;
   int NumberOfThreads = 0;
   vtkIdType LastCutBricks = 0;
   vtkIdType LastCutCells = 0;

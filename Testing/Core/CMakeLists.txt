@@ -9,6 +9,7 @@ add_executable(svxCoreTests
   TestConversion.cpp
   TestDirectLabelFit.cpp
   TestImageComparison.cpp
+  TestImageSampling.cpp
   TestImageStack.cpp
   TestIntensityFit.cpp
   TestLabelFit.cpp

@@ -306,7 +306,8 @@ def test_smooth_reconstruction_is_closer_to_the_input_than_constant_cells():
 
 def test_interactive_frames_use_constant_cells():
     """While the window asks for interactive rates, split levels are drawn with constant cells,
-    plane shading and sharp planes; the still frame after it is the smooth field again."""
+    plane shading and sharp planes, at the interactive tolerance and image-sampling threshold;
+    the still frame after it is the smooth field again, a ray per pixel."""
     mapper, volume, renderer = scene(smooth_ball(), intensity_property(), kind="intensity")
     parallel_view(renderer)
     window, still = window_pixels(renderer, 121, 90)
@@ -320,6 +321,8 @@ def test_interactive_frames_use_constant_cells():
     mapper.SetSplitReconstructionToConstant()
     mapper.SetSplitShadingToPlanes()
     mapper.SetEdgeWidth(0.0)
+    mapper.SetPixelTolerance(mapper.GetInteractiveToleranceFactor())
+    mapper.SetImageSampleThreshold(mapper.GetInteractiveImageSampleThreshold())
     constant, _ = headless(mapper, renderer, volume, 121, 90)
     rms = lambda shown, rgba: float(np.sqrt(np.mean((shown - 255 * rgba[:, :, :3]) ** 2)))
     # Each window frame is the headless image of its settings (up to the texture's filtering,

@@ -95,6 +95,18 @@ void addRenderCommand(CLI::App& app)
     ->capture_default_str()
     ->check(CLI::Range(0.25, 64.0));
   cmd
+    ->add_option("--image-step", args->request.imageStep,
+      "Pixels between the rays of the first image grid, refined where neighbouring rays differ (0: the largest "
+      "power of two within --tolerance, at most 16; 1: a ray per pixel)")
+    ->capture_default_str()
+    ->check(CLI::Range(0, 16));
+  cmd
+    ->add_option("--image-threshold", args->request.imageThreshold,
+      "Colour difference (0 to 1, premultiplied) between neighbouring rays of the image grid above which the "
+      "pixels between them get their own rays")
+    ->capture_default_str()
+    ->check(CLI::Range(0.0, 1.0));
+  cmd
     ->add_option(
       "--tolerance", args->request.tolerance, "Refine the octree while a cell projects larger than this many pixels")
     ->capture_default_str()

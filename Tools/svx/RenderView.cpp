@@ -145,6 +145,8 @@ nlohmann::json renderToFiles(const RenderRequest& args)
     : args.shading == "planes"                              ? svx::SplitShading::Planes
                                                             : svx::SplitShading::Gradient;
   settings.reconstruction.samplesPerCell = static_cast<float>(args.samplesPerCell);
+  settings.imageStep = args.imageStep;
+  settings.imageThreshold = static_cast<float>(args.imageThreshold);
   settings.reconstruction.edgeWidth = static_cast<float>(args.edgeWidth);
   settings.shading.fullShadingGradient =
     args.fullShadingGradient < 0.0 ? -1.0f : static_cast<float>(info.codec.toCodeUnits(args.fullShadingGradient));
@@ -240,6 +242,7 @@ nlohmann::json renderToFiles(const RenderRequest& args)
     { "level", args.level },
     { "threads", args.threads > 0 ? args.threads : tbb::info::default_concurrency() },
     { "render_ms_median", median(renders) },
+    { "image_step", first.imageStep },
     { "cut_ms_median", median(cuts) },
     { "frames_ms", frames },
     { "cut_bricks", first.cutBricks },

@@ -6,7 +6,7 @@
  */
 #pragma once
 
-#include "svx/render/RenderScene.h"
+#include "svx/render/Renderer.h"
 
 #include <nlohmann/json.hpp>
 
@@ -27,6 +27,8 @@ struct RenderRequest
   std::string shading = "gradient";      ///< split mode: gradient, planes or paper
   double edgeWidth = svx::Reconstruction{}.edgeWidth;
   double samplesPerCell = svx::Reconstruction{}.samplesPerCell;
+  int imageStep = svx::RenderSettings{}.imageStep;
+  double imageThreshold = svx::RenderSettings{}.imageThreshold;
   double fullShadingGradient = -1.0; ///< data units per voxel; negative: chosen for the volume
   double tolerance = 1.0;
   int level = -1; ///< -1: chosen by tolerance

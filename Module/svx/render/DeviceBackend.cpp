@@ -1,8 +1,6 @@
 #include "DeviceBackend.h"
 
-#include "RayCaster.h"
-
-#include <tbb/enumerable_thread_specific.h>
+#include "CpuRays.h"
 
 #include <algorithm>
 #include <chrono>
@@ -12,59 +10,6 @@
 
 namespace svx
 {
-
-namespace
-{
-// The per-ray code compiled twice, for x86-64 and for x86-64-v3 (AVX2, FMA: floor in one
-// instruction, fused multiply-adds), the second taken where the CPU has it. flatten inlines
-// everything the row calls into each clone, so that all of it is compiled for its target.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(SVX_NO_CPU_CLONES)
-#define SVX_CPU_CLONES __attribute__((target_clones("arch=x86-64-v3", "default"), flatten))
-#else
-#define SVX_CPU_CLONES
-#endif
-
-/// The rays of one row of pixels.
-SVX_CPU_CLONES void castRow(const RenderScene& scene, const PixelRays& rays, const float* rayLimits, int y, int width,
-  uint8_t* marks, const RayOutputs& out)
-{
-  for (int x = 0; x < width; ++x)
-  {
-    const size_t p = static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x);
-    const float limit = rayLimits ? rayLimits[p] : raycast::Infinity;
-    const RayResult r = castRay(scene, rays(x, y), limit, marks);
-    out.rgba[p] = glm::vec4(r.color, r.alpha);
-    out.hitDepth[p] = r.hitT;
-    out.hitCode[p] = r.hitCode;
-  }
-}
-} // namespace
-
-void castRaysOnCpu(const RenderScene& scene, const Camera& camera, const float* rayLimits, const TaskOptions& task,
-  const RayOutputs& out)
-{
-  const size_t leaves = static_cast<size_t>(scene.leafCount);
-  if (!leaves)
-  {
-    return;
-  }
-  // Each thread marks the leaves its rays enter; the marks are merged after the frame.
-  tbb::enumerable_thread_specific<std::vector<uint8_t>> touched(std::vector<uint8_t>(leaves, 0));
-  const PixelRays rays(camera);
-  parallelForRows(camera.height, 1, task,
-    [&](int y, int)
-    {
-      castRow(scene, rays, rayLimits, y, camera.width, touched.local().data(), out);
-    });
-  if (out.touched)
-  {
-    std::fill(out.touched, out.touched + leaves, uint8_t(0));
-    for (const std::vector<uint8_t>& marks : touched)
-    {
-      std::transform(marks.begin(), marks.end(), out.touched, out.touched, [](uint8_t a, uint8_t b) { return a | b; });
-    }
-  }
-}
 
 HostBackend::HostBackend(size_t memoryBytes, TaskOptions task)
   : MemoryBytes(memoryBytes)

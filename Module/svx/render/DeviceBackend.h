@@ -10,6 +10,7 @@
 
 #include "../Parallel.h"
 #include "Camera.h"
+#include "CpuRays.h"
 #include "RenderScene.h"
 
 #include <glm/glm.hpp>
@@ -22,21 +23,6 @@
 
 namespace svx
 {
-
-/// Where one frame's rays write: per pixel (bottom row first) premultiplied colour and
-/// opacity, hit depth and hit code; per leaf of the cut, 1 once a ray entered it.
-struct RayOutputs
-{
-  glm::vec4* rgba = nullptr;
-  float* hitDepth = nullptr;
-  uint16_t* hitCode = nullptr;
-  uint8_t* touched = nullptr;
-};
-
-/// The CPU loop: one ray per pixel on the threads of `task`. With no leaf in the scene nothing
-/// is cast: the outputs keep what they hold (the renderer clears them).
-void castRaysOnCpu(const RenderScene& scene, const Camera& camera, const float* rayLimits, const TaskOptions& task,
-  const RayOutputs& out);
 
 /// What casting a frame's rays cost on a device.
 struct DeviceTimings

@@ -321,7 +321,13 @@ RenderedImage Renderer::render(
   }
   else
   {
-    castRaysOnCpu(scene, camera, rayLimits, settings.task, out);
+    ImageSampling sampling;
+    sampling.step = settings.imageStep > 0 ? settings.imageStep
+      : settings.cut.forcedLevel >= 0      ? 1
+                                           : imageStepForTolerance(settings.cut.pixelTolerance);
+    sampling.threshold = settings.imageThreshold;
+    image.imageStep = sampling.step;
+    castImageOnCpu(scene, camera, rayLimits, settings.task, sampling, out);
   }
   image.renderMilliseconds = millisecondsSince(renderStart);
   image.bricksTouched = static_cast<size_t>(std::count(touched.begin(), touched.end(), 1));

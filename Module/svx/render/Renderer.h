@@ -43,6 +43,13 @@ struct RenderSettings
   Reconstruction reconstruction;
   float earlyTermination = 0.99f;
   float hitOpacity = 0.5f;
+  /// Image-space level of detail (CpuRays.h): pixels between the rays of the first grid, 0 to
+  /// choose it from the pixel tolerance (imageStepForTolerance; 1 where a level is forced), and
+  /// the colour difference between neighbouring rays above which their block is refined.
+  int imageStep = 0;
+  float imageThreshold = 0.25f;
+  /// What an interactive frame takes for imageThreshold (the mapper's, ParaView's).
+  float interactiveImageThreshold = 0.5f;
   TaskOptions task;
   /// Bytes the brick cache may take; 0: defaultMemoryBudget(). A cut that does not fit is
   /// coarsened (a larger pixel tolerance, or a coarser forced level) until it does.
@@ -76,6 +83,7 @@ struct RenderedImage
   size_t bricksTouched = 0;
   double cutMilliseconds = 0.0;
   double renderMilliseconds = 0.0;
+  int imageStep = 1; ///< pixels between the first grid's rays
   // The brick cache.
   /// Every brick of the cut was drawn (none from an ancestor).
   bool complete = true;
