@@ -120,6 +120,7 @@ case "${action}" in
     /usr/bin/python3 "${here}/Benchmarks/convert_benchmark.py"
     /usr/bin/python3 "${here}/Benchmarks/crash_safety.py"
     xvfb-run -a -s "-ac -screen 0 1280x1024x24" /usr/bin/python3 "${here}/Benchmarks/render_benchmark.py"
+    xvfb-run -a -s "-ac -screen 0 1280x1024x24" /usr/bin/python3 "${here}/Benchmarks/render_speed.py"
     /usr/bin/python3 "${here}/Benchmarks/out_of_core.py"
     ;;
   fuzz)

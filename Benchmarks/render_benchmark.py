@@ -1,16 +1,11 @@
-"""Rendering benchmark and evaluation (issue 4): speed against vtkFixedPointVolumeRayCastMapper
-(and vtkGPUVolumeRayCastMapper on whatever OpenGL the X server has), image quality of split voxels against the nearest and trilinear pyramids, and a figure like the
-paper's Fig. 6.
+"""Rendering evaluation (issues 4 and 8): image quality of split voxels against the nearest and
+trilinear pyramids, and a figure like the paper's Fig. 6. The speed tables of the same report
+are render_speed.py's, the profile of a frame is written by hand: both are sections of the
+report (report_sections.py) that this script keeps.
 
 Run it with the build's environment under an X server (./setup.sh bench does):
     . build/env.sh && xvfb-run -a /usr/bin/python3 Benchmarks/render_benchmark.py [--quick]
 It writes docs/benchmarks/rendering.md, rendering.json and the figures next to them.
-
-Speed: an 800x600 window, eight views orbiting the volume; each mapper renders every view in
-the same window, in this process, one after the other, so only ratios between numbers of one
-report mean anything. VTK's mappers sample once per smallest voxel spacing, the fixed-point
-one at full image resolution, with the same vtkVolumeProperty. The empty-window row is a frame
-with the volume hidden, which every mapper's frame includes.
 
 Quality (issue 8): headless renders (vtkSplitVoxelVolumeMapper.RenderToImage) of every volume
 of ../shared/data, converted by `svx convert --baselines` into stores under build/bench-stores.
@@ -38,6 +33,8 @@ from vtkmodules.util import numpy_support
 
 import splitvoxel
 
+from report_sections import read_section, section
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 DATA = os.environ.get("SVX_DATA_DIR", os.path.join(ROOT, "..", "shared", "data"))
@@ -45,7 +42,6 @@ OUT = os.path.join(ROOT, "docs", "benchmarks")
 SVX = os.environ.get("SVX_BIN", os.path.join(ROOT, "build", "bin", "svx"))
 STORES = os.path.join(ROOT, "build", "bench-stores")
 
-WIDTH, HEIGHT = 800, 600
 MODES = ("split", "split constant", "nearest", "linear")
 # The mapper settings of each row of the quality tables.
 MODE_SETTINGS = {
@@ -55,7 +51,6 @@ MODE_SETTINGS = {
     "nearest": {"ReconstructionMode": "Nearest"},
     "linear": {"ReconstructionMode": "Linear"},
 }
-TOLERANCES = (1, 2, 4, 8)
 
 # Frog tissues: (label, name, rgb, opacity per unit distance).
 FROG_TISSUES = [
@@ -76,28 +71,27 @@ FROG_TISSUES = [
     (15, "stomach", (0.8, 0.5, 0.5), 0.3),
 ]
 
-# name: (file, kind, opacity points in data units (intensities), speed benchmark too).
+# name: (file, kind, opacity points in data units (intensities)).
 DATASETS = {
-    "labels_frog": ("labels_frog/frogtissue.mhd", "labels", None, True),
-    "labels_digimouse": ("labels_digimouse/digimouse_labels.mha", "labels", None, False),
-    "ct_labels_totalseg_abdomen": ("ct_labels_totalseg_abdomen/labels.nii.gz", "labels", None, False),
-    "mri_labels_brain_freesurfer": ("mri_labels_brain_freesurfer/aparc.a2009s+aseg.nii.gz", "labels", None, False),
+    "labels_frog": ("labels_frog/frogtissue.mhd", "labels", None),
+    "labels_digimouse": ("labels_digimouse/digimouse_labels.mha", "labels", None),
+    "ct_labels_totalseg_abdomen": ("ct_labels_totalseg_abdomen/labels.nii.gz", "labels", None),
+    "mri_labels_brain_freesurfer": ("mri_labels_brain_freesurfer/aparc.a2009s+aseg.nii.gz", "labels", None),
     "microct_trabecular_bone_large": ("microct_trabecular_bone_large/trabecular_bone_Ti_2923_D_1.mha", "intensity",
-                                      [(0, 0), (70, 0), (120, 0.4), (255, 0.9)], True),
+                                      [(0, 0), (70, 0), (120, 0.4), (255, 0.9)]),
     "microct_trabecular_bone": ("microct_trabecular_bone/trabecular_bone_3155_D_4_bc.mha", "intensity",
-                                [(0, 0), (70, 0), (120, 0.4), (255, 0.9)], False),
-    "ct_engine": ("ct_engine/engine.vti", "intensity", [(0, 0), (90, 0), (150, 0.3), (255, 0.9)], False),
-    "ct_bonsai": ("ct_bonsai/bonsai.vti", "intensity", [(0, 0), (40, 0), (100, 0.3), (255, 0.9)], False),
-    "ct_tooth": ("ct_tooth/tooth.mha", "intensity", [(0, 0), (100, 0), (160, 0.3), (255, 0.9)], False),
-    "ct_chest_lidc": ("ct_chest_lidc/LIDC2.vti", "intensity", [(0, 0), (60, 0), (120, 0.3), (255, 0.9)], False),
-    "ct_headsq": ("ct_headsq/headsq.mha", "intensity", [(0, 0), (900, 0), (1400, 0.3), (3926, 0.9)], False),
-    "angio_aneurism": ("angio_aneurism/aneurism.vti", "intensity", [(0, 0), (40, 0), (100, 0.3), (255, 0.9)], False),
+                                [(0, 0), (70, 0), (120, 0.4), (255, 0.9)]),
+    "ct_engine": ("ct_engine/engine.vti", "intensity", [(0, 0), (90, 0), (150, 0.3), (255, 0.9)]),
+    "ct_bonsai": ("ct_bonsai/bonsai.vti", "intensity", [(0, 0), (40, 0), (100, 0.3), (255, 0.9)]),
+    "ct_tooth": ("ct_tooth/tooth.mha", "intensity", [(0, 0), (100, 0), (160, 0.3), (255, 0.9)]),
+    "ct_chest_lidc": ("ct_chest_lidc/LIDC2.vti", "intensity", [(0, 0), (60, 0), (120, 0.3), (255, 0.9)]),
+    "ct_headsq": ("ct_headsq/headsq.mha", "intensity", [(0, 0), (900, 0), (1400, 0.3), (3926, 0.9)]),
+    "angio_aneurism": ("angio_aneurism/aneurism.vti", "intensity", [(0, 0), (40, 0), (100, 0.3), (255, 0.9)]),
     "ct_totalseg_abdomen": ("ct_labels_totalseg_abdomen/ct.nii.gz", "intensity",
-                            [(-1207, 0), (150, 0), (400, 0.3), (3382, 0.9)], False),
-    "mri_head_small": ("mri_head_small/HeadMRVolume.mhd", "intensity", [(0, 0), (40, 0), (100, 0.2), (255, 0.8)],
-                       False),
+                            [(-1207, 0), (150, 0), (400, 0.3), (3382, 0.9)]),
+    "mri_head_small": ("mri_head_small/HeadMRVolume.mhd", "intensity", [(0, 0), (40, 0), (100, 0.2), (255, 0.8)]),
     "mri_brain_freesurfer": ("mri_labels_brain_freesurfer/norm.nii.gz", "intensity",
-                             [(0, 0), (50, 0), (90, 0.15), (130, 0.8)], False),
+                             [(0, 0), (50, 0), (90, 0.15), (130, 0.8)]),
 }
 # Bricks smaller than the default 32^3 for the smaller volumes, so that every volume has levels
 # 1 to 4 to evaluate (a level exists while the one below it spans more than one brick).
@@ -183,101 +177,6 @@ def set_view(renderer, bounds, azimuth, elevation, zoom):
     camera.OrthogonalizeViewUp()
     camera.Zoom(zoom)
     renderer.ResetCameraClippingRange(bounds)
-
-
-def speed_views(count):
-    return [(360.0 * i / count, 20.0, 1.3) for i in range(count)]
-
-
-def time_views(window, renderer, bounds, views):
-    """Milliseconds of each view's window.Render(), after one warm-up frame."""
-    set_view(renderer, bounds, *views[0])
-    window.Render()
-    times = []
-    for view in views:
-        set_view(renderer, bounds, *view)
-        start = time.perf_counter()
-        window.Render()
-        times.append(1000.0 * (time.perf_counter() - start))
-    return times
-
-
-def renderer_name(window):
-    """The OpenGL renderer string, e.g. llvmpipe for Mesa's software one."""
-    window.Render()
-    caps = window.ReportCapabilities() or ""
-    for line in caps.splitlines():
-        if "OpenGL renderer string" in line:
-            return line.split(":", 1)[1].strip().split(" (")[0]
-    return "OpenGL"
-
-
-def speed(name, image, data, prop, views):
-    """ms per frame for VTK's fixed-point mapper and ours at each tolerance, in one window."""
-    window = vtk.vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.SetMultiSamples(0)
-    window.SetSize(WIDTH, HEIGHT)
-    window.SetDesiredUpdateRate(0.0001)  # still frames: no mapper may coarsen for interaction
-    renderer = vtk.vtkRenderer()
-    window.AddRenderer(renderer)
-    volume = vtk.vtkVolume()
-    volume.SetProperty(prop)
-    renderer.AddVolume(volume)
-    bounds = image.GetBounds()
-
-    fixed = vtk.vtkFixedPointVolumeRayCastMapper()
-    fixed.SetInputData(image)
-    fixed.SetAutoAdjustSampleDistances(0)
-    fixed.SetSampleDistance(min(image.GetSpacing()))
-    fixed.SetImageSampleDistance(1.0)
-    volume.SetMapper(fixed)
-    results = {"vtkFixedPointVolumeRayCastMapper": {"frames_ms": time_views(window, renderer, bounds, views)}}
-
-    # VTK's OpenGL ray caster, for context: here it runs on Mesa's software rasteriser (llvmpipe).
-    gpu = vtk.vtkGPUVolumeRayCastMapper()
-    gpu.SetInputData(image)
-    gpu.SetAutoAdjustSampleDistances(0)
-    gpu.SetSampleDistance(min(image.GetSpacing()))
-    volume.SetMapper(gpu)
-    results["vtkGPUVolumeRayCastMapper (%s)" % renderer_name(window)] = {
-        "frames_ms": time_views(window, renderer, bounds, views)}
-
-    ours = splitvoxel.vtkSplitVoxelVolumeMapper()
-    ours.SetInputData(data)
-    volume.SetMapper(ours)
-    for tolerance in TOLERANCES:
-        ours.SetPixelTolerance(tolerance)
-        frames = time_views(window, renderer, bounds, views)
-        # The ray casting alone, as RenderToImage does it: the frame less the window's work.
-        headless_ms = []
-        for view in views:
-            set_view(renderer, bounds, *view)
-            out = vtk.vtkImageData()
-            start = time.perf_counter()
-            ours.RenderToImage(renderer, volume, WIDTH, HEIGHT, out)
-            headless_ms.append(1000.0 * (time.perf_counter() - start))
-        results["split tolerance %g" % tolerance] = {
-            "frames_ms": frames, "cut_cells": ours.GetLastCutCells(), "cut_bricks": ours.GetLastCutBricks(),
-            "headless_ms": statistics.median(headless_ms)}
-
-    # An interactive frame (the window asks for 30 frames per second): tolerance x 4 and, for
-    # split levels, constant cells with plane shading.
-    ours.SetPixelTolerance(1)
-    window.SetDesiredUpdateRate(30.0)
-    results["split interactive (tolerance 1 x 4, constant cells, plane shading)"] = {
-        "frames_ms": time_views(window, renderer, bounds, views), "cut_cells": ours.GetLastCutCells(),
-        "cut_bricks": ours.GetLastCutBricks()}
-    window.SetDesiredUpdateRate(0.0001)
-    # What every frame of this window costs with nothing in it (clear, swap; software OpenGL here).
-    volume.SetVisibility(0)
-    results["empty window"] = {"frames_ms": time_views(window, renderer, bounds, views)}
-    volume.SetVisibility(1)
-    reference = statistics.median(results["vtkFixedPointVolumeRayCastMapper"]["frames_ms"])
-    for entry in results.values():
-        entry["median_ms"] = statistics.median(entry["frames_ms"])
-        entry["speedup"] = reference / entry["median_ms"]
-    return results
 
 
 def headless(data, prop, view, mode, level, size):
@@ -466,23 +365,16 @@ def markdown(report):
                  report["machine"], report["cores"], report["date"], report["quality_views"],
                  report["quality_size"][0], report["quality_size"][1], ", ".join(MODES)), ""]
     lines += summary_table(report)
+    # The sections other scripts and people write, kept as they are.
+    for name in ("speed", "profile"):
+        kept = read_section(os.path.join(OUT, "rendering.md"), name)
+        if kept is not None:
+            lines += section(name, kept).splitlines() + [""]
     modes = " / ".join(MODES)
     for name, result in report["datasets"].items():
         lines += ["## %s" % name, "", "%s, %s; transfer function in `Benchmarks/render_benchmark.py`; store %.1f %% "
                   "of the raw volume." % ("x".join(map(str, result["dims"])), result["kind"],
                                           100.0 * result["store_fraction"]), ""]
-        if result["speed"]:
-            lines += ["### Speed (%dx%d, %d views)" % (
-                WIDTH, HEIGHT, len(result["speed"]["vtkFixedPointVolumeRayCastMapper"]["frames_ms"])), "",
-                "| mapper | ms per frame (median) | speed-up over VTK | ray casting alone, ms (RenderToImage) "
-                "| cells in the cut | bricks |",
-                "|---|---|---|---|---|---|"]
-            for label, entry in result["speed"].items():
-                lines.append("| %s | %.1f | %s | %s | %s | %s |" % (
-                    label, entry["median_ms"], "—" if label == "empty window" else "%.2fx" % entry["speedup"],
-                    fmt(entry.get("headless_ms"), 1), entry.get("cut_cells", "—"), entry.get("cut_bricks", "—")))
-            lines += ["", "The empty window row is the cost of a frame of this window with the volume hidden: "
-                      "every mapper's frame includes it.", ""]
         lines += ["### Quality at equal level", ""]
         labels = result["kind"] == "labels"
         metrics = (("bytes", 0), ("psnr", 2), ("silhouette_iou", 4)) + ((("label_disagreement", 4),) if labels else ())
@@ -537,12 +429,10 @@ def store_info(store):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--quick", action="store_true", help="two views and a smaller speed run")
+    parser.add_argument("--quick", action="store_true", help="two views")
     parser.add_argument("--data", default=DATA, help="the shared data folder")
     parser.add_argument("--datasets", nargs="*", default=list(DATASETS))
-    parser.add_argument("--no-speed", action="store_true", help="quality only")
     args = parser.parse_args()
-    views = speed_views(2 if args.quick else 8)
     quality_views = [(30.0, 20.0, 1.3), (210.0, 20.0, 1.3)] if args.quick else [
         (30.0, 20.0, 1.3), (120.0, -15.0, 1.6), (210.0, 20.0, 1.3), (300.0, 10.0, 1.3)]
     quality_size = (400, 300)
@@ -551,7 +441,7 @@ def main():
               "quality_size": list(quality_size), "datasets": {}}
     os.makedirs(OUT, exist_ok=True)
     for name in args.datasets:
-        relative, kind, _, timed = DATASETS[name]
+        relative, kind, _ = DATASETS[name]
         path = os.path.join(args.data, relative)
         if not os.path.exists(path):
             print("skipping %s: %s is absent" % (name, path), file=sys.stderr)
@@ -565,12 +455,6 @@ def main():
         result = {"dims": list(data.GetDimensions()), "kind": kind,
                   "store_fraction": octree["stored_bytes"] / info["raw_bytes"]}
         prop = volume_property(name, data, label_values(path) if kind == "labels" else [])
-        result["speed"] = {}
-        if timed and not args.no_speed:
-            image = read(path)
-            result["speed"] = speed(name, image, data, prop, views)
-        for label, entry in result["speed"].items():
-            print("  %-34s %8.1f ms  %.2fx" % (label, entry["median_ms"], entry["speedup"]), file=sys.stderr)
         summary, images, levels = quality(name, kind, data, prop, quality_views, quality_size)
         result["quality"] = summary
         result["targets"] = targets(kind, summary)
