@@ -116,17 +116,10 @@ def volume_property(args, image):
 
 
 def set_view(renderer, bounds, azimuth):
-    """svx render's camera: VTK's reset for the bounds looking down -Z, then the orbit."""
-    camera = renderer.GetActiveCamera()
-    camera.SetPosition(0, 0, 1)
-    camera.SetFocalPoint(0, 0, 0)
-    camera.SetViewUp(0, 1, 0)
-    renderer.ResetCamera(bounds)
-    camera.Azimuth(azimuth)
-    camera.Elevation(20.0)
-    camera.OrthogonalizeViewUp()
-    camera.Zoom(1.3)
-    renderer.ResetCameraClippingRange(bounds)
+    """svx render's camera (as the rendering evaluation sets it), on the orbit."""
+    sys.path.insert(0, HERE)
+    import render_benchmark
+    render_benchmark.set_view(renderer, bounds, azimuth, 20.0, 1.3)
 
 
 def window_rgb(window):
