@@ -1,7 +1,8 @@
 // The CUDA backend against the CPU loop: the same per-ray code, so the same picture within 1/255
 // per channel (the device fuses multiplies and adds where the CPU rounds each), in every mode,
-// over an orbit that evicts; bricks uploaded once, only visibility after a new transfer
-// function, and an upload limit that draws ancestors until the frames after complete.
+// over an orbit that evicts, and with image-space level of detail; bricks uploaded once, only
+// visibility after a new transfer function, and an upload limit that draws ancestors until the
+// frames after complete.
 #include "RenderFixtures.h"
 
 #include "svx/cuda/CudaBackend.h"
@@ -64,6 +65,35 @@ TEST(CudaRenderer, SameImageAsTheCpuWithin1Over255InEveryMode)
       EXPECT_LE(d.largest, 1.0f / 255.0f);
       EXPECT_EQ(a.bricksTouched, b.bricksTouched);
     }
+  }
+}
+
+TEST(CudaRenderer, ImageSampledFramesAreTheCpusWhereNoRefinementFlips)
+{
+  // Image-space level of detail (tolerance 4: rays every 4 pixels, refined where they differ):
+  // the same levels on the device; a float difference at a refinement threshold may cast a ray
+  // on one side and blend on the other, so a few pixels may differ more than 1/255.
+  const auto volume = head();
+  svx::RenderSettings s;
+  s.cut.pixelTolerance = 4.0f;
+  s.memoryBudget = size_t(256) << 20;
+  s.deviceMemoryBudget = size_t(64) << 20;
+  svx::Renderer cpu(volume);
+  svx::Renderer cuda = onCuda(volume);
+  for (const svx::Camera& camera : orbit())
+  {
+    const svx::RenderedImage a = cpu.render(camera, shells(), s);
+    const svx::RenderedImage b = cuda.render(camera, shells(), s);
+    ASSERT_EQ(b.imageStep, 4);
+    size_t within = 0;
+    for (size_t i = 0; i < a.rgba.size(); ++i)
+    {
+      const glm::vec4 delta = glm::abs(a.rgba[i] - b.rgba[i]);
+      within += glm::max(glm::max(delta.r, delta.g), glm::max(delta.b, delta.a)) <= 1.0f / 255.0f ? 1 : 0;
+    }
+    std::cout << "[ figures  ] tolerance 4: " << 100.0 * static_cast<double>(within) / static_cast<double>(a.rgba.size())
+              << " % of pixels within 1/255; kernel " << b.device.kernelMilliseconds << " ms\n";
+    EXPECT_GE(static_cast<double>(within), 0.99 * static_cast<double>(a.rgba.size()));
   }
 }
 

@@ -1,5 +1,6 @@
 // The host side of the device brick pool, with the device's memory in host arrays (HostBackend):
-// the same picture as the CPU loop, bit for bit; a brick uploaded once while it stays
+// the same picture as the CPU loop, bit for bit (a ray per pixel and image-space level of
+// detail); a brick uploaded once while it stays
 // resident; a new transfer function re-sends only the macro cells' visibility and the table;
 // unchanged tables are not sent again; a device budget smaller than the cut coarsens it; an
 // upload limit draws the rest from ancestors on the device (no holes) until the frames after
@@ -50,14 +51,18 @@ TEST(DevicePool, SameImageAsTheCpuLoopInEveryMode)
     svx::Renderer device = onHost(volume);
     EXPECT_EQ(device.backend(), "host");
     for (const svx::Camera& camera : orbit())
-    {
-      const svx::RenderedImage a = cpu.render(camera, shells(), settingsFor(mode));
-      const svx::RenderedImage b = device.render(camera, shells(), settingsFor(mode));
-      EXPECT_EQ(b.backend, "host");
-      EXPECT_TRUE(b.complete);
-      expectSameImage(a, b, "mode " + std::to_string(static_cast<int>(mode)));
-      EXPECT_EQ(a.bricksTouched, b.bricksTouched);
-    }
+      for (const float tolerance : { 1.0f, 4.0f }) // a ray per pixel, image-space level of detail
+      {
+        svx::RenderSettings settings = settingsFor(mode);
+        settings.cut.pixelTolerance = tolerance;
+        const svx::RenderedImage a = cpu.render(camera, shells(), settings);
+        const svx::RenderedImage b = device.render(camera, shells(), settings);
+        EXPECT_EQ(b.backend, "host");
+        EXPECT_TRUE(b.complete);
+        EXPECT_EQ(b.imageStep, tolerance > 1.0f ? 4 : 1);
+        expectSameImage(a, b, "mode " + std::to_string(static_cast<int>(mode)) + ", tolerance " + std::to_string(tolerance));
+        EXPECT_EQ(a.bricksTouched, b.bricksTouched);
+      }
     // Nothing visible: no leaf, no ray cast, the cleared image on both.
     svx::TransferFunctionTable clear;
     clear.resize(256);

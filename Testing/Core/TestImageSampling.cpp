@@ -38,20 +38,22 @@ TEST(ImageSampling, UnrefinedBlocksAreBilinearBetweenTheirGridRays)
   const svx::RenderedImage everyPixel = render(1, 0.0f);
   const svx::RenderedImage sampled = render(4, 2.0f);
   const int w = 61, h = 43;
-  const auto grid = [](int p, int pixels) { return std::min(p, pixels - 1); };
+  // The grid is the image padded to a multiple of the step: its points beyond the image are
+  // the last row's or column's pixels.
+  const auto pixel = [](int p, int pixels) { return std::min(p, pixels - 1); };
   int blended = 0;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
     {
-      const int x0 = grid(x / 4 * 4, w), x1 = grid(x0 + 4, w), y0 = grid(y / 4 * 4, h), y1 = grid(y0 + 4, h);
-      const auto at = [&](const svx::RenderedImage& image, int px, int py) { return image.rgba[py * w + px]; };
+      const int x0 = x / 4 * 4, x1 = x0 + 4, y0 = y / 4 * 4, y1 = y0 + 4;
+      const auto at = [&](const svx::RenderedImage& image, int px, int py)
+      { return image.rgba[pixel(py, h) * w + pixel(px, w)]; };
       if (x == x0 && y == y0)
       {
         ASSERT_EQ(at(sampled, x, y), at(everyPixel, x, y)) << "grid ray " << x << " " << y;
         continue;
       }
-      const float u = x1 > x0 ? float(x - x0) / float(x1 - x0) : 0.0f;
-      const float v = y1 > y0 ? float(y - y0) / float(y1 - y0) : 0.0f;
+      const float u = float(x - x0) / 4.0f, v = float(y - y0) / 4.0f;
       const glm::vec4 want = glm::mix(glm::mix(at(everyPixel, x0, y0), at(everyPixel, x1, y0), u),
         glm::mix(at(everyPixel, x0, y1), at(everyPixel, x1, y1), u), v);
       const glm::vec4 got = at(sampled, x, y);

@@ -1,5 +1,6 @@
 #include "CudaBackend.h"
 
+#include "../render/ImageLevels.h"
 #include "../render/RayCaster.h"
 #include "CudaDevice.h"
 
@@ -44,6 +45,61 @@ __global__ void __launch_bounds__(BlockX* BlockY) castRaysKernel(RenderScene sce
   rgba[p] = glm::vec4(r.color, r.alpha);
   hitDepth[p] = r.hitT;
   hitCode[p] = r.hitCode;
+}
+
+/// One grid point's ray, for image-space level of detail.
+__device__ ImageSample castSample(
+  const RenderScene& scene, const PixelRays& rays, const float* limits, int x, int y, uint8_t* touched)
+{
+  const size_t p = static_cast<size_t>(y) * static_cast<size_t>(rays.camera.width) + static_cast<size_t>(x);
+  const RayResult r = castRay(scene, rays(x, y), limits ? limits[p] : raycast::Infinity, touched);
+  return { glm::vec4(r.color, r.alpha), r.hitT, r.hitCode };
+}
+
+/// The first grid's rays, one thread per point (ImageLevels.h).
+__global__ void __launch_bounds__(BlockX* BlockY) castGridKernel(
+  RenderScene scene, PixelRays rays, ImageGrid grid, const float* limits, uint8_t* touched)
+{
+  const int x = static_cast<int>(blockIdx.x * blockDim.x + threadIdx.x) * grid.step;
+  const int y = static_cast<int>(blockIdx.y * blockDim.y + threadIdx.y) * grid.step;
+  if (x < grid.columns && y < grid.rows)
+  {
+    grid.at(x, y) = castSample(scene, rays, limits, grid.pixelX(x), grid.pixelY(y), touched);
+  }
+}
+
+/// One level's points, one thread per point of spacing `half` (those not new at it return).
+__global__ void __launch_bounds__(BlockX* BlockY) castLevelKernel(
+  RenderScene scene, PixelRays rays, ImageGrid grid, int half, const float* limits, uint8_t* touched)
+{
+  const int x = static_cast<int>(blockIdx.x * blockDim.x + threadIdx.x) * half;
+  const int y = static_cast<int>(blockIdx.y * blockDim.y + threadIdx.y) * half;
+  if (x < grid.columns && y < grid.rows)
+  {
+    sampleLevelPoint(grid, half, x, y,
+      [&](int px, int py) { return castSample(scene, rays, limits, px, py, touched); });
+  }
+}
+
+/// The grid's points that are the image's pixels into the image.
+__global__ void __launch_bounds__(BlockX* BlockY) gridToImageKernel(
+  ImageGrid grid, glm::vec4* rgba, float* hitDepth, uint16_t* hitCode)
+{
+  const int x = static_cast<int>(blockIdx.x * blockDim.x + threadIdx.x);
+  const int y = static_cast<int>(blockIdx.y * blockDim.y + threadIdx.y);
+  if (x < grid.width && y < grid.height)
+  {
+    const size_t p = static_cast<size_t>(y) * static_cast<size_t>(grid.width) + static_cast<size_t>(x);
+    const ImageSample& s = grid.at(x, y);
+    rgba[p] = s.rgba;
+    hitDepth[p] = s.hitDepth;
+    hitCode[p] = s.hitCode;
+  }
+}
+
+dim3 gridOver(int columns, int rows)
+{
+  return dim3((columns + BlockX - 1) / BlockX, (rows + BlockY - 1) / BlockY);
 }
 
 /// Device memory that grows (its contents are not kept).
@@ -187,7 +243,8 @@ public:
     return TablePointers[t];
   }
 
-  DeviceTimings castRays(const RenderScene& scene, const Camera& camera, const RayOutputs& out) override
+  DeviceTimings castRays(
+    const RenderScene& scene, const Camera& camera, const ImageSampling& sampling, const RayOutputs& out) override
   {
     DeviceTimings timings;
     const size_t leaves = static_cast<size_t>(scene.leafCount);
@@ -215,11 +272,33 @@ public:
     check(cudaEventRecord(Events[1], Stream), "cudaEventRecord");
     check(cudaMemsetAsync(touched, 0, leaves, Stream), "cudaMemsetAsync");
     const dim3 block(BlockX, BlockY);
-    const dim3 grid((camera.width + BlockX - 1) / BlockX, (camera.height + BlockY - 1) / BlockY);
-    castRaysKernel<<<grid, block, 0, Stream>>>(scene, PixelRays(camera), camera.width, camera.height,
-      static_cast<const float*>(TablePointers[static_cast<size_t>(Table::RayLimits)]),
-      reinterpret_cast<glm::vec4*>(rgba), reinterpret_cast<float*>(depth), reinterpret_cast<uint16_t*>(code), touched);
-    check(cudaGetLastError(), "castRaysKernel launch");
+    const float* limits = static_cast<const float*>(TablePointers[static_cast<size_t>(Table::RayLimits)]);
+    const int step = sampling.step < 1 ? 1 : (sampling.step > 16 ? 16 : sampling.step);
+    if (step == 1)
+    {
+      castRaysKernel<<<gridOver(camera.width, camera.height), block, 0, Stream>>>(scene, PixelRays(camera),
+        camera.width, camera.height, limits, reinterpret_cast<glm::vec4*>(rgba), reinterpret_cast<float*>(depth),
+        reinterpret_cast<uint16_t*>(code), touched);
+      check(cudaGetLastError(), "castRaysKernel launch");
+    }
+    else
+    {
+      // Image-space level of detail: the first grid, each level, then the image (ImageLevels.h).
+      ImageGrid levels = imageGrid(camera.width, camera.height, step, sampling.threshold);
+      Grid.reserve(static_cast<size_t>(levels.columns) * static_cast<size_t>(levels.rows) * sizeof(ImageSample));
+      levels.samples = reinterpret_cast<ImageSample*>(Grid.data());
+      const PixelRays rays(camera);
+      castGridKernel<<<gridOver((levels.columns - 1) / step + 1, (levels.rows - 1) / step + 1), block, 0, Stream>>>(
+        scene, rays, levels, limits, touched);
+      for (int half = step / 2; half >= 1; half /= 2)
+      {
+        castLevelKernel<<<gridOver((levels.columns - 1) / half + 1, (levels.rows - 1) / half + 1), block, 0, Stream>>>(
+          scene, rays, levels, half, limits, touched);
+      }
+      gridToImageKernel<<<gridOver(camera.width, camera.height), block, 0, Stream>>>(levels,
+        reinterpret_cast<glm::vec4*>(rgba), reinterpret_cast<float*>(depth), reinterpret_cast<uint16_t*>(code));
+      check(cudaGetLastError(), "image-space level of detail launch");
+    }
     check(cudaEventRecord(Events[2], Stream), "cudaEventRecord");
     check(cudaMemcpyAsync(Download.data(), Output.data(), outputBytes, cudaMemcpyDeviceToHost, Stream),
       "cudaMemcpyAsync (image)");
@@ -253,6 +332,7 @@ private:
   DeviceBuffer Tables[static_cast<size_t>(Table::Count)];
   const void* TablePointers[static_cast<size_t>(Table::Count)] = {};
   DeviceBuffer Output;
+  DeviceBuffer Grid; ///< image-space level of detail's samples
   PinnedBuffer Download;
 };
 } // namespace

@@ -1,11 +1,11 @@
 /**
  * @file CpuRays.h
- * @brief The CPU threads' ray loops: one ray per pixel, or image-space level of detail, rays on
- * a grid every `step` pixels with each block between four of them refined (rays at half the
- * step, down to every pixel) where its corners differ by more than a threshold, and filled
- * bilinearly where they agree. With a step no larger than the pixel tolerance, what the grid
- * misses is detail finer than the tolerance, which the cut does not promise either; edges,
- * silhouettes and the still frame's full resolution come back where the corners disagree.
+ * @brief The CPU threads' ray loops: one ray per pixel, or image-space level of detail
+ * (ImageLevels.h): rays on a grid every `step` pixels, refined level by level down to every
+ * pixel where neighbouring rays differ by more than a threshold, blended bilinearly where they
+ * agree. With a step no larger than the pixel tolerance, what the grid misses is detail finer
+ * than the tolerance, which the cut does not promise either; edges and silhouettes get their
+ * own rays where the rays around them disagree.
  */
 #pragma once
 
@@ -36,7 +36,7 @@ struct ImageSampling
   /// Pixels between the rays of the first grid (1: a ray per pixel); a power of two.
   int step = 1;
   /// A block between four rays is refined where two of its corners differ by more than this in
-  /// a premultiplied colour or opacity channel.
+  /// a premultiplied colour or opacity channel (negative: everywhere).
   float threshold = 0.25f;
 };
 

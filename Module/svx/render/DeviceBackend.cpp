@@ -57,7 +57,8 @@ const void* HostBackend::setTable(Table table, const void* data, size_t bytes)
   return t.data();
 }
 
-DeviceTimings HostBackend::castRays(const RenderScene& scene, const Camera& camera, const RayOutputs& out)
+DeviceTimings HostBackend::castRays(
+  const RenderScene& scene, const Camera& camera, const ImageSampling& sampling, const RayOutputs& out)
 {
   DeviceTimings timings;
   auto start = std::chrono::steady_clock::now();
@@ -73,8 +74,8 @@ DeviceTimings HostBackend::castRays(const RenderScene& scene, const Camera& came
   start = now;
   const Table limits = Table::RayLimits;
   const std::vector<uint8_t>& rayLimits = Tables[static_cast<size_t>(limits)];
-  castRaysOnCpu(
-    scene, camera, rayLimits.empty() ? nullptr : reinterpret_cast<const float*>(rayLimits.data()), Task, out);
+  castImageOnCpu(scene, camera, rayLimits.empty() ? nullptr : reinterpret_cast<const float*>(rayLimits.data()), Task,
+    sampling, out);
   timings.kernelMilliseconds =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return timings;

@@ -63,10 +63,12 @@ public:
   virtual void copyToPool(size_t stagingOffset, size_t poolOffset, size_t bytes) = 0;
   /// Replaces a table with `bytes` bytes of `data`; returns where rays read it.
   virtual const void* setTable(Table table, const void* data, size_t bytes) = 0;
-  /// Casts every pixel's ray through `scene`, whose pointers are the device's, once the queued
-  /// copies are done; `out` is host memory, cleared (touched: scene.leafCount entries). With no
-  /// leaf in the scene nothing is cast and `out` stays cleared.
-  virtual DeviceTimings castRays(const RenderScene& scene, const Camera& camera, const RayOutputs& out) = 0;
+  /// Casts the rays of the image through `scene`, whose pointers are the device's, once the
+  /// queued copies are done, sampled as `sampling` says (CpuRays.h, ImageLevels.h); `out` is
+  /// host memory, cleared (touched: scene.leafCount entries). With no leaf in the scene nothing
+  /// is cast and `out` stays cleared.
+  virtual DeviceTimings castRays(
+    const RenderScene& scene, const Camera& camera, const ImageSampling& sampling, const RayOutputs& out) = 0;
 };
 
 /// Host arrays for the device's memory; rays cast by the CPU loop. For tests of the host side
@@ -84,7 +86,8 @@ public:
   uint8_t* staging(size_t bytes) override;
   void copyToPool(size_t stagingOffset, size_t poolOffset, size_t bytes) override;
   const void* setTable(Table table, const void* data, size_t bytes) override;
-  DeviceTimings castRays(const RenderScene& scene, const Camera& camera, const RayOutputs& out) override;
+  DeviceTimings castRays(
+    const RenderScene& scene, const Camera& camera, const ImageSampling& sampling, const RayOutputs& out) override;
 
   /// The copies the last frame's rays waited for, in their order (for tests).
   struct Copy

@@ -294,6 +294,12 @@ RenderedImage Renderer::render(
   image.cutCells = cut.cells;
   image.cutMilliseconds = millisecondsSince(cutStart);
 
+  ImageSampling sampling;
+  sampling.step = settings.imageStep > 0 ? settings.imageStep
+    : settings.cut.forcedLevel >= 0      ? 1
+                                         : imageStepForTolerance(settings.cut.pixelTolerance);
+  sampling.threshold = settings.imageThreshold;
+  image.imageStep = sampling.step;
   const auto renderStart = std::chrono::steady_clock::now();
   std::vector<uint8_t> touched(leaves.size(), 0);
   const RayOutputs out{ image.rgba.data(), image.hitDepth.data(), image.hitCode.data(), touched.data() };
@@ -310,7 +316,7 @@ RenderedImage Renderer::render(
     onDevice.visible.below = static_cast<const uint32_t*>(
       pool->table(Table::Visible, scene.visible.below, static_cast<size_t>(scene.visible.count + 1) * sizeof(uint32_t)));
     pool->table(Table::RayLimits, rayLimits, rayLimits ? pixels * sizeof(float) : 0);
-    image.device = Device->castRays(onDevice, camera, out);
+    image.device = Device->castRays(onDevice, camera, sampling, out);
     image.deviceBudgetBytes = pool->budgetBytes();
     image.deviceResidentBytes = pool->residentBytes();
     image.bytesUploaded = pool->bytesUploaded();
@@ -321,12 +327,6 @@ RenderedImage Renderer::render(
   }
   else
   {
-    ImageSampling sampling;
-    sampling.step = settings.imageStep > 0 ? settings.imageStep
-      : settings.cut.forcedLevel >= 0      ? 1
-                                           : imageStepForTolerance(settings.cut.pixelTolerance);
-    sampling.threshold = settings.imageThreshold;
-    image.imageStep = sampling.step;
     castImageOnCpu(scene, camera, rayLimits, settings.task, sampling, out);
   }
   image.renderMilliseconds = millisecondsSince(renderStart);
