@@ -1,7 +1,9 @@
 // A slot's cells and macro ranges against brute force: every stored cell is the level's (zero
 // beyond it), and each macro cell's range is that of the level's stored cells within its apron
-// of it, on levels whose faces and bricks fall anywhere on the macro grid.
+// of it, on levels whose faces and bricks fall anywhere on the macro grid; and the smooth field
+// within each cell's range, the blend of the means where the slot says an octant meets no plane.
 #include "svx/cache/BrickSlot.h"
+#include "svx/render/SplitField.h"
 
 #include <gtest/gtest.h>
 
@@ -139,4 +141,107 @@ TEST(BrickSlot, CellsAndMacroRangesAreTheLevels)
           expectSlotOfBrick(level, svx::Dims(x, y, z));
         }
   }
+}
+
+namespace
+{
+/// A level of random split voxels with real planes: split cells, uniform cells that kept a
+/// plane, plain ones, in patches so that some neighbourhoods hold no plane.
+Level randomSplitLevel(const svx::Dims& dims, int brickSize, unsigned seed)
+{
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  std::uniform_int_distribution<int> code(20, 220);
+  Level level{ dims, brickSize, std::vector<svx::SplitVoxel>(svx::voxelCount(dims)) };
+  for (int z = 0; z < dims.z; ++z)
+    for (int y = 0; y < dims.y; ++y)
+      for (int x = 0; x < dims.x; ++x)
+      {
+        svx::SplitVoxel& v = level.cells[svx::linearIndex(dims, x, y, z)];
+        const bool quiet = (x / 4 + y / 4 + z / 4) % 2 == 0; // patches without planes
+        const int kind = quiet ? 0 : static_cast<int>(random() % 3);
+        svx::Plane plane;
+        plane.normal = glm::normalize(glm::vec3(unit(random), unit(random), unit(random)) + glm::vec3(1e-3f));
+        plane.offset = 0.4f * unit(random);
+        const uint16_t a = static_cast<uint16_t>(code(random)), b = static_cast<uint16_t>(code(random));
+        v = kind == 0 ? svx::makeUniformVoxel(a)
+          : kind == 1 ? svx::makeSplitVoxel(plane, a, b == a ? static_cast<uint16_t>(a + 1) : b)
+                      : svx::makeUniformVoxel(a, plane);
+      }
+  return level;
+}
+} // namespace
+
+TEST(BrickSlot, TheFieldStaysWithinEachCellsRangeAndPlaneFreeOctantsBlendTheMeans)
+{
+  // Brute force: the smooth field sampled at random points of every brick cell (both sides of
+  // a split cell) lies within the range the slot keeps for the cell, and where the slot says an
+  // octant blends no plane, the plane-aware blend is the blend of the means.
+  const Level level = randomSplitLevel(svx::Dims(19, 14, 11), 8, 11u);
+  const svx::SlotLayout layout = svx::slotLayout(svx::Representation::Split, level.brickSize, true);
+  std::mt19937 random(5u);
+  std::uniform_real_distribution<float> inside(0.001f, 0.999f);
+  const svx::Dims grid = svx::blockGridDims(level.dims, level.brickSize);
+  size_t planeFreeSamples = 0, blendedSamples = 0;
+  for (int bz = 0; bz < grid.z; ++bz)
+    for (int by = 0; by < grid.y; ++by)
+      for (int bx = 0; bx < grid.x; ++bx)
+      {
+        const svx::Dims coord(bx, by, bz);
+        std::vector<uint8_t> slot(layout.bytes);
+        Bricks bricks(level);
+        svx::fillSlot(layout, level.dims, coord, std::ref(bricks), slot.data());
+        svx::RenderScene scene;
+        scene.pool = layout.view(slot.data(), 1);
+        scene.mode = svx::RenderMode::Split;
+        svx::Leaf leaf;
+        leaf.slot = 0;
+        leaf.levelDims = level.dims;
+        leaf.slotOrigin = svx::slotOrigin(coord, level.brickSize);
+        const svx::CellGridView g = svx::leafCells(scene, leaf);
+        const svx::Dims lo = coord * level.brickSize, hi = glm::min(lo + level.brickSize, level.dims);
+        for (int z = lo.z; z < hi.z; ++z)
+          for (int y = lo.y; y < hi.y; ++y)
+            for (int x = lo.x; x < hi.x; ++x)
+            {
+              const svx::Dims cell(x, y, z);
+              const size_t stored = g.index(cell);
+              const svx::SplitVoxel& v = g.split[stored];
+              uint16_t low, high;
+              svx::raycast::fieldRange(g, stored, low, high);
+              svx::raycast::Neighbourhood nb(g, cell);
+              for (int n = 0; n < 40; ++n)
+              {
+                const glm::vec3 q = glm::vec3(cell) + glm::vec3(inside(random), inside(random), inside(random));
+                const svx::raycast::BlockPoint p = svx::raycast::blockPoint(q, cell);
+                std::vector<float> values;
+                if (v.isSplit())
+                {
+                  const glm::vec2 sides = svx::raycast::blendedSides(
+                    g, nb, p, q, g.planes[stored], static_cast<float>(v.back), static_cast<float>(v.front));
+                  values = { sides.x, sides.y };
+                }
+                else
+                {
+                  const svx::raycast::HomeCell home = svx::raycast::homeCell(v, g.planes[stored]);
+                  const float blended = svx::raycast::blendedValue(g, nb, p, q, home);
+                  values = { blended };
+                  if ((g.planeFree[stored] >> p.octant()) & 1u)
+                  {
+                    ASSERT_NEAR(blended, svx::raycast::blockValue(nb.means(), p), 1e-3f)
+                      << "cell " << x << " " << y << " " << z;
+                    ++planeFreeSamples;
+                  }
+                }
+                for (const float value : values)
+                {
+                  ASSERT_GE(value, static_cast<float>(low) - 1e-3f) << "cell " << x << " " << y << " " << z;
+                  ASSERT_LE(value, static_cast<float>(high) + 1e-3f) << "cell " << x << " " << y << " " << z;
+                  ++blendedSamples;
+                }
+              }
+            }
+      }
+  EXPECT_GT(planeFreeSamples, blendedSamples / 10);
+  EXPECT_GT(blendedSamples - planeFreeSamples, blendedSamples / 3);
 }

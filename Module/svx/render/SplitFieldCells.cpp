@@ -3,6 +3,7 @@
 #include <glm/glm.hpp>
 
 #include <algorithm>
+#include <vector>
 
 namespace svx
 {
@@ -75,6 +76,32 @@ bool centreInFront(const RayPlane& plane, const glm::vec3& offset)
 {
   return glm::dot(plane.n, offset) + plane.offset > 0.0f;
 }
+
+/// Per cell of a box (x fastest), what `fold` makes of it and its two neighbours along each
+/// axis in turn (those the box has): with min, max or or, over the 3^3 cells around it.
+template<class T, class Fold>
+void foldAround(std::vector<T>& values, const Dims& extent, Fold&& fold)
+{
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const size_t stride =
+      axis == 0 ? 1 : (axis == 1 ? static_cast<size_t>(extent.x) : static_cast<size_t>(extent.x) * extent.y);
+    const size_t length = static_cast<size_t>(extent[axis]);
+    const std::vector<T> before = values;
+    for (size_t i = 0; i < values.size(); ++i)
+    {
+      const size_t along = (i / stride) % length;
+      if (along > 0)
+      {
+        values[i] = fold(values[i], before[i - stride]);
+      }
+      if (along + 1 < length)
+      {
+        values[i] = fold(values[i], before[i + stride]);
+      }
+    }
+  }
+}
 } // namespace
 
 void describeSplitFieldCells(const StoredSplitCells& slot, uint16_t* ranges, uint8_t* planeFree)
@@ -84,12 +111,36 @@ void describeSplitFieldCells(const StoredSplitCells& slot, uint16_t* ranges, uin
     const Dims s = c - slot.origin;
     return linearIndex(slot.stored, s.x, s.y, s.z);
   };
-  for (int z = slot.first.z; z < slot.last.z; ++z)
+  // Over the box, the 3^3 cells around each: whether any holds a plane, and their values.
+  const Dims extent = slot.last - slot.first;
+  std::vector<uint8_t> planedAround(voxelCount(extent));
+  std::vector<uint16_t> lowAround(planedAround.size()), highAround(planedAround.size());
+  for (int z = 0, i = 0; z < extent.z; ++z)
+    for (int y = 0; y < extent.y; ++y)
+      for (int x = 0; x < extent.x; ++x, ++i)
+      {
+        const SplitVoxel& v = slot.cells[index(slot.first + Dims(x, y, z))];
+        planedAround[i] = v.isSplit() || v.hasPlane();
+        lowAround[i] = std::min(v.front, v.back);
+        highAround[i] = std::max(v.front, v.back);
+      }
+  foldAround(planedAround, extent, [](uint8_t a, uint8_t b) { return static_cast<uint8_t>(a | b); });
+  foldAround(lowAround, extent, [](uint16_t a, uint16_t b) { return std::min(a, b); });
+  foldAround(highAround, extent, [](uint16_t a, uint16_t b) { return std::max(a, b); });
+  for (int z = slot.first.z, i = 0; z < slot.last.z; ++z)
     for (int y = slot.first.y; y < slot.last.y; ++y)
-      for (int x = slot.first.x; x < slot.last.x; ++x)
+      for (int x = slot.first.x; x < slot.last.x; ++x, ++i)
       {
         const Dims home(x, y, z);
         const size_t h = index(home);
+        if (!planedAround[i])
+        {
+          // No plane near: the field blends the 3^3 cells' values, every octant the means'.
+          ranges[2 * h] = lowAround[i];
+          ranges[2 * h + 1] = highAround[i];
+          planeFree[h] = 0xFF;
+          continue;
+        }
         const SplitVoxel& v = slot.cells[h];
         const RayPlane& plane = slot.planes[h];
         const bool homePlaned = v.isSplit() || v.hasPlane();
@@ -99,12 +150,12 @@ void describeSplitFieldCells(const StoredSplitCells& slot, uint16_t* ranges, uin
         uint32_t planed = 0; // bit per block cell (x fastest) that holds a plane
         for (int k = 0; k < 3; ++k)
           for (int j = 0; j < 3; ++j)
-            for (int i = 0; i < 3; ++i)
+            for (int i3 = 0; i3 < 3; ++i3)
             {
               // Clamped at the level's faces as rays read it (and, for the apron's own cells,
               // around which no ray blends, at the slot's).
               const Dims c =
-                glm::clamp(glm::clamp(home + Dims(i - 1, j - 1, k - 1), Dims(0), slot.levelDims - 1), slot.first,
+                glm::clamp(glm::clamp(home + Dims(i3 - 1, j - 1, k - 1), Dims(0), slot.levelDims - 1), slot.first,
                   slot.last - 1);
               if (c == home)
               {
@@ -112,7 +163,7 @@ void describeSplitFieldCells(const StoredSplitCells& slot, uint16_t* ranges, uin
               }
               const size_t n = index(c);
               const SplitVoxel& u = slot.cells[n];
-              planed |= static_cast<uint32_t>(u.isSplit() || u.hasPlane()) << ((k * 3 + j) * 3 + i);
+              planed |= static_cast<uint32_t>(u.isSplit() || u.hasPlane()) << ((k * 3 + j) * 3 + i3);
               const glm::vec3 offset(c - home);
               uint16_t material = v.front;
               if (v.isSplit())
@@ -136,9 +187,9 @@ void describeSplitFieldCells(const StoredSplitCells& slot, uint16_t* ranges, uin
             bool free = true;
             for (int k = 0; k < 2; ++k)
               for (int j = 0; j < 2; ++j)
-                for (int i = 0; i < 2; ++i)
+                for (int i2 = 0; i2 < 2; ++i2)
                 {
-                  const int b = ((((o >> 2) & 1) + k) * 3 + (((o >> 1) & 1) + j)) * 3 + ((o & 1) + i);
+                  const int b = ((((o >> 2) & 1) + k) * 3 + (((o >> 1) & 1) + j)) * 3 + ((o & 1) + i2);
                   free = free && !((planed >> b) & 1u);
                 }
             bits |= static_cast<uint8_t>(free) << o;
