@@ -3,6 +3,7 @@
 #include <glm/glm.hpp>
 
 #include <algorithm>
+#include <cstddef>
 #include <vector>
 
 namespace svx
@@ -79,27 +80,33 @@ bool centreInFront(const RayPlane& plane, const glm::vec3& offset)
 
 /// Per cell of a box (x fastest), what `fold` makes of it and its two neighbours along each
 /// axis in turn (those the box has): with min, max or or, over the 3^3 cells around it.
+/// `before` is scratch space.
 template<class T, class Fold>
-void foldAround(std::vector<T>& values, const Dims& extent, Fold&& fold)
+void foldAround(std::vector<T>& values, std::vector<T>& before, const Dims& extent, Fold&& fold)
 {
+  const size_t strides[3] = { 1, static_cast<size_t>(extent.x), static_cast<size_t>(extent.x) * extent.y };
   for (int axis = 0; axis < 3; ++axis)
   {
-    const size_t stride =
-      axis == 0 ? 1 : (axis == 1 ? static_cast<size_t>(extent.x) : static_cast<size_t>(extent.x) * extent.y);
-    const size_t length = static_cast<size_t>(extent[axis]);
-    const std::vector<T> before = values;
-    for (size_t i = 0; i < values.size(); ++i)
-    {
-      const size_t along = (i / stride) % length;
-      if (along > 0)
-      {
-        values[i] = fold(values[i], before[i - stride]);
-      }
-      if (along + 1 < length)
-      {
-        values[i] = fold(values[i], before[i + stride]);
-      }
-    }
+    const size_t stride = strides[axis];
+    const int length = extent[axis];
+    before = values;
+    size_t i = 0;
+    for (int z = 0; z < extent.z; ++z)
+      for (int y = 0; y < extent.y; ++y)
+        for (int x = 0; x < extent.x; ++x, ++i)
+        {
+          const int along = axis == 0 ? x : (axis == 1 ? y : z);
+          T v = values[i];
+          if (along > 0)
+          {
+            v = fold(v, before[i - stride]);
+          }
+          if (along + 1 < length)
+          {
+            v = fold(v, before[i + stride]);
+          }
+          values[i] = v;
+        }
   }
 }
 } // namespace
@@ -124,9 +131,23 @@ void describeSplitFieldCells(const StoredSplitCells& slot, uint16_t* ranges, uin
         lowAround[i] = std::min(v.front, v.back);
         highAround[i] = std::max(v.front, v.back);
       }
-  foldAround(planedAround, extent, [](uint8_t a, uint8_t b) { return static_cast<uint8_t>(a | b); });
-  foldAround(lowAround, extent, [](uint16_t a, uint16_t b) { return std::min(a, b); });
-  foldAround(highAround, extent, [](uint16_t a, uint16_t b) { return std::max(a, b); });
+  std::vector<uint8_t> scratch8;
+  std::vector<uint16_t> scratch16;
+  foldAround(planedAround, scratch8, extent, [](uint8_t a, uint8_t b) { return static_cast<uint8_t>(a | b); });
+  foldAround(lowAround, scratch16, extent, [](uint16_t a, uint16_t b) { return std::min(a, b); });
+  foldAround(highAround, scratch16, extent, [](uint16_t a, uint16_t b) { return std::max(a, b); });
+  // The 3^3 block's offsets, x fastest, and their steps between stored cells.
+  glm::vec3 offsets[27];
+  ptrdiff_t steps[27];
+  for (int b = 0; b < 27; ++b)
+  {
+    const Dims d(b % 3 - 1, (b / 3) % 3 - 1, b / 9 - 1);
+    offsets[b] = glm::vec3(d);
+    steps[b] = (static_cast<ptrdiff_t>(d.z) * slot.stored.y + d.y) * slot.stored.x + d.x;
+  }
+  // Cells whose whole block lies in the level and in [first, last) read it without clamping.
+  const Dims innerLo = glm::max(slot.first, Dims(0)) + 1;
+  const Dims innerHi = glm::min(slot.last, slot.levelDims) - 2;
   for (int z = slot.first.z, i = 0; z < slot.last.z; ++z)
     for (int y = slot.first.y; y < slot.last.y; ++y)
       for (int x = slot.first.x; x < slot.last.x; ++x, ++i)
@@ -148,35 +169,46 @@ void describeSplitFieldCells(const StoredSplitCells& slot, uint16_t* ranges, uin
         range.add(v.front);
         range.add(v.back);
         uint32_t planed = 0; // bit per block cell (x fastest) that holds a plane
-        for (int k = 0; k < 3; ++k)
-          for (int j = 0; j < 3; ++j)
-            for (int i3 = 0; i3 < 3; ++i3)
+        const bool inner = glm::all(glm::greaterThanEqual(home, innerLo)) && glm::all(glm::lessThanEqual(home, innerHi));
+        for (int b = 0; b < 27; ++b)
+        {
+          size_t n;
+          glm::vec3 offset = offsets[b];
+          if (inner)
+          {
+            if (b == 13)
             {
-              // Clamped at the level's faces as rays read it (and, for the apron's own cells,
-              // around which no ray blends, at the slot's).
-              const Dims c =
-                glm::clamp(glm::clamp(home + Dims(i3 - 1, j - 1, k - 1), Dims(0), slot.levelDims - 1), slot.first,
-                  slot.last - 1);
-              if (c == home)
-              {
-                continue;
-              }
-              const size_t n = index(c);
-              const SplitVoxel& u = slot.cells[n];
-              planed |= static_cast<uint32_t>(u.isSplit() || u.hasPlane()) << ((k * 3 + j) * 3 + i3);
-              const glm::vec3 offset(c - home);
-              uint16_t material = v.front;
-              if (v.isSplit())
-              {
-                // The neighbour blends into the side its centre lies on.
-                material = centreInFront(plane, offset) ? v.front : v.back;
-              }
-              else if (v.hasPlane() && centreInFront(plane, offset) != (plane.offset > 0.0f))
-              {
-                continue; // beyond the plane the home cell kept: the home value, counted
-              }
-              addNeighbour(u, slot.planes[n], offset, material, range);
+              continue;
             }
+            n = static_cast<size_t>(static_cast<ptrdiff_t>(h) + steps[b]);
+          }
+          else
+          {
+            // Clamped at the level's faces as rays read it (and, for the apron's own cells,
+            // around which no ray blends, at the slot's).
+            const Dims c = glm::clamp(
+              glm::clamp(home + Dims(offset), Dims(0), slot.levelDims - 1), slot.first, slot.last - 1);
+            if (c == home)
+            {
+              continue;
+            }
+            n = index(c);
+            offset = glm::vec3(c - home);
+          }
+          const SplitVoxel& u = slot.cells[n];
+          planed |= static_cast<uint32_t>(u.isSplit() || u.hasPlane()) << b;
+          uint16_t material = v.front;
+          if (v.isSplit())
+          {
+            // The neighbour blends into the side its centre lies on.
+            material = centreInFront(plane, offset) ? v.front : v.back;
+          }
+          else if (v.hasPlane() && centreInFront(plane, offset) != (plane.offset > 0.0f))
+          {
+            continue; // beyond the plane the home cell kept: the home value, counted
+          }
+          addNeighbour(u, slot.planes[n], offset, material, range);
+        }
         ranges[2 * h] = range.low;
         ranges[2 * h + 1] = range.high;
         uint8_t bits = 0;
