@@ -122,20 +122,30 @@ void describeSplitFieldCells(const StoredSplitCells& slot, uint16_t* ranges, uin
   const Dims extent = slot.last - slot.first;
   std::vector<uint8_t> planedAround(voxelCount(extent));
   std::vector<uint16_t> lowAround(planedAround.size()), highAround(planedAround.size());
+  // And the values of the cells around that hold no plane, which blend as they are.
+  std::vector<uint16_t> plainLow(planedAround.size()), plainHigh(planedAround.size());
+  std::vector<uint8_t> planedHere(slot.stored.x * slot.stored.y * static_cast<size_t>(slot.stored.z), 0);
   for (int z = 0, i = 0; z < extent.z; ++z)
     for (int y = 0; y < extent.y; ++y)
       for (int x = 0; x < extent.x; ++x, ++i)
       {
-        const SplitVoxel& v = slot.cells[index(slot.first + Dims(x, y, z))];
-        planedAround[i] = v.isSplit() || v.hasPlane();
+        const size_t h = index(slot.first + Dims(x, y, z));
+        const SplitVoxel& v = slot.cells[h];
+        planedAround[i] = planedHere[h] = v.isSplit() || v.hasPlane();
         lowAround[i] = std::min(v.front, v.back);
         highAround[i] = std::max(v.front, v.back);
+        plainLow[i] = planedHere[h] ? uint16_t(0xFFFF) : v.front;
+        plainHigh[i] = planedHere[h] ? uint16_t(0) : v.front;
       }
   std::vector<uint8_t> scratch8;
   std::vector<uint16_t> scratch16;
+  const auto low = [](uint16_t a, uint16_t b) { return std::min(a, b); };
+  const auto high = [](uint16_t a, uint16_t b) { return std::max(a, b); };
   foldAround(planedAround, scratch8, extent, [](uint8_t a, uint8_t b) { return static_cast<uint8_t>(a | b); });
-  foldAround(lowAround, scratch16, extent, [](uint16_t a, uint16_t b) { return std::min(a, b); });
-  foldAround(highAround, scratch16, extent, [](uint16_t a, uint16_t b) { return std::max(a, b); });
+  foldAround(lowAround, scratch16, extent, low);
+  foldAround(highAround, scratch16, extent, high);
+  foldAround(plainLow, scratch16, extent, low);
+  foldAround(plainHigh, scratch16, extent, high);
   // The 3^3 block's offsets, x fastest, and their steps between stored cells.
   glm::vec3 offsets[27];
   ptrdiff_t steps[27];
@@ -145,6 +155,16 @@ void describeSplitFieldCells(const StoredSplitCells& slot, uint16_t* ranges, uin
     offsets[b] = glm::vec3(d);
     steps[b] = (static_cast<ptrdiff_t>(d.z) * slot.stored.y + d.y) * slot.stored.x + d.x;
   }
+  // Per octant o of a cell, the 2^3 cells of its block that its blend reads (bits as `planed`).
+  uint32_t octantBlocks[8] = {};
+  for (int o = 0; o < 8; ++o)
+    for (int k = 0; k < 2; ++k)
+      for (int j = 0; j < 2; ++j)
+        for (int i2 = 0; i2 < 2; ++i2)
+        {
+          const int b = ((((o >> 2) & 1) + k) * 3 + (((o >> 1) & 1) + j)) * 3 + ((o & 1) + i2);
+          octantBlocks[o] |= 1u << b;
+        }
   // Cells whose whole block lies in the level and in [first, last) read it without clamping.
   const Dims innerLo = glm::max(slot.first, Dims(0)) + 1;
   const Dims innerHi = glm::min(slot.last, slot.levelDims) - 2;
@@ -170,17 +190,25 @@ void describeSplitFieldCells(const StoredSplitCells& slot, uint16_t* ranges, uin
         range.add(v.back);
         uint32_t planed = 0; // bit per block cell (x fastest) that holds a plane
         const bool inner = glm::all(glm::greaterThanEqual(home, innerLo)) && glm::all(glm::lessThanEqual(home, innerHi));
+        // Around a cell without a kept plane, the neighbours without a plane add their values
+        // whichever side of the cell they blend into: those come folded, the others one by one.
+        const bool plainOnesFolded = inner && (v.isSplit() || !v.hasPlane());
+        if (plainOnesFolded)
+        {
+          range.low = std::min(range.low, plainLow[i]);
+          range.high = std::max(range.high, plainHigh[i]);
+        }
         for (int b = 0; b < 27; ++b)
         {
           size_t n;
           glm::vec3 offset = offsets[b];
           if (inner)
           {
-            if (b == 13)
+            n = static_cast<size_t>(static_cast<ptrdiff_t>(h) + steps[b]);
+            if (b == 13 || (plainOnesFolded && !planedHere[n]))
             {
               continue;
             }
-            n = static_cast<size_t>(static_cast<ptrdiff_t>(h) + steps[b]);
           }
           else
           {
@@ -216,15 +244,7 @@ void describeSplitFieldCells(const StoredSplitCells& slot, uint16_t* ranges, uin
         {
           for (int o = 0; o < 8; ++o)
           {
-            bool free = true;
-            for (int k = 0; k < 2; ++k)
-              for (int j = 0; j < 2; ++j)
-                for (int i2 = 0; i2 < 2; ++i2)
-                {
-                  const int b = ((((o >> 2) & 1) + k) * 3 + (((o >> 1) & 1) + j)) * 3 + ((o & 1) + i2);
-                  free = free && !((planed >> b) & 1u);
-                }
-            bits |= static_cast<uint8_t>(free) << o;
+            bits |= static_cast<uint8_t>((planed & octantBlocks[o]) == 0) << o;
           }
         }
         planeFree[h] = bits;
