@@ -178,19 +178,29 @@ def run_row(args):
     set_view(renderer, bounds, views[0])
     window.Render()
     report["first_frame_ms"] = 1000.0 * (time.perf_counter() - start)
-    if row == "split interactive":
+    interactive = row == "split interactive"
+    if interactive:
+        # As under an interactor: the window asks for 30 frames per second and, the interactor
+        # being there, frames do not wait for bricks (progressive frames, the mapper's default).
+        interactor = vtk.vtkGenericRenderWindowInteractor()
+        interactor.SetRenderWindow(window)
+        interactor.Initialize()
         window.SetDesiredUpdateRate(30.0)
     frames = []
+    complete = 0
     for azimuth in views:
         set_view(renderer, bounds, azimuth)
         t = time.perf_counter()
         window.Render()
         frames.append(1000.0 * (time.perf_counter() - t))
+        complete += 1 if row.startswith("vtk") or mapper.GetLastComplete() else 0
     report["frames_ms"] = frames
+    report["frames_complete"] = complete
     if row.startswith("split"):
         report["cut_cells"] = mapper.GetLastCutCells()
-    if row == "split interactive":
-        # The first view while moving, for its picture, then the still frame after it.
+    if interactive:
+        # The first view while moving, for its picture, then the still frame after it, drawn
+        # again (as the interactor's timer does) until its bricks are all there.
         set_view(renderer, bounds, views[0])
         window.Render()
         np.save(args.image.replace(".npy", "_moving.npy"), window_rgb(window))
@@ -198,7 +208,12 @@ def run_row(args):
     set_view(renderer, bounds, views[0])
     t = time.perf_counter()
     window.Render()
+    still_frames = 1
+    while interactive and not mapper.GetLastComplete() and still_frames < 1000:
+        window.Render()
+        still_frames += 1
     report["still_frame_ms"] = 1000.0 * (time.perf_counter() - t)
+    report["still_frames"] = still_frames
     np.save(args.image, window_rgb(window))
     if row.startswith("vtkGPU"):
         caps = window.ReportCapabilities() or ""
@@ -312,14 +327,22 @@ def markdown(report):
              "process: %dx%d, a warm-up frame, then %d views orbiting the volume (elevation 20, zoom 1.3); ms per frame "
              "is their median and the speed-up is the fixed-point mapper's median over it. VTK's mappers sample once "
              "per smallest voxel spacing, the fixed-point one at full image resolution; every mapper takes the same "
-             "vtkVolumeProperty. \"split interactive\": the window asks for 30 frames per second, as an interactor "
-             "does while the user drags, at tolerance 1, and the still frame after it; its PSNR is the still frame's, "
-             "then the moving frame's. PSNR is of the first view's window, 8-bit RGB. Only ratios between "
-             "numbers of one run mean anything." % (report["machine"], report["cores"], report["date"], WIDTH,
+             "vtkVolumeProperty. \"split interactive\": at tolerance 1, the window asks for 30 frames per second, as an "
+             "interactor does while the user drags, and has an interactor, so that frames do not wait for bricks "
+             "(the mapper's progressive frames: a missing brick is drawn from its ancestor while it loads); then the "
+             "still frame after it, drawn again until complete; its PSNR is the still frame's, then the moving "
+             "frame's. PSNR is of the first view's window, 8-bit RGB. Only ratios between numbers of one run mean "
+             "anything." % (report["machine"], report["cores"], report["date"], WIDTH,
                                                      HEIGHT, VIEWS), ""]
     for name, result in report["volumes"].items():
         lines += ["### %s" % name, "", "%s, %s." % (result["dims"], result["transfer_function"]), ""]
         lines += speed_table(result["rows"]) + [""]
+        moving = result["rows"].get("split interactive", {})
+        if "still_frames" in moving:
+            lines += ["Under the interactor, %d of the %d moving frames had all their bricks; the still frame after them "
+                      "was complete after %d frame%s, %.0f ms." % (
+                          moving["frames_complete"], len(moving["frames_ms"]), moving["still_frames"],
+                          "" if moving["still_frames"] == 1 else "s", moving["still_frame_ms"]), ""]
     if report["survey"]:
         lines += ["### Every other intensity volume, tolerance 1", "",
                   "| volume | fixed-point ms | split tolerance 1 ms | speed-up | PSNR against fixed-point dB |",
