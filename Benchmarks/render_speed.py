@@ -86,28 +86,12 @@ def read_image(path):
     return image
 
 
-def json_property(spec):
-    """The vtkVolumeProperty of a transfer function in svx render's JSON form."""
-    import vtk
-    prop = vtk.vtkVolumeProperty()
-    prop.SetShade(1 if spec.get("shade", True) else 0)
-    prop.SetInterpolationTypeToLinear()
-    prop.SetScalarOpacityUnitDistance(spec["unit_distance"])
-    colour = vtk.vtkColorTransferFunction()
-    for x, r, g, b in spec["color"]:
-        colour.AddRGBPoint(x, r, g, b)
-    opacity = vtk.vtkPiecewiseFunction()
-    for x, a in spec["opacity"]:
-        opacity.AddPoint(x, a)
-    prop.SetColor(colour)
-    prop.SetScalarOpacity(opacity)
-    return prop
-
-
 def volume_property(args, image):
     """The rendering evaluation's property for its volumes, svx render's default for the others."""
     if args.tf:
-        return json_property(json.load(open(args.tf)))
+        sys.path.insert(0, os.path.join(ROOT, "docs"))
+        import make_demo_figure
+        return make_demo_figure.property_from_json(json.load(open(args.tf)))
     sys.path.insert(0, HERE)
     import render_benchmark
     kind = render_benchmark.DATASETS[args.name][1]

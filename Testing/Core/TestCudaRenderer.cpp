@@ -19,21 +19,33 @@ struct Difference
 {
   float largest = 0.0f;
   double differing = 0.0; ///< fraction of pixels with any channel different
+  double within = 0.0;    ///< fraction of pixels whose channels all differ by at most 1/255
 };
 
 Difference difference(const svx::RenderedImage& a, const svx::RenderedImage& b)
 {
   Difference d;
-  size_t differing = 0;
+  size_t differing = 0, within = 0;
   for (size_t i = 0; i < a.rgba.size(); ++i)
   {
     const glm::vec4 delta = glm::abs(a.rgba[i] - b.rgba[i]);
     const float m = glm::max(glm::max(delta.r, delta.g), glm::max(delta.b, delta.a));
     d.largest = glm::max(d.largest, m);
     differing += m > 0.0f ? 1 : 0;
+    within += m <= 1.0f / 255.0f ? 1 : 0;
   }
   d.differing = static_cast<double>(differing) / static_cast<double>(a.rgba.size());
+  d.within = static_cast<double>(within) / static_cast<double>(a.rgba.size());
   return d;
+}
+
+/// Settings whose budgets hold the test volume on both sides.
+svx::RenderSettings budgeted()
+{
+  svx::RenderSettings s;
+  s.memoryBudget = size_t(256) << 20;
+  s.deviceMemoryBudget = size_t(64) << 20;
+  return s;
 }
 
 svx::Renderer onCuda(const std::shared_ptr<const svx::VolumeSource>& volume)
@@ -47,10 +59,8 @@ TEST(CudaRenderer, SameImageAsTheCpuWithin1Over255InEveryMode)
   const auto volume = head();
   for (const svx::RenderMode mode : { svx::RenderMode::Split, svx::RenderMode::Nearest, svx::RenderMode::Linear })
   {
-    svx::RenderSettings s;
+    svx::RenderSettings s = budgeted();
     s.mode = mode;
-    s.memoryBudget = size_t(256) << 20;
-    s.deviceMemoryBudget = size_t(64) << 20;
     svx::Renderer cpu(volume);
     svx::Renderer cuda = onCuda(volume);
     for (const svx::Camera& camera : orbit())
@@ -74,10 +84,8 @@ TEST(CudaRenderer, ImageSampledFramesAreTheCpusWhereNoRefinementFlips)
   // the same levels on the device; a float difference at a refinement threshold may cast a ray
   // on one side and blend on the other, so a few pixels may differ more than 1/255.
   const auto volume = head();
-  svx::RenderSettings s;
+  svx::RenderSettings s = budgeted();
   s.cut.pixelTolerance = 4.0f;
-  s.memoryBudget = size_t(256) << 20;
-  s.deviceMemoryBudget = size_t(64) << 20;
   svx::Renderer cpu(volume);
   svx::Renderer cuda = onCuda(volume);
   for (const svx::Camera& camera : orbit())
@@ -85,15 +93,10 @@ TEST(CudaRenderer, ImageSampledFramesAreTheCpusWhereNoRefinementFlips)
     const svx::RenderedImage a = cpu.render(camera, shells(), s);
     const svx::RenderedImage b = cuda.render(camera, shells(), s);
     ASSERT_EQ(b.imageStep, 4);
-    size_t within = 0;
-    for (size_t i = 0; i < a.rgba.size(); ++i)
-    {
-      const glm::vec4 delta = glm::abs(a.rgba[i] - b.rgba[i]);
-      within += glm::max(glm::max(delta.r, delta.g), glm::max(delta.b, delta.a)) <= 1.0f / 255.0f ? 1 : 0;
-    }
-    std::cout << "[ figures  ] tolerance 4: " << 100.0 * static_cast<double>(within) / static_cast<double>(a.rgba.size())
-              << " % of pixels within 1/255; kernel " << b.device.kernelMilliseconds << " ms\n";
-    EXPECT_GE(static_cast<double>(within), 0.99 * static_cast<double>(a.rgba.size()));
+    const Difference d = difference(a, b);
+    std::cout << "[ figures  ] tolerance 4: " << 100.0 * d.within << " % of pixels within 1/255; kernel "
+              << b.device.kernelMilliseconds << " ms\n";
+    EXPECT_GE(d.within, 0.99);
   }
 }
 

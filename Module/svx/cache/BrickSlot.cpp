@@ -207,14 +207,7 @@ void fillSlot(const SlotLayout& layout, const Dims& levelDims, const Dims& coord
       means[i] = raycast::cellMean(cells[i]);
       planes[i] = raycast::rayPlane(cells[i]);
     }
-    StoredSplitCells split;
-    split.cells = cells;
-    split.planes = planes;
-    split.stored = stored;
-    split.origin = origin;
-    split.first = first;
-    split.last = last;
-    split.levelDims = levelDims;
+    const StoredSplitCells split{ cells, planes, stored, origin, first, last, levelDims };
     describeSplitFieldCells(split, reinterpret_cast<uint16_t*>(slot + layout.fieldRangesOffset),
       slot + layout.planeFreeOffset);
   }
