@@ -273,7 +273,7 @@ public:
     check(cudaMemsetAsync(touched, 0, leaves, Stream), "cudaMemsetAsync");
     const dim3 block(BlockX, BlockY);
     const float* limits = static_cast<const float*>(TablePointers[static_cast<size_t>(Table::RayLimits)]);
-    const int step = sampling.step < 1 ? 1 : (sampling.step > 16 ? 16 : sampling.step);
+    const int step = sampling.step < 1 ? 1 : (sampling.step > MaxImageStep ? MaxImageStep : sampling.step);
     if (step == 1)
     {
       castRaysKernel<<<gridOver(camera.width, camera.height), block, 0, Stream>>>(scene, PixelRays(camera),

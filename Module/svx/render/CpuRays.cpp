@@ -13,8 +13,6 @@ namespace svx
 
 namespace
 {
-constexpr int MaxImageStep = 16;
-
 // The per-ray code compiled twice, for x86-64 and for x86-64-v3 (AVX2, FMA: floor in one
 // instruction, fused multiply-adds), the second taken where the CPU has it. flatten inlines
 // everything these call into each clone, so that all of it is compiled for its target.
@@ -56,12 +54,14 @@ public:
   {
   }
   uint8_t* local() { return Marks.local().data(); }
-  void merge(uint8_t* out)
+  /// out[i] = 1 where some thread's ray entered leaf i, else 0.
+  void merge(uint8_t* out, size_t leaves)
   {
     if (!out)
     {
       return;
     }
+    std::fill(out, out + leaves, uint8_t(0));
     for (const std::vector<uint8_t>& marks : Marks)
     {
       std::transform(marks.begin(), marks.end(), out, out, [](uint8_t a, uint8_t b) { return a | b; });
@@ -95,11 +95,7 @@ void castRaysOnCpu(const RenderScene& scene, const Camera& camera, const float* 
   TouchedLeaves touched(leaves);
   const PixelRays rays(camera);
   parallelForRows(camera.height, 1, task, [&](int y, int) { castRow(scene, rays, rayLimits, y, touched.local(), out); });
-  if (out.touched)
-  {
-    std::fill(out.touched, out.touched + leaves, uint8_t(0));
-  }
-  touched.merge(out.touched);
+  touched.merge(out.touched, leaves);
 }
 
 void castImageOnCpu(const RenderScene& scene, const Camera& camera, const float* rayLimits, const TaskOptions& task,
@@ -159,11 +155,7 @@ void castImageOnCpu(const RenderScene& scene, const Camera& camera, const float*
         out.hitCode[p] = s.hitCode;
       }
     });
-  if (out.touched)
-  {
-    std::fill(out.touched, out.touched + leaves, uint8_t(0));
-  }
-  touched.merge(out.touched);
+  touched.merge(out.touched, leaves);
 }
 
 } // namespace svx

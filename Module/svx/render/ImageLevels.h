@@ -22,6 +22,9 @@
 namespace svx
 {
 
+/// The largest first-grid spacing, in pixels.
+constexpr int MaxImageStep = 16;
+
 struct ImageSample
 {
   glm::vec4 rgba{ 0.0f }; ///< premultiplied
