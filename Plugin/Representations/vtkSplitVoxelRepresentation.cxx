@@ -12,6 +12,7 @@
 #include "vtkOutlineSource.h"
 #include "vtkPVLODVolume.h"
 #include "vtkPVRenderView.h"
+#include "vtkProcessModule.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkRenderer.h"
 #include "vtkVolumeProperty.h"
@@ -26,6 +27,14 @@ vtkSplitVoxelRepresentation::vtkSplitVoxelRepresentation()
   // Unshaded until asked, as ParaView's Volume representation.
   this->Property->SetShade(0);
   this->DefaultMemoryBudget = this->Mapper->GetMemoryBudget();
+  // Progressive frames are completed by the interactor's timer, which only a GUI's event loop
+  // runs: pvbatch and the servers draw each frame whole (a screenshot is then the full picture).
+  const vtkProcessModule::ProcessTypes type = vtkProcessModule::GetProcessType();
+  if (type == vtkProcessModule::PROCESS_BATCH || type == vtkProcessModule::PROCESS_SERVER ||
+    type == vtkProcessModule::PROCESS_RENDER_SERVER)
+  {
+    this->Mapper->SetProgressiveRendering(false);
+  }
 }
 
 vtkSplitVoxelRepresentation::~vtkSplitVoxelRepresentation() = default;
