@@ -467,9 +467,10 @@ def main():
         report["datasets"][name] = result
     with open(os.path.join(OUT, "rendering.json"), "w") as f:
         json.dump(report, f, indent=1)
+    text = markdown(report)  # before the report is opened for writing: it reads the kept sections
     with open(os.path.join(OUT, "rendering.md"), "w") as f:
-        f.write(markdown(report))
-    print(markdown(report))
+        f.write(text)
+    print(text)
 
 
 if __name__ == "__main__":

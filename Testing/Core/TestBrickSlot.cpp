@@ -218,13 +218,13 @@ TEST(BrickSlot, TheFieldStaysWithinEachCellsRangeAndPlaneFreeOctantsBlendTheMean
                 if (v.isSplit())
                 {
                   const glm::vec2 sides = svx::raycast::blendedSides(
-                    g, nb, p, q, g.planes[stored], static_cast<float>(v.back), static_cast<float>(v.front));
+                    g, nb.block(), p, q, g.planes[stored], static_cast<float>(v.back), static_cast<float>(v.front));
                   values = { sides.x, sides.y };
                 }
                 else
                 {
                   const svx::raycast::HomeCell home = svx::raycast::homeCell(v, g.planes[stored]);
-                  const float blended = svx::raycast::blendedValue(g, nb, p, q, home);
+                  const float blended = svx::raycast::blendedValue(g, nb.block(), p, q, home);
                   values = { blended };
                   if ((g.planeFree[stored] >> p.octant()) & 1u)
                   {

@@ -88,8 +88,15 @@ TEST(SplitField, UniformCellsBlendLinearlyBetweenCellCentres)
   const auto volume = row({ uniform(20), uniform(60), uniform(100), uniform(140) }, intensities());
   const float k = 1.0f / 65600.0f;
   const auto transfer = table([=](int c) { return k * static_cast<float>(c * c); });
-  const float blended = alongX(volume, transfer, smooth()).rgba[0].a;
-  EXPECT_NEAR(blended, 1.0f - std::exp(-1.0f), 2e-3f);
+  // The samples fall at fixed places along the ray (parts of a voxel at 2 samples per cell
+  // edge, here from voxel 0), not where the field has its kinks (the outer cells' centres,
+  // voxels 1 and 7, where it turns constant): the midpoint rule is then 0.6 % off in optical
+  // depth. At 4 samples per cell the parts end on the kinks.
+  svx::RenderSettings dense = smooth();
+  dense.reconstruction.samplesPerCell = 4.0f;
+  const float blended = alongX(volume, transfer, dense).rgba[0].a;
+  EXPECT_NEAR(blended, 1.0f - std::exp(-1.0f), 1e-3f);
+  EXPECT_NEAR(alongX(volume, transfer, smooth()).rgba[0].a, 1.0f - std::exp(-1.0f), 5e-3f);
   svx::RenderSettings constant = smooth();
   constant.reconstruction.split = svx::SplitReconstruction::Constant;
   EXPECT_NEAR(alongX(volume, transfer, constant).rgba[0].a, 1.0f - std::exp(-67200.0f * k), 1e-4f);

@@ -91,7 +91,8 @@ void addRenderCommand(CLI::App& app)
     ->capture_default_str();
   cmd
     ->add_option("--samples-per-cell", args->request.samplesPerCell,
-      "Samples per cell edge where values vary inside cells (linear mode, smooth uniform cells)")
+      "Samples per cell edge where values vary inside cells (linear mode, the smooth field; a split cell's "
+      "edge ramp takes one per voxel)")
     ->capture_default_str()
     ->check(CLI::Range(0.25, 64.0));
   cmd

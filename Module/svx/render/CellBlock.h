@@ -41,6 +41,7 @@ struct CellBlock
   size_t stored[3][3]; ///< per axis: the index part (x, y times the row, z times the slice)
   float offset[3][3];  ///< per axis: the cell's offset from the home cell
 
+  CellBlock() = default;
   SVX_HOSTDEV CellBlock(const CellGridView& g, const Dims& h)
     : home(h)
   {

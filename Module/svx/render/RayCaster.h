@@ -2,8 +2,9 @@
  * @file RayCaster.h
  * @brief The per-ray code (DESIGN section 2): front to back over the cut's leaves, a 3-D DDA
  * over the macro cells and then the cells of each, each cell added by its reconstruction:
- * split levels as SplitCells.h says, nearest cells constant, linear ones sampled between cell
- * centres; the pyramids shade with the gradient of their level's values (Lighting.h).
+ * split levels as SplitCells.h says (their smooth field sampled along the ray, SmoothSpan.h),
+ * nearest cells constant, linear ones sampled between cell centres; the pyramids shade with the
+ * gradient of their level's values (Lighting.h).
  */
 #pragma once
 
@@ -12,6 +13,7 @@
 #include "CellBlock.h"
 #include "RaySegments.h"
 #include "RenderScene.h"
+#include "SmoothSpan.h"
 #include "SplitCells.h"
 
 #include <glm/glm.hpp>
@@ -118,6 +120,11 @@ SVX_HOSTDEV inline void traverseCells(const RenderScene& scene, const CellGridVi
   if (scene.mode == RenderMode::Linear)
   {
     addLinearSpan(scene, g, r, t0, t1, acc);
+    return;
+  }
+  if (scene.mode == RenderMode::Split && smoothField(scene))
+  {
+    addSmoothSpan(scene, g, lo, hi, r, t0, t1, acc);
     return;
   }
   const float edge = static_cast<float>(g.edge());

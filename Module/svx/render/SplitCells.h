@@ -87,62 +87,18 @@ SVX_HOSTDEV inline Light splitLevelLight(const RenderScene& scene, const CellGri
   return planeLight(scene, towardsEye, plane, split);
 }
 
-/// A uniform cell crossed on [t0, t1].
+/// A uniform cell crossed on [t0, t1], its value constant throughout (the paper's cells).
 SVX_HOSTDEV inline void addUniformCell(const RenderScene& scene, const CellGridView& g, const Dims& cell,
   const SplitVoxel& v, const VoxelRay& r, float t0, float t1, Accumulator& acc)
 {
-  const float edge = static_cast<float>(g.edge());
-  if (!smoothField(scene))
+  if (visibleCode(scene, v.front))
   {
-    if (visibleCode(scene, v.front))
-    {
-      const glm::vec3 middle = (r.o + 0.5f * (t0 + t1) * r.d) / edge;
-      const Plane kept = v.hasPlane() ? decodePlane(v.plane) : Plane{};
-      const Light light =
-        splitLevelLight(scene, g, cell, middle, r.towardsEye, v.hasPlane() ? &kept : nullptr, false, 0.0f);
-      addLitCode(scene, v.front, light, t0, t1, acc);
-    }
-    return;
+    const glm::vec3 middle = (r.o + 0.5f * (t0 + t1) * r.d) / static_cast<float>(g.edge());
+    const Plane kept = v.hasPlane() ? decodePlane(v.plane) : Plane{};
+    const Light light =
+      splitLevelLight(scene, g, cell, middle, r.towardsEye, v.hasPlane() ? &kept : nullptr, false, 0.0f);
+    addLitCode(scene, v.front, light, t0, t1, acc);
   }
-  const size_t stored = g.index(cell);
-  uint16_t low, high;
-  fieldRange(g, stored, low, high);
-  if (!scene.visible.any(low, high))
-  {
-    return;
-  }
-  Neighbourhood nb(g, cell);
-  const HomeCell home = homeCell(v, g.planes[stored]);
-  const bool gradient = scene.shading.enabled && gradientShading(scene);
-  Light keptLight;
-  if (!gradient && home.hasPlane)
-  {
-    const Plane kept = decodePlane(v.plane);
-    keptLight = planeLight(scene, r.towardsEye, &kept, false);
-  }
-  // A field of one value is the cell's own throughout: no blend, and one light unless the
-  // gradient of the means shades it.
-  const bool constant = low == high;
-  if (constant && !gradient)
-  {
-    addLitCode(scene, v.front, keptLight, t0, t1, acc);
-    return;
-  }
-  const uint8_t planeFree = g.planeFree[stored];
-  sampleSpan(scene, acc, t0, t1, edge * scene.minSpacing / scene.reconstruction.samplesPerCell,
-    [&](float a, float b, float t)
-    {
-      const glm::vec3 q = (r.o + t * r.d) / edge;
-      const BlockPoint p = blockPoint(q, cell);
-      const uint16_t code = constant ? v.front : roundedCode(uniformCellValue(g, nb, planeFree, p, q, home));
-      const glm::vec4 entry = scene.transfer.lookup(code);
-      if (entry.a > 0.0f)
-      {
-        const Light light =
-          gradient ? gradientLight(scene, g, blockGradient(nb.means(), p), r.towardsEye, 0.0f) : keptLight;
-        addLitEntry(scene, entry, code, light, a, b, acc);
-      }
-    });
 }
 
 /// Where a split cell's ramp lies along [t0, t1]: the signed distance from the plane is s0
@@ -215,8 +171,7 @@ SVX_HOSTDEV inline void addSampledSplitCell(const RenderScene& scene, const Cell
   float r0, r1;
   const float width = edgeWidthAt(scene, g);
   rampSpan(s0, ds, 0.5f * width, t0, t1, r0, r1);
-  const float coarse = smoothField(scene) ? edge * scene.minSpacing / scene.reconstruction.samplesPerCell : t1 - t0;
-  sampleSpan(scene, acc, t0, r0, coarse, outside);
+  sampleSpan(scene, acc, t0, r0, t1 - t0, outside);
   if (r1 > r0 && !acc.saturated(scene.earlyTermination))
   {
     const glm::vec2 first = sidesAt(at(r0));
@@ -239,7 +194,7 @@ SVX_HOSTDEV inline void addSampledSplitCell(const RenderScene& scene, const Cell
         add(sides.x + frontShare(width, s0 + ds * (t - t0)) * (sides.y - sides.x), a, b, ramp);
       });
   }
-  sampleSpan(scene, acc, r1, t1, coarse, outside);
+  sampleSpan(scene, acc, r1, t1, t1 - t0, outside);
 }
 
 /// A split label cell (or a sharp, constant intensity one) crossed on [t0, t1]: the first
@@ -291,24 +246,6 @@ SVX_HOSTDEV inline void addSplitLevelCell(const RenderScene& scene, const CellGr
   // Signed distance from the plane along the ray, in cell units: a at t0, changing by b per unit t.
   const float a = planeDistance(plane, (r.o + t0 * r.d) / edge - glm::vec3(cell));
   const float b = glm::dot(plane.normal, r.d) / edge;
-  if (smoothField(scene))
-  {
-    uint16_t low, high;
-    fieldRange(g, g.index(cell), low, high);
-    if (!scene.visible.any(low, high))
-    {
-      return;
-    }
-    // Each side blends with the neighbours on its side; the ramp joins the two.
-    Neighbourhood nb(g, cell);
-    const RayPlane& tested = g.planes[g.index(cell)];
-    const float front = static_cast<float>(v.front), back = static_cast<float>(v.back);
-    addSampledSplitCell(
-      scene, g, v, plane, r, a * edge, b * edge, t0, t1, acc,
-      [&](const glm::vec3& q) { return blendedSides(g, nb, blockPoint(q, cell), q, tested, back, front); },
-      [&](const glm::vec3& q) { return blockGradient(nb.means(), blockPoint(q, cell)); });
-    return;
-  }
   if (!visibleCode(scene, v.front) && !visibleCode(scene, v.back))
   {
     return;

@@ -45,25 +45,43 @@ SVX_HOSTDEV inline float cellMean(const SplitVoxel& v)
   return static_cast<float>(v.back) + front * (static_cast<float>(v.front) - static_cast<float>(v.back));
 }
 
-/// What the samples of one visit of a cell read around it: the block, and its 27 means once a
-/// sample first needs them (a visible one's gradient, a blend of the means).
+/// What the samples in one cell read around it: the block, once a sample first needs it, and
+/// its 27 means, once a sample first needs them (a visible one's gradient, a blend of the
+/// means). enter() moves it to another cell.
 struct Neighbourhood
 {
-  CellBlock block;
-  const float* slotMeans;
+  const CellGridView* grid;
+  Dims home;
+  bool blockMade = false;
   bool meansRead = false;
+  CellBlock cells;
   float values[27];
 
-  SVX_HOSTDEV Neighbourhood(const CellGridView& g, const Dims& home)
-    : block(g, home)
-    , slotMeans(g.means)
+  SVX_HOSTDEV Neighbourhood(const CellGridView& g, const Dims& h)
+    : grid(&g)
+    , home(h)
   {
+  }
+  SVX_HOSTDEV void enter(const Dims& h)
+  {
+    home = h;
+    blockMade = false;
+    meansRead = false;
+  }
+  SVX_HOSTDEV const CellBlock& block()
+  {
+    if (!blockMade)
+    {
+      cells = CellBlock(*grid, home);
+      blockMade = true;
+    }
+    return cells;
   }
   SVX_HOSTDEV const float* means()
   {
     if (!meansRead)
     {
-      block.read(slotMeans, values);
+      block().read(grid->means, values);
       meansRead = true;
     }
     return values;
@@ -149,10 +167,10 @@ SVX_HOSTDEV inline float ownValue(const SplitVoxel& v, float distance, float pla
 /// The plane-aware blend at q (cell units, at p in the block) of the 8 cells whose centres
 /// surround it, for a uniform home cell.
 SVX_HOSTDEV inline float blendedValue(
-  const CellGridView& g, const Neighbourhood& nb, const BlockPoint& p, const glm::vec3& q, const HomeCell& home)
+  const CellGridView& g, const CellBlock& block, const BlockPoint& p, const glm::vec3& q, const HomeCell& home)
 {
-  const BlendCells cells(nb.block, p);
-  const glm::vec3 centred = q - glm::vec3(nb.block.home) - 0.5f;
+  const BlendCells cells(block, p);
+  const glm::vec3 centred = q - glm::vec3(block.home) - 0.5f;
   float terms[3][2];
   cells.centreTerms(home.plane, terms);
   float v[8];
@@ -178,11 +196,11 @@ SVX_HOSTDEV inline float blendedValue(
 /// The blends at q of a split home cell's two sides (x: the back's, y: the front's), each of the
 /// side's value and the neighbours on its side of the plane: a neighbour blends into one side,
 /// the other takes its own value there.
-SVX_HOSTDEV inline glm::vec2 blendedSides(const CellGridView& g, const Neighbourhood& nb, const BlockPoint& p,
+SVX_HOSTDEV inline glm::vec2 blendedSides(const CellGridView& g, const CellBlock& block, const BlockPoint& p,
   const glm::vec3& q, const RayPlane& homePlane, float back, float front)
 {
-  const BlendCells cells(nb.block, p);
-  const glm::vec3 centred = q - glm::vec3(nb.block.home) - 0.5f;
+  const BlendCells cells(block, p);
+  const glm::vec3 centred = q - glm::vec3(block.home) - 0.5f;
   float terms[3][2];
   cells.centreTerms(homePlane, terms);
   float b[8], f[8];
@@ -212,7 +230,7 @@ SVX_HOSTDEV inline glm::vec2 blendedSides(const CellGridView& g, const Neighbour
 SVX_HOSTDEV inline float uniformCellValue(const CellGridView& g, Neighbourhood& nb, uint8_t planeFree,
   const BlockPoint& p, const glm::vec3& q, const HomeCell& home)
 {
-  return (planeFree >> p.octant()) & 1u ? blockValue(nb.means(), p) : blendedValue(g, nb, p, q, home);
+  return (planeFree >> p.octant()) & 1u ? blockValue(nb.means(), p) : blendedValue(g, nb.block(), p, q, home);
 }
 
 /// A uniform cell, whose plane rays test is `plane`, as the material of a blend.
