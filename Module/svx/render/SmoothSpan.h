@@ -43,9 +43,9 @@ struct SmoothCell
   Light light;  ///< without gradient shading: a split cell's or kept plane's, or none
   float rampIn; ///< where the ray enters and leaves a split cell's edge ramp (infinite: never)
   float rampOut;
-  float rampFrom; ///< the ramp's crossing within the cell
+  float rampFrom; ///< the ramp's crossing within the cell, once rampRead
   float rampTo;
-  bool rampRead;          ///< rampSides and rampLight hold the ramp's
+  bool rampRead;          ///< rampFrom, rampTo, rampSides and rampLight hold the ramp's
   glm::vec2 rampSides[2]; ///< both sides' values where the crossing begins and ends
   Light rampLight;
   Neighbourhood nb;
@@ -93,10 +93,6 @@ struct SmoothCell
       {
         rampIn = -Infinity;
       }
-      float cellIn, cellOut;
-      boxSpan(r, glm::vec3(c) * edge, glm::vec3(c + 1) * edge, cellIn, cellOut);
-      rampFrom = glm::clamp(rampIn, cellIn, cellOut);
-      rampTo = glm::clamp(rampOut, cellIn, cellOut);
       rampRead = false;
     }
   }
@@ -200,12 +196,16 @@ SVX_HOSTDEV inline void addSmoothSpan(const RenderScene& scene, const CellGridVi
     const float middle = 0.5f * (t + tEnd);
     const glm::vec3 q = (r.o + middle * r.d) / edge;
     const BlockPoint p = blockPoint(q, cell);
-    if (rampEnds && c.v.isSplit() && middle > c.rampFrom && middle < c.rampTo)
+    if (rampEnds && c.inRamp(middle))
     {
       // Across the ramp, a few voxels long, both sides are taken at its ends and interpolated,
       // and its light at its middle.
       if (!c.rampRead)
       {
+        float cellIn, cellOut;
+        boxSpan(r, glm::vec3(cell) * edge, glm::vec3(cell + 1) * edge, cellIn, cellOut);
+        c.rampFrom = glm::clamp(c.rampIn, cellIn, cellOut);
+        c.rampTo = glm::clamp(c.rampOut, cellIn, cellOut);
         for (int e = 0; e < 2; ++e)
         {
           const glm::vec3 end = (r.o + (e ? c.rampTo : c.rampFrom) * r.d) / edge;
