@@ -58,6 +58,11 @@ MAIN = ("microct_trabecular_bone_large", "phantom128", "mri_brain_freesurfer", "
 QUICK = ("phantom128", "ct_engine")
 ROWS = ["vtkFixedPointVolumeRayCastMapper", "vtkGPUVolumeRayCastMapper"] + [
     "split tolerance %d" % t for t in TOLERANCES] + ["split interactive"]
+# The same ray caster's peers at tolerance 1, where the volume is small enough for a store with
+# the pyramids: the trilinear pyramid (what a smooth field's sample should cost about, issue 27)
+# and split voxels with the paper's constant reconstruction (each cell its plane and two values).
+PEER_ROWS = ["linear pyramid tolerance 1", "split constant tolerance 1"]
+PEER_MAX_VOXELS = 512 ** 3
 SURVEY_ROWS = ["vtkFixedPointVolumeRayCastMapper", "split tolerance 1"]
 THREAD_VOLUMES = ("microct_trabecular_bone_large", "phantom128")
 ROW_TIMEOUT_S = 900
@@ -146,7 +151,7 @@ def run_row(args):
     else:
         import splitvoxel
         reader = splitvoxel.vtkSplitVoxelReader()
-        reader.SetFileName(args.store)
+        reader.SetFileName(args.store.replace(".svx", ".baselines.svx") if row.startswith("linear") else args.store)
         reader.Update()
         data = splitvoxel.vtkSplitVoxelImageData()
         data.ShallowCopy(reader.GetOutput())
@@ -154,6 +159,13 @@ def run_row(args):
         mapper = splitvoxel.vtkSplitVoxelVolumeMapper()
         mapper.SetInputData(data)
         mapper.SetPixelTolerance(float(row.split()[2]) if row.startswith("split tolerance") else 1.0)
+        if row.startswith("linear pyramid"):
+            # One sample per voxel at level 0, as VTK's mappers here (split levels take two a cell,
+            # one a voxel at level 1).
+            mapper.SetReconstructionModeToLinear()
+            mapper.SetSamplesPerCell(1.0)
+        if row.startswith("split constant"):
+            mapper.SetSplitReconstructionToConstant()
         if row.endswith("1 thread"):
             mapper.SetNumberOfThreads(1)
         bounds = data.GetBounds()
@@ -233,6 +245,10 @@ def prepare(name):
             return None
     store = os.path.join(WORK, name + ".svx")
     run([SVX, "convert", path, store, "--kind", kind])
+    info = json.loads(run([SVX, "info", store, "--json"]).stdout)
+    if kind == "intensity" and np.prod(info["dims"]) <= PEER_MAX_VOXELS:
+        # For the linear pyramid's row (the split rows keep the store without pyramids).
+        run([SVX, "convert", path, store.replace(".svx", ".baselines.svx"), "--kind", kind, "--baselines"])
     if name in GENERATED:
         tf = os.path.join(WORK, name + ".tf.json")
         run([SVX, "render", store, "-o", os.path.join(WORK, "tf.png"), "--size", "8x6", "--save-tf", tf])
@@ -315,8 +331,10 @@ def markdown(report):
              "interactor does while the user drags, and has an interactor, so that frames do not wait for bricks "
              "(the mapper's progressive frames: a missing brick is drawn from its ancestor while it loads); then the "
              "still frame after it, drawn again until complete; its PSNR is the still frame's, then the moving "
-             "frame's. PSNR is of the first view's window, 8-bit RGB. Only ratios between numbers of one run mean "
-             "anything." % (report["machine"], report["cores"], report["date"], WIDTH,
+             "frame's. \"linear pyramid\" and \"split constant\" (intensity volumes up to 512^3): the same mapper at "
+             "tolerance 1 drawing the store's trilinear pyramid (one sample per voxel at level 0), or split voxels with the paper's constant "
+             "reconstruction (each cell its plane and two values), the same ray caster's cheaper peers. PSNR is of the "
+             "first view's window, 8-bit RGB. Only ratios between numbers of one run mean anything." % (report["machine"], report["cores"], report["date"], WIDTH,
                                                      HEIGHT, VIEWS), ""]
     for name, result in report["volumes"].items():
         lines += ["### %s" % name, "", "%s, %s." % (result["dims"], result["transfer_function"]), ""]
@@ -374,7 +392,8 @@ def main():
             report["survey"][name] = measure(name, path, store, tf, SURVEY_ROWS)
             continue
         info = json.loads(run([SVX, "info", store, "--json"]).stdout)
-        rows = ROWS + (["split tolerance 1 on 1 thread"] if name in THREAD_VOLUMES else [])
+        peers = os.path.exists(store.replace(".svx", ".baselines.svx"))
+        rows = ROWS + (PEER_ROWS if peers else []) + (["split tolerance 1 on 1 thread"] if name in THREAD_VOLUMES else [])
         results = measure(name, path, store, tf, rows)
         if "median_ms" in results.get("split tolerance 1 on 1 thread", {}):
             report["threads"][name] = (results.pop("split tolerance 1 on 1 thread")["median_ms"],
