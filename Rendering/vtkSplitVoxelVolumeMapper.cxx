@@ -18,6 +18,8 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRayCastImageDisplayHelper.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
@@ -74,6 +76,26 @@ glm::dvec3 transformPoint(vtkMatrix4x4* m, const glm::dvec3& p, double w = 1.0)
   m->MultiplyPoint(in, out);
   const double scale = w != 0.0 && out[3] != 0.0 ? 1.0 / out[3] : 1.0;
   return glm::dvec3(out[0], out[1], out[2]) * scale;
+}
+
+/// A world clipping plane in the data's coordinates (toWorld: the vtkVolume's matrix), as the
+/// core takes it: kept where dot(n, x) + w >= 0, n . (x - origin) >= 0 in VTK's terms.
+glm::vec4 planeInData(vtkPlane* plane, vtkMatrix4x4* toWorld, vtkMatrix4x4* toData)
+{
+  double n[3], o[3];
+  plane->GetNormal(n);
+  plane->GetOrigin(o);
+  // A normal is covariant: into the data's coordinates by the transpose of data-to-world.
+  glm::dvec3 normal(0.0);
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      normal[i] += toWorld->GetElement(j, i) * n[j];
+    }
+  }
+  const glm::dvec3 origin = transformPoint(toData, glm::dvec3(o[0], o[1], o[2]));
+  return glm::vec4(glm::vec3(normal), static_cast<float>(-glm::dot(normal, origin)));
 }
 } // namespace
 
@@ -463,6 +485,30 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
     svx::lookAt(glm::vec3(p), glm::vec3(f), glm::vec3(u), static_cast<float>(camera->GetViewAngle()), width, height);
   frame.camera.parallel = camera->GetParallelProjection() != 0;
   frame.camera.parallelScale = static_cast<float>(camera->GetParallelScale());
+  // Clipping planes (in the world) and cropping (in the data's coordinates), as VTK's mappers.
+  frame.settings.clip = svx::RayClip{};
+  if (vtkPlaneCollection* planes = this->GetClippingPlanes())
+  {
+    if (planes->GetNumberOfItems() > svx::MaxClipPlanes)
+    {
+      vtkErrorMacro("" << planes->GetNumberOfItems() << " clipping planes: this mapper takes at most "
+                       << svx::MaxClipPlanes);
+      return false;
+    }
+    for (int i = 0; i < planes->GetNumberOfItems(); ++i)
+    {
+      frame.settings.clip.planes[frame.settings.clip.planeCount++] =
+        planeInData(planes->GetItem(i), vol->GetMatrix(), frame.toData);
+    }
+  }
+  if (this->Cropping)
+  {
+    const double* c = this->CroppingRegionPlanes;
+    frame.settings.clip.cropping = true;
+    frame.settings.clip.cropLo = glm::vec3(glm::dvec3(c[0], c[2], c[4]));
+    frame.settings.clip.cropHi = glm::vec3(glm::dvec3(c[1], c[3], c[5]));
+    frame.settings.clip.cropRegions = static_cast<uint32_t>(this->CroppingRegionFlags) & svx::AllCropRegions;
+  }
   frame.settings.mode = static_cast<svx::RenderMode>(this->ReconstructionMode);
   frame.settings.cut.pixelTolerance = static_cast<float>(tolerance);
   frame.settings.cut.forcedLevel = this->Level;

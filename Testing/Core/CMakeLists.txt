@@ -19,6 +19,7 @@ add_executable(svxCoreTests
   TestPlaneCode.cpp
   TestPlanePlacement.cpp
   TestRayCaster.cpp
+  TestRayClip.cpp
   TestSplitField.cpp
   TestSurfacePlanes.cpp
   TestOctree.cpp

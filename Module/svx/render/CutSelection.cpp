@@ -115,7 +115,7 @@ float projectedCell(
 } // namespace
 
 Cut selectCut(const OctreeIndex& octree, const Camera& camera, const glm::vec3& origin, const glm::vec3& spacing,
-  const VisibleCodes& visible, const CutRequest& request)
+  const VisibleCodes& visible, const CutRequest& request, const RayClip& clip)
 {
   if (request.forcedLevel >= 0 && !octree.hasLevel(request.forcedLevel))
   {
@@ -140,6 +140,11 @@ Cut selectCut(const OctreeIndex& octree, const Camera& camera, const glm::vec3& 
       continue;
     }
     const auto [lo, hi] = brickVoxels(octree, brick.level, brick.brick);
+    if (clip.active() &&
+      boxCutAway(clip, origin + (glm::vec3(lo) - 0.5f) * spacing, origin + (glm::vec3(hi) - 0.5f) * spacing))
+    {
+      continue; // and every brick below it
+    }
     const int finer = nextFinerLevel(octree, brick.level);
     const bool refine = finer >= 0 &&
       (request.forcedLevel >= 0 ? brick.level > request.forcedLevel

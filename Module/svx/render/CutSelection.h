@@ -2,8 +2,8 @@
  * @file CutSelection.h
  * @brief Choosing the octree cut for a view (DESIGN section 2): from the root down, a brick is
  * refined while its cells project larger than the pixel tolerance; bricks whose values are all
- * transparent under the transfer function (over the brick and every finer brick below it) are
- * skipped. The leaves and a coarse index grid make the spatial index that rays walk.
+ * transparent under the transfer function (over the brick and every finer brick below it), or
+ * cut away by clipping planes or cropping, are skipped. The leaves and a coarse index grid make the spatial index that rays walk.
  */
 #pragma once
 
@@ -11,6 +11,7 @@
 #include "TransferFunctionTable.h"
 #include "../octree/VolumeSource.h"
 #include "Camera.h"
+#include "RayClip.h"
 
 #include <cstdint>
 #include <utility>
@@ -83,8 +84,9 @@ struct CutRequest
   int forcedLevel = -1;
 };
 
-/// The cut for a camera; the volume's voxel i is centred at origin + i spacing.
+/// The cut for a camera; the volume's voxel i is centred at origin + i spacing. Bricks that
+/// `clip` cuts away whole (in the coordinates of origin and spacing) are left out.
 Cut selectCut(const OctreeIndex& octree, const Camera& camera, const glm::vec3& origin, const glm::vec3& spacing,
-  const VisibleCodes& visible, const CutRequest& request);
+  const VisibleCodes& visible, const CutRequest& request, const RayClip& clip = RayClip());
 
 } // namespace svx

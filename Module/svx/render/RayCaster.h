@@ -165,21 +165,10 @@ SVX_HOSTDEV inline void traverseLeaf(
     });
 }
 
-} // namespace raycast
-
-/// Casts one world ray, no further than tMax (opaque geometry in front, say). When `touched`
-/// is given, touched[leaf] is set for every leaf the ray enters.
-SVX_HOSTDEV inline RayResult castRay(
-  const RenderScene& scene, const Ray& ray, float tMax = raycast::Infinity, uint8_t* touched = nullptr)
+/// The leaves of the cut along [tEnter, tExit] of a ray, front to back.
+SVX_HOSTDEV inline void marchLeaves(
+  const RenderScene& scene, const VoxelRay& r, float tEnter, float tExit, uint8_t* touched, Accumulator& acc)
 {
-  using namespace raycast;
-  Accumulator acc;
-  // Voxel space: p_voxel = (p_world - origin) / spacing + 0.5; t stays the world distance.
-  const VoxelRay r((ray.origin - scene.origin) / scene.spacing + 0.5f, ray.direction / scene.spacing, -ray.direction);
-  float tEnter, tExit;
-  boxSpan(r, glm::vec3(0.0f), glm::vec3(scene.volumeDims), tEnter, tExit);
-  tEnter = glm::max(tEnter, 0.0f);
-  tExit = glm::min(tExit, tMax);
   const float edge = static_cast<float>(scene.indexEdge);
   float t = tEnter;
   while (t < tExit && !acc.saturated(scene.earlyTermination))
@@ -215,6 +204,30 @@ SVX_HOSTDEV inline RayResult castRay(
     }
     t = tOut;
   }
+}
+
+} // namespace raycast
+
+/// Casts one world ray, no further than tMax (opaque geometry in front, say). When `touched`
+/// is given, touched[leaf] is set for every leaf the ray enters.
+SVX_HOSTDEV inline RayResult castRay(
+  const RenderScene& scene, const Ray& ray, float tMax = raycast::Infinity, uint8_t* touched = nullptr)
+{
+  using namespace raycast;
+  Accumulator acc;
+  // Voxel space: p_voxel = (p_world - origin) / spacing + 0.5; t stays the world distance.
+  const VoxelRay r((ray.origin - scene.origin) / scene.spacing + 0.5f, ray.direction / scene.spacing, -ray.direction);
+  float tEnter, tExit;
+  boxSpan(r, glm::vec3(0.0f), glm::vec3(scene.volumeDims), tEnter, tExit);
+  tEnter = glm::max(tEnter, 0.0f);
+  tExit = glm::min(tExit, tMax);
+  // Front to back over the parts that clipping planes and cropping keep (RayClip.h).
+  forEachKeptSpan(scene.clip, ray.origin, ray.direction, tEnter, tExit,
+    [&](float from, float to)
+    {
+      marchLeaves(scene, r, from, to, touched, acc);
+      return !acc.saturated(scene.earlyTermination);
+    });
   return acc.result;
 }
 

@@ -12,6 +12,7 @@
 
 #include "../HostDevice.h"
 #include "../SplitVoxel.h"
+#include "RayClip.h"
 #include "TransferFunctionTable.h"
 #include "../Volume.h"
 
@@ -190,6 +191,8 @@ struct RenderScene
   float earlyTermination = 0.99f;
   /// The opacity at which a ray records its hit (depth and id map).
   float hitOpacity = 0.5f;
+  /// Clipping planes and cropping, in the coordinates of origin and spacing.
+  RayClip clip;
 };
 
 /// The cells of a leaf, from its slot.

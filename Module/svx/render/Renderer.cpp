@@ -170,7 +170,7 @@ RenderedImage Renderer::render(
     fits = std::min(fits, fitting(pool->capacity(), static_cast<size_t>(pool->capacity()) >= cache.brickCount()));
   }
   CutRequest request = settings.cut;
-  Cut cut = selectCut(octree, camera, origin, spacing, visible, request);
+  Cut cut = selectCut(octree, camera, origin, spacing, visible, request, settings.clip);
   while (cut.leaves.size() > fits)
   {
     const bool coarsest =
@@ -189,7 +189,7 @@ RenderedImage Renderer::render(
     {
       request.pixelTolerance *= 1.5f;
     }
-    cut = selectCut(octree, camera, origin, spacing, visible, request);
+    cut = selectCut(octree, camera, origin, spacing, visible, request, settings.clip);
     image.coarsened = true;
   }
   image.pixelTolerance = request.pixelTolerance;
@@ -290,6 +290,7 @@ RenderedImage Renderer::render(
   scene.reconstruction.edgeWidth = std::max(settings.reconstruction.edgeWidth, 0.0f);
   scene.earlyTermination = settings.earlyTermination;
   scene.hitOpacity = settings.hitOpacity;
+  scene.clip = settings.clip;
   image.cutBricks = cut.leaves.size();
   image.cutCells = cut.cells;
   image.cutMilliseconds = millisecondsSince(cutStart);

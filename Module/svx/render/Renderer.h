@@ -43,6 +43,8 @@ struct RenderSettings
   Reconstruction reconstruction;
   float earlyTermination = 0.99f;
   float hitOpacity = 0.5f;
+  /// Clipping planes and cropping (RayClip.h), in the volume's world coordinates.
+  RayClip clip;
   /// Image-space level of detail (CpuRays.h): pixels between the rays of the first grid, 0 to
   /// choose it from the pixel tolerance (imageStepForTolerance; 1 where a level is forced), and
   /// the colour difference between neighbouring rays above which their block is refined.

@@ -1,0 +1,285 @@
+"""vtkSplitVoxelVolumeMapper against VTK's own vtkFixedPointVolumeRayCastMapper (issue 28), in
+an OpenGL window (run under xvfb-run): the settings VTK's mappers honour change svx's picture as
+they change VTK's, and the two pictures agree.
+
+Each setting is drawn by both mappers on the same volume, camera and vtkVolumeProperty. The
+checks: the pixels each mapper leaves empty are nearly the same (their intersection over
+union), the pictures are close (PSNR, 8-bit RGB), and a setting that changes VTK's picture
+changes svx's. Where they draw is compared to a pixel, what they draw away from the edges: svx's
+volume reaches half a voxel beyond VTK's bounds (its outermost voxels whole), a geometry
+difference of its own. Analytic volumes (a graded ball and a graded box, so that no boundary is
+sharper than the mappers' sampling) run always; ct_engine too where ../shared/data holds it.
+"""
+
+import os
+import pathlib
+
+import numpy as np
+import pytest
+import vtk
+from vtkmodules.util import numpy_support
+
+import splitvoxel
+from test_splitvoxel_mapper import read_window
+
+DATA = pathlib.Path(os.environ.get("SVX_DATA_DIR", pathlib.Path(__file__).resolve().parents[3] / "shared" / "data"))
+SIZE = 200
+N = 64
+
+
+def graded_ball():
+    """A ball of radius 26 voxels whose value falls from 250 at its centre to 50 at its edge,
+    inside a box of value 0."""
+    z, y, x = np.indices((N, N, N)).astype(np.float32)
+    r = np.sqrt((x - 31.5) ** 2 + (y - 30.0) ** 2 + (z - 33.0) ** 2)
+    return image_of(np.where(r < 26.0, 250.0 - 200.0 * r / 26.0, 0.0))
+
+
+def graded_box(n=N):
+    """Values from 40 in one corner of the box to 250 in the other, smoothly: every cropping
+    region holds something to see."""
+    z, y, x = np.indices((n, n, n)).astype(np.float32) / (n - 1)
+    return image_of(40.0 + 210.0 * (0.5 * x + 0.3 * y + 0.2 * z) + 20.0 * np.sin(6.0 * x) * np.cos(5.0 * y))
+
+
+def image_of(values):
+    values = np.clip(values, 0, 255).astype(np.uint8)
+    image = vtk.vtkImageData()
+    image.SetDimensions(*values.shape[::-1])
+    image.SetSpacing(1.0, 0.8, 1.2)
+    image.SetOrigin(-10.0, 5.0, 2.0)
+    array = numpy_support.numpy_to_vtk(values.ravel(), deep=True)
+    array.SetName("values")
+    image.GetPointData().SetScalars(array)
+    return image
+
+
+def ramp_property(image, shade, floor=0.0):
+    lo, hi = image.GetScalarRange()
+    prop = vtk.vtkVolumeProperty()
+    prop.SetShade(shade)
+    prop.SetInterpolationTypeToLinear()
+    colour = vtk.vtkColorTransferFunction()
+    colour.AddRGBPoint(lo, 0.3, 0.2, 0.15)
+    colour.AddRGBPoint(lo + 0.5 * (hi - lo), 0.9, 0.5, 0.3)
+    colour.AddRGBPoint(hi, 1.0, 1.0, 0.95)
+    opacity = vtk.vtkPiecewiseFunction()
+    opacity.AddPoint(lo, floor)
+    opacity.AddPoint(lo + 0.15 * (hi - lo), floor)
+    opacity.AddPoint(lo + 0.6 * (hi - lo), 0.15)
+    opacity.AddPoint(hi, 0.6)
+    prop.SetColor(colour)
+    prop.SetScalarOpacity(opacity)
+    prop.SetScalarOpacityUnitDistance(min(image.GetSpacing()))
+    return prop
+
+
+_WINDOW = []
+
+
+def window_for_the_tests():
+    """One window for every picture: one X connection, not one per picture."""
+    if not _WINDOW:
+        window = vtk.vtkRenderWindow()
+        window.SetOffScreenRendering(1)
+        window.SetMultiSamples(0)
+        window.SetSize(SIZE, SIZE)
+        _WINDOW.append(window)
+    return _WINDOW[0]
+
+
+def render(image, prop, mapper_name, setting):
+    window = window_for_the_tests()
+    window.GetRenderers().RemoveAllItems()
+    renderer = vtk.vtkRenderer()
+    window.AddRenderer(renderer)
+    if mapper_name == "svx":
+        mapper = splitvoxel.vtkSplitVoxelVolumeMapper()
+        mapper.SetInputKind(mapper.INTENSITY)
+    else:
+        mapper = vtk.vtkFixedPointVolumeRayCastMapper()
+        mapper.SetAutoAdjustSampleDistances(0)
+        mapper.SetSampleDistance(0.5 * min(image.GetSpacing()))
+        mapper.SetImageSampleDistance(1.0)
+    mapper.SetInputData(image)
+    volume = vtk.vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    renderer.AddVolume(volume)
+    setting(mapper, volume, image.GetBounds())
+    renderer.ResetCamera(image.GetBounds())
+    camera = renderer.GetActiveCamera()
+    camera.Azimuth(30)
+    camera.Elevation(20)
+    renderer.ResetCameraClippingRange()
+    window.Render()
+    return read_window(window)
+
+
+def psnr(a, b):
+    mse = np.mean((a - b) ** 2) / 255.0**2
+    return float("inf") if mse == 0 else 10.0 * np.log10(1.0 / mse)
+
+
+def drawn(rgb):
+    return rgb.max(axis=2) > 6
+
+
+def near_edge(mask):
+    """Pixels within one pixel of the mask's edge."""
+    padded = np.pad(mask, 1, mode="edge")
+    edge = np.zeros_like(mask)
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            edge |= padded[1 + dy:1 + dy + mask.shape[0], 1 + dx:1 + dx + mask.shape[1]] != mask
+    padded = np.pad(edge, 1)
+    band = np.zeros_like(edge)
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            band |= padded[1 + dy:1 + dy + edge.shape[0], 1 + dx:1 + dx + edge.shape[1]]
+    return band
+
+
+def interior_psnr(svx, reference):
+    """The PSNR of the pixels more than a pixel from either picture's edges."""
+    keep = ~(near_edge(drawn(svx)) | near_edge(drawn(reference)))
+    return psnr(svx[keep], reference[keep])
+
+
+def misplaced(svx, reference):
+    """The share of the reference's drawn pixels where svx draws or leaves empty otherwise,
+    more than a pixel from the reference's edges (svx's volume reaches half a voxel beyond
+    VTK's bounds, the outermost voxels' halves)."""
+    a, b = drawn(svx), drawn(reference)
+    return np.logical_and(a != b, ~near_edge(b)).sum() / max(b.sum(), 1)
+
+
+def centre(bounds):
+    return [0.5 * (bounds[2 * a] + bounds[2 * a + 1]) for a in range(3)]
+
+
+def plain(mapper, volume, bounds):
+    pass
+
+
+def one_plane(mapper, volume, bounds):
+    plane = vtk.vtkPlane()
+    plane.SetOrigin(*centre(bounds))
+    plane.SetNormal(1.0, 0.3, 0.0)
+    mapper.AddClippingPlane(plane)
+
+
+def two_planes(mapper, volume, bounds):
+    one_plane(mapper, volume, bounds)
+    plane = vtk.vtkPlane()
+    c = centre(bounds)
+    plane.SetOrigin(c[0], c[1], c[2] + 0.15 * (bounds[5] - bounds[4]))
+    plane.SetNormal(0.0, 0.2, -1.0)
+    mapper.AddClippingPlane(plane)
+
+
+def plane_through_a_moved_volume(mapper, volume, bounds):
+    # Turned and shifted; a scaled vtkVolume is not drawn as VTK draws it yet (issue 28, geometry).
+    one_plane(mapper, volume, bounds)
+    volume.SetOrigin(*centre(bounds))
+    volume.RotateZ(25.0)
+    volume.RotateX(-10.0)
+    volume.SetPosition(3.0, -2.0, 0.0)
+
+
+def cropping(flags):
+    def setting(mapper, volume, bounds):
+        mapper.CroppingOn()
+        fractions = (0.3, 0.7, 0.25, 0.6, 0.2, 0.8)
+        mapper.SetCroppingRegionPlanes(*[bounds[2 * (i // 2)] + f * (bounds[2 * (i // 2) + 1] - bounds[2 * (i // 2)])
+                                         for i, f in enumerate(fractions)])
+        getattr(mapper, "SetCroppingRegionFlagsTo" + flags)()
+    return setting
+
+
+SETTINGS = {
+    "a clipping plane": one_plane,
+    "two clipping planes": two_planes,
+    "a clipping plane, the volume moved": plane_through_a_moved_volume,
+    "cropping, sub-volume": cropping("SubVolume"),
+    "cropping, fence": cropping("Fence"),
+    "cropping, inverted fence": cropping("InvertedFence"),
+    "cropping, cross": cropping("Cross"),
+    "cropping, inverted cross": cropping("InvertedCross"),
+}
+
+
+def volumes(name):
+    """(name, image, property) of the volumes a setting is tried on."""
+    if name.startswith("cropping"):
+        box = graded_box()
+        yield "graded box", box, ramp_property(box, shade=False, floor=0.01)
+    else:
+        ball = graded_ball()
+        yield "graded ball", ball, ramp_property(ball, shade=False)
+    engine = DATA / "ct_engine" / "engine.vti"
+    if engine.exists():
+        reader = vtk.vtkXMLImageDataReader()
+        reader.SetFileName(str(engine))
+        reader.Update()
+        yield "ct_engine", reader.GetOutput(), ramp_property(reader.GetOutput(), shade=False)
+
+
+@pytest.mark.parametrize("name", list(SETTINGS))
+def test_setting_changes_and_agrees_with_vtk(name):
+    for volume_name, image, prop in volumes(name):
+        vtk_plain = render(image, prop, "fixed point", plain)
+        svx_plain = render(image, prop, "svx", plain)
+        vtk_set = render(image, prop, "fixed point", SETTINGS[name])
+        svx_set = render(image, prop, "svx", SETTINGS[name])
+        label = "%s, %s" % (volume_name, name)
+        # The setting matters to VTK's picture, and so to svx's.
+        assert psnr(vtk_set, vtk_plain) < 30.0, label
+        assert psnr(svx_set, svx_plain) < 30.0, label
+        # Both leave the same pixels empty, to a pixel, and draw the rest alike, as without the
+        # setting.
+        wrong = misplaced(svx_set, vtk_set)
+        assert wrong < 0.003, (label, wrong)
+        agreement, before = interior_psnr(svx_set, vtk_set), interior_psnr(svx_plain, vtk_plain)
+        assert agreement >= 33.0 and agreement >= before - 3.0, (label, agreement, before)
+        print("%s: %.1f dB against VTK's fixed-point mapper away from edges (%.1f without the setting; "
+              "%.1f dB in all), %.2f %% of pixels misplaced" % (
+                  label, agreement, before, psnr(svx_set, vtk_set), 100.0 * wrong))
+
+
+def test_bricks_clipped_away_are_not_in_the_cut():
+    image = graded_box(200)
+    prop = ramp_property(image, shade=False, floor=0.01)
+    cut = {}
+
+    def record(name, setting):
+        def wrapped(mapper, volume, bounds):
+            setting(mapper, volume, bounds)
+            cut[name] = mapper
+        return wrapped
+
+    render(image, prop, "svx", record("plain", plain))
+    render(image, prop, "svx", record("plane", one_plane))
+    render(image, prop, "svx", record("sub-volume", cropping("SubVolume")))
+    whole = cut["plain"].GetLastCutBricks()
+    assert whole >= 8
+    assert cut["plane"].GetLastCutBricks() < 0.8 * whole
+    assert cut["sub-volume"].GetLastCutBricks() < 0.5 * whole
+
+
+def test_more_clipping_planes_than_the_mapper_takes_is_an_error():
+    image = graded_ball()
+    prop = ramp_property(image, shade=False)
+    errors = []
+
+    def too_many(mapper, volume, bounds):
+        for i in range(17):
+            plane = vtk.vtkPlane()
+            plane.SetOrigin(*centre(bounds))
+            plane.SetNormal(1.0, 0.01 * i, 0.0)
+            mapper.AddClippingPlane(plane)
+        mapper.AddObserver("ErrorEvent", lambda caller, event: errors.append(event))
+
+    rgb = render(image, prop, "svx", too_many)
+    assert errors, "no VTK error for 17 clipping planes"
+    assert not drawn(rgb).any(), "a picture drawn without all its clipping planes"
