@@ -153,6 +153,8 @@ public:
   /// What a plain vtkImageData input holds, for converting it. Default INTENSITY.
   vtkSetClampMacro(InputKind, int, LABELS, INTENSITY);
   vtkGetMacro(InputKind, int);
+  void SetInputKindToLabels() { this->SetInputKind(LABELS); }
+  void SetInputKindToIntensity() { this->SetInputKind(INTENSITY); }
   ///@}
 
   ///@{

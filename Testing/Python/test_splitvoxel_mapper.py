@@ -67,8 +67,10 @@ def label_property(colours, shade):
 def scene(values, prop, kind="labels"):
     mapper = splitvoxel.vtkSplitVoxelVolumeMapper()
     mapper.SetInputData(image_from(values))
-    mapper.SetInputKind(splitvoxel.vtkSplitVoxelVolumeMapper.LABELS if kind == "labels" else
-                        splitvoxel.vtkSplitVoxelVolumeMapper.INTENSITY)
+    if kind == "labels":
+        mapper.SetInputKindToLabels()
+    else:
+        mapper.SetInputKindToIntensity()
     volume = vtk.vtkVolume()
     volume.SetMapper(mapper)
     volume.SetProperty(prop)
@@ -144,6 +146,15 @@ def test_silhouette_colour_and_hit_values_headless():
     assert np.all(hits[inner] == 200)
     assert np.all(rgba[~disc(201, 150, scale=30.0 * RADIUS / (RADIUS + 3))][:, 3] < 1e-3)
     assert mapper.GetLastCutBricks() >= 1 and mapper.GetLastCutCells() > 0
+
+
+def test_input_kind_by_name():
+    mapper = splitvoxel.vtkSplitVoxelVolumeMapper()
+    assert mapper.GetInputKind() == mapper.INTENSITY
+    mapper.SetInputKindToLabels()
+    assert mapper.GetInputKind() == mapper.LABELS
+    mapper.SetInputKindToIntensity()
+    assert mapper.GetInputKind() == mapper.INTENSITY
 
 
 def test_same_image_for_any_number_of_threads():
