@@ -11,6 +11,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkVolumeProperty.h"
 
+#include <algorithm>
 #include <vector>
 
 vtkStandardNewMacro(vtkSplitVoxelTransferFunction);
@@ -70,8 +71,46 @@ bool vtkSplitVoxelTransferFunction::Sample(vtkVolumeProperty* property, const sv
     this->Table->set(static_cast<uint16_t>(code), glm::vec3(c[0], c[1], c[2]),
       svx::TransferFunctionTable::extinctionFromOpacity(alpha, unitDistance));
   }
+  this->SampleGradientOpacity(property, codec);
   this->Modified();
   return true;
+}
+
+void vtkSplitVoxelTransferFunction::SampleGradientOpacity(vtkVolumeProperty* property, const svx::ValueCodec& codec)
+{
+  // VTK's definition: the scalar opacity times the gradient opacity of the gradient's magnitude
+  // (values per world unit), unless disabled; a function of 1 everywhere changes nothing.
+  vtkPiecewiseFunction* gradient =
+    property->GetDisableGradientOpacity(0) || codec.kind() == svx::VolumeKind::Labels ? nullptr
+                                                                                    : property->GetGradientOpacity(0);
+  double range[2] = { 0.0, 0.0 };
+  bool ones = true;
+  if (gradient && gradient->GetSize() > 0)
+  {
+    gradient->GetRange(range);
+    for (int i = 0; i < gradient->GetSize() && ones; ++i)
+    {
+      double node[4];
+      gradient->GetNodeValue(i, node);
+      ones = node[1] >= 1.0;
+    }
+  }
+  if (ones || !(codec.scale() > 0.0))
+  {
+    this->Table->setGradientOpacity({}, 0.0f, 1.0f);
+    return;
+  }
+  // Bins from 0 to the function's last node (beyond it, its last value), in codes per world unit.
+  constexpr int Bins = 1024;
+  const double top = std::max(range[1], 1e-12);
+  std::vector<float> factors(Bins);
+  for (int i = 0; i < Bins; ++i)
+  {
+    factors[static_cast<size_t>(i)] =
+      static_cast<float>(std::clamp(gradient->GetValue(top * i / (Bins - 1)), 0.0, 1.0));
+  }
+  this->Table->setGradientOpacity(std::move(factors), static_cast<float>((Bins - 1) * codec.scale() / top),
+    static_cast<float>(property->GetScalarOpacityUnitDistance(0)));
 }
 
 svx::Shading vtkSplitVoxelTransferFunction::GetShading(vtkVolumeProperty* property)

@@ -67,6 +67,10 @@ private:
   void operator=(const vtkSplitVoxelTransferFunction&) = delete;
 
   bool IsCode(int code) const;
+#if !defined(__VTK_WRAP__)
+  /// The property's gradient opacity into the table (none where disabled or 1 everywhere).
+  void SampleGradientOpacity(vtkVolumeProperty* property, const svx::ValueCodec& codec);
+#endif
 
   std::unique_ptr<svx::TransferFunctionTable> Table;
   std::vector<double> Values;

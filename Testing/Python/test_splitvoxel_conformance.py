@@ -197,7 +197,21 @@ def cropping(flags):
     return setting
 
 
+def gradient_opacity(mapper, volume, bounds):
+    # Opaque where the values change fast (boundaries), clear where they change slowly.
+    gradient = vtk.vtkPiecewiseFunction()
+    gradient.AddPoint(0.0, 0.0)
+    gradient.AddPoint(5.0, 0.0)
+    gradient.AddPoint(40.0, 1.0)
+    volume.GetProperty().SetGradientOpacity(gradient)
+
+
+# Settings that change what a sample contributes, not only where: VTK's fixed-point mapper
+# takes its gradients at the voxels, 8-bit; svx from the cells' means.
+CHANGES_OPACITY = ("gradient opacity",)
+
 SETTINGS = {
+    "gradient opacity": gradient_opacity,
     "a clipping plane": one_plane,
     "two clipping planes": two_planes,
     "a clipping plane, the volume moved": plane_through_a_moved_volume,
@@ -241,10 +255,38 @@ def test_setting_changes_and_agrees_with_vtk(name):
         wrong = misplaced(svx_set, vtk_set)
         assert wrong < 0.003, (label, wrong)
         agreement, before = interior_psnr(svx_set, vtk_set), interior_psnr(svx_plain, vtk_plain)
-        assert agreement >= 33.0 and agreement >= before - 3.0, (label, agreement, before)
+        assert agreement >= 33.0, (label, agreement, before)
+        if name not in CHANGES_OPACITY:
+            # Cutting parts away changes nothing in what remains.
+            assert agreement >= before - 3.0, (label, agreement, before)
         print("%s: %.1f dB against VTK's fixed-point mapper away from edges (%.1f without the setting; "
               "%.1f dB in all), %.2f %% of pixels misplaced" % (
                   label, agreement, before, psnr(svx_set, vtk_set), 100.0 * wrong))
+
+
+def test_gradient_opacity_disabled_or_in_every_reconstruction():
+    image = graded_ball()
+    prop = ramp_property(image, shade=True)
+    plain_svx = render(image, prop, "svx", plain)
+
+    def disabled(mapper, volume, bounds):
+        gradient_opacity(mapper, volume, bounds)
+        volume.GetProperty().DisableGradientOpacityOn()
+
+    assert np.array_equal(render(image, prop, "svx", disabled), plain_svx)
+    prop.DisableGradientOpacityOff()
+    # The paper's constant cells and shaded frames take it too.
+    for reconstruction in ("Constant", "Smooth"):
+        def without(mapper, volume, bounds, r=reconstruction):
+            getattr(mapper, "SetSplitReconstructionTo" + r)()
+            volume.GetProperty().SetGradientOpacity(vtk.vtkPiecewiseFunction())  # 1 everywhere
+
+        def with_it(mapper, volume, bounds, r=reconstruction):
+            getattr(mapper, "SetSplitReconstructionTo" + r)()
+            gradient_opacity(mapper, volume, bounds)
+
+        a, b = render(image, prop, "svx", without), render(image, prop, "svx", with_it)
+        assert psnr(a, b) < 30.0, reconstruction
 
 
 def test_bricks_clipped_away_are_not_in_the_cut():

@@ -42,6 +42,7 @@ public:
     Index,
     Transfer,
     Visible,
+    GradientOpacity,
     RayLimits,
     Count
   };

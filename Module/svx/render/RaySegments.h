@@ -128,7 +128,8 @@ SVX_HOSTDEV inline void addLitCode(
   const glm::vec4 entry = scene.transfer.lookup(code);
   if (entry.a > 0.0f)
   {
-    acc.add(light.on(glm::vec3(entry)), entry.a, t0, t1, code, scene.hitOpacity);
+    acc.add(light.on(glm::vec3(entry)), scene.transfer.scaledExtinction(entry.a, light.opacity), t0, t1, code,
+      scene.hitOpacity);
   }
 }
 
@@ -136,7 +137,8 @@ SVX_HOSTDEV inline void addLitCode(
 SVX_HOSTDEV inline void addLitEntry(const RenderScene& scene, const glm::vec4& entry, uint16_t code, const Light& light,
   float t0, float t1, Accumulator& acc)
 {
-  acc.add(light.on(glm::vec3(entry)), entry.a, t0, t1, code, scene.hitOpacity);
+  acc.add(light.on(glm::vec3(entry)), scene.transfer.scaledExtinction(entry.a, light.opacity), t0, t1, code,
+    scene.hitOpacity);
 }
 
 /// A segment of one code whose field has a voxel-space gradient (or normal) and strength.
@@ -147,7 +149,9 @@ SVX_HOSTDEV inline void addCode(const RenderScene& scene, uint16_t code, const g
   if (entry.a > 0.0f)
   {
     const Light light = lightAt(voxelGradient, strength, scene.inverseSpacing, towardsEye, scene.shading);
-    acc.add(light.on(glm::vec3(entry)), entry.a, t0, t1, code, scene.hitOpacity);
+    const float factor = scene.transfer.gradientFactor(glm::length(voxelGradient * scene.inverseSpacing));
+    acc.add(light.on(glm::vec3(entry)), scene.transfer.scaledExtinction(entry.a, factor), t0, t1, code,
+      scene.hitOpacity);
   }
 }
 

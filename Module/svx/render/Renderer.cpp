@@ -314,6 +314,11 @@ RenderedImage Renderer::render(
     onDevice.index = static_cast<const int32_t*>(pool->table(Table::Index, cut.index.data(), cut.index.size() * sizeof(int32_t)));
     onDevice.transfer.entries = static_cast<const glm::vec4*>(
       pool->table(Table::Transfer, scene.transfer.entries, static_cast<size_t>(scene.transfer.count) * sizeof(glm::vec4)));
+    if (scene.transfer.gradientFactors)
+    {
+      onDevice.transfer.gradientFactors = static_cast<const float*>(pool->table(Table::GradientOpacity,
+        scene.transfer.gradientFactors, static_cast<size_t>(scene.transfer.gradientBins) * sizeof(float)));
+    }
     onDevice.visible.below = static_cast<const uint32_t*>(
       pool->table(Table::Visible, scene.visible.below, static_cast<size_t>(scene.visible.count + 1) * sizeof(uint32_t)));
     pool->table(Table::RayLimits, rayLimits, rayLimits ? pixels * sizeof(float) : 0);

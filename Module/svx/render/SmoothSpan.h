@@ -133,6 +133,9 @@ SVX_HOSTDEV inline void addSmoothSpan(const RenderScene& scene, const CellGridVi
   const float coarse = edge * scene.minSpacing / scene.reconstruction.samplesPerCell;
   const float fine = glm::min(coarse, scene.minSpacing);
   const bool gradient = scene.shading.enabled && gradientShading(scene);
+  // Gradient opacity needs every sample's gradient, even that of a cell of one value (its
+  // neighbours' means may differ).
+  const bool gradientOpacity = scene.transfer.gradientOpacity();
   SmoothCell c(g);
   const auto partEnd = [&](float t, float step)
   { return glm::min(glm::max((glm::floor(t / step) + 1.0f) * step, nudged(r, t)), t1); };
@@ -169,7 +172,7 @@ SVX_HOSTDEV inline void addSmoothSpan(const RenderScene& scene, const CellGridVi
     // A cell that shows nothing, or one value, is taken whole, from its near face: a part that
     // began in the cell before ends there.
     bool skipped = false;
-    while (!c.visible || (c.oneValue && !gradient))
+    while (!c.visible || (c.oneValue && !gradient && !gradientOpacity))
     {
       float b0, b1;
       boxSpan(r, glm::vec3(cell) * edge, glm::vec3(cell + 1) * edge, b0, b1);
@@ -213,11 +216,15 @@ SVX_HOSTDEV inline void addSmoothSpan(const RenderScene& scene, const CellGridVi
             static_cast<float>(c.v.back), static_cast<float>(c.v.front));
         }
         c.rampLight = c.light;
-        if (gradient)
+        if (gradient || gradientOpacity)
         {
           const glm::vec3 centre = (r.o + 0.5f * (c.rampFrom + c.rampTo) * r.d) / edge;
-          c.rampLight = gradientLight(
-            scene, g, blockGradient(c.nb.means(), blockPoint(centre, cell)), r.towardsEye, splitJump(scene, g, c.v));
+          const glm::vec3 at = blockGradient(c.nb.means(), blockPoint(centre, cell));
+          if (gradient)
+          {
+            c.rampLight = gradientLight(scene, g, at, r.towardsEye, splitJump(scene, g, c.v));
+          }
+          c.rampLight.opacity = gradientOpacityOf(scene, g, at);
         }
         c.rampRead = true;
       }
@@ -237,8 +244,16 @@ SVX_HOSTDEV inline void addSmoothSpan(const RenderScene& scene, const CellGridVi
     if (entry.a > 0.0f)
     {
       const float jump = c.v.isSplit() ? splitJump(scene, g, c.v) : 0.0f;
-      const Light light =
-        gradient ? gradientLight(scene, g, blockGradient(c.nb.means(), p), r.towardsEye, jump) : c.light;
+      Light light = c.light;
+      if (gradient || gradientOpacity)
+      {
+        const glm::vec3 at = blockGradient(c.nb.means(), p);
+        if (gradient)
+        {
+          light = gradientLight(scene, g, at, r.towardsEye, jump);
+        }
+        light.opacity = gradientOpacityOf(scene, g, at);
+      }
       addLitEntry(scene, entry, code, light, t, tEnd, acc);
     }
     t = tEnd;

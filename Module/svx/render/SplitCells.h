@@ -59,6 +59,13 @@ SVX_HOSTDEV inline Light gradientLight(const RenderScene& scene, const CellGridV
   return lightAt(gradient, strength, scene.inverseSpacing, towardsEye, scene.shading);
 }
 
+/// The gradient opacity's factor for a gradient of the cells' means of `gradient` (codes per
+/// cell): its magnitude in codes per world unit.
+SVX_HOSTDEV inline float gradientOpacityOf(const RenderScene& scene, const CellGridView& g, const glm::vec3& gradient)
+{
+  return scene.transfer.gradientFactor(glm::length(gradient * scene.inverseSpacing) / static_cast<float>(g.edge()));
+}
+
 /// The light of a cell shaded by a plane: a split cell's, or the plane a uniform cell kept (or
 /// null), as the scene's shading says.
 SVX_HOSTDEV inline Light planeLight(const RenderScene& scene, const glm::vec3& towardsEye, const Plane* plane, bool split)
@@ -76,15 +83,17 @@ SVX_HOSTDEV inline Light planeLight(const RenderScene& scene, const glm::vec3& t
 SVX_HOSTDEV inline Light splitLevelLight(const RenderScene& scene, const CellGridView& g, const Dims& cell,
   const glm::vec3& q, const glm::vec3& towardsEye, const Plane* plane, bool split, float jump)
 {
-  if (!scene.shading.enabled)
+  const bool byGradient = scene.shading.enabled && gradientShading(scene);
+  const bool gradientOpacity = scene.transfer.gradientOpacity() && !scene.labels;
+  const glm::vec3 gradient = byGradient || gradientOpacity ? meanGradient(g, cell, q) : glm::vec3(0.0f);
+  Light light = !scene.shading.enabled ? Light{}
+    : byGradient                        ? gradientLight(scene, g, gradient, towardsEye, jump)
+                                        : planeLight(scene, towardsEye, plane, split);
+  if (gradientOpacity)
   {
-    return {};
+    light.opacity = gradientOpacityOf(scene, g, gradient);
   }
-  if (gradientShading(scene))
-  {
-    return gradientLight(scene, g, meanGradient(g, cell, q), towardsEye, jump);
-  }
-  return planeLight(scene, towardsEye, plane, split);
+  return light;
 }
 
 /// A uniform cell crossed on [t0, t1], its value constant throughout (the paper's cells).

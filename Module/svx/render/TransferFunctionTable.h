@@ -13,18 +13,47 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace svx
 {
 
-/// What per-ray code needs of a table: rgb and extinction per code.
+/// What per-ray code needs of a table: rgb and extinction per code, and the gradient opacity
+/// (vtkVolumeProperty::SetGradientOpacity: a factor of the opacity by the gradient's magnitude).
 struct TransferFunctionView
 {
   const glm::vec4* entries = nullptr; ///< (r, g, b, tau)
   int count = 0;
+  /// Gradient opacity, absent when null: the factor at magnitudes m = i / binsPerUnit (value
+  /// codes per world unit), i < gradientBins.
+  const float* gradientFactors = nullptr;
+  int gradientBins = 0;
+  float binsPerUnit = 0.0f;
+  float unitDistance = 1.0f; ///< the scalar opacity's
 
   SVX_HOSTDEV glm::vec4 lookup(uint16_t code) const { return entries[code < count ? code : count - 1]; }
+  SVX_HOSTDEV bool gradientOpacity() const { return gradientFactors != nullptr; }
+  /// The factor for a gradient of `magnitude` codes per world unit (1 without gradient opacity).
+  SVX_HOSTDEV float gradientFactor(float magnitude) const
+  {
+    if (!gradientFactors)
+    {
+      return 1.0f;
+    }
+    const float bin = magnitude * binsPerUnit + 0.5f;
+    return gradientFactors[bin < static_cast<float>(gradientBins - 1) ? static_cast<int>(bin) : gradientBins - 1];
+  }
+  /// The extinction of opacity (per unit distance) times `factor`, as VTK scales the opacity.
+  SVX_HOSTDEV float scaledExtinction(float tau, float factor) const
+  {
+    if (factor >= 1.0f)
+    {
+      return tau;
+    }
+    const float alpha = (1.0f - glm::exp(-tau * unitDistance)) * factor;
+    return -glm::log(1.0f - alpha) / unitDistance;
+  }
 };
 
 /// Which codes are visible, asked for code ranges in constant time: below[c] counts the
@@ -57,11 +86,35 @@ public:
   void set(uint16_t code, const glm::vec3& rgb, float tau) { Entries[code] = glm::vec4(rgb, tau); }
   int size() const { return static_cast<int>(Entries.size()); }
   const glm::vec4& operator[](uint16_t code) const { return Entries[code]; }
+  /// Gradient opacity: factors[i] at i / binsPerUnit codes per world unit; empty: none.
+  void setGradientOpacity(std::vector<float> factors, float binsPerUnit, float unitDistance)
+  {
+    GradientFactors = std::move(factors);
+    BinsPerUnit = binsPerUnit;
+    UnitDistance = unitDistance;
+  }
+  const std::vector<float>& gradientFactors() const { return GradientFactors; }
 
-  TransferFunctionView view() const { return { Entries.data(), size() }; }
+  TransferFunctionView view() const
+  {
+    TransferFunctionView v;
+    v.entries = Entries.data();
+    v.count = size();
+    if (!GradientFactors.empty())
+    {
+      v.gradientFactors = GradientFactors.data();
+      v.gradientBins = static_cast<int>(GradientFactors.size());
+      v.binsPerUnit = BinsPerUnit;
+      v.unitDistance = UnitDistance;
+    }
+    return v;
+  }
 
 private:
   std::vector<glm::vec4> Entries;
+  std::vector<float> GradientFactors;
+  float BinsPerUnit = 0.0f;
+  float UnitDistance = 1.0f;
 };
 
 } // namespace svx
