@@ -53,6 +53,7 @@ bool vtkSplitVoxelTransferFunction::Sample(vtkVolumeProperty* property, const sv
   const float unitDistance = static_cast<float>(property->GetScalarOpacityUnitDistance(0));
 
   this->Table->resize(count);
+  this->Table->setUnitDistance(unitDistance);
   this->Values.resize(static_cast<size_t>(count));
   for (int code = 0; code < count; ++code)
   {
@@ -97,7 +98,7 @@ void vtkSplitVoxelTransferFunction::SampleGradientOpacity(vtkVolumeProperty* pro
   }
   if (ones || !(codec.scale() > 0.0))
   {
-    this->Table->setGradientOpacity({}, 0.0f, 1.0f);
+    this->Table->setGradientOpacity({}, 0.0f);
     return;
   }
   // Bins from 0 to the function's last node (beyond it, its last value), in codes per world unit.
@@ -109,8 +110,7 @@ void vtkSplitVoxelTransferFunction::SampleGradientOpacity(vtkVolumeProperty* pro
     factors[static_cast<size_t>(i)] =
       static_cast<float>(std::clamp(gradient->GetValue(top * i / (Bins - 1)), 0.0, 1.0));
   }
-  this->Table->setGradientOpacity(std::move(factors), static_cast<float>((Bins - 1) * codec.scale() / top),
-    static_cast<float>(property->GetScalarOpacityUnitDistance(0)));
+  this->Table->setGradientOpacity(std::move(factors), static_cast<float>((Bins - 1) * codec.scale() / top));
 }
 
 svx::Shading vtkSplitVoxelTransferFunction::GetShading(vtkVolumeProperty* property)

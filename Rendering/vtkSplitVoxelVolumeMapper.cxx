@@ -485,6 +485,27 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
     svx::lookAt(glm::vec3(p), glm::vec3(f), glm::vec3(u), static_cast<float>(camera->GetViewAngle()), width, height);
   frame.camera.parallel = camera->GetParallelProjection() != 0;
   frame.camera.parallelScale = static_cast<float>(camera->GetParallelScale());
+  switch (this->BlendMode)
+  {
+    case vtkVolumeMapper::COMPOSITE_BLEND:
+      frame.settings.blend = svx::BlendMode::Composite;
+      break;
+    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
+      frame.settings.blend = svx::BlendMode::Maximum;
+      break;
+    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
+      frame.settings.blend = svx::BlendMode::Minimum;
+      break;
+    default:
+    {
+      static const char* const names[] = { "composite", "maximum intensity", "minimum intensity",
+        "average intensity", "additive", "isosurface", "slice" };
+      const bool named = this->BlendMode >= 0 && this->BlendMode < 7;
+      vtkErrorMacro("the " << (named ? names[this->BlendMode] : "unknown") << " blend mode (" << this->BlendMode
+                           << ") is not drawn by this mapper yet; composite, maximum and minimum intensity are");
+      return false;
+    }
+  }
   // Clipping planes (in the world) and cropping (in the data's coordinates), as VTK's mappers.
   frame.settings.clip = svx::RayClip{};
   if (vtkPlaneCollection* planes = this->GetClippingPlanes())

@@ -206,12 +206,26 @@ def gradient_opacity(mapper, volume, bounds):
     volume.GetProperty().SetGradientOpacity(gradient)
 
 
-# Settings that change what a sample contributes, not only where: VTK's fixed-point mapper
-# takes its gradients at the voxels, 8-bit; svx from the cells' means.
-CHANGES_OPACITY = ("gradient opacity",)
+def blend(mode):
+    def setting(mapper, volume, bounds):
+        getattr(mapper, "SetBlendModeTo" + mode)()
+    return setting
+
+
+# Settings that change what a sample contributes, not only where (VTK's fixed-point mapper takes
+# its gradients at the voxels, 8-bit, svx from the cells' means; maximum and minimum intensity
+# draw the extreme value's colour and opacity).
+CHANGES_OPACITY = ("gradient opacity", "maximum intensity", "minimum intensity")
+
+# Where less agreement is all svx can give today: the largest value along a ray of ct_engine
+# lies in thin bright parts that level 1 (cells of 2 voxels, the finest a store keeps) blends
+# with their surroundings; VTK draws the input's voxels (issue 28, the input's own detail).
+LEAST_AGREEMENT = {("ct_engine", "maximum intensity"): 27.0}
 
 SETTINGS = {
     "gradient opacity": gradient_opacity,
+    "maximum intensity": blend("MaximumIntensity"),
+    "minimum intensity": blend("MinimumIntensity"),
     "a clipping plane": one_plane,
     "two clipping planes": two_planes,
     "a clipping plane, the volume moved": plane_through_a_moved_volume,
@@ -225,7 +239,7 @@ SETTINGS = {
 
 def volumes(name):
     """(name, image, property) of the volumes a setting is tried on."""
-    if name.startswith("cropping"):
+    if name.startswith("cropping") or name == "minimum intensity":
         box = graded_box()
         yield "graded box", box, ramp_property(box, shade=False, floor=0.01)
     else:
@@ -255,7 +269,7 @@ def test_setting_changes_and_agrees_with_vtk(name):
         wrong = misplaced(svx_set, vtk_set)
         assert wrong < 0.003, (label, wrong)
         agreement, before = interior_psnr(svx_set, vtk_set), interior_psnr(svx_plain, vtk_plain)
-        assert agreement >= 33.0, (label, agreement, before)
+        assert agreement >= LEAST_AGREEMENT.get((volume_name, name), 33.0), (label, agreement, before)
         if name not in CHANGES_OPACITY:
             # Cutting parts away changes nothing in what remains.
             assert agreement >= before - 3.0, (label, agreement, before)
@@ -287,6 +301,33 @@ def test_gradient_opacity_disabled_or_in_every_reconstruction():
 
         a, b = render(image, prop, "svx", without), render(image, prop, "svx", with_it)
         assert psnr(a, b) < 30.0, reconstruction
+
+
+def test_blend_mode_changed_between_frames():
+    """The brick cache's visibility follows the blend mode: maximum intensity after composite
+    frames (whose cut left transparent bricks out) equals it drawn first; unsupported modes are
+    a VTK error and no picture."""
+    image = graded_box(200)
+    prop = ramp_property(image, shade=False)
+    prop.GetScalarOpacity().AddPoint(120.0, 0.0)  # values below 120 clear: whole bricks left out
+    first = render(image, prop, "svx", blend("MaximumIntensity"))
+    kept = {}
+
+    def composite_then_maximum(mapper, volume, bounds):
+        kept["mapper"] = mapper
+
+    composite = render(image, prop, "svx", composite_then_maximum)
+    assert psnr(composite, first) < 30.0
+    mapper = kept["mapper"]
+    mapper.SetBlendModeToMaximumIntensity()
+    window = window_for_the_tests()
+    window.Render()
+    assert np.array_equal(read_window(window), first)
+    errors = []
+    mapper.AddObserver("ErrorEvent", lambda caller, event: errors.append(event))
+    mapper.SetBlendModeToAdditive()
+    window.Render()
+    assert errors and not drawn(read_window(window)).any()
 
 
 def test_bricks_clipped_away_are_not_in_the_cut():

@@ -6,12 +6,13 @@
 namespace svx
 {
 
-VisibleCodes::VisibleCodes(const TransferFunctionTable& table)
+VisibleCodes::VisibleCodes(const TransferFunctionTable& table, bool every)
   : Prefix(static_cast<size_t>(table.size()) + 1, 0)
 {
   for (int c = 0; c < table.size(); ++c)
   {
-    Prefix[static_cast<size_t>(c) + 1] = Prefix[static_cast<size_t>(c)] + (table[static_cast<uint16_t>(c)].a > 0.0f);
+    Prefix[static_cast<size_t>(c) + 1] =
+      Prefix[static_cast<size_t>(c)] + (every || table[static_cast<uint16_t>(c)].a > 0.0f);
   }
 }
 

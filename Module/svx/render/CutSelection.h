@@ -24,7 +24,8 @@ namespace svx
 class VisibleCodes
 {
 public:
-  explicit VisibleCodes(const TransferFunctionTable& table);
+  /// every: each code counts as visible (maximum and minimum blending).
+  explicit VisibleCodes(const TransferFunctionTable& table, bool every = false);
   /// True when some code in [low, high] has extinction > 0.
   bool any(uint16_t low, uint16_t high) const;
   /// Visible codes below each code, for per-ray code (VisibleCodeView).

@@ -228,6 +228,10 @@ SVX_HOSTDEV inline RayResult castRay(
       marchLeaves(scene, r, from, to, touched, acc);
       return !acc.saturated(scene.earlyTermination);
     });
+  if (scene.blend != BlendMode::Composite)
+  {
+    acc.finishExtreme(scene.transfer);
+  }
   return acc.result;
 }
 

@@ -94,8 +94,32 @@ SVX_HOSTDEV inline void boxSpan(const VoxelRay& r, const glm::vec3& lo, const gl
 struct Accumulator
 {
   RayResult result;
+  /// Maximum and minimum blending: the extreme code so far, once `extremeSeen`.
+  uint16_t extreme = 0;
+  bool extremeSeen = false;
 
   SVX_HOSTDEV bool saturated(float limit) const { return result.alpha >= limit; }
+
+  SVX_HOSTDEV void takeExtreme(uint16_t code, bool maximum)
+  {
+    if (!extremeSeen || (maximum ? code > extreme : code < extreme))
+    {
+      extreme = code;
+      extremeSeen = true;
+    }
+  }
+  /// The pixel of the extreme code: its colour and its opacity over one unit distance, as
+  /// VTK's mappers draw maximum and minimum intensity.
+  SVX_HOSTDEV void finishExtreme(const TransferFunctionView& transfer)
+  {
+    if (!extremeSeen)
+    {
+      return;
+    }
+    const glm::vec4 entry = transfer.lookup(extreme);
+    result.alpha = 1.0f - glm::exp(-entry.a * transfer.unitDistance);
+    result.color = glm::vec3(entry) * result.alpha;
+  }
 
   /// A segment [t0, t1] of constant extinction and colour.
   SVX_HOSTDEV void add(const glm::vec3& rgb, float tau, float t0, float t1, uint16_t code, float hitOpacity)
@@ -118,6 +142,18 @@ struct Accumulator
     result.alpha += transmitted * a;
   }
 };
+/// Maximum and minimum blending: a sample's code taken for the ray's extreme (true), or
+/// composite blending (false: the caller adds the sample).
+SVX_HOSTDEV inline bool tookExtreme(const RenderScene& scene, uint16_t code, Accumulator& acc)
+{
+  if (scene.blend == BlendMode::Composite)
+  {
+    return false;
+  }
+  acc.takeExtreme(code, scene.blend == BlendMode::Maximum);
+  return true;
+}
+
 /// A gradient strength that always shades fully (a plane the fit found is a boundary).
 constexpr float BoundaryStrength = 3.0e38f;
 
@@ -125,6 +161,10 @@ constexpr float BoundaryStrength = 3.0e38f;
 SVX_HOSTDEV inline void addLitCode(
   const RenderScene& scene, uint16_t code, const Light& light, float t0, float t1, Accumulator& acc)
 {
+  if (tookExtreme(scene, code, acc))
+  {
+    return;
+  }
   const glm::vec4 entry = scene.transfer.lookup(code);
   if (entry.a > 0.0f)
   {
@@ -137,6 +177,10 @@ SVX_HOSTDEV inline void addLitCode(
 SVX_HOSTDEV inline void addLitEntry(const RenderScene& scene, const glm::vec4& entry, uint16_t code, const Light& light,
   float t0, float t1, Accumulator& acc)
 {
+  if (tookExtreme(scene, code, acc))
+  {
+    return;
+  }
   acc.add(light.on(glm::vec3(entry)), scene.transfer.scaledExtinction(entry.a, light.opacity), t0, t1, code,
     scene.hitOpacity);
 }
@@ -145,6 +189,10 @@ SVX_HOSTDEV inline void addLitEntry(const RenderScene& scene, const glm::vec4& e
 SVX_HOSTDEV inline void addCode(const RenderScene& scene, uint16_t code, const glm::vec3& voxelGradient, float strength,
   const glm::vec3& towardsEye, float t0, float t1, Accumulator& acc)
 {
+  if (tookExtreme(scene, code, acc))
+  {
+    return;
+  }
   const glm::vec4 entry = scene.transfer.lookup(code);
   if (entry.a > 0.0f)
   {
@@ -157,7 +205,7 @@ SVX_HOSTDEV inline void addCode(const RenderScene& scene, uint16_t code, const g
 
 SVX_HOSTDEV inline bool visibleCode(const RenderScene& scene, uint16_t code)
 {
-  return scene.transfer.lookup(code).a > 0.0f;
+  return scene.visible.any(code, code);
 }
 
 SVX_HOSTDEV inline uint16_t roundedCode(float value)

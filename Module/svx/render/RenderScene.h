@@ -45,6 +45,14 @@ enum class RenderMode : int
   Linear = 2   ///< the trilinear pyramid: values interpolated between cell centres
 };
 
+/// How a ray's samples make its pixel (vtkVolumeMapper's blend modes).
+enum class BlendMode : int
+{
+  Composite = 0, ///< front to back, each sample's colour over what lies behind it
+  Maximum = 1,   ///< the largest value along the ray, through the transfer function
+  Minimum = 2    ///< the smallest
+};
+
 /// Blinn-Phong with a headlight, the volume property's coefficients (Lighting.h).
 struct Shading
 {
@@ -193,6 +201,8 @@ struct RenderScene
   float hitOpacity = 0.5f;
   /// Clipping planes and cropping, in the coordinates of origin and spacing.
   RayClip clip;
+  /// Maximum and minimum take every value (visible: every code), unshaded.
+  BlendMode blend = BlendMode::Composite;
 };
 
 /// The cells of a leaf, from its slot.

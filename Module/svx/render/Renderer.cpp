@@ -149,7 +149,8 @@ RenderedImage Renderer::render(
   const VolumeInfo& info = Volume->info();
   const glm::vec3 origin(info.origin);
   const glm::vec3 spacing(info.spacing);
-  const VisibleCodes visible(transfer);
+  // Maximum and minimum blending take every value, whatever the transfer function shows.
+  const VisibleCodes visible(transfer, settings.blend != BlendMode::Composite);
   const bool labels = info.kind() == VolumeKind::Labels;
   const int brickSize = octree.brickSize();
   // Interpolation blends a cell with its neighbours, so their codes count for its macro cell.
@@ -291,6 +292,7 @@ RenderedImage Renderer::render(
   scene.earlyTermination = settings.earlyTermination;
   scene.hitOpacity = settings.hitOpacity;
   scene.clip = settings.clip;
+  scene.blend = settings.blend;
   image.cutBricks = cut.leaves.size();
   image.cutCells = cut.cells;
   image.cutMilliseconds = millisecondsSince(cutStart);

@@ -45,6 +45,7 @@ struct RenderSettings
   float hitOpacity = 0.5f;
   /// Clipping planes and cropping (RayClip.h), in the volume's world coordinates.
   RayClip clip;
+  BlendMode blend = BlendMode::Composite;
   /// Image-space level of detail (CpuRays.h): pixels between the rays of the first grid, 0 to
   /// choose it from the pixel tolerance (imageStepForTolerance; 1 where a level is forced), and
   /// the colour difference between neighbouring rays above which their block is refined.

@@ -231,6 +231,11 @@ SVX_HOSTDEV inline void addSmoothSpan(const RenderScene& scene, const CellGridVi
       const glm::vec2 sides = glm::mix(c.rampSides[0], c.rampSides[1], (middle - c.rampFrom) / (c.rampTo - c.rampFrom));
       const float distance = rayPlaneDistance(c.plane, q - glm::vec3(cell)) * edge;
       const uint16_t code = roundedCode(sides.x + frontShare(edgeWidthAt(scene, g), distance) * (sides.y - sides.x));
+      if (tookExtreme(scene, code, acc))
+      {
+        t = tEnd;
+        continue;
+      }
       const glm::vec4 entry = scene.transfer.lookup(code);
       if (entry.a > 0.0f)
       {
@@ -240,6 +245,11 @@ SVX_HOSTDEV inline void addSmoothSpan(const RenderScene& scene, const CellGridVi
       continue;
     }
     const uint16_t code = roundedCode(c.value(scene, g, p, q));
+    if (tookExtreme(scene, code, acc))
+    {
+      t = tEnd;
+      continue;
+    }
     const glm::vec4 entry = scene.transfer.lookup(code);
     if (entry.a > 0.0f)
     {

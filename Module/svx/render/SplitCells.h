@@ -165,6 +165,10 @@ SVX_HOSTDEV inline void addSampledSplitCell(const RenderScene& scene, const Cell
   const auto add = [&](float value, float a, float b, auto&& light)
   {
     const uint16_t code = roundedCode(value);
+    if (tookExtreme(scene, code, acc))
+    {
+      return;
+    }
     const glm::vec4 entry = scene.transfer.lookup(code);
     if (entry.a > 0.0f)
     {

@@ -30,7 +30,7 @@ struct TransferFunctionView
   const float* gradientFactors = nullptr;
   int gradientBins = 0;
   float binsPerUnit = 0.0f;
-  float unitDistance = 1.0f; ///< the scalar opacity's
+  float unitDistance = 1.0f; ///< the scalar opacity's (gradient opacity, maximum and minimum)
 
   SVX_HOSTDEV glm::vec4 lookup(uint16_t code) const { return entries[code < count ? code : count - 1]; }
   SVX_HOSTDEV bool gradientOpacity() const { return gradientFactors != nullptr; }
@@ -83,15 +83,16 @@ public:
   static float opacityFromExtinction(float tau, float unitDistance);
 
   void resize(int codeCount) { Entries.assign(static_cast<size_t>(codeCount), glm::vec4(0.0f)); }
+  /// The scalar opacity's unit distance (maximum and minimum blending draw its opacity).
+  void setUnitDistance(float unitDistance) { UnitDistance = unitDistance; }
   void set(uint16_t code, const glm::vec3& rgb, float tau) { Entries[code] = glm::vec4(rgb, tau); }
   int size() const { return static_cast<int>(Entries.size()); }
   const glm::vec4& operator[](uint16_t code) const { return Entries[code]; }
   /// Gradient opacity: factors[i] at i / binsPerUnit codes per world unit; empty: none.
-  void setGradientOpacity(std::vector<float> factors, float binsPerUnit, float unitDistance)
+  void setGradientOpacity(std::vector<float> factors, float binsPerUnit)
   {
     GradientFactors = std::move(factors);
     BinsPerUnit = binsPerUnit;
-    UnitDistance = unitDistance;
   }
   const std::vector<float>& gradientFactors() const { return GradientFactors; }
 
@@ -100,12 +101,12 @@ public:
     TransferFunctionView v;
     v.entries = Entries.data();
     v.count = size();
+    v.unitDistance = UnitDistance;
     if (!GradientFactors.empty())
     {
       v.gradientFactors = GradientFactors.data();
       v.gradientBins = static_cast<int>(GradientFactors.size());
       v.binsPerUnit = BinsPerUnit;
-      v.unitDistance = UnitDistance;
     }
     return v;
   }
