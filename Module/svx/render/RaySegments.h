@@ -154,6 +154,14 @@ SVX_HOSTDEV inline bool tookExtreme(const RenderScene& scene, uint16_t code, Acc
   return true;
 }
 
+/// Whether a part whose values lie in [low, high] can change the ray's pixel: always under
+/// composite blending, only beyond the extreme so far under maximum and minimum.
+SVX_HOSTDEV inline bool canChangeExtreme(const RenderScene& scene, const Accumulator& acc, uint16_t low, uint16_t high)
+{
+  return scene.blend == BlendMode::Composite || !acc.extremeSeen ||
+    (scene.blend == BlendMode::Maximum ? high > acc.extreme : low < acc.extreme);
+}
+
 /// A gradient strength that always shades fully (a plane the fit found is a boundary).
 constexpr float BoundaryStrength = 3.0e38f;
 

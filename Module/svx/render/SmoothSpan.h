@@ -37,7 +37,8 @@ struct SmoothCell
   Dims cell;
   SplitVoxel v;
   RayPlane plane; ///< as rays test it: a split cell's, a kept one, or none
-  bool visible;   ///< the transfer function shows some value its field takes
+  bool visible;   ///< the transfer function shows some value its field takes (maximum and
+                  ///< minimum blending: one beyond the ray's extreme so far)
   bool oneValue;  ///< its field is its own value throughout
   uint8_t planeFree;
   Light light;  ///< without gradient shading: a split cell's or kept plane's, or none
@@ -57,7 +58,8 @@ struct SmoothCell
   }
 
   /// Moves to cell c.
-  SVX_HOSTDEV void enter(const RenderScene& scene, const CellGridView& g, const Dims& c, const VoxelRay& r)
+  SVX_HOSTDEV void enter(
+    const RenderScene& scene, const CellGridView& g, const Dims& c, const VoxelRay& r, const Accumulator& acc)
   {
     cell = c;
     nb.enter(c);
@@ -66,7 +68,7 @@ struct SmoothCell
     plane = g.planes[s];
     uint16_t low, high;
     fieldRange(g, s, low, high);
-    visible = scene.visible.any(low, high);
+    visible = scene.visible.any(low, high) && canChangeExtreme(scene, acc, low, high);
     oneValue = low == high && !v.isSplit();
     planeFree = g.planeFree[s];
     light = Light{};
@@ -156,7 +158,7 @@ SVX_HOSTDEV inline void addSmoothSpan(const RenderScene& scene, const CellGridVi
     Dims cell = cellAt(t, tEnd);
     if (cell != c.cell)
     {
-      c.enter(scene, g, cell, r);
+      c.enter(scene, g, cell, r, acc);
     }
     const float cut = c.rampCut(t);
     if (cut < tEnd || (step != fine && c.inRamp(t)))
@@ -166,7 +168,7 @@ SVX_HOSTDEV inline void addSmoothSpan(const RenderScene& scene, const CellGridVi
       cell = cellAt(t, tEnd);
       if (cell != c.cell)
       {
-        c.enter(scene, g, cell, r);
+        c.enter(scene, g, cell, r, acc);
       }
     }
     // A cell that shows nothing, or one value, is taken whole, from its near face: a part that
@@ -189,7 +191,7 @@ SVX_HOSTDEV inline void addSmoothSpan(const RenderScene& scene, const CellGridVi
       }
       tEnd = b0;
       cell = before;
-      c.enter(scene, g, cell, r);
+      c.enter(scene, g, cell, r, acc);
     }
     if (skipped)
     {
