@@ -121,6 +121,8 @@ case "${action}" in
     /usr/bin/python3 "${here}/Benchmarks/crash_safety.py"
     xvfb-run -a -s "-ac -screen 0 1280x1024x24" /usr/bin/python3 "${here}/Benchmarks/render_benchmark.py"
     xvfb-run -a -s "-ac -screen 0 1280x1024x24" /usr/bin/python3 "${here}/Benchmarks/render_speed.py"
+    xvfb-run -a -s "-ac -screen 0 1280x1024x24" env LD_PRELOAD="${build}/lib/libsvxexpatfix.so" \
+      /usr/bin/python3 "${here}/Benchmarks/conformance_benchmark.py"
     /usr/bin/python3 "${here}/Benchmarks/out_of_core.py"
     ;;
   fuzz)

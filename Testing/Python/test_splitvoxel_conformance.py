@@ -96,6 +96,11 @@ def render(image, prop, mapper_name, setting):
     if mapper_name == "svx":
         mapper = splitvoxel.vtkSplitVoxelVolumeMapper()
         mapper.SetInputKind(mapper.INTENSITY)
+    elif mapper_name == "gpu":
+        # VTK's GPU mapper (Benchmarks/conformance_benchmark.py: on Mesa, the yardstick).
+        mapper = vtk.vtkGPUVolumeRayCastMapper()
+        mapper.SetAutoAdjustSampleDistances(0)
+        mapper.SetSampleDistance(0.5 * min(image.GetSpacing()))
     else:
         mapper = vtk.vtkFixedPointVolumeRayCastMapper()
         mapper.SetAutoAdjustSampleDistances(0)
