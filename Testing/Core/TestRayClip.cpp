@@ -65,13 +65,14 @@ struct Span
 
 std::vector<Span> keptSpans(const RayClip& clip, const glm::vec3& o, const glm::vec3& d, float t0, float t1)
 {
+  float kept[2 * MaxKeptSpans];
+  const int count = keptSpans(clip, o, d, t0, t1, kept);
+  EXPECT_LE(count, MaxKeptSpans);
   std::vector<Span> spans;
-  forEachKeptSpan(clip, o, d, t0, t1,
-    [&](float a, float b)
-    {
-      spans.push_back({ a, b });
-      return true;
-    });
+  for (int i = 0; i < count; ++i)
+  {
+    spans.push_back({ kept[2 * i], kept[2 * i + 1] });
+  }
   return spans;
 }
 

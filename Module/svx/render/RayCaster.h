@@ -222,12 +222,12 @@ SVX_HOSTDEV inline RayResult castRay(
   tEnter = glm::max(tEnter, 0.0f);
   tExit = glm::min(tExit, tMax);
   // Front to back over the parts that clipping planes and cropping keep (RayClip.h).
-  forEachKeptSpan(scene.clip, ray.origin, ray.direction, tEnter, tExit,
-    [&](float from, float to)
-    {
-      marchLeaves(scene, r, from, to, touched, acc);
-      return !acc.saturated(scene.earlyTermination);
-    });
+  float spans[2 * MaxKeptSpans];
+  const int kept = keptSpans(scene.clip, ray.origin, ray.direction, tEnter, tExit, spans);
+  for (int i = 0; i < kept; ++i)
+  {
+    marchLeaves(scene, r, spans[2 * i], spans[2 * i + 1], touched, acc);
+  }
   if (scene.blend != BlendMode::Composite)
   {
     acc.finishExtreme(scene.transfer);

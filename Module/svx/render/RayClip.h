@@ -8,7 +8,8 @@
  * coordinates as the scene's origin and spacing (the data's, before the vtkVolume's matrix).
  *
  * The planes keep one interval of a ray; the cropping regions cut that interval where it
- * crosses their planes into at most 7 parts, each kept or not as a whole. Same code for the CPU
+ * crosses their planes into at most 7 parts, each kept or not as a whole (keptSpans: an array, so
+ * that the ray's march is not a callback). Same code for the CPU
  * and the CUDA kernel; the cut leaves out the bricks they cut away whole (boxCutAway), which are
  * then never loaded.
  */
@@ -120,26 +121,37 @@ SVX_HOSTDEV inline int cropRegion(const RayClip& clip, const glm::vec3& p)
   return region;
 }
 
-/// visit(a, b) for each part of [t0, t1] of the ray o + t d that clipping and cropping keep,
-/// front to back, until it returns false.
-template<class Visit>
-SVX_HOSTDEV inline void forEachKeptSpan(
-  const RayClip& clip, const glm::vec3& o, const glm::vec3& d, float t0, float t1, Visit&& visit)
+/// The most parts of a ray that clipping and cropping keep (the six region planes cut it into
+/// at most 7, of which at most 4 are kept apart).
+constexpr int MaxKeptSpans = 4;
+
+/// The parts of [t0, t1] of the ray o + t d that clipping and cropping keep, front to back:
+/// spans[2 i] to spans[2 i + 1] for i below the count returned.
+SVX_HOSTDEV inline int keptSpans(
+  const RayClip& clip, const glm::vec3& o, const glm::vec3& d, float t0, float t1, float* spans)
 {
   clipByPlanes(clip, o, d, t0, t1);
   if (!(t0 < t1))
   {
-    return;
+    return 0;
   }
   if (!clip.cropping || clip.cropRegions == AllCropRegions)
   {
-    visit(t0, t1);
-    return;
+    spans[0] = t0;
+    spans[1] = t1;
+    return 1;
   }
+  int count = 0;
+  const auto visit = [&](float a, float b)
+  {
+    spans[2 * count] = a;
+    spans[2 * count + 1] = b;
+    ++count;
+  };
   // Where the ray crosses the six region planes inside [t0, t1], in order.
   float cuts[8];
-  int count = 0;
-  cuts[count++] = t0;
+  int cutCount = 0;
+  cuts[cutCount++] = t0;
   for (int a = 0; a < 3; ++a)
   {
     if (d[a] == 0.0f)
@@ -152,7 +164,7 @@ SVX_HOSTDEV inline void forEachKeptSpan(
       if (t > t0 && t < t1)
       {
         // Insertion into the sorted cuts.
-        int i = count++;
+        int i = cutCount++;
         while (i > 1 && cuts[i - 1] > t)
         {
           cuts[i] = cuts[i - 1];
@@ -162,11 +174,11 @@ SVX_HOSTDEV inline void forEachKeptSpan(
       }
     }
   }
-  cuts[count++] = t1;
+  cuts[cutCount++] = t1;
   // Each part is kept or not as the region of its middle is; neighbours kept alike are one.
   float keptFrom = 0.0f;
   bool keeping = false;
-  for (int i = 0; i + 1 < count; ++i)
+  for (int i = 0; i + 1 < cutCount; ++i)
   {
     const float a = cuts[i], b = cuts[i + 1];
     if (!(b > a))
@@ -178,9 +190,9 @@ SVX_HOSTDEV inline void forEachKeptSpan(
     {
       keptFrom = a;
     }
-    if (!kept && keeping && !visit(keptFrom, a))
+    if (!kept && keeping)
     {
-      return;
+      visit(keptFrom, a);
     }
     keeping = kept;
   }
@@ -188,6 +200,7 @@ SVX_HOSTDEV inline void forEachKeptSpan(
   {
     visit(keptFrom, t1);
   }
+  return count;
 }
 
 } // namespace svx

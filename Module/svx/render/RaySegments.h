@@ -181,14 +181,11 @@ SVX_HOSTDEV inline void addLitCode(
   }
 }
 
-/// A segment of one code whose transfer function entry (rgb, extinction > 0) is at hand.
+/// A segment of one code whose transfer function entry (rgb, extinction > 0) is at hand (the
+/// caller has taken the code for maximum and minimum blending: tookExtreme).
 SVX_HOSTDEV inline void addLitEntry(const RenderScene& scene, const glm::vec4& entry, uint16_t code, const Light& light,
   float t0, float t1, Accumulator& acc)
 {
-  if (tookExtreme(scene, code, acc))
-  {
-    return;
-  }
   acc.add(light.on(glm::vec3(entry)), scene.transfer.scaledExtinction(entry.a, light.opacity), t0, t1, code,
     scene.hitOpacity);
 }
@@ -205,7 +202,9 @@ SVX_HOSTDEV inline void addCode(const RenderScene& scene, uint16_t code, const g
   if (entry.a > 0.0f)
   {
     const Light light = lightAt(voxelGradient, strength, scene.inverseSpacing, towardsEye, scene.shading);
-    const float factor = scene.transfer.gradientFactor(glm::length(voxelGradient * scene.inverseSpacing));
+    const float factor = scene.transfer.gradientOpacity()
+      ? scene.transfer.gradientFactor(glm::length(voxelGradient * scene.inverseSpacing))
+      : 1.0f;
     acc.add(light.on(glm::vec3(entry)), scene.transfer.scaledExtinction(entry.a, factor), t0, t1, code,
       scene.hitOpacity);
   }

@@ -138,6 +138,7 @@ SVX_HOSTDEV inline void addSmoothSpan(const RenderScene& scene, const CellGridVi
   // Gradient opacity needs every sample's gradient, even that of a cell of one value (its
   // neighbours' means may differ).
   const bool gradientOpacity = scene.transfer.gradientOpacity();
+  const bool extremes = scene.blend != BlendMode::Composite;
   SmoothCell c(g);
   const auto partEnd = [&](float t, float step)
   { return glm::min(glm::max((glm::floor(t / step) + 1.0f) * step, nudged(r, t)), t1); };
@@ -226,14 +227,17 @@ SVX_HOSTDEV inline void addSmoothSpan(const RenderScene& scene, const CellGridVi
           {
             c.rampLight = gradientLight(scene, g, at, r.towardsEye, splitJump(scene, g, c.v));
           }
-          c.rampLight.opacity = gradientOpacityOf(scene, g, at);
+          if (gradientOpacity)
+          {
+            c.rampLight.opacity = gradientOpacityOf(scene, g, at);
+          }
         }
         c.rampRead = true;
       }
       const glm::vec2 sides = glm::mix(c.rampSides[0], c.rampSides[1], (middle - c.rampFrom) / (c.rampTo - c.rampFrom));
       const float distance = rayPlaneDistance(c.plane, q - glm::vec3(cell)) * edge;
       const uint16_t code = roundedCode(sides.x + frontShare(edgeWidthAt(scene, g), distance) * (sides.y - sides.x));
-      if (tookExtreme(scene, code, acc))
+      if (extremes && tookExtreme(scene, code, acc))
       {
         t = tEnd;
         continue;
@@ -247,7 +251,7 @@ SVX_HOSTDEV inline void addSmoothSpan(const RenderScene& scene, const CellGridVi
       continue;
     }
     const uint16_t code = roundedCode(c.value(scene, g, p, q));
-    if (tookExtreme(scene, code, acc))
+    if (extremes && tookExtreme(scene, code, acc))
     {
       t = tEnd;
       continue;
@@ -264,7 +268,10 @@ SVX_HOSTDEV inline void addSmoothSpan(const RenderScene& scene, const CellGridVi
         {
           light = gradientLight(scene, g, at, r.towardsEye, jump);
         }
-        light.opacity = gradientOpacityOf(scene, g, at);
+        if (gradientOpacity)
+        {
+          light.opacity = gradientOpacityOf(scene, g, at);
+        }
       }
       addLitEntry(scene, entry, code, light, t, tEnd, acc);
     }
