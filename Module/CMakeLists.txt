@@ -37,7 +37,6 @@ set(svx_sources
   svx/render/SplitFieldCells.cpp
   svx/render/Renderer.cpp
   svx/render/CutSelection.cpp
-  svx/render/TransferFunctionTable.cpp
   svx/resample/Reconstruction.cpp
   svx/resample/Resample.cpp
   svx/store/BrickRecords.cpp

@@ -507,7 +507,6 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
     }
   }
   // Clipping planes (in the world) and cropping (in the data's coordinates), as VTK's mappers.
-  frame.settings.clip = svx::RayClip{};
   if (vtkPlaneCollection* planes = this->GetClippingPlanes())
   {
     if (planes->GetNumberOfItems() > svx::MaxClipPlanes)

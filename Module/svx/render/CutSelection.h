@@ -3,7 +3,8 @@
  * @brief Choosing the octree cut for a view (DESIGN section 2): from the root down, a brick is
  * refined while its cells project larger than the pixel tolerance; bricks whose values are all
  * transparent under the transfer function (over the brick and every finer brick below it), or
- * cut away by clipping planes or cropping, are skipped. The leaves and a coarse index grid make the spatial index that rays walk.
+ * cut away by clipping planes or cropping, are skipped. The leaves and a coarse index grid make
+ * the spatial index that rays walk.
  */
 #pragma once
 

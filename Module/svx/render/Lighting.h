@@ -43,7 +43,7 @@ struct Light
 {
   float diffuse = 1.0f;
   float specular = 0.0f;
-  float opacity = 1.0f; ///< the gradient opacity's factor of the extinction
+  float opacity = 1.0f; ///< the gradient opacity's factor of the opacity (scaledExtinction)
 
   SVX_HOSTDEV glm::vec3 on(const glm::vec3& rgb) const { return rgb * diffuse + glm::vec3(specular); }
 };

@@ -117,7 +117,7 @@ struct Accumulator
       return;
     }
     const glm::vec4 entry = transfer.lookup(extreme);
-    result.alpha = 1.0f - glm::exp(-entry.a * transfer.unitDistance);
+    result.alpha = opacityFromExtinction(entry.a, transfer.unitDistance);
     result.color = glm::vec3(entry) * result.alpha;
   }
 

@@ -43,7 +43,8 @@ struct RenderSettings
   Reconstruction reconstruction;
   float earlyTermination = 0.99f;
   float hitOpacity = 0.5f;
-  /// Clipping planes and cropping (RayClip.h), in the volume's world coordinates.
+  /// Clipping planes and cropping (RayClip.h), in the coordinates of the volume's origin and
+  /// spacing (the data's, before a vtkVolume's matrix).
   RayClip clip;
   BlendMode blend = BlendMode::Composite;
   /// Image-space level of detail (CpuRays.h): pixels between the rays of the first grid, 0 to

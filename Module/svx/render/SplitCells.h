@@ -84,7 +84,7 @@ SVX_HOSTDEV inline Light splitLevelLight(const RenderScene& scene, const CellGri
   const glm::vec3& q, const glm::vec3& towardsEye, const Plane* plane, bool split, float jump)
 {
   const bool byGradient = scene.shading.enabled && gradientShading(scene);
-  const bool gradientOpacity = scene.transfer.gradientOpacity() && !scene.labels;
+  const bool gradientOpacity = scene.transfer.gradientOpacity(); // never for labels (vtkSplitVoxelTransferFunction)
   const glm::vec3 gradient = byGradient || gradientOpacity ? meanGradient(g, cell, q) : glm::vec3(0.0f);
   Light light = !scene.shading.enabled ? Light{}
     : byGradient                        ? gradientLight(scene, g, gradient, towardsEye, jump)

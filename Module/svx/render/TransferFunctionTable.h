@@ -12,12 +12,29 @@
 
 #include <glm/glm.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <utility>
 #include <vector>
 
 namespace svx
 {
+
+/// Full opacity is clamped to this, so that extinction stays finite.
+constexpr float MaxOpacity = 0.999999f;
+
+/// tau = -ln(1 - alpha) / unitDistance, alpha clamped to [0, MaxOpacity].
+SVX_HOSTDEV inline float extinctionFromOpacity(float alpha, float unitDistance)
+{
+  const float a = glm::clamp(alpha, 0.0f, MaxOpacity);
+  return -std::log1p(-a) / unitDistance;
+}
+
+/// The inverse: the opacity over one unit distance of a given extinction.
+SVX_HOSTDEV inline float opacityFromExtinction(float tau, float unitDistance)
+{
+  return -std::expm1(-tau * unitDistance);
+}
 
 /// What per-ray code needs of a table: rgb and extinction per code, and the gradient opacity
 /// (vtkVolumeProperty::SetGradientOpacity: a factor of the opacity by the gradient's magnitude).
@@ -47,12 +64,7 @@ struct TransferFunctionView
   /// The extinction of opacity (per unit distance) times `factor`, as VTK scales the opacity.
   SVX_HOSTDEV float scaledExtinction(float tau, float factor) const
   {
-    if (factor >= 1.0f)
-    {
-      return tau;
-    }
-    const float alpha = (1.0f - glm::exp(-tau * unitDistance)) * factor;
-    return -glm::log(1.0f - alpha) / unitDistance;
+    return factor >= 1.0f ? tau : extinctionFromOpacity(opacityFromExtinction(tau, unitDistance) * factor, unitDistance);
   }
 };
 
@@ -75,12 +87,16 @@ struct VisibleCodeView
 class TransferFunctionTable
 {
 public:
-  static constexpr float MaxOpacity = 0.999999f;
+  static constexpr float MaxOpacity = svx::MaxOpacity;
 
-  /// tau = -ln(1 - alpha) / unitDistance, alpha clamped to [0, MaxOpacity].
-  static float extinctionFromOpacity(float alpha, float unitDistance);
-  /// The inverse: the opacity over one unit distance of a given extinction.
-  static float opacityFromExtinction(float tau, float unitDistance);
+  static float extinctionFromOpacity(float alpha, float unitDistance)
+  {
+    return svx::extinctionFromOpacity(alpha, unitDistance);
+  }
+  static float opacityFromExtinction(float tau, float unitDistance)
+  {
+    return svx::opacityFromExtinction(tau, unitDistance);
+  }
 
   void resize(int codeCount) { Entries.assign(static_cast<size_t>(codeCount), glm::vec4(0.0f)); }
   /// The scalar opacity's unit distance (maximum and minimum blending draw its opacity).
@@ -94,7 +110,6 @@ public:
     GradientFactors = std::move(factors);
     BinsPerUnit = binsPerUnit;
   }
-  const std::vector<float>& gradientFactors() const { return GradientFactors; }
 
   TransferFunctionView view() const
   {
