@@ -60,8 +60,11 @@ ROWS = ["vtkFixedPointVolumeRayCastMapper", "vtkGPUVolumeRayCastMapper"] + [
     "split tolerance %d" % t for t in TOLERANCES] + ["split interactive"]
 # The same ray caster's peers at tolerance 1, where the volume is small enough for a store with
 # the pyramids: the trilinear pyramid (what a smooth field's sample should cost about, issue 27)
-# and split voxels with the paper's constant reconstruction (each cell its plane and two values).
-PEER_ROWS = ["linear pyramid tolerance 1", "split constant tolerance 1"]
+# and split voxels with the paper's constant reconstruction (each cell its plane and two values);
+# and split voxels over the input level, which the store with the pyramids keeps (as a plain
+# vtkImageData input's conversion does): where level-1 cells project larger than the tolerance,
+# the input's voxels (issue 28).
+PEER_ROWS = ["linear pyramid tolerance 1", "split constant tolerance 1", "split input level tolerance 1"]
 PEER_MAX_VOXELS = 512 ** 3
 SURVEY_ROWS = ["vtkFixedPointVolumeRayCastMapper", "split tolerance 1"]
 THREAD_VOLUMES = ("microct_trabecular_bone_large", "phantom128")
@@ -151,7 +154,8 @@ def run_row(args):
     else:
         import splitvoxel
         reader = splitvoxel.vtkSplitVoxelReader()
-        reader.SetFileName(args.store.replace(".svx", ".baselines.svx") if row.startswith("linear") else args.store)
+        pyramids = row.startswith("linear") or row.startswith("split input level")
+        reader.SetFileName(args.store.replace(".svx", ".baselines.svx") if pyramids else args.store)
         reader.Update()
         data = splitvoxel.vtkSplitVoxelImageData()
         data.ShallowCopy(reader.GetOutput())
@@ -166,6 +170,8 @@ def run_row(args):
             mapper.SetSamplesPerCell(1.0)
         if row.startswith("split constant"):
             mapper.SetSplitReconstructionToConstant()
+        if not row.startswith("split input level"):
+            mapper.SetInputLevel(False)  # a store with the pyramids has one; the other rows' stores not
         if row.endswith("1 thread"):
             mapper.SetNumberOfThreads(1)
         bounds = data.GetBounds()
@@ -333,7 +339,9 @@ def markdown(report):
              "still frame after it, drawn again until complete; its PSNR is the still frame's, then the moving "
              "frame's. \"linear pyramid\" and \"split constant\" (intensity volumes up to 512^3): the same mapper at "
              "tolerance 1 drawing the store's trilinear pyramid (one sample per voxel at level 0), or split voxels with the paper's constant "
-             "reconstruction (each cell its plane and two values), the same ray caster's cheaper peers. PSNR is of the "
+             "reconstruction (each cell its plane and two values), the same ray caster's cheaper peers; \"split input level\": "
+             "split voxels over the input level of that store, drawn where level-1 cells project larger than the "
+             "tolerance (a plain vtkImageData input's default). PSNR is of the "
              "first view's window, 8-bit RGB. Only ratios between numbers of one run mean anything." % (report["machine"], report["cores"], report["date"], WIDTH,
                                                      HEIGHT, VIEWS), ""]
     for name, result in report["volumes"].items():

@@ -271,8 +271,9 @@ void vtkSplitVoxelConverter::StartBuild()
 {
   Run& run = *this->Current;
   run.phase = Run::Phase::Build;
+  const bool inputLevel = this->KeepInputLevel && !run.store && run.kind != svx::VolumeKind::Labels;
   const std::vector<svx::LevelShape> shapes =
-    svx::octreeLevels(run.info.dims, run.info.fit.blockSize, this->BrickSize, this->Baselines);
+    svx::octreeLevels(run.info.dims, run.info.fit.blockSize, this->BrickSize, this->Baselines, inputLevel);
   svx::LevelSink* sink = nullptr;
   if (run.store)
   {
@@ -294,7 +295,8 @@ void vtkSplitVoxelConverter::StartBuild()
     this->UpdateProgress(begin + (1.0 - begin) * fraction);
     return !this->GetAbortExecute();
   };
-  run.builder = std::make_unique<svx::OctreeBuilder>(run.info, this->BrickSize, this->Baselines, *sink, options);
+  run.builder =
+    std::make_unique<svx::OctreeBuilder>(run.info, this->BrickSize, this->Baselines, *sink, options, inputLevel);
   run.builder->setSurfacePlanes(this->SurfacePlanes);
   run.slab = run.builder->firstPendingSlab();
 }
@@ -517,6 +519,7 @@ void vtkSplitVoxelConverter::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "BrickSize: " << this->BrickSize << "\n";
   os << indent << "Baselines: " << this->Baselines << "\n";
+  os << indent << "KeepInputLevel: " << this->KeepInputLevel << "\n";
   os << indent << "FileName: " << this->FileName << "\n";
   os << indent << "InputDescription: " << this->InputDescription << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";

@@ -169,6 +169,16 @@ public:
   ///@}
 
   ///@{
+  /// An octree kept in memory (no FileName), of intensities, without Baselines: also keep the
+  /// input level (level 0 of the trilinear pyramid, 2 bytes a voxel), which
+  /// vtkSplitVoxelVolumeMapper draws beneath the split levels where their cells project larger
+  /// than its pixel tolerance. A store keeps it with Baselines. Default off.
+  vtkSetMacro(KeepInputLevel, bool);
+  vtkGetMacro(KeepInputLevel, bool);
+  vtkBooleanMacro(KeepInputLevel, bool);
+  ///@}
+
+  ///@{
   /// The store to write (an SQLite file); empty (the default) keeps the octree in memory.
   vtkSetStdStringFromCharMacro(FileName);
   vtkGetCharFromStdStringMacro(FileName);
@@ -224,6 +234,7 @@ protected:
   int PlanePlacement;
   int BrickSize;
   bool Baselines = false;
+  bool KeepInputLevel = false;
   std::string FileName;
   std::string InputDescription;
   int NumberOfThreads = 0;

@@ -191,9 +191,10 @@ vtkSplitVoxelImageData* vtkSplitVoxelVolumeMapper::GetSplitVoxelInput()
       this->ArrayAccessMode == VTK_GET_ARRAY_BY_NAME && this->ArrayName
     ? this->ArrayName
     : "";
+  const bool inputLevel = this->InputLevel && !baselines;
   const bool stale = !in.Converted || input->GetMTime() > in.ConvertedAt ||
     in.Converter->GetKind() != this->InputKind || (baselines && !in.Converted->HasBaselines()) ||
-    array != in.ConvertedArray;
+    (inputLevel && !in.Converter->GetKeepInputLevel()) || array != in.ConvertedArray;
   if (stale)
   {
     if (array.empty())
@@ -209,6 +210,7 @@ vtkSplitVoxelImageData* vtkSplitVoxelVolumeMapper::GetSplitVoxelInput()
     in.Converter->SetInputData(input);
     in.Converter->SetKind(this->InputKind);
     in.Converter->SetBaselines(baselines);
+    in.Converter->SetKeepInputLevel(inputLevel);
     in.Converter->SetNumberOfThreads(this->NumberOfThreads);
     in.Converter->Update();
     in.Converted = vtkSmartPointer<vtkSplitVoxelImageData>::New();
@@ -532,6 +534,7 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
   frame.settings.mode = static_cast<svx::RenderMode>(this->ReconstructionMode);
   frame.settings.cut.pixelTolerance = static_cast<float>(tolerance);
   frame.settings.cut.forcedLevel = this->Level;
+  frame.settings.cut.inputLevel = this->InputLevel;
   frame.settings.shading = vtkSplitVoxelTransferFunction::GetShading(property);
   frame.settings.shading.fullShadingGradient = this->FullShadingGradient < 0.0
     ? -1.0f
@@ -567,6 +570,7 @@ void vtkSplitVoxelVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "PixelTolerance: " << this->PixelTolerance << "\n";
+  os << indent << "InputLevel: " << this->InputLevel << "\n";
   os << indent << "ReconstructionMode: " << this->ReconstructionMode << "\n";
   os << indent << "Level: " << this->Level << "\n";
   os << indent << "SplitReconstruction: " << this->SplitReconstruction << "\n";

@@ -62,6 +62,17 @@ public:
   vtkGetMacro(PixelTolerance, double);
   ///@}
 
+  ///@{
+  /// Intensities, split voxels: below the split levels, draw the input's own voxels (trilinear,
+  /// as VTK's mappers do) where the finest split cells project larger than PixelTolerance. A
+  /// plain vtkImageData input keeps them from its conversion (2 bytes a voxel); a store has
+  /// them when it was converted with baselines. Default on. (The CUDA path draws the split
+  /// levels only, for now.)
+  vtkSetMacro(InputLevel, bool);
+  vtkGetMacro(InputLevel, bool);
+  vtkBooleanMacro(InputLevel, bool);
+  ///@}
+
   enum ReconstructionModes
   {
     SPLIT = 0,
@@ -282,6 +293,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
   double PixelTolerance = 1.0;
+  bool InputLevel = true;
   int ReconstructionMode = SPLIT;
   int Level = -1;
   int SplitReconstruction; ///< these four from svx::Reconstruction's defaults

@@ -11,6 +11,7 @@ add_executable(svxCoreTests
   TestImageComparison.cpp
   TestImageSampling.cpp
   TestImageStack.cpp
+  TestInputLevel.cpp
   TestIntensityFit.cpp
   TestLabelFit.cpp
   TestMeshVoxelizer.cpp

@@ -48,6 +48,7 @@ void expectSameOrbitForBudgets(const std::shared_ptr<const svx::VolumeSource>& v
 {
   svx::RenderSettings everything;
   everything.mode = mode;
+  everything.cut.inputLevel = false; // the split levels' cache alone (TestInputLevel: with it)
   everything.memoryBudget = size_t(1) << 30;
   const auto [bricks, slotBytes] = largestCut(volume, everything);
   svx::RenderSettings tight = everything;

@@ -80,9 +80,9 @@ SplitVoxelLevel fitLevel(
 SplitVoxelVolume buildOctree(
   const VolumeInfo& info, const uint16_t* codes, const OctreeOptions& octree, const TaskOptions& options)
 {
-  MemoryLevels sink(
-    info, octree.brickSize, octreeLevels(info.dims, info.fit.blockSize, octree.brickSize, octree.baselines));
-  OctreeBuilder builder(info, octree.brickSize, octree.baselines, sink, options);
+  MemoryLevels sink(info, octree.brickSize,
+    octreeLevels(info.dims, info.fit.blockSize, octree.brickSize, octree.baselines, octree.inputLevel));
+  OctreeBuilder builder(info, octree.brickSize, octree.baselines, sink, options, octree.inputLevel);
   builder.setSurfacePlanes(octree.surfacePlanes);
   const SlabView<uint16_t> whole(VolumeView<uint16_t>{ codes, info.dims });
   for (int slab = 0; slab < builder.slabCount(); ++slab)

@@ -34,6 +34,9 @@ struct OctreeOptions
   int brickSize = DefaultBrickSize;
   /// Also build the nearest and linear pyramids (level 0 = the input).
   bool baselines = false;
+  /// Without baselines: keep the input level alone (level 0 of the linear pyramid), which the
+  /// renderer draws beneath the split levels where their cells project larger than the tolerance.
+  bool inputLevel = false;
   /// Labels: planes from the surface the labels came from (OctreeBuilder::setSurfacePlanes).
   std::shared_ptr<const SurfacePlanes> surfacePlanes;
 };

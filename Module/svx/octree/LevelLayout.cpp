@@ -51,7 +51,7 @@ int rootLevel(const Dims& volume, int brickSize, int firstLevel)
   return level;
 }
 
-std::vector<LevelShape> octreeLevels(const Dims& volume, int blockSize, int brickSize, bool baselines)
+std::vector<LevelShape> octreeLevels(const Dims& volume, int blockSize, int brickSize, bool baselines, bool inputLevel)
 {
   const int first = levelOfBlockSize(blockSize);
   if (first < 0)
@@ -73,6 +73,10 @@ std::vector<LevelShape> octreeLevels(const Dims& volume, int blockSize, int bric
         levels.push_back({ r, level, levelDims(volume, level) });
       }
     }
+  }
+  else if (inputLevel)
+  {
+    levels.push_back({ Representation::Linear, 0, volume });
   }
   return levels;
 }

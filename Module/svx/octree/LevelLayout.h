@@ -54,7 +54,10 @@ int levelOfBlockSize(int blockSize);
 int rootLevel(const Dims& volume, int brickSize, int firstLevel);
 
 /// Every level a build makes, finest first: split levels from log2(N) to the root, then, with
-/// baselines, the nearest and linear pyramids from level 0 to the same root.
-std::vector<LevelShape> octreeLevels(const Dims& volume, int blockSize, int brickSize, bool baselines);
+/// baselines, the nearest and linear pyramids from level 0 to the same root; without them but
+/// with `inputLevel`, the input level alone (level 0 of the linear pyramid: the input's codes,
+/// which renderers draw beneath the split levels when zoomed in).
+std::vector<LevelShape> octreeLevels(
+  const Dims& volume, int blockSize, int brickSize, bool baselines, bool inputLevel = false);
 
 } // namespace svx

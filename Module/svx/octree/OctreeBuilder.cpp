@@ -19,10 +19,11 @@ constexpr int ChunkRows = 4;
 } // namespace
 
 OctreeBuilder::OctreeBuilder(
-  const VolumeInfo& info, int brickSize, bool baselines, LevelSink& sink, const TaskOptions& options)
+  const VolumeInfo& info, int brickSize, bool baselines, LevelSink& sink, const TaskOptions& options, bool inputLevel)
   : Info(info)
   , BrickSize(brickSize)
   , Baselines(baselines)
+  , InputLevel(inputLevel && !baselines)
   , Sink(sink)
   , Options(options)
 {
@@ -40,7 +41,7 @@ OctreeBuilder::OctreeBuilder(
   {
     throw std::invalid_argument("the volume has no voxels");
   }
-  Levels = octreeLevels(info.dims, info.fit.blockSize, brickSize, baselines);
+  Levels = octreeLevels(info.dims, info.fit.blockSize, brickSize, baselines, inputLevel);
   FirstLevel = levelOfBlockSize(info.fit.blockSize);
   RootLevel = Levels.front().level;
   for (const LevelShape& shape : Levels)
@@ -146,7 +147,7 @@ void OctreeBuilder::addSlab(int slab, const SlabView<uint16_t>& codes)
   std::vector<LevelRows> rows;
   rows.push_back(
     splitRows(FirstLevel, rowBegin, rowEnd, fitRows(codes, Info.codec, Info.fit, rowBegin, rowEnd, options)));
-  if (Baselines)
+  if (Baselines || InputLevel)
   {
     // Level 0 is the input itself, without the overlap; each next level halves the one below.
     const int z0 = slab * BrickSize * Info.fit.blockSize;
@@ -160,13 +161,17 @@ void OctreeBuilder::addSlab(int slab, const SlabView<uint16_t>& codes)
     }
     for (Representation r : { Representation::Nearest, Representation::Linear })
     {
+      if (InputLevel && r != Representation::Linear)
+      {
+        continue;
+      }
       LevelRows fine;
       fine.representation = r;
       fine.level = 0;
       fine.zBegin = z0;
       fine.dims = Dims(Info.dims.x, Info.dims.y, z1 - z0);
       fine.values = input;
-      for (int level = 1; level <= FirstLevel; ++level)
+      for (int level = 1; level <= FirstLevel && Baselines; ++level)
       {
         LevelRows coarse;
         coarse.representation = r;

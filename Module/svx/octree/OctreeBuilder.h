@@ -5,7 +5,7 @@
  *
  * Phase 1 takes the input in slabs, one brick row of the first split level each (B N input
  * slices, plus the fit's M overlap slices on either side): it fits that split-voxel row and,
- * with baselines, makes the pyramid rows of levels 0 to log2 N. Phase 2 makes every coarser
+ * with baselines, makes the pyramid rows of levels 0 to log2 N (or only the input level). Phase 2 makes every coarser
  * level row by row from the level below, read back from the sink; the pyramids halve. Split
  * voxels (FitParameters::coarseFit):
  * * Direct (labels): phase 1 also keeps the label statistics of the first level's cells
@@ -37,7 +37,9 @@ class OctreeBuilder
 public:
   /// info: dims, codec and fit parameters (N must be a power of two). Throws
   /// std::invalid_argument for parameters an octree cannot have.
-  OctreeBuilder(const VolumeInfo& info, int brickSize, bool baselines, LevelSink& sink, const TaskOptions& options);
+  /// inputLevel: without baselines, keep the input level alone (octreeLevels).
+  OctreeBuilder(const VolumeInfo& info, int brickSize, bool baselines, LevelSink& sink, const TaskOptions& options,
+    bool inputLevel = false);
 
   int slabCount() const { return SlabCount; }
   /// The first slab an earlier build did not finish (0 for a new build).
@@ -75,6 +77,7 @@ private:
   VolumeInfo Info;
   int BrickSize;
   bool Baselines;
+  bool InputLevel; ///< the input level alone, without the pyramids
   LevelSink& Sink;
   TaskOptions Options;
   int FirstLevel;

@@ -26,9 +26,13 @@ OctreeIndex::OctreeIndex(const VolumeSource& volume, Representation representati
   , BrickSize(volume.brickSize())
   , VolumeDims(volume.info().dims)
 {
+  // Labels keep their split levels finest: their planes may come from the surface the labels
+  // were made from, which the input's voxels have lost.
+  InputLevel = representation == Representation::Split && volume.info().kind() != VolumeKind::Labels &&
+    volume.find(Representation::Linear, 0) && !volume.find(Representation::Split, 0);
   for (const LevelSummary& l : volume.levels())
   {
-    if (l.representation == representation)
+    if (l.representation == representation || (InputLevel && l.representation == Representation::Linear && l.level == 0))
     {
       Levels.push_back(l.level);
     }
@@ -41,7 +45,7 @@ OctreeIndex::OctreeIndex(const VolumeSource& volume, Representation representati
   Ranges.resize(static_cast<size_t>(Levels.back()) + 1);
   for (int level : Levels)
   {
-    Ranges[static_cast<size_t>(level)] = volume.brickRanges(representation, level);
+    Ranges[static_cast<size_t>(level)] = volume.brickRanges(levelRepresentation(level), level);
   }
   // Fold each level's ranges into the level above: a coarse brick stands for its subtree.
   for (size_t i = 1; i < Levels.size(); ++i)
@@ -88,12 +92,13 @@ std::pair<Dims, Dims> brickVoxels(const OctreeIndex& octree, int level, const Di
   return { lo, glm::min(lo + span, octree.volumeDims()) };
 }
 
-/// The finest level at or below `level` that the octree has, for refining into.
-int nextFinerLevel(const OctreeIndex& octree, int level)
+/// The finest level below `level` that the octree has and the request takes, for refining into.
+int nextFinerLevel(const OctreeIndex& octree, const CutRequest& request, int level)
 {
+  const bool noInput = octree.hasInputLevel() && !request.inputLevel;
   for (int l = level - 1; l >= octree.finestLevel(); --l)
   {
-    if (octree.hasLevel(l))
+    if (octree.hasLevel(l) && !(noInput && l == 0))
     {
       return l;
     }
@@ -118,7 +123,9 @@ float projectedCell(
 Cut selectCut(const OctreeIndex& octree, const Camera& camera, const glm::vec3& origin, const glm::vec3& spacing,
   const VisibleCodes& visible, const CutRequest& request, const RayClip& clip)
 {
-  if (request.forcedLevel >= 0 && !octree.hasLevel(request.forcedLevel))
+  if (request.forcedLevel >= 0 &&
+    (!octree.hasLevel(request.forcedLevel) ||
+      (request.forcedLevel == 0 && octree.hasInputLevel() && !request.inputLevel)))
   {
     throw std::invalid_argument("the volume has no " + std::string(representationName(octree.representation())) +
       " level " + std::to_string(request.forcedLevel));
@@ -146,7 +153,7 @@ Cut selectCut(const OctreeIndex& octree, const Camera& camera, const glm::vec3& 
     {
       continue; // and every brick below it
     }
-    const int finer = nextFinerLevel(octree, brick.level);
+    const int finer = nextFinerLevel(octree, request, brick.level);
     const bool refine = finer >= 0 &&
       (request.forcedLevel >= 0 ? brick.level > request.forcedLevel
                                 : projectedCell(camera, origin, spacing, brick.level, lo, hi) > request.pixelTolerance);

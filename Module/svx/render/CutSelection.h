@@ -37,13 +37,22 @@ private:
 };
 
 /// The bricks of one representation at every level, with the range of values each holds over
-/// itself and every finer brick beneath it.
+/// itself and every finer brick beneath it. Split levels of intensities that start above level
+/// 0 have, beneath them, the input level (level 0 of the trilinear pyramid: the input's own
+/// voxels) where the volume keeps one.
 class OctreeIndex
 {
 public:
   OctreeIndex(const VolumeSource& volume, Representation representation);
 
   Representation representation() const { return Kind; }
+  /// Split levels over the input level: level 0 is that (and not a split level).
+  bool hasInputLevel() const { return InputLevel; }
+  /// What a level's bricks are: the representation's, or the input level's (Linear).
+  Representation levelRepresentation(int level) const
+  {
+    return InputLevel && level == 0 ? Representation::Linear : Kind;
+  }
   int brickSize() const { return BrickSize; }
   const Dims& volumeDims() const { return VolumeDims; }
   int finestLevel() const { return Levels.front(); }
@@ -55,6 +64,7 @@ public:
 
 private:
   Representation Kind;
+  bool InputLevel = false;
   int BrickSize;
   Dims VolumeDims;
   std::vector<int> Levels;                                        ///< ascending
@@ -84,7 +94,10 @@ struct CutRequest
   float pixelTolerance = 1.0f;
   /// Use this level everywhere instead (-1: choose by tolerance).
   int forcedLevel = -1;
+  /// Split levels: refine into the input level where the octree has one.
+  bool inputLevel = true;
 };
+
 
 /// The cut for a camera; the volume's voxel i is centred at origin + i spacing. Bricks that
 /// `clip` cuts away whole (in the coordinates of origin and spacing) are left out.

@@ -60,6 +60,7 @@ void LeafPlacer::drawFrom(Leaf& l, int level, const Dims& brick, int slot) const
   const Dims hi = glm::min(lo + BrickSize, cells);
   l.slot = slot;
   l.level = level;
+  l.input = Octree.levelRepresentation(level) != Kind ? 1 : 0;
   l.levelDims = cells;
   l.slotOrigin = slotOrigin(brick, BrickSize);
   l.lo = glm::clamp(l.boxLo / edge, lo, hi);

@@ -29,7 +29,7 @@ public:
 
   int root() const { return Octree.coarsestLevel(); }
   /// The brick a leaf is drawn from now.
-  BrickKey key(const Leaf& l) const { return { Kind, l.level, l.lo / BrickSize }; }
+  BrickKey key(const Leaf& l) const { return { Octree.levelRepresentation(l.level), l.level, l.lo / BrickSize }; }
 
   /// A leaf of the cut drawn from its own brick, in the brick cache's slot `slot`.
   Leaf own(const CutLeaf& leaf, int slot) const;

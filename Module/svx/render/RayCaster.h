@@ -3,8 +3,9 @@
  * @brief The per-ray code (DESIGN section 2): front to back over the cut's leaves, a 3-D DDA
  * over the macro cells and then the cells of each, each cell added by its reconstruction:
  * split levels as SplitCells.h says (their smooth field sampled along the ray, SmoothSpan.h),
- * nearest cells constant, linear ones sampled between cell centres; the pyramids shade with the
- * gradient of their level's values (Lighting.h).
+ * nearest cells constant, linear ones sampled between cell centres (so too the input level
+ * beneath split levels); the pyramids shade with the gradient of their level's values
+ * (Lighting.h).
  */
 #pragma once
 
@@ -117,12 +118,15 @@ SVX_HOSTDEV inline void walkCells(
 SVX_HOSTDEV inline void traverseCells(const RenderScene& scene, const CellGridView& g, const Dims& lo, const Dims& hi,
   const VoxelRay& r, float t0, float t1, Accumulator& acc)
 {
-  if (scene.mode == RenderMode::Linear)
+  // The input level beneath split levels: its voxels as the trilinear pyramid draws them
+  // (labels: as the nearest pyramid does).
+  const bool input = scene.mode == RenderMode::Split && g.split == nullptr;
+  if (scene.mode == RenderMode::Linear || (input && !scene.labels))
   {
     addLinearSpan(scene, g, r, t0, t1, acc);
     return;
   }
-  if (scene.mode == RenderMode::Split && smoothField(scene))
+  if (scene.mode == RenderMode::Split && !input && smoothField(scene))
   {
     addSmoothSpan(scene, g, lo, hi, r, t0, t1, acc);
     return;
@@ -131,7 +135,7 @@ SVX_HOSTDEV inline void traverseCells(const RenderScene& scene, const CellGridVi
   walkCells(r, edge, lo, hi, t0, t1,
     [&](const Dims& cell, float tIn, float tOut)
     {
-      if (scene.mode == RenderMode::Split)
+      if (scene.mode == RenderMode::Split && !input)
       {
         addSplitLevelCell(scene, g, cell, r, tIn, tOut, acc);
       }

@@ -6,7 +6,9 @@
  * The volume sits in voxel space [0, dims] (voxel i spans [i, i + 1)); its voxel i has its
  * centre at world position origin + i * spacing. The cut is a set of leaves, bricks of cells at
  * various levels that together cover the volume; a coarse index grid tells which leaf holds a
- * point (-1: nothing visible there).
+ * point (-1: nothing visible there). Split levels may have the input's own voxels beneath them
+ * (the input level, level 0 of the trilinear pyramid): its leaves are read from their own pool
+ * and drawn as the trilinear pyramid draws them.
  */
 #pragma once
 
@@ -156,6 +158,8 @@ struct Leaf
   /// (its visible macro cells); rays walk only that box. Empty when nothing is visible.
   Dims visibleLo{ 0 };
   Dims visibleHi{ 0 };
+  /// 1: a leaf of the input level beneath split levels (RenderScene::inputPool, value codes).
+  int input = 0;
 };
 
 /// The brick pool's slots as rays read them: one flat array of slots of `slotBytes` each, and
@@ -183,6 +187,8 @@ struct RenderScene
   float minSpacing = 1.0f; ///< the smallest of spacing's components
   RenderMode mode = RenderMode::Split;
   SlotPoolView pool;
+  /// Split mode: the slots of the input level's bricks (Leaf::input), where it is drawn.
+  SlotPoolView inputPool;
   const Leaf* leaves = nullptr;
   int leafCount = 0;
   /// Leaf of each index cell (indexEdge voxels on a side), or -1.
@@ -208,10 +214,11 @@ struct RenderScene
 /// The cells of a leaf, from its slot.
 SVX_HOSTDEV inline CellGridView leafCells(const RenderScene& scene, const Leaf& leaf)
 {
-  const SlotPoolView& pool = scene.pool;
+  const bool input = leaf.input != 0;
+  const SlotPoolView& pool = input ? scene.inputPool : scene.pool;
   const uint8_t* slot = pool.bytes + static_cast<size_t>(leaf.slot) * pool.slotBytes;
   CellGridView g;
-  if (scene.mode == RenderMode::Split)
+  if (scene.mode == RenderMode::Split && !input)
   {
     g.split = reinterpret_cast<const SplitVoxel*>(slot);
     if (pool.meansOffset)

@@ -24,16 +24,16 @@ Representation representationOf(RenderMode mode)
   }
 }
 
-BrickKey keyOf(Representation representation, const CutLeaf& leaf)
+BrickKey keyOf(const OctreeIndex& octree, const CutLeaf& leaf)
 {
-  return { representation, leaf.level, leaf.brick };
+  return { octree.levelRepresentation(leaf.level), leaf.level, leaf.brick };
 }
 
 /// Missing bricks in the order to load them: coarse before fine, then near before far by groups
 /// of 4^3 bricks, each group in x-fastest order, so that the neighbours whose faces a brick's
 /// apron takes are still decoded when its siblings load.
 std::vector<BrickKey> loadingOrder(const std::vector<CutLeaf>& leaves, const std::vector<int>& slots,
-  Representation representation, int brickSize, const Camera& camera, const glm::vec3& origin,
+  const OctreeIndex& octree, int brickSize, const Camera& camera, const glm::vec3& origin,
   const glm::vec3& spacing)
 {
   constexpr int Group = 4;
@@ -56,7 +56,7 @@ std::vector<BrickKey> loadingOrder(const std::vector<CutLeaf>& leaves, const std
       const glm::vec3 group = glm::vec3(leaf.brick / Group) + 0.5f;
       const glm::vec3 centre = origin + group * static_cast<float>((brickSize * Group) << leaf.level) * spacing;
       const Order o{ -leaf.level, glm::length(centre - camera.position), leaf.brick.z, leaf.brick.y, leaf.brick.x };
-      order.push_back({ o, keyOf(representation, leaf) });
+      order.push_back({ o, keyOf(octree, leaf) });
     }
   }
   std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -97,21 +97,50 @@ const OctreeIndex& Renderer::index(Representation representation)
 
 void Renderer::waitForLoading()
 {
-  if (Cache)
+  for (BrickCache* c : { Cache.get(), InputCache.get() })
   {
-    Cache->waitForLoaded(FrameInterval);
-    Cache->rethrowLoadingError();
+    if (c && !c->idle())
+    {
+      c->waitForLoaded(FrameInterval);
+      c->rethrowLoadingError();
+    }
   }
+}
+
+size_t Renderer::residentBytesPeak() const
+{
+  return (Cache ? Cache->residentBytesPeak() : 0) + (InputCache ? InputCache->residentBytesPeak() : 0);
+}
+
+uint64_t Renderer::bricksLoaded() const
+{
+  return (Cache ? Cache->bricksLoaded() : 0) + (InputCache ? InputCache->bricksLoaded() : 0);
+}
+
+uint64_t Renderer::bricksEvicted() const
+{
+  return (Cache ? Cache->bricksEvicted() : 0) + (InputCache ? InputCache->bricksEvicted() : 0);
 }
 
 BrickCache& Renderer::cache(Representation representation, const RenderSettings& settings)
 {
   const size_t budget = settings.memoryBudget ? settings.memoryBudget : defaultMemoryBudget();
-  if (!Cache || Cache->representation() != representation || Cache->budgetBytes() != budget)
+  // The input level beneath split levels, on the CPU (the device pool mirrors one cache).
+  const bool input = !Device && settings.cut.inputLevel && index(representation).hasInputLevel();
+  if (!Cache || Cache->representation() != representation || CacheBudget != budget || (InputCache != nullptr) != input)
   {
+    CacheBudget = budget;
     Pool.reset();
-    Cache.reset(); // its memory back before the next takes its own
-    Cache = std::make_unique<BrickCache>(Volume, representation, budget, settings.loadingThreads);
+    Cache.reset(); // their memory back before the next take their own
+    InputCache.reset();
+    size_t splitBudget = budget;
+    if (input)
+    {
+      // Up to half the budget, as far as the input level's bricks need.
+      InputCache = std::make_unique<BrickCache>(Volume, Representation::Linear, budget / 2, settings.loadingThreads);
+      splitBudget = budget - static_cast<size_t>(InputCache->capacity()) * InputCache->layout().bytes;
+    }
+    Cache = std::make_unique<BrickCache>(Volume, representation, splitBudget, settings.loadingThreads);
   }
   return *Cache;
 }
@@ -170,15 +199,28 @@ RenderedImage Renderer::render(
   {
     fits = std::min(fits, fitting(pool->capacity(), static_cast<size_t>(pool->capacity()) >= cache.brickCount()));
   }
+  // Leaves of the input level have their own cache (no ancestor there: the split cache's).
+  const size_t inputFits = InputCache ? static_cast<size_t>(InputCache->capacity()) : 0;
+  const auto fitsCaches = [&](const Cut& c)
+  {
+    const size_t input = InputCache
+      ? static_cast<size_t>(std::count_if(c.leaves.begin(), c.leaves.end(),
+          [&](const CutLeaf& l) { return octree.levelRepresentation(l.level) != representation; }))
+      : 0;
+    return c.leaves.size() - input <= fits && input <= inputFits;
+  };
+  const auto cacheOf = [&](const BrickKey& key) -> BrickCache&
+  { return key.representation == representation ? cache : *InputCache; };
   CutRequest request = settings.cut;
+  request.inputLevel = request.inputLevel && InputCache;
   Cut cut = selectCut(octree, camera, origin, spacing, visible, request, settings.clip);
-  while (cut.leaves.size() > fits)
+  while (!fitsCaches(cut))
   {
     const bool coarsest =
       request.forcedLevel >= 0 ? request.forcedLevel >= octree.coarsestLevel() : request.pixelTolerance > 1e6f;
     if (coarsest)
     {
-      throw std::runtime_error("a memory budget of " + std::to_string(cache.budgetBytes() >> 20) +
+      throw std::runtime_error("a memory budget of " + std::to_string(CacheBudget >> 20) +
         " MiB" + (pool ? " (device: " + std::to_string(pool->budgetBytes() >> 20) + " MiB)" : std::string()) +
         " holds no cut of this volume (" + std::to_string(cache.layout().bytes) + " bytes per brick)");
     }
@@ -199,6 +241,10 @@ RenderedImage Renderer::render(
   // The cut's bricks in the cache: the root always (every missing brick has it for an
   // ancestor), the others as they are resident, loaded or, if asked, waited for.
   cache.beginFrame(visible);
+  if (InputCache)
+  {
+    InputCache->beginFrame(visible);
+  }
   const int root = octree.coarsestLevel();
   const Dims rootGrid = octree.brickGrid(root);
   for (int z = 0; z < rootGrid.z; ++z)
@@ -213,7 +259,8 @@ RenderedImage Renderer::render(
     {
       if (slots[i] < 0)
       {
-        const std::optional<int> slot = cache.use(keyOf(representation, cut.leaves[i]));
+        const BrickKey key = keyOf(octree, cut.leaves[i]);
+        const std::optional<int> slot = cacheOf(key).use(key);
         slots[i] = slot ? *slot : -1;
         missing += slot ? 0 : 1;
       }
@@ -221,22 +268,41 @@ RenderedImage Renderer::render(
     return missing;
   };
   const auto requestMissing = [&]
-  { cache.request(loadingOrder(cut.leaves, slots, representation, brickSize, camera, origin, spacing)); };
+  {
+    std::vector<BrickKey> split, input;
+    for (const BrickKey& key : loadingOrder(cut.leaves, slots, octree, brickSize, camera, origin, spacing))
+    {
+      (key.representation == representation ? split : input).push_back(key);
+    }
+    cache.request(std::move(split));
+    if (InputCache)
+    {
+      InputCache->request(std::move(input));
+    }
+  };
+  const auto rethrowLoadingErrors = [&]
+  {
+    cache.rethrowLoadingError();
+    if (InputCache)
+    {
+      InputCache->rethrowLoadingError();
+    }
+  };
   size_t missing = resolve();
   while (missing && settings.waitForBricks)
   {
     requestMissing();
-    cache.waitForLoaded(FrameInterval);
-    cache.rethrowLoadingError();
+    waitForLoading();
+    rethrowLoadingErrors();
     missing = resolve();
   }
   // The missing bricks, best first. Loading threads at work get the new order now; idle ones
   // start once the frame is drawn, so as not to slow the frame that stands in for the bricks
   // (the first after opening, or after a jump).
-  const bool requestAfterDrawing = missing && cache.idle();
+  const bool requestAfterDrawing = missing && !loading();
   if (missing)
   {
-    cache.rethrowLoadingError();
+    rethrowLoadingErrors();
     if (!requestAfterDrawing)
     {
       requestMissing();
@@ -245,6 +311,10 @@ RenderedImage Renderer::render(
 
   RenderScene scene;
   scene.pool = cache.layout().view(cache.bytes(), apron);
+  if (InputCache)
+  {
+    scene.inputPool = InputCache->layout().view(InputCache->bytes(), 1); // trilinear: blends
+  }
   scene.mode = settings.mode;
   const LeafPlacer place(info, octree, representation, scene);
   std::vector<Leaf> leaves;
@@ -339,11 +409,11 @@ RenderedImage Renderer::render(
   }
   image.renderMilliseconds = millisecondsSince(renderStart);
   image.bricksTouched = static_cast<size_t>(std::count(touched.begin(), touched.end(), 1));
-  image.budgetBytes = cache.budgetBytes();
-  image.residentBytes = cache.residentBytes();
-  image.residentBytesPeak = cache.residentBytesPeak();
-  image.bricksLoaded = cache.bricksLoaded();
-  image.bricksEvicted = cache.bricksEvicted();
+  image.budgetBytes = CacheBudget;
+  image.residentBytes = cache.residentBytes() + (InputCache ? InputCache->residentBytes() : 0);
+  image.residentBytesPeak = residentBytesPeak();
+  image.bricksLoaded = bricksLoaded();
+  image.bricksEvicted = bricksEvicted();
   if (requestAfterDrawing)
   {
     requestMissing();

@@ -4,8 +4,9 @@
  * casts one ray per pixel (RayCaster.h), on the CPU threads (the reference) or on a device
  * (DeviceBackend.h), whose pool mirrors the bricks the frames use (DevicePool.h). A brick that
  * is not resident yet is asked for and drawn from its finest resident ancestor, unless the
- * frame waits for the whole cut. The image is the same for any number of threads and, once the
- * cut is complete, for any budget that holds it.
+ * frame waits for the whole cut. Where a volume keeps its input level, the CPU draws it beneath
+ * the split levels (from a brick cache of its own). The image is the same for any number of
+ * threads and, once the cut is complete, for any budget that holds it.
  */
 #pragma once
 
@@ -55,8 +56,9 @@ struct RenderSettings
   /// What an interactive frame takes for imageThreshold (the mapper's, ParaView's).
   float interactiveImageThreshold = 0.5f;
   TaskOptions task;
-  /// Bytes the brick cache may take; 0: defaultMemoryBudget(). A cut that does not fit is
-  /// coarsened (a larger pixel tolerance, or a coarser forced level) until it does.
+  /// Bytes the brick caches may take; 0: defaultMemoryBudget(). Split levels over an input
+  /// level give it up to half, as far as its bricks need. A cut that does not fit is coarsened
+  /// (a larger pixel tolerance, or a coarser forced level) until it does.
   size_t memoryBudget = 0;
   /// Wait until every brick of the cut is resident (the complete picture); otherwise draw what
   /// is resident, ancestors for the rest, and leave the loading threads at work (idle ones are
@@ -126,11 +128,11 @@ public:
 
   const VolumeSource& volume() const { return *Volume; }
   /// Bricks are being loaded for the last frame's cut: another frame would show more.
-  bool loading() const { return Cache && !Cache->idle(); }
-  /// The brick cache's figures so far (of the representation drawn last).
-  size_t residentBytesPeak() const { return Cache ? Cache->residentBytesPeak() : 0; }
-  uint64_t bricksLoaded() const { return Cache ? Cache->bricksLoaded() : 0; }
-  uint64_t bricksEvicted() const { return Cache ? Cache->bricksEvicted() : 0; }
+  bool loading() const { return (Cache && !Cache->idle()) || (InputCache && !InputCache->idle()); }
+  /// The brick caches' figures so far (of the representation drawn last, and its input level).
+  size_t residentBytesPeak() const;
+  uint64_t bricksLoaded() const;
+  uint64_t bricksEvicted() const;
   /// Waits for the bricks the last frame asked for: a frame interval (30 ms, the mapper's), or
   /// until none is coming.
   void waitForLoading();
@@ -150,6 +152,10 @@ private:
   std::map<Representation, std::unique_ptr<OctreeIndex>> Indexes;
   /// Of the representation drawn last (another one replaces it).
   std::unique_ptr<BrickCache> Cache;
+  /// Split levels on the CPU: the input level's bricks beneath them, where the volume keeps it
+  /// and the settings take it.
+  std::unique_ptr<BrickCache> InputCache;
+  size_t CacheBudget = 0; ///< what the two were made for
   std::unique_ptr<DeviceBackend> Device;
   std::unique_ptr<DevicePool> Pool; ///< for Cache's representation
   std::optional<size_t> DefaultDeviceBudget;
