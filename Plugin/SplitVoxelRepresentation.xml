@@ -87,6 +87,40 @@
         <Documentation>MiB the brick cache may hold (0: a quarter of the machine's memory, at most
           4096).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty command="SetMapperBlendMode" default_values="0" name="BlendMode" number_of_elements="1">
+        <EnumerationDomain name="enum">
+          <Entry text="Composite" value="0" />
+          <Entry text="Maximum Intensity" value="1" />
+          <Entry text="Minimum Intensity" value="2" />
+        </EnumerationDomain>
+        <Documentation>How the samples along a ray make its pixel, as vtkVolumeMapper's blend
+          modes.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty command="SetMapperCropping" default_values="0" name="Cropping" number_of_elements="1">
+        <BooleanDomain name="bool" />
+        <Documentation>Crop the volume to the regions CroppingRegionFlags keeps, between the
+          CroppingRegionPlanes (vtkVolumeMapper's cropping).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty command="SetMapperCroppingRegionPlanes" default_values="0 1 0 1 0 1"
+                            name="CroppingRegionPlanes" number_of_elements="6">
+        <BoundsDomain mode="normal" name="bounds">
+          <RequiredProperties>
+            <Property function="Input" name="Input" />
+          </RequiredProperties>
+        </BoundsDomain>
+        <Documentation>xmin, xmax, ymin, ymax, zmin, zmax, in the data's coordinates.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty command="SetMapperCroppingRegionFlags" default_values="8192" name="CroppingRegionFlags"
+                         number_of_elements="1">
+        <EnumerationDomain name="enum">
+          <Entry text="Sub-volume" value="8192" />
+          <Entry text="Fence" value="49020602" />
+          <Entry text="Inverted Fence" value="85197125" />
+          <Entry text="Cross" value="4289552" />
+          <Entry text="Inverted Cross" value="129928175" />
+        </EnumerationDomain>
+        <Documentation>Which of the 27 regions the planes make are kept.</Documentation>
+      </IntVectorProperty>
     </RepresentationProxy>
 
     <Extension name="UniformGridRepresentation">
@@ -110,6 +144,10 @@
             <Property name="ScalarOpacityUnitDistance" exposed_name="SplitVoxelScalarOpacityUnitDistance" />
             <Property name="InputKind" exposed_name="SplitVoxelInputKind" />
             <Property name="MemoryBudget" exposed_name="SplitVoxelMemoryBudget" panel_visibility="advanced" />
+            <Property name="BlendMode" exposed_name="SplitVoxelBlendMode" />
+            <Property name="Cropping" exposed_name="SplitVoxelCropping" />
+            <Property name="CroppingRegionPlanes" exposed_name="SplitVoxelCroppingRegionPlanes" />
+            <Property name="CroppingRegionFlags" exposed_name="SplitVoxelCroppingRegionFlags" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation"
                                        value="Split Voxel" />

@@ -198,3 +198,24 @@ void vtkSplitVoxelRepresentation::SetMemoryBudget(int mebibytes)
 {
   this->Mapper->SetMemoryBudget(mebibytes > 0 ? mebibytes : this->DefaultMemoryBudget);
 }
+
+void vtkSplitVoxelRepresentation::SetMapperBlendMode(int mode)
+{
+  this->Mapper->SetBlendMode(mode);
+}
+
+void vtkSplitVoxelRepresentation::SetMapperCropping(int on)
+{
+  this->Mapper->SetCropping(on);
+}
+
+void vtkSplitVoxelRepresentation::SetMapperCroppingRegionPlanes(
+  double xmin, double xmax, double ymin, double ymax, double zmin, double zmax)
+{
+  this->Mapper->SetCroppingRegionPlanes(xmin, xmax, ymin, ymax, zmin, zmax);
+}
+
+void vtkSplitVoxelRepresentation::SetMapperCroppingRegionFlags(int flags)
+{
+  this->Mapper->SetCroppingRegionFlags(flags);
+}

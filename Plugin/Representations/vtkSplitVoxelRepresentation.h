@@ -51,6 +51,13 @@ public:
   void SetReconstructionMode(int mode);
   void SetInputKind(int kind);
   void SetMemoryBudget(int mebibytes); ///< MiB; 0: the mapper's default
+  /// vtkVolumeMapper's blend mode (composite, maximum or minimum intensity).
+  void SetMapperBlendMode(int mode);
+  /// vtkVolumeMapper's cropping: on or off, the region planes (xmin, xmax, ymin, ymax, zmin,
+  /// zmax in the data's coordinates) and which of the 27 regions are kept (its flags).
+  void SetMapperCropping(int on);
+  void SetMapperCroppingRegionPlanes(double xmin, double xmax, double ymin, double ymax, double zmin, double zmax);
+  void SetMapperCroppingRegionFlags(int flags);
   ///@}
 
   /// The mapper (tests, and what its properties do not reach).

@@ -115,6 +115,27 @@ assert (np.abs(clear - background) <= 1).all(), "fully transparent: only the bac
 opacity.Points = points
 assert np.abs(screenshot(view, tmp, "again") - ours).max() <= 1, "the opacity function restored, the same image"
 
+# The blend mode and cropping reach the mapper, as vtkVolumeMapper's: maximum intensity and a
+# cropped half draw other pictures, and composite uncropped is the
+# same picture again.
+display.SplitVoxelBlendMode = "Maximum Intensity"
+brightest = screenshot(view, tmp, "maximum_intensity")
+display.SplitVoxelBlendMode = "Composite"
+bounds = wavelet.GetDataInformation().GetBounds()
+display.SplitVoxelCroppingRegionPlanes = [bounds[0], 0.5 * (bounds[0] + bounds[1]), bounds[2], bounds[3],
+                                          bounds[4], bounds[5]]
+display.SplitVoxelCropping = 1
+cropped = screenshot(view, tmp, "cropped")
+display.SplitVoxelCroppingRegionFlags = "Inverted Cross"
+inverted = screenshot(view, tmp, "cropped_inverted_cross")
+display.SplitVoxelCroppingRegionFlags = "Sub-volume"
+display.SplitVoxelCropping = 0
+changed = [(np.abs(p - ours).max(axis=2) > 2).mean() for p in (brightest, cropped, inverted)]
+print("maximum intensity, cropped, inverted cross: %.3f, %.3f, %.3f of the pixels changed" % tuple(changed))
+assert min(changed) > 0.05, changed
+assert (np.abs(cropped - background).sum(axis=2) > 12).mean() < 0.9 * drawn.mean(), "the crop takes half away"
+assert np.abs(screenshot(view, tmp, "uncropped") - ours).max() <= 1
+
 # Depth against the other geometry of the view: a sphere in front of the volume hides it, one
 # behind it is drawn over.
 for z, in_front in ((60.0, True), (-60.0, False)):
