@@ -61,6 +61,24 @@ def test_modes_levels_and_exr(scene):
     assert (scene / "f.exr").read_bytes()[:4] == b"\x76\x2f\x31\x01"
 
 
+def test_split_voxels_draw_the_input_level_of_a_store_with_baselines(scene, tmp_path):
+    # Intensities close up: level-1 cells project larger than the tolerance, so split voxels
+    # draw the store's input level as the trilinear pyramid draws its level 0; without it, the
+    # split levels alone draw another picture.
+    svx("generate", "phantom", tmp_path / "p.mhd", "--size", "48")
+    store = tmp_path / "p.svx"
+    svx("convert", tmp_path / "p.mhd", store, "--kind", "intensity", "--brick", "8", "--baselines")
+    common = ["--size", "160x120", "--zoom", "3"]
+    svx("render", store, "-o", tmp_path / "split.png", *common)
+    svx("render", store, "-o", tmp_path / "levels.png", "--no-input-level", *common)
+    svx("render", store, "-o", tmp_path / "linear.png", "--mode", "linear", "--level", "0", *common)
+    split, levels, linear = (np.asarray(Image.open(tmp_path / n)).astype(int)
+                             for n in ("split.png", "levels.png", "linear.png"))
+    assert (linear.max(axis=2) > 0).mean() > 0.3, "the phantom must fill the view"
+    assert np.abs(split - linear).max() <= 1
+    assert (np.abs(levels - linear).max(axis=2) > 2).mean() > 0.01
+
+
 def test_volume_input_is_converted_in_memory(scene):
     report = json.loads(svx("render", scene / "shapes.vti", "--kind", "labels", "-o", scene / "v.png", "--size",
                             "64x48", "--json").stdout)

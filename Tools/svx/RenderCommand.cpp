@@ -114,8 +114,12 @@ void addRenderCommand(CLI::App& app)
     ->check(CLI::PositiveNumber);
   cmd
     ->add_option("--level", args->request.level,
-      "Render level L everywhere (cells of 2^L voxels; 0, the input, for nearest and linear)")
+      "Render level L everywhere (cells of 2^L voxels; 0, the input, for nearest and linear, and for split "
+      "voxels of a store converted with --baselines)")
     ->check(CLI::Range(0, 30));
+  cmd->add_flag("!--no-input-level", args->request.inputLevel,
+    "Split voxels of intensities: draw the split levels only, not the input level beneath them (a store converted "
+    "with --baselines keeps it) where level-1 cells project larger than the tolerance");
   cmd->add_option("--azimuth", args->request.azimuth, "Camera azimuth in degrees, after resetting it to the volume")
     ->capture_default_str();
   cmd->add_option("--elevation", args->request.elevation, "Camera elevation in degrees")->capture_default_str();

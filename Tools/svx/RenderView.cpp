@@ -138,6 +138,7 @@ nlohmann::json renderToFiles(const RenderRequest& args)
   settings.mode = mode;
   settings.cut.pixelTolerance = static_cast<float>(args.tolerance);
   settings.cut.forcedLevel = args.level;
+  settings.cut.inputLevel = args.inputLevel;
   settings.shading = vtkSplitVoxelTransferFunction::GetShading(property);
   settings.reconstruction.split =
     args.reconstruction == "constant" ? svx::SplitReconstruction::Constant : svx::SplitReconstruction::Smooth;

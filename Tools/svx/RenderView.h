@@ -32,6 +32,7 @@ struct RenderRequest
   double fullShadingGradient = -1.0; ///< data units per voxel; negative: chosen for the volume
   double tolerance = 1.0;
   int level = -1; ///< -1: chosen by tolerance
+  bool inputLevel = true; ///< split levels: the input level beneath them where the store keeps it
   double azimuth = 0.0;
   double elevation = 0.0;
   double zoom = 1.0;
