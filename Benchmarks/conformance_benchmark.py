@@ -68,11 +68,12 @@ def main():
             name, volume_name, inner, whole, 100.0 * wrong, gpu_inner, gpu_whole, picture))
     held = [r for r in rows if r[2] >= r[5] - 3.0]
     lines += ["", "The issue's target, svx at least as close to the fixed-point picture as VTK's GPU mapper less 3 dB "
-              "(away from edges): %d of %d. Where it misses, it mostly misses with no setting too (ct_engine, the "
-              "graded box): the difference is the reconstruction, split voxels of level 1 (cells of 2 voxels) "
-              "against the input's voxels, more than the setting. Gradient opacity and maximum intensity also "
-              "differ on the graded ball: svx takes the gradient from level 1's cell means and the maximum from "
-              "level 1's field, VTK both from the voxels." % (len(held), len(rows))]
+              "(away from edges): %d of %d. At this size the finest split cells project larger than a pixel, so "
+              "svx draws the input level beneath them (the input's voxels, trilinear, as VTK's mappers take them). "
+              "Where it misses, it mostly misses with no setting too, on the graded box, which fills its volume: "
+              "svx's volume reaches half a voxel beyond VTK's bounds (its outermost voxels whole), so every ray "
+              "crosses about a voxel more of it than VTK's do. Gradient opacity on the graded ball also differs: "
+              "VTK takes its gradient magnitude from its own per-voxel table." % (len(held), len(rows))]
     lines += ["", "Not drawn yet, each a VTK error and no picture: the average, additive and isosurface blend modes. "
               "Not yet as VTK draws them: a scaled vtkVolume (the camera is moved into the data's coordinates, "
               "right for rigid matrices only), and shading (the lights).", ""]
