@@ -88,7 +88,7 @@ def window_for_the_tests():
     return _WINDOW[0]
 
 
-def render(image, prop, mapper_name, setting):
+def render(image, prop, mapper_name, setting, zoom=1.0):
     window = window_for_the_tests()
     window.GetRenderers().RemoveAllItems()
     renderer = vtk.vtkRenderer()
@@ -116,6 +116,7 @@ def render(image, prop, mapper_name, setting):
     camera = renderer.GetActiveCamera()
     camera.Azimuth(30)
     camera.Elevation(20)
+    camera.Zoom(zoom)
     renderer.ResetCameraClippingRange()
     window.Render()
     return read_window(window)
@@ -222,10 +223,9 @@ def blend(mode):
 # draw the extreme value's colour and opacity).
 CHANGES_OPACITY = ("gradient opacity", "maximum intensity", "minimum intensity")
 
-# Where less agreement is all svx can give today: the largest value along a ray of ct_engine
-# lies in thin bright parts that level 1 (cells of 2 voxels, the finest a store keeps) blends
-# with their surroundings; VTK draws the input's voxels (issue 28, the input's own detail).
-LEAST_AGREEMENT = {("ct_engine", "maximum intensity"): 27.0}
+# Where less agreement is all svx can give today (none: since the input level, maximum
+# intensity on ct_engine, once 28.7 dB, agrees as the rest do).
+LEAST_AGREEMENT = {}
 
 SETTINGS = {
     "gradient opacity": gradient_opacity,
@@ -281,6 +281,29 @@ def test_setting_changes_and_agrees_with_vtk(name):
         print("%s: %.1f dB against VTK's fixed-point mapper away from edges (%.1f without the setting; "
               "%.1f dB in all), %.2f %% of pixels misplaced" % (
                   label, agreement, before, psnr(svx_set, vtk_set), 100.0 * wrong))
+
+
+def test_zoomed_in_the_input_level_draws_the_inputs_voxels():
+    # Zoomed in 4x, level-1 cells project to several pixels: the mapper draws the input level
+    # beneath them, the input's voxels as VTK draws them; without it, level 1's cells show.
+    engine = DATA / "ct_engine" / "engine.vti"
+    if not engine.exists():
+        pytest.skip("ct_engine is not in ../shared/data")
+    reader = vtk.vtkXMLImageDataReader()
+    reader.SetFileName(str(engine))
+    reader.Update()
+    image = reader.GetOutput()
+    prop = ramp_property(image, shade=False)
+
+    def split_levels_only(mapper, volume, bounds):
+        mapper.SetInputLevel(False)
+
+    reference = render(image, prop, "fixed point", plain, zoom=4.0)
+    with_input = interior_psnr(render(image, prop, "svx", plain, zoom=4.0), reference)
+    without = interior_psnr(render(image, prop, "svx", split_levels_only, zoom=4.0), reference)
+    print("ct_engine zoomed in 4x: %.1f dB against VTK's fixed-point mapper with the input level, %.1f without"
+          % (with_input, without))
+    assert with_input >= 33.0 and with_input >= without + 3.0, (with_input, without)
 
 
 def test_gradient_opacity_disabled_or_in_every_reconstruction():
