@@ -56,9 +56,8 @@ def main():
              "the yardstick of what two correct mappers share), with the same camera and `vtkVolumeProperty` "
              "(unshaded ramp). PSNR against the fixed-point picture, 8-bit RGB, away from either picture's edges "
              "and over the whole window; \"misplaced\": the share of the reference's drawn pixels that svx draws "
-             "or leaves empty otherwise, more than a pixel from the reference's edges. svx's volume reaches half a "
-             "voxel beyond VTK's bounds, its outermost voxels whole: the outline that the whole-window figures "
-             "count. `Testing/Python/test_splitvoxel_conformance.py` asserts the agreements." % (
+             "or leaves empty otherwise, more than a pixel from the reference's edges. The mapper ends the volume at "
+             "VTK's bounds, its outermost voxels' centres. `Testing/Python/test_splitvoxel_conformance.py` asserts the agreements." % (
                  conformance.SIZE, conformance.SIZE), "",
              "| setting | volume | svx dB (away from edges / all) | misplaced | VTK GPU dB (away from edges / all) "
              "| fixed point, svx, VTK GPU |",
@@ -70,10 +69,8 @@ def main():
     lines += ["", "The issue's target, svx at least as close to the fixed-point picture as VTK's GPU mapper less 3 dB "
               "(away from edges): %d of %d. At this size the finest split cells project larger than a pixel, so "
               "svx draws the input level beneath them (the input's voxels, trilinear, as VTK's mappers take them). "
-              "Where it misses, it mostly misses with no setting too, on the graded box, which fills its volume: "
-              "svx's volume reaches half a voxel beyond VTK's bounds (its outermost voxels whole), so every ray "
-              "crosses about a voxel more of it than VTK's do. Gradient opacity on the graded ball also differs: "
-              "VTK takes its gradient magnitude from its own per-voxel table." % (len(held), len(rows))]
+              "Where it misses: gradient opacity on the graded ball, whose gradients are weak everywhere (VTK "
+              "takes its gradient magnitudes from its own per-voxel table)." % (len(held), len(rows))]
     lines += ["", "Not drawn yet, each a VTK error and no picture: the average, additive and isosurface blend modes. "
               "Not yet as VTK draws them: a scaled vtkVolume (the camera is moved into the data's coordinates, "
               "right for rigid matrices only), and shading (the lights).", ""]

@@ -535,6 +535,7 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
   frame.settings.cut.pixelTolerance = static_cast<float>(tolerance);
   frame.settings.cut.forcedLevel = this->Level;
   frame.settings.cut.inputLevel = this->InputLevel;
+  frame.settings.centreBounds = true; // VTK's bounds: the outermost voxels' centres
   frame.settings.shading = vtkSplitVoxelTransferFunction::GetShading(property);
   frame.settings.shading.fullShadingGradient = this->FullShadingGradient < 0.0
     ? -1.0f

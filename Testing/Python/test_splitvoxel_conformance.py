@@ -5,9 +5,8 @@ they change VTK's, and the two pictures agree.
 Each setting is drawn by both mappers on the same volume, camera and vtkVolumeProperty. The
 checks: the pixels each mapper leaves empty are nearly the same (their intersection over
 union), the pictures are close (PSNR, 8-bit RGB), and a setting that changes VTK's picture
-changes svx's. Where they draw is compared to a pixel, what they draw away from the edges: svx's
-volume reaches half a voxel beyond VTK's bounds (its outermost voxels whole), a geometry
-difference of its own. Analytic volumes (a graded ball and a graded box, so that no boundary is
+changes svx's. Where they draw is compared to a pixel, what they draw away from the edges (each
+mapper's sampling of the bounds, its outermost voxels' centres, differs there). Analytic volumes (a graded ball and a graded box, so that no boundary is
 sharper than the mappers' sampling) run always; ct_engine too where ../shared/data holds it.
 """
 
@@ -154,8 +153,7 @@ def interior_psnr(svx, reference):
 
 def misplaced(svx, reference):
     """The share of the reference's drawn pixels where svx draws or leaves empty otherwise,
-    more than a pixel from the reference's edges (svx's volume reaches half a voxel beyond
-    VTK's bounds, the outermost voxels' halves)."""
+    more than a pixel from the reference's edges."""
     a, b = drawn(svx), drawn(reference)
     return np.logical_and(a != b, ~near_edge(b)).sum() / max(b.sum(), 1)
 

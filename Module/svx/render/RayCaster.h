@@ -221,8 +221,13 @@ SVX_HOSTDEV inline RayResult castRay(
   Accumulator acc;
   // Voxel space: p_voxel = (p_world - origin) / spacing + 0.5; t stays the world distance.
   const VoxelRay r((ray.origin - scene.origin) / scene.spacing + 0.5f, ray.direction / scene.spacing, -ray.direction);
+  // The volume's box: its voxels whole, or VTK's bounds, from the first voxel's centre to the
+  // last's (a single slice keeps its voxel's thickness, or nothing would show).
+  const glm::vec3 dims(scene.volumeDims);
+  const glm::vec3 inset = scene.centreBounds ? glm::vec3(glm::greaterThan(scene.volumeDims, Dims(1))) * 0.5f
+                                             : glm::vec3(0.0f);
   float tEnter, tExit;
-  boxSpan(r, glm::vec3(0.0f), glm::vec3(scene.volumeDims), tEnter, tExit);
+  boxSpan(r, inset, dims - inset, tEnter, tExit);
   tEnter = glm::max(tEnter, 0.0f);
   tExit = glm::min(tExit, tMax);
   // Front to back over the parts that clipping planes and cropping keep (RayClip.h).

@@ -209,6 +209,9 @@ struct RenderScene
   RayClip clip;
   /// Maximum and minimum take every value (visible: every code), unshaded.
   BlendMode blend = BlendMode::Composite;
+  /// The volume ends at its outermost voxels' centres, as VTK's bounds do (the mapper's);
+  /// otherwise at their outer faces, every cell whole.
+  bool centreBounds = false;
 };
 
 /// The cells of a leaf, from its slot.

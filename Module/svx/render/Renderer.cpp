@@ -363,6 +363,7 @@ RenderedImage Renderer::render(
   scene.hitOpacity = settings.hitOpacity;
   scene.clip = settings.clip;
   scene.blend = settings.blend;
+  scene.centreBounds = settings.centreBounds;
   image.cutBricks = cut.leaves.size();
   image.cutCells = cut.cells;
   image.cutMilliseconds = millisecondsSince(cutStart);

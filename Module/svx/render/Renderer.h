@@ -48,6 +48,8 @@ struct RenderSettings
   /// spacing (the data's, before a vtkVolume's matrix).
   RayClip clip;
   BlendMode blend = BlendMode::Composite;
+  /// The volume ends at its outermost voxels' centres, as VTK's bounds do (RenderScene.h).
+  bool centreBounds = false;
   /// Image-space level of detail (CpuRays.h): pixels between the rays of the first grid, 0 to
   /// choose it from the pixel tolerance (imageStepForTolerance; 1 where a level is forced), and
   /// the colour difference between neighbouring rays above which their block is refined.
