@@ -37,6 +37,8 @@ def main():
         volumes = list(conformance.volumes(name))
         if setting is conformance.plain:
             volumes.insert(1, next(conformance.volumes("cropping")))  # the graded box too
+            if conformance.ct_headsq():
+                volumes.append(conformance.ct_headsq())  # anisotropic spacing
         for volume_name, image, prop in volumes:
             reference = conformance.render(image, prop, "fixed point", setting)
             svx = conformance.render(image, prop, "svx", setting)
@@ -72,8 +74,9 @@ def main():
               "Where it misses: gradient opacity on the graded ball, whose gradients are weak everywhere (VTK "
               "takes its gradient magnitudes from its own per-voxel table)." % (len(held), len(rows))]
     lines += ["", "Not drawn yet, each a VTK error and no picture: the average, additive and isosurface blend modes. "
-              "Not yet as VTK draws them: a scaled vtkVolume (the camera is moved into the data's coordinates, "
-              "right for rigid matrices only), and shading (the lights).", ""]
+              "Not yet as VTK draws them: shading (the lights). A vtkVolume whose matrix is not rigid (scaled, "
+              "sheared) is drawn with each pixel's world ray mapped into the data's coordinates, its distances "
+              "the world's.", ""]
     with open(os.path.join(OUT, "conformance.md"), "w") as f:
         f.write("\n".join(lines))
 

@@ -69,13 +69,44 @@ struct vtkSplitVoxelVolumeMapper::Internals
 namespace
 {
 /// A point or a direction through a 4x4 matrix.
+/// m p (p itself where m is null).
 glm::dvec3 transformPoint(vtkMatrix4x4* m, const glm::dvec3& p, double w = 1.0)
 {
+  if (!m)
+  {
+    return p;
+  }
   double in[4] = { p.x, p.y, p.z, w };
   double out[4];
   m->MultiplyPoint(in, out);
   const double scale = w != 0.0 && out[3] != 0.0 ? 1.0 / out[3] : 1.0;
   return glm::dvec3(out[0], out[1], out[2]) * scale;
+}
+
+/// Whether a matrix only moves and turns (its linear part orthonormal, no perspective).
+bool isRigid(vtkMatrix4x4* m)
+{
+  constexpr double Tolerance = 1e-6;
+  for (int i = 0; i < 3; ++i)
+  {
+    if (std::abs(m->GetElement(3, i)) > Tolerance)
+    {
+      return false;
+    }
+    for (int j = 0; j < 3; ++j)
+    {
+      double dot = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        dot += m->GetElement(k, i) * m->GetElement(k, j);
+      }
+      if (std::abs(dot - (i == j ? 1.0 : 0.0)) > Tolerance)
+      {
+        return false;
+      }
+    }
+  }
+  return std::abs(m->GetElement(3, 3) - 1.0) <= Tolerance;
 }
 
 /// A world clipping plane in the data's coordinates (toWorld: the vtkVolume's matrix), as the
@@ -296,8 +327,8 @@ void vtkSplitVoxelVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
             }
             const glm::dvec3 ndc(
               (x + 0.5) / width * 2.0 - 1.0, (y + 0.5) / height * 2.0 - 1.0, 2.0 * in.Depths[p] - 1.0);
-            const glm::dvec3 world = transformPoint(fromWindow, ndc);
-            const glm::vec3 data(transformPoint(frame.toData, world));
+            // The distance along the pixel's ray, in the data's coordinates.
+            const glm::vec3 data(transformPoint(frame.toData, transformPoint(fromWindow, ndc)));
             const svx::Ray ray = frame.camera.pixelRay(x, y);
             in.RayLimits[p] = std::max(0.0f, glm::dot(data - ray.origin, ray.direction));
           }
@@ -472,19 +503,35 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
     in.SampledProperty = property;
     in.SampledAt = property->GetMTime();
   }
-  // The camera in the data's coordinates (the volume's matrix may move it in the world).
+  // The camera in the data's coordinates where the volume's matrix is rigid (it moves and turns
+  // the volume); else in the world's, each ray mapped into the data's (a scaled or sheared
+  // volume), its distances the data's, as VTK's mappers measure the opacity's unit distance.
   vtkCamera* camera = ren->GetActiveCamera();
   frame.toData = vtkSmartPointer<vtkMatrix4x4>::New();
   vtkMatrix4x4::Invert(vol->GetMatrix(), frame.toData);
+  const bool rigid = isRigid(vol->GetMatrix());
+  vtkMatrix4x4* toCamera = rigid ? frame.toData.Get() : nullptr;
   double position[3], focal[3], up[3];
   camera->GetPosition(position);
   camera->GetFocalPoint(focal);
   camera->GetViewUp(up);
-  const glm::dvec3 p = transformPoint(frame.toData, glm::dvec3(position[0], position[1], position[2]));
-  const glm::dvec3 f = transformPoint(frame.toData, glm::dvec3(focal[0], focal[1], focal[2]));
-  const glm::dvec3 u = transformPoint(frame.toData, glm::dvec3(up[0], up[1], up[2]), 0.0);
+  const glm::dvec3 p = transformPoint(toCamera, glm::dvec3(position[0], position[1], position[2]));
+  const glm::dvec3 f = transformPoint(toCamera, glm::dvec3(focal[0], focal[1], focal[2]));
+  const glm::dvec3 u = transformPoint(toCamera, glm::dvec3(up[0], up[1], up[2]), 0.0);
   frame.camera =
     svx::lookAt(glm::vec3(p), glm::vec3(f), glm::vec3(u), static_cast<float>(camera->GetViewAngle()), width, height);
+  if (!rigid)
+  {
+    frame.camera.mapsRays = true;
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        frame.camera.toData[c][r] = static_cast<float>(frame.toData->GetElement(r, c)); // glm: column major
+      }
+      frame.camera.toDataOffset[r] = static_cast<float>(frame.toData->GetElement(r, 3));
+    }
+  }
   frame.camera.parallel = camera->GetParallelProjection() != 0;
   frame.camera.parallelScale = static_cast<float>(camera->GetParallelScale());
   switch (this->BlendMode)

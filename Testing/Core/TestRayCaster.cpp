@@ -117,6 +117,36 @@ TEST(RayCaster, FaceOnCrossesBothValuesInOrder)
   EXPECT_GT(frontFirst.r, backFirst.r);
 }
 
+TEST(RayCaster, ACameraThatMapsItsRaysMeetsTheVolumeWhereTheWorldPlacesIt)
+{
+  // The same face-on ray, the volume stretched 3 times along x in the world (the camera's rays
+  // mapped back by a third along x) and sheared: the ray meets the volume where the world
+  // places it, and each value's opacity accumulates over its length in the data's coordinates
+  // (as VTK's mappers take the opacity's unit distance), a third of the world's.
+  const svx::Plane plane{ { 1, 0, 0 }, 0.0f };
+  const svx::Plane stored = svx::decodePlane(svx::encodePlane(plane));
+  const float crossing = 2.0f * (0.5f - stored.offset / stored.normal.x) - 0.5f;
+  svx::Renderer renderer(singleVoxel(plane));
+  // World = (3 x, y + 0.25 x, z): data = (x / 3, y - x / 12, z). In the data the ray runs
+  // along (1/3, -1/12, 0), its y from 0.75 to 0.25 while it crosses the volume, each unit of
+  // x a length of 1 / cos.
+  svx::Camera camera = rayCamera({ -15.0f, 0.625f, 0.5f }, { 1, 0, 0 });
+  camera.mapsRays = true;
+  camera.toData = glm::mat3(glm::vec3(1.0f / 3.0f, -1.0f / 12.0f, 0.0f), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1));
+  const float cos = glm::normalize(glm::vec3(1.0f / 3.0f, -1.0f / 12.0f, 0.0f)).x;
+  const float backLength = (crossing + 0.5f) / cos;
+  const float frontLength = (1.5f - crossing) / cos;
+  const svx::RenderedImage image = renderer.render(camera, twoMaterials(), unshaded());
+  const glm::vec4 p = image.rgba[0];
+  EXPECT_NEAR(p.a, 1.0f - std::exp(-(FrontTau * frontLength + BackTau * backLength)), 1e-4f);
+  EXPECT_NEAR(p.b, opacity(BackTau, backLength), 1e-4f);
+  EXPECT_NEAR(p.r, (1 - opacity(BackTau, backLength)) * opacity(FrontTau, frontLength), 1e-4f);
+  // The hit is a distance in the data's coordinates, from x = -5 there, within the volume.
+  ASSERT_GE(image.hitDepth[0], 0.0f);
+  EXPECT_GT(image.hitDepth[0], 4.5f / cos);
+  EXPECT_LT(image.hitDepth[0], 6.5f / cos);
+}
+
 TEST(RayCaster, EdgeOnStaysOnOneSide)
 {
   const svx::Plane plane{ { 1, 0, 0 }, 0.0f };

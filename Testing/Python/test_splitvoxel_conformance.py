@@ -111,11 +111,15 @@ def render(image, prop, mapper_name, setting, zoom=1.0):
     volume.SetProperty(prop)
     renderer.AddVolume(volume)
     setting(mapper, volume, image.GetBounds())
-    renderer.ResetCamera(image.GetBounds())
     camera = renderer.GetActiveCamera()
+    if hasattr(setting, "camera"):
+        setting.camera(camera)
+    renderer.ResetCamera(volume.GetBounds())
     camera.Azimuth(30)
     camera.Elevation(20)
     camera.Zoom(zoom)
+    if hasattr(setting, "dolly"):
+        camera.Dolly(setting.dolly)
     renderer.ResetCameraClippingRange()
     window.Render()
     return read_window(window)
@@ -191,6 +195,28 @@ def plane_through_a_moved_volume(mapper, volume, bounds):
     volume.SetPosition(3.0, -2.0, 0.0)
 
 
+def rotated_and_scaled(mapper, volume, bounds):
+    volume.SetOrigin(*centre(bounds))
+    volume.RotateZ(25.0)
+    volume.RotateX(-10.0)
+    volume.SetScale(1.5, 0.8, 1.2)
+    volume.SetPosition(3.0, -2.0, 0.0)
+
+
+def parallel_projection(mapper, volume, bounds):
+    pass
+
+
+parallel_projection.camera = lambda camera: camera.ParallelProjectionOn()
+
+
+def camera_inside(mapper, volume, bounds):
+    pass
+
+
+camera_inside.dolly = 8.0  # from ResetCamera's distance to an eighth of it: inside the box
+
+
 def cropping(flags):
     def setting(mapper, volume, bounds):
         mapper.CroppingOn()
@@ -220,6 +246,12 @@ def blend(mode):
 # its gradients at the voxels, 8-bit, svx from the cells' means; maximum and minimum intensity
 # draw the extreme value's colour and opacity).
 CHANGES_OPACITY = ("gradient opacity", "maximum intensity", "minimum intensity")
+# Settings that move the volume or the camera: each mapper samples the volume at other places.
+GEOMETRY = ("a clipping plane, the volume moved", "the volume rotated and scaled", "parallel projection",
+            "the camera inside the volume")
+# How different from the plain picture a setting's is, at least, in VTK's picture and in svx's
+# (PSNR below this; parallel projection changes a picture of a 30-degree view little).
+CHANGES_BELOW = {"parallel projection": 40.0}
 
 # Where less agreement is all svx can give today (none: since the input level, maximum
 # intensity on ct_engine, once 28.7 dB, agrees as the rest do).
@@ -232,6 +264,9 @@ SETTINGS = {
     "a clipping plane": one_plane,
     "two clipping planes": two_planes,
     "a clipping plane, the volume moved": plane_through_a_moved_volume,
+    "the volume rotated and scaled": rotated_and_scaled,
+    "parallel projection": parallel_projection,
+    "the camera inside the volume": camera_inside,
     "cropping, sub-volume": cropping("SubVolume"),
     "cropping, fence": cropping("Fence"),
     "cropping, inverted fence": cropping("InvertedFence"),
@@ -256,6 +291,29 @@ def volumes(name):
         yield "ct_engine", reader.GetOutput(), ramp_property(reader.GetOutput(), shade=False)
 
 
+def ct_headsq():
+    """(name, image, property) of ct_headsq (spacing 3.2 x 3.2 x 1.5), where ../shared/data holds it."""
+    path = DATA / "ct_headsq" / "headsq.mha"
+    if not path.exists():
+        return None
+    reader = vtk.vtkMetaImageReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    return "ct_headsq", reader.GetOutput(), ramp_property(reader.GetOutput(), shade=False)
+
+
+def test_anisotropic_spacing_agrees_with_vtk():
+    volume = ct_headsq()
+    if volume is None:
+        pytest.skip("ct_headsq is not in ../shared/data")
+    _, image, prop = volume
+    assert max(image.GetSpacing()) > 2.0 * min(image.GetSpacing())
+    reference = render(image, prop, "fixed point", plain)
+    agreement = interior_psnr(render(image, prop, "svx", plain), reference)
+    print("ct_headsq: %.1f dB against VTK's fixed-point mapper away from edges" % agreement)
+    assert agreement >= 33.0, agreement
+
+
 @pytest.mark.parametrize("name", list(SETTINGS))
 def test_setting_changes_and_agrees_with_vtk(name):
     for volume_name, image, prop in volumes(name):
@@ -265,15 +323,15 @@ def test_setting_changes_and_agrees_with_vtk(name):
         svx_set = render(image, prop, "svx", SETTINGS[name])
         label = "%s, %s" % (volume_name, name)
         # The setting matters to VTK's picture, and so to svx's.
-        assert psnr(vtk_set, vtk_plain) < 30.0, label
-        assert psnr(svx_set, svx_plain) < 30.0, label
+        assert psnr(vtk_set, vtk_plain) < CHANGES_BELOW.get(name, 30.0), label
+        assert psnr(svx_set, svx_plain) < CHANGES_BELOW.get(name, 30.0), label
         # Both leave the same pixels empty, to a pixel, and draw the rest alike, as without the
         # setting.
         wrong = misplaced(svx_set, vtk_set)
         assert wrong < 0.003, (label, wrong)
         agreement, before = interior_psnr(svx_set, vtk_set), interior_psnr(svx_plain, vtk_plain)
         assert agreement >= LEAST_AGREEMENT.get((volume_name, name), 33.0), (label, agreement, before)
-        if name not in CHANGES_OPACITY:
+        if name not in CHANGES_OPACITY + GEOMETRY:
             # Cutting parts away changes nothing in what remains.
             assert agreement >= before - 3.0, (label, agreement, before)
         print("%s: %.1f dB against VTK's fixed-point mapper away from edges (%.1f without the setting; "

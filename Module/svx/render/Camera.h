@@ -1,6 +1,11 @@
 /**
  * @file Camera.h
  * @brief A pinhole or parallel camera as plain data, and the primary ray of a pixel.
+ *
+ * A camera is in the volume's coordinates; or, for a volume placed in the world by a matrix that
+ * is not rigid (a vtkVolume scaled or sheared), in the world's, with the affine map that takes
+ * each pixel's ray into the volume's. Rays are in the volume's coordinates either way, their
+ * parameter t the distance there (where VTK's mappers, too, measure the opacity's unit distance).
  */
 #pragma once
 
@@ -14,7 +19,7 @@ namespace svx
 struct Ray
 {
   glm::vec3 origin;
-  glm::vec3 direction; ///< unit length, in world units
+  glm::vec3 direction; ///< unit length
 };
 
 struct Camera
@@ -28,6 +33,11 @@ struct Camera
   float parallelScale = 1.0f; ///< half the view height in world units (parallel)
   int width = 1;
   int height = 1;
+  /// When set, rays are taken from the world into the volume's coordinates by
+  /// p -> toData p + toDataOffset.
+  bool mapsRays = false;
+  glm::mat3 toData{ 1.0f };
+  glm::vec3 toDataOffset{ 0.0f };
 
   /// Half the view height at unit distance (perspective).
   SVX_HOSTDEV float halfHeightAtUnit() const { return glm::tan(glm::radians(viewAngle) * 0.5f); }
@@ -59,6 +69,17 @@ struct PixelRays
 
   SVX_HOSTDEV Ray operator()(int x, int y) const
   {
+    const Ray world = worldRay(x, y);
+    if (!camera.mapsRays)
+    {
+      return world;
+    }
+    return { camera.toData * world.origin + camera.toDataOffset, glm::normalize(camera.toData * world.direction) };
+  }
+
+  /// The pixel's ray in the camera's own coordinates.
+  SVX_HOSTDEV Ray worldRay(int x, int y) const
+  {
     const Camera& c = camera;
     const float sx = ((static_cast<float>(x) + 0.5f) / static_cast<float>(c.width)) * 2.0f - 1.0f;
     const float sy = ((static_cast<float>(y) + 0.5f) / static_cast<float>(c.height)) * 2.0f - 1.0f;
@@ -74,6 +95,25 @@ struct PixelRays
 SVX_HOSTDEV inline Ray Camera::pixelRay(int x, int y) const
 {
   return PixelRays(*this)(x, y);
+}
+
+/// A camera in the volume's coordinates that sees about what one that maps its rays sees: for
+/// choosing the cut (cell sizes against pixel sizes), exact for rigid maps and uniform scales.
+inline Camera cameraInData(const Camera& c)
+{
+  if (!c.mapsRays)
+  {
+    return c;
+  }
+  Camera d = c;
+  d.mapsRays = false;
+  d.position = c.toData * c.position + c.toDataOffset;
+  d.forward = glm::normalize(c.toData * c.forward);
+  d.right = glm::normalize(glm::cross(d.forward, c.toData * c.up));
+  d.up = glm::cross(d.right, d.forward);
+  // Data units per world unit, on average over the directions.
+  d.parallelScale = c.parallelScale * glm::pow(glm::abs(glm::determinant(c.toData)), 1.0f / 3.0f);
+  return d;
 }
 
 /// A camera from its position, focal point and view up (orthogonalised), as VTK sets one.

@@ -213,7 +213,8 @@ RenderedImage Renderer::render(
   { return key.representation == representation ? cache : *InputCache; };
   CutRequest request = settings.cut;
   request.inputLevel = request.inputLevel && InputCache;
-  Cut cut = selectCut(octree, camera, origin, spacing, visible, request, settings.clip);
+  const Camera inData = cameraInData(camera); // for the cut's cell sizes
+  Cut cut = selectCut(octree, inData, origin, spacing, visible, request, settings.clip);
   while (!fitsCaches(cut))
   {
     const bool coarsest =
@@ -232,7 +233,7 @@ RenderedImage Renderer::render(
     {
       request.pixelTolerance *= 1.5f;
     }
-    cut = selectCut(octree, camera, origin, spacing, visible, request, settings.clip);
+    cut = selectCut(octree, inData, origin, spacing, visible, request, settings.clip);
     image.coarsened = true;
   }
   image.pixelTolerance = request.pixelTolerance;
@@ -270,7 +271,7 @@ RenderedImage Renderer::render(
   const auto requestMissing = [&]
   {
     std::vector<BrickKey> split, input;
-    for (const BrickKey& key : loadingOrder(cut.leaves, slots, octree, brickSize, camera, origin, spacing))
+    for (const BrickKey& key : loadingOrder(cut.leaves, slots, octree, brickSize, inData, origin, spacing))
     {
       (key.representation == representation ? split : input).push_back(key);
     }
