@@ -56,7 +56,7 @@ def main():
              "`vtkFixedPointVolumeRayCastMapper` (the reference, half-voxel steps), by "
              "`vtkSplitVoxelVolumeMapper` and by `vtkGPUVolumeRayCastMapper` (on Mesa's software OpenGL here: "
              "the yardstick of what two correct mappers share), with the same camera and `vtkVolumeProperty` "
-             "(unshaded ramp). PSNR against the fixed-point picture, 8-bit RGB, away from either picture's edges "
+             "(a ramp, unshaded but for the shaded setting). PSNR against the fixed-point picture, 8-bit RGB, away from either picture's edges "
              "and over the whole window; \"misplaced\": the share of the reference's drawn pixels that svx draws "
              "or leaves empty otherwise, more than a pixel from the reference's edges. The mapper ends the volume at "
              "VTK's bounds, its outermost voxels' centres. `Testing/Python/test_splitvoxel_conformance.py` asserts the agreements." % (
@@ -74,9 +74,9 @@ def main():
               "Where it misses: gradient opacity on the graded ball, whose gradients are weak everywhere (VTK "
               "takes its gradient magnitudes from its own per-voxel table)." % (len(held), len(rows))]
     lines += ["", "Not drawn yet, each a VTK error and no picture: the average, additive and isosurface blend modes. "
-              "Not yet as VTK draws them: shading (the lights). A vtkVolume whose matrix is not rigid (scaled, "
-              "sheared) is drawn with each pixel's world ray mapped into the data's coordinates, its distances "
-              "the world's.", ""]
+              "Shading is the renderer's headlight (VTK's default light) with the property's coefficients; other "
+              "lights (scene lights, camera lights, vtkLightKit) are not taken yet. A vtkVolume whose matrix is not "
+              "rigid (scaled, sheared) is drawn with each pixel's world ray mapped into the data's coordinates.", ""]
     with open(os.path.join(OUT, "conformance.md"), "w") as f:
         f.write("\n".join(lines))
 

@@ -141,9 +141,9 @@ public:
 
   ///@{
   /// The gradient, in data units per input voxel, from which a sample is fully shaded; weaker
-  /// gradients blend towards the unshaded colour, so homogeneous regions stay unshaded. 0: full
-  /// shading wherever there is a gradient (VTK's mappers); negative (the default): 1/16 of the
-  /// data range for intensities, 0 for labels.
+  /// gradients blend towards the unshaded colour, so homogeneous regions stay unshaded. 0 (the
+  /// default): full shading wherever there is a gradient, as VTK's mappers shade; negative: 1/16
+  /// of the data range for intensities, 0 for labels (svx render's default).
   vtkSetMacro(FullShadingGradient, double);
   vtkGetMacro(FullShadingGradient, double);
   ///@}
@@ -300,7 +300,7 @@ protected:
   int SplitShading;
   double EdgeWidth;
   double SamplesPerCell;
-  double FullShadingGradient = -1.0;
+  double FullShadingGradient = 0.0;
   bool InteractiveConstantCells = true;
   int InputKind = INTENSITY;
   double InteractiveUpdateRate = 1.0;

@@ -195,6 +195,16 @@ def plane_through_a_moved_volume(mapper, volume, bounds):
     volume.SetPosition(3.0, -2.0, 0.0)
 
 
+def shaded(mapper, volume, bounds):
+    # The renderer's headlight, the property's coefficients.
+    prop = volume.GetProperty()
+    prop.ShadeOn()
+    prop.SetAmbient(0.1)
+    prop.SetDiffuse(0.7)
+    prop.SetSpecular(0.2)
+    prop.SetSpecularPower(10.0)
+
+
 def rotated_and_scaled(mapper, volume, bounds):
     volume.SetOrigin(*centre(bounds))
     volume.RotateZ(25.0)
@@ -252,12 +262,16 @@ GEOMETRY = ("a clipping plane, the volume moved", "the volume rotated and scaled
 # How different from the plain picture a setting's is, at least, in VTK's picture and in svx's
 # (PSNR below this; parallel projection changes a picture of a 30-degree view little).
 CHANGES_BELOW = {"parallel projection": 40.0}
+# Settings that change the colours: the relative check of cutting settings does not apply.
+SHADING = ("shaded",)
 
-# Where less agreement is all svx can give today (none: since the input level, maximum
-# intensity on ct_engine, once 28.7 dB, agrees as the rest do).
-LEAST_AGREEMENT = {}
+# Where VTK's own two mappers agree less, so svx's target is less (the issue's: VTK GPU's
+# agreement less 3 dB): shaded ct_engine, where VTK's GPU mapper is 32.4 dB from the fixed-point
+# one here (Benchmarks/conformance_benchmark.py).
+LEAST_AGREEMENT = {("ct_engine", "shaded"): 29.4}
 
 SETTINGS = {
+    "shaded": shaded,
     "gradient opacity": gradient_opacity,
     "maximum intensity": blend("MaximumIntensity"),
     "minimum intensity": blend("MinimumIntensity"),
@@ -277,6 +291,8 @@ SETTINGS = {
 
 def volumes(name):
     """(name, image, property) of the volumes a setting is tried on."""
+    if name == "shaded" and ct_headsq():
+        yield ct_headsq()
     if name.startswith("cropping") or name == "minimum intensity":
         box = graded_box()
         yield "graded box", box, ramp_property(box, shade=False, floor=0.01)
@@ -331,7 +347,7 @@ def test_setting_changes_and_agrees_with_vtk(name):
         assert wrong < 0.003, (label, wrong)
         agreement, before = interior_psnr(svx_set, vtk_set), interior_psnr(svx_plain, vtk_plain)
         assert agreement >= LEAST_AGREEMENT.get((volume_name, name), 33.0), (label, agreement, before)
-        if name not in CHANGES_OPACITY + GEOMETRY:
+        if name not in CHANGES_OPACITY + GEOMETRY + SHADING:
             # Cutting parts away changes nothing in what remains.
             assert agreement >= before - 3.0, (label, agreement, before)
         print("%s: %.1f dB against VTK's fixed-point mapper away from edges (%.1f without the setting; "
