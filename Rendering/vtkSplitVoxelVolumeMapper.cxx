@@ -11,6 +11,8 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -46,6 +48,8 @@ struct vtkSplitVoxelVolumeMapper::Internals
   vtkSmartPointer<vtkSplitVoxelImageData> Converted;
   vtkMTimeType ConvertedAt = 0;
   std::string ConvertedArray; ///< the point array converted ("": the active scalars)
+  bool ConvertedCells = false;  ///< ... of the cell data (a value per cell, at its centre)
+  bool DrawsCells = false;      ///< the input rendered now is a conversion of cell data
   // The renderer of the current volume, and the transfer function sampled for it.
   std::shared_ptr<const svx::VolumeSource> Source;
   std::unique_ptr<svx::Renderer> Renderer;
@@ -209,6 +213,7 @@ vtkSplitVoxelImageData* vtkSplitVoxelVolumeMapper::GetSplitVoxelInput()
   vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
   if (auto* ready = vtkSplitVoxelImageData::SafeDownCast(input); ready && ready->HasSplitVoxels())
   {
+    this->Internal->DrawsCells = false;
     return ready;
   }
   if (!input)
@@ -217,18 +222,55 @@ vtkSplitVoxelImageData* vtkSplitVoxelVolumeMapper::GetSplitVoxelInput()
   }
   Internals& in = *this->Internal;
   const bool baselines = this->ReconstructionMode != SPLIT;
-  // The point array SelectScalarArray names (ParaView's coloured array), else the active scalars.
-  const std::string array = this->ScalarMode == VTK_SCALAR_MODE_USE_POINT_FIELD_DATA &&
-      this->ArrayAccessMode == VTK_GET_ARRAY_BY_NAME && this->ArrayName
-    ? this->ArrayName
-    : "";
+  // Point data or cell data, as vtkVolumeMapper's scalar mode says (the default: the point
+  // scalars, else the cell scalars); the array SelectScalarArray names (ParaView's coloured
+  // array), else the active scalars.
+  const int mode = this->ScalarMode;
+  const bool cells = mode == VTK_SCALAR_MODE_USE_CELL_DATA || mode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA ||
+    (mode == VTK_SCALAR_MODE_DEFAULT && !input->GetPointData()->GetScalars() && input->GetCellData()->GetScalars());
+  const bool byName = (mode == VTK_SCALAR_MODE_USE_POINT_FIELD_DATA || mode == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA) &&
+    this->ArrayAccessMode == VTK_GET_ARRAY_BY_NAME && this->ArrayName;
+  const std::string array = byName ? this->ArrayName : "";
   const bool inputLevel = this->InputLevel && !baselines;
   const bool stale = !in.Converted || input->GetMTime() > in.ConvertedAt ||
     in.Converter->GetKind() != this->InputKind || (baselines && !in.Converted->HasBaselines()) ||
-    (inputLevel && !in.Converter->GetKeepInputLevel()) || array != in.ConvertedArray;
+    (inputLevel && !in.Converter->GetKeepInputLevel()) || array != in.ConvertedArray || cells != in.ConvertedCells;
   if (stale)
   {
-    if (array.empty())
+    vtkSmartPointer<vtkImageData> converted = input;
+    if (cells)
+    {
+      // A value per cell: an image whose points are the cells' centres.
+      vtkDataArray* values =
+        array.empty() ? input->GetCellData()->GetScalars() : input->GetCellData()->GetArray(array.c_str());
+      if (!values)
+      {
+        vtkErrorMacro(<< "no cell array " << (array.empty() ? std::string("of active scalars") : "'" + array + "'")
+                      << " to render");
+        return nullptr;
+      }
+      int dims[3];
+      double origin[3], spacing[3];
+      input->GetDimensions(dims);
+      input->GetOrigin(origin);
+      input->GetSpacing(spacing);
+      converted = vtkSmartPointer<vtkImageData>::New();
+      for (int a = 0; a < 3; ++a)
+      {
+        if (dims[a] > 1)
+        {
+          origin[a] += 0.5 * spacing[a];
+          --dims[a];
+        }
+      }
+      converted->SetDimensions(dims);
+      converted->SetOrigin(origin);
+      converted->SetSpacing(spacing);
+      converted->SetDirectionMatrix(input->GetDirectionMatrix());
+      converted->GetPointData()->SetScalars(values);
+    }
+    in.ConvertedCells = cells;
+    if (array.empty() || cells)
     {
       in.Converter->SetInputArrayToProcess(
         0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
@@ -238,7 +280,7 @@ vtkSplitVoxelImageData* vtkSplitVoxelVolumeMapper::GetSplitVoxelInput()
       in.Converter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, array.c_str());
     }
     in.ConvertedArray = array;
-    in.Converter->SetInputData(input);
+    in.Converter->SetInputData(converted);
     in.Converter->SetKind(this->InputKind);
     in.Converter->SetBaselines(baselines);
     in.Converter->SetKeepInputLevel(inputLevel);
@@ -248,6 +290,7 @@ vtkSplitVoxelImageData* vtkSplitVoxelVolumeMapper::GetSplitVoxelInput()
     in.Converted->ShallowCopy(in.Converter->GetOutput());
     in.ConvertedAt = input->GetMTime();
   }
+  in.DrawsCells = cells;
   return in.Converted->HasSplitVoxels() ? in.Converted.Get() : nullptr;
 }
 
@@ -582,7 +625,8 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
   frame.settings.cut.pixelTolerance = static_cast<float>(tolerance);
   frame.settings.cut.forcedLevel = this->Level;
   frame.settings.cut.inputLevel = this->InputLevel;
-  frame.settings.centreBounds = true; // VTK's bounds: the outermost voxels' centres
+  // VTK's bounds: the outermost voxels' centres; for cell data, the outermost cells' faces.
+  frame.settings.centreBounds = !this->Internal->DrawsCells;
   frame.settings.shading = vtkSplitVoxelTransferFunction::GetShading(property);
   frame.settings.shading.fullShadingGradient = this->FullShadingGradient < 0.0
     ? -1.0f

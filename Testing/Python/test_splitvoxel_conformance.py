@@ -318,6 +318,40 @@ def ct_headsq():
     return "ct_headsq", reader.GetOutput(), ramp_property(reader.GetOutput(), shade=False)
 
 
+def cells_of(points):
+    """The same values as the cell data of an image one point larger on each axis, its cells
+    centred where the points were."""
+    cells = vtk.vtkImageData()
+    d, sp, o = points.GetDimensions(), points.GetSpacing(), points.GetOrigin()
+    cells.SetDimensions(d[0] + 1, d[1] + 1, d[2] + 1)
+    cells.SetSpacing(sp)
+    cells.SetOrigin(*[o[a] - 0.5 * sp[a] for a in range(3)])
+    cells.GetCellData().SetScalars(points.GetPointData().GetScalars())
+    return cells
+
+
+def test_cell_data_is_drawn_at_the_cells_centres():
+    # vtkVolumeMapper's scalar modes: cell data drawn as VTK's fixed-point mapper draws the same
+    # values as point data at the cells' centres (VTK's GPU mapper: 43.6 dB here); the default
+    # mode takes the cell scalars where there are no point scalars; a named cell array too.
+    ball = graded_ball()
+    cells = cells_of(ball)
+    prop = ramp_property(ball, shade=False)
+    reference = render(ball, prop, "fixed point", plain)
+
+    def use_cells(mapper, volume, bounds):
+        mapper.SetScalarModeToUseCellData()
+
+    def by_name(mapper, volume, bounds):
+        mapper.SetScalarModeToUseCellFieldData()
+        mapper.SelectScalarArray("values")
+
+    for setting in (use_cells, plain, by_name):
+        agreement = interior_psnr(render(cells, prop, "svx", setting), reference)
+        print("cell data, %s: %.1f dB against the fixed-point mapper's point data" % (setting.__name__, agreement))
+        assert agreement >= 40.0, (setting.__name__, agreement)
+
+
 def test_anisotropic_spacing_agrees_with_vtk():
     volume = ct_headsq()
     if volume is None:
