@@ -73,7 +73,8 @@ def main():
               "svx draws the input level beneath them (the input's voxels, trilinear, as VTK's mappers take them). "
               "Where it misses: gradient opacity on the graded ball, whose gradients are weak everywhere (VTK "
               "takes its gradient magnitudes from its own per-voxel table)." % (len(held), len(rows))]
-    lines += ["", "Not drawn yet, each a VTK error and no picture: the average, additive and isosurface blend modes. "
+    lines += ["", "Not drawn yet, a VTK error and no picture: the isosurface blend mode. Average intensity and additive, "
+              "which VTK's fixed-point mapper does not draw, are checked against VTK's GPU mapper in the test. "
               "Shading is the renderer's headlight (VTK's default light) with the property's coefficients; other "
               "lights (scene lights, camera lights, vtkLightKit) are not taken yet. A vtkVolume whose matrix is not "
               "rigid (scaled, sheared) is drawn with each pixel's world ray mapped into the data's coordinates.", ""]

@@ -92,6 +92,8 @@
           <Entry text="Composite" value="0" />
           <Entry text="Maximum Intensity" value="1" />
           <Entry text="Minimum Intensity" value="2" />
+          <Entry text="Average Intensity" value="3" />
+          <Entry text="Additive" value="4" />
         </EnumerationDomain>
         <Documentation>How the samples along a ray make its pixel, as vtkVolumeMapper's blend
           modes.</Documentation>

@@ -588,13 +588,30 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
     case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
       frame.settings.blend = svx::BlendMode::Minimum;
       break;
+    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
+    {
+      frame.settings.blend = svx::BlendMode::Average;
+      // The values the average takes (AverageIPScalarRange), as codes.
+      const svx::ValueCodec& codec = this->Internal->Source->info().codec;
+      if (codec.kind() == svx::VolumeKind::Intensity)
+      {
+        const double* range = this->GetAverageIPScalarRange();
+        frame.settings.sums.averageLow = codec.encode(std::max(range[0], -1e300));
+        frame.settings.sums.averageHigh = codec.encode(std::min(range[1], 1e300));
+      }
+      break;
+    }
+    case vtkVolumeMapper::ADDITIVE_BLEND:
+      frame.settings.blend = svx::BlendMode::Additive;
+      break;
     default:
     {
       static const char* const names[] = { "composite", "maximum intensity", "minimum intensity",
         "average intensity", "additive", "isosurface", "slice" };
       const bool named = this->BlendMode >= 0 && this->BlendMode < 7;
       vtkErrorMacro("the " << (named ? names[this->BlendMode] : "unknown") << " blend mode (" << this->BlendMode
-                           << ") is not drawn by this mapper yet; composite, maximum and minimum intensity are");
+                           << ") is not drawn by this mapper yet; composite, maximum, minimum and average "
+                              "intensity and additive are");
       return false;
     }
   }

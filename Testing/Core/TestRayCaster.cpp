@@ -147,6 +147,41 @@ TEST(RayCaster, ACameraThatMapsItsRaysMeetsTheVolumeWhereTheWorldPlacesIt)
   EXPECT_LT(image.hitDepth[0], 6.5f / cos);
 }
 
+TEST(RayCaster, AverageAndAdditiveBlendingSumTheSamplesOpacityTimesValue)
+{
+  // VTK's average intensity and additive blends through the face-on split voxel: per sample of
+  // the step h, opacity over h times the value normalised to the code range, summed (additive)
+  // or averaged over the samples (average); a gray, opaque pixel.
+  const svx::Plane plane{ { 1, 0, 0 }, 0.0f };
+  const svx::Plane stored = svx::decodePlane(svx::encodePlane(plane));
+  const float crossing = 2.0f * (0.5f - stored.offset / stored.normal.x) - 0.5f;
+  const float backLength = crossing + 0.5f, frontLength = 1.5f - crossing;
+  const float h = 0.25f;
+  const auto sample = [&](float tau, int code) { return opacity(tau, h) * static_cast<float>(code) / 255.0f; };
+  const float sum = backLength / h * sample(BackTau, 2) + frontLength / h * sample(FrontTau, 1);
+  for (const svx::BlendMode blend : { svx::BlendMode::Additive, svx::BlendMode::Average })
+  {
+    svx::Renderer renderer(singleVoxel(plane));
+    svx::RenderSettings s = unshaded();
+    s.blend = blend;
+    s.sums.step = h;
+    const glm::vec4 p = renderer.render(rayCamera({ -5.0f, 0.5f, 0.5f }, { 1, 0, 0 }), twoMaterials(), s).rgba[0];
+    const float expected = blend == svx::BlendMode::Additive ? sum : sum / ((backLength + frontLength) / h);
+    EXPECT_NEAR(p.r, expected, 1e-5f) << static_cast<int>(blend);
+    EXPECT_EQ(p.r, p.g);
+    EXPECT_EQ(p.a, 1.0f);
+  }
+  // The average takes only the codes of its range: the front value alone.
+  svx::Renderer renderer(singleVoxel(plane));
+  svx::RenderSettings s = unshaded();
+  s.blend = svx::BlendMode::Average;
+  s.sums.step = h;
+  s.sums.averageLow = 1;
+  s.sums.averageHigh = 1;
+  const glm::vec4 p = renderer.render(rayCamera({ -5.0f, 0.5f, 0.5f }, { 1, 0, 0 }), twoMaterials(), s).rgba[0];
+  EXPECT_NEAR(p.r, sample(FrontTau, 1), 1e-5f);
+}
+
 TEST(RayCaster, EdgeOnStaysOnOneSide)
 {
   const svx::Plane plane{ { 1, 0, 0 }, 0.0f };

@@ -437,6 +437,21 @@ def test_gradient_opacity_disabled_or_in_every_reconstruction():
         assert psnr(a, b) < 30.0, reconstruction
 
 
+@pytest.mark.parametrize("mode", ["AverageIntensity", "Additive"])
+def test_average_and_additive_agree_with_vtks_gpu_mapper(mode):
+    # VTK's fixed-point mapper draws neither; its GPU mapper (here on Mesa) is the reference.
+    ball = graded_ball()
+    prop = ramp_property(ball, shade=False)
+    drawn_by_gpu = render(ball, prop, "gpu", blend(mode))
+    if not drawn(drawn_by_gpu).any():
+        pytest.skip("VTK's GPU mapper draws nothing here")
+    svx = render(ball, prop, "svx", blend(mode))
+    agreement = interior_psnr(svx, drawn_by_gpu)
+    print("graded ball, %s: %.1f dB against VTK's GPU mapper" % (mode, agreement))
+    assert agreement >= 40.0, agreement
+    assert psnr(svx, render(ball, prop, "svx", plain)) < 30.0, "the blend mode changes the picture"
+
+
 def test_blend_mode_changed_between_frames():
     """The brick cache's visibility follows the blend mode: maximum intensity after composite
     frames (whose cut left transparent bricks out) equals it drawn first; unsupported modes are
@@ -459,7 +474,7 @@ def test_blend_mode_changed_between_frames():
     assert np.array_equal(read_window(window), first)
     errors = []
     mapper.AddObserver("ErrorEvent", lambda caller, event: errors.append(event))
-    mapper.SetBlendModeToAdditive()
+    mapper.SetBlendModeToIsoSurface()
     window.Render()
     assert errors and not drawn(read_window(window)).any()
 

@@ -239,7 +239,7 @@ SVX_HOSTDEV inline RayResult castRay(
   }
   if (scene.blend != BlendMode::Composite)
   {
-    acc.finishExtreme(scene.transfer);
+    acc.finishBlend(scene.transfer, scene.blend);
   }
   return acc.result;
 }

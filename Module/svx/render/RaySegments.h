@@ -97,6 +97,10 @@ struct Accumulator
   /// Maximum and minimum blending: the extreme code so far, once `extremeSeen`.
   uint16_t extreme = 0;
   bool extremeSeen = false;
+  /// Average and additive blending: the sum of the samples' opacity times normalised value,
+  /// and the samples counted (lengths over the sample step).
+  float sum = 0.0f;
+  float samples = 0.0f;
 
   SVX_HOSTDEV bool saturated(float limit) const { return result.alpha >= limit; }
 
@@ -108,10 +112,38 @@ struct Accumulator
       extremeSeen = true;
     }
   }
-  /// The pixel of the extreme code: its colour and its opacity over one unit distance, as
-  /// VTK's mappers draw maximum and minimum intensity.
-  SVX_HOSTDEV void finishExtreme(const TransferFunctionView& transfer)
+  /// A segment [t0, t1] of one code for the sums: as many samples as the step fits in it, each
+  /// its opacity over the step times its normalised value.
+  SVX_HOSTDEV void takeSum(const TransferFunctionView& transfer, const SampleSums& sums, uint16_t code, bool average,
+    float t0, float t1)
   {
+    const float n = (t1 - t0) / sums.step;
+    if (!(n > 0.0f) || (average && (code < sums.averageLow || code > sums.averageHigh)))
+    {
+      return;
+    }
+    samples += n;
+    const float tau = transfer.lookup(code).a;
+    if (tau > 0.0f)
+    {
+      sum += n * opacityFromExtinction(tau, sums.step) * static_cast<float>(code) * sums.perCode;
+    }
+  }
+  /// The pixel of a blend other than composite. Maximum and minimum: the extreme code's colour
+  /// and its opacity over one unit distance; average and additive: the gray level of the mean or
+  /// the sum, opaque where the ray took samples; as VTK's mappers draw them.
+  SVX_HOSTDEV void finishBlend(const TransferFunctionView& transfer, BlendMode blend)
+  {
+    if (blend == BlendMode::Average || blend == BlendMode::Additive)
+    {
+      if (samples > 0.0f)
+      {
+        const float gray = glm::clamp(blend == BlendMode::Average ? sum / samples : sum, 0.0f, 1.0f);
+        result.color = glm::vec3(gray);
+        result.alpha = 1.0f;
+      }
+      return;
+    }
     if (!extremeSeen)
     {
       return;
@@ -142,24 +174,33 @@ struct Accumulator
     result.alpha += transmitted * a;
   }
 };
-/// Maximum and minimum blending: a sample's code taken for the ray's extreme (true), or
-/// composite blending (false: the caller adds the sample).
-SVX_HOSTDEV inline bool tookExtreme(const RenderScene& scene, uint16_t code, Accumulator& acc)
+/// A blend other than composite: a segment [t0, t1] of a code taken for the ray's extreme or
+/// sums (true); composite blending: false, the caller adds the segment.
+SVX_HOSTDEV inline bool takenByBlend(const RenderScene& scene, uint16_t code, float t0, float t1, Accumulator& acc)
 {
-  if (scene.blend == BlendMode::Composite)
+  switch (scene.blend)
   {
-    return false;
+    case BlendMode::Composite:
+      return false;
+    case BlendMode::Maximum:
+    case BlendMode::Minimum:
+      acc.takeExtreme(code, scene.blend == BlendMode::Maximum);
+      return true;
+    default:
+      acc.takeSum(scene.transfer, scene.sums, code, scene.blend == BlendMode::Average, t0, t1);
+      return true;
   }
-  acc.takeExtreme(code, scene.blend == BlendMode::Maximum);
-  return true;
 }
 
-/// Whether a part whose values lie in [low, high] can change the ray's pixel: always under
-/// composite blending, only beyond the extreme so far under maximum and minimum.
+/// Whether a part whose values lie in [low, high] can change the ray's pixel: always, but
+/// under maximum and minimum only beyond the extreme so far.
 SVX_HOSTDEV inline bool canChangeExtreme(const RenderScene& scene, const Accumulator& acc, uint16_t low, uint16_t high)
 {
-  return scene.blend == BlendMode::Composite || !acc.extremeSeen ||
-    (scene.blend == BlendMode::Maximum ? high > acc.extreme : low < acc.extreme);
+  if (scene.blend != BlendMode::Maximum && scene.blend != BlendMode::Minimum)
+  {
+    return true;
+  }
+  return !acc.extremeSeen || (scene.blend == BlendMode::Maximum ? high > acc.extreme : low < acc.extreme);
 }
 
 /// A gradient strength that always shades fully (a plane the fit found is a boundary).
@@ -169,7 +210,7 @@ constexpr float BoundaryStrength = 3.0e38f;
 SVX_HOSTDEV inline void addLitCode(
   const RenderScene& scene, uint16_t code, const Light& light, float t0, float t1, Accumulator& acc)
 {
-  if (tookExtreme(scene, code, acc))
+  if (takenByBlend(scene, code, t0, t1, acc))
   {
     return;
   }
@@ -182,7 +223,7 @@ SVX_HOSTDEV inline void addLitCode(
 }
 
 /// A segment of one code whose transfer function entry (rgb, extinction > 0) is at hand (the
-/// caller has taken the code for maximum and minimum blending: tookExtreme).
+/// caller has given the segment to a blend other than composite: takenByBlend).
 SVX_HOSTDEV inline void addLitEntry(const RenderScene& scene, const glm::vec4& entry, uint16_t code, const Light& light,
   float t0, float t1, Accumulator& acc)
 {
@@ -194,7 +235,7 @@ SVX_HOSTDEV inline void addLitEntry(const RenderScene& scene, const glm::vec4& e
 SVX_HOSTDEV inline void addCode(const RenderScene& scene, uint16_t code, const glm::vec3& voxelGradient, float strength,
   const glm::vec3& towardsEye, float t0, float t1, Accumulator& acc)
 {
-  if (tookExtreme(scene, code, acc))
+  if (takenByBlend(scene, code, t0, t1, acc))
   {
     return;
   }

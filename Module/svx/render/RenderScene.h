@@ -52,7 +52,21 @@ enum class BlendMode : int
 {
   Composite = 0, ///< front to back, each sample's colour over what lies behind it
   Maximum = 1,   ///< the largest value along the ray, through the transfer function
-  Minimum = 2    ///< the smallest
+  Minimum = 2,   ///< the smallest
+  /// VTK's average intensity: the mean, over the ray's samples whose value lies in the average
+  /// range, of opacity times the value (normalised to the code range), as a gray level.
+  Average = 3,
+  /// VTK's additive: the sum over the ray's samples of opacity times the normalised value.
+  Additive = 4
+};
+
+/// Average and additive blending: what a sample is (RenderScene::sums).
+struct SampleSums
+{
+  float step = 1.0f;        ///< the length a sample stands for (VTK's sample distance)
+  float perCode = 1.0f;     ///< 1 / (codes - 1): a code's value normalised to [0, 1]
+  uint16_t averageLow = 0;  ///< the codes the average takes
+  uint16_t averageHigh = 0xFFFF;
 };
 
 /// Blinn-Phong with a headlight, the volume property's coefficients (Lighting.h).
@@ -207,8 +221,9 @@ struct RenderScene
   float hitOpacity = 0.5f;
   /// Clipping planes and cropping, in the coordinates of origin and spacing.
   RayClip clip;
-  /// Maximum and minimum take every value (visible: every code), unshaded.
+  /// Other than composite, every value counts (visible: every code), unshaded.
   BlendMode blend = BlendMode::Composite;
+  SampleSums sums;
   /// The volume ends at its outermost voxels' centres, as VTK's bounds do (the mapper's);
   /// otherwise at their outer faces, every cell whole.
   bool centreBounds = false;

@@ -364,6 +364,12 @@ RenderedImage Renderer::render(
   scene.hitOpacity = settings.hitOpacity;
   scene.clip = settings.clip;
   scene.blend = settings.blend;
+  scene.sums = settings.sums;
+  if (!(scene.sums.step > 0.0f))
+  {
+    scene.sums.step = scene.minSpacing / scene.reconstruction.samplesPerCell;
+  }
+  scene.sums.perCode = 1.0f / static_cast<float>(std::max(static_cast<int>(info.codec.codeCount()) - 1, 1));
   scene.centreBounds = settings.centreBounds;
   image.cutBricks = cut.leaves.size();
   image.cutCells = cut.cells;

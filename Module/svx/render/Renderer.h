@@ -48,6 +48,9 @@ struct RenderSettings
   /// spacing (the data's, before a vtkVolume's matrix).
   RayClip clip;
   BlendMode blend = BlendMode::Composite;
+  /// Average and additive blending: the codes the average takes, and the length a sample
+  /// stands for (0: the input level's sample step, the smallest spacing over samplesPerCell).
+  SampleSums sums{ 0.0f };
   /// The volume ends at its outermost voxels' centres, as VTK's bounds do (RenderScene.h).
   bool centreBounds = false;
   /// Image-space level of detail (CpuRays.h): pixels between the rays of the first grid, 0 to

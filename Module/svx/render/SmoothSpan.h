@@ -138,7 +138,7 @@ SVX_HOSTDEV inline void addSmoothSpan(const RenderScene& scene, const CellGridVi
   // Gradient opacity needs every sample's gradient, even that of a cell of one value (its
   // neighbours' means may differ).
   const bool gradientOpacity = scene.transfer.gradientOpacity();
-  const bool extremes = scene.blend != BlendMode::Composite;
+  const bool blended = scene.blend != BlendMode::Composite;
   SmoothCell c(g);
   const auto partEnd = [&](float t, float step)
   { return glm::min(glm::max((glm::floor(t / step) + 1.0f) * step, nudged(r, t)), t1); };
@@ -237,7 +237,7 @@ SVX_HOSTDEV inline void addSmoothSpan(const RenderScene& scene, const CellGridVi
       const glm::vec2 sides = glm::mix(c.rampSides[0], c.rampSides[1], (middle - c.rampFrom) / (c.rampTo - c.rampFrom));
       const float distance = rayPlaneDistance(c.plane, q - glm::vec3(cell)) * edge;
       const uint16_t code = roundedCode(sides.x + frontShare(edgeWidthAt(scene, g), distance) * (sides.y - sides.x));
-      if (extremes && tookExtreme(scene, code, acc))
+      if (blended && takenByBlend(scene, code, t, tEnd, acc))
       {
         t = tEnd;
         continue;
@@ -251,7 +251,7 @@ SVX_HOSTDEV inline void addSmoothSpan(const RenderScene& scene, const CellGridVi
       continue;
     }
     const uint16_t code = roundedCode(c.value(scene, g, p, q));
-    if (extremes && tookExtreme(scene, code, acc))
+    if (blended && takenByBlend(scene, code, t, tEnd, acc))
     {
       t = tEnd;
       continue;
