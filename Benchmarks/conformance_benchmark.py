@@ -75,8 +75,9 @@ def main():
               "takes its gradient magnitudes from its own per-voxel table)." % (len(held), len(rows))]
     lines += ["", "Not drawn yet, a VTK error and no picture: the isosurface blend mode. Average intensity and additive, "
               "which VTK's fixed-point mapper does not draw, are checked against VTK's GPU mapper in the test. "
-              "Shading is the renderer's headlight (VTK's default light) with the property's coefficients; other "
-              "lights (scene lights, camera lights, vtkLightKit) are not taken yet. A vtkVolume whose matrix is not "
+              "Shading takes the renderer's lights as VTK's mappers do: a headlight along each ray, other lights "
+              "(scene lights, camera lights, a vtkLightKit's) directional, lighting the side the gradient points away "
+              "from. A vtkVolume whose matrix is not "
               "rigid (scaled, sheared) is drawn with each pixel's world ray mapped into the data's coordinates.", ""]
     with open(os.path.join(OUT, "conformance.md"), "w") as f:
         f.write("\n".join(lines))

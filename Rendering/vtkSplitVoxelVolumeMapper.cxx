@@ -16,6 +16,8 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -111,6 +113,56 @@ bool isRigid(vtkMatrix4x4* m)
     }
   }
   return std::abs(m->GetElement(3, 3) - 1.0) <= Tolerance;
+}
+
+/// The renderer's lights that are on, as VTK's mappers take them: a headlight along each ray;
+/// the others directional, from the light's position towards its focal point, into the data's
+/// coordinates, with the half vector towards the eye; intensity times the mean of its colour.
+void setLights(vtkRenderer* ren, const svx::Camera& rays, vtkMatrix4x4* toData, svx::Shading& shading)
+{
+  shading.lightCount = 0;
+  vtkCamera* camera = ren->GetActiveCamera();
+  const svx::Camera inData = svx::cameraInData(rays);
+  const glm::vec3 towardsEye = -inData.forward;
+  vtkLightCollection* lights = ren->GetLights();
+  // A renderer that has not drawn yet makes its headlight when it does (RenderToImage first).
+  vtkNew<vtkLight> headlight;
+  const bool automatic = lights->GetNumberOfItems() == 0 && ren->GetAutomaticLightCreation();
+  headlight->SetLightTypeToHeadlight();
+  lights->InitTraversal();
+  for (vtkLight* light = automatic ? headlight.Get() : lights->GetNextItem(); light;
+       light = automatic ? nullptr : lights->GetNextItem())
+  {
+    if (!light->GetSwitch() || shading.lightCount >= svx::MaxLights)
+    {
+      continue;
+    }
+    double position[3], focal[3];
+    if (light->LightTypeIsHeadlight())
+    {
+      camera->GetPosition(position);
+      camera->GetFocalPoint(focal);
+    }
+    else
+    {
+      light->GetTransformedPosition(position);
+      light->GetTransformedFocalPoint(focal);
+    }
+    const glm::dvec3 world(position[0] - focal[0], position[1] - focal[1], position[2] - focal[2]);
+    const glm::vec3 data(transformPoint(toData, world, 0.0));
+    if (!(glm::dot(data, data) > 0.0f))
+    {
+      continue;
+    }
+    double colour[3];
+    light->GetDiffuseColor(colour);
+    svx::DirectionalLight& l = shading.lights[shading.lightCount++];
+    l.alongRay = light->LightTypeIsHeadlight();
+    l.towardsLight = glm::normalize(data);
+    const glm::vec3 half = l.towardsLight + towardsEye;
+    l.halfway = glm::dot(half, half) > 0.0f ? glm::normalize(half) : l.towardsLight;
+    l.intensity = static_cast<float>(light->GetIntensity() * (colour[0] + colour[1] + colour[2]) / 3.0);
+  }
 }
 
 /// A world clipping plane in the data's coordinates (toWorld: the vtkVolume's matrix), as the
@@ -648,6 +700,7 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
   frame.settings.shading.fullShadingGradient = this->FullShadingGradient < 0.0
     ? -1.0f
     : static_cast<float>(in.Source->info().codec.toCodeUnits(this->FullShadingGradient));
+  setLights(ren, frame.camera, frame.toData, frame.settings.shading);
   frame.settings.reconstruction.split = static_cast<svx::SplitReconstruction>(this->SplitReconstruction);
   frame.settings.reconstruction.shading = static_cast<svx::SplitShading>(this->SplitShading);
   frame.settings.reconstruction.edgeWidth = static_cast<float>(this->EdgeWidth);

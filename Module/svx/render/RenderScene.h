@@ -69,7 +69,23 @@ struct SampleSums
   uint16_t averageHigh = 0xFFFF;
 };
 
-/// Blinn-Phong with a headlight, the volume property's coefficients (Lighting.h).
+/// A light as samples take it, as VTK's mappers take the renderer's lights: a direction,
+/// unit, towards the light and the half vector between it and the eye's direction, in the
+/// volume's coordinates, and its intensity.
+struct DirectionalLight
+{
+  glm::vec3 towardsLight{ 0.0f, 0.0f, 1.0f };
+  glm::vec3 halfway{ 0.0f, 0.0f, 1.0f };
+  float intensity = 1.0f;
+  /// A headlight: along each ray (light and eye), as VTK's fixed-point mapper lights it.
+  bool alongRay = false;
+};
+
+/// The most lights a frame takes (a vtkLightKit has 4 or 5).
+constexpr int MaxLights = 8;
+
+/// Blinn-Phong with the volume property's coefficients (Lighting.h), under a headlight along
+/// each ray, or under the lights given.
 struct Shading
 {
   bool enabled = true;
@@ -81,6 +97,9 @@ struct Shading
   /// weaker gradients blend towards the unshaded colour in proportion. 0: fully shaded
   /// wherever the field has a direction. Negative: chosen for the volume (Renderer.h).
   float fullShadingGradient = -1.0f;
+  /// -1: a headlight along each ray (svx render's); otherwise these lights, none lit by none.
+  int lightCount = -1;
+  DirectionalLight lights[MaxLights];
 };
 
 /// How the cells of a split level are reconstructed (SplitCells.h).

@@ -72,7 +72,7 @@ SVX_HOSTDEV inline Light planeLight(const RenderScene& scene, const glm::vec3& t
 {
   if (scene.shading.enabled && plane && (split || scene.reconstruction.shading != SplitShading::Paper))
   {
-    return lightAt(plane->normal, BoundaryStrength, scene.inverseSpacing, towardsEye, scene.shading);
+    return lightAt(plane->normal, BoundaryStrength, scene.inverseSpacing, towardsEye, scene.shading, false);
   }
   return {};
 }
