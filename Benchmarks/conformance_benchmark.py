@@ -73,8 +73,8 @@ def main():
               "svx draws the input level beneath them (the input's voxels, trilinear, as VTK's mappers take them). "
               "Where it misses: gradient opacity on the graded ball, whose gradients are weak everywhere (VTK "
               "takes its gradient magnitudes from its own per-voxel table)." % (len(held), len(rows))]
-    lines += ["", "Not drawn yet, a VTK error and no picture: the isosurface blend mode. Average intensity and additive, "
-              "which VTK's fixed-point mapper does not draw, are checked against VTK's GPU mapper in the test. "
+    lines += ["", "Average intensity, additive and isosurface blending, which VTK's fixed-point mapper does not draw, are "
+              "checked against VTK's GPU mapper in the test (isosurfaces unshaded for now). "
               "Shading takes the renderer's lights as VTK's mappers do: a headlight along each ray, other lights "
               "(scene lights, camera lights, a vtkLightKit's) directional, lighting the side the gradient points away "
               "from. A vtkVolume whose matrix is not "

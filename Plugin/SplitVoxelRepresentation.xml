@@ -94,6 +94,7 @@
           <Entry text="Minimum Intensity" value="2" />
           <Entry text="Average Intensity" value="3" />
           <Entry text="Additive" value="4" />
+          <Entry text="Isosurface" value="5" />
         </EnumerationDomain>
         <Documentation>How the samples along a ray make its pixel, as vtkVolumeMapper's blend
           modes.</Documentation>

@@ -12,6 +12,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
+#include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -656,14 +657,40 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
     case vtkVolumeMapper::ADDITIVE_BLEND:
       frame.settings.blend = svx::BlendMode::Additive;
       break;
+    case vtkVolumeMapper::ISOSURFACE_BLEND:
+    {
+      // The property's isovalues, as (fractional) codes, ascending.
+      frame.settings.blend = svx::BlendMode::Isosurface;
+      const svx::ValueCodec& codec = this->Internal->Source->info().codec;
+      vtkContourValues* values = property->GetIsoSurfaceValues();
+      const int count = values ? values->GetNumberOfContours() : 0;
+      if (codec.kind() != svx::VolumeKind::Intensity)
+      {
+        vtkErrorMacro("the isosurface blend mode draws intensities, not labels");
+        return false;
+      }
+      if (count > svx::MaxIsoValues)
+      {
+        vtkErrorMacro("the isosurface blend mode takes at most " << svx::MaxIsoValues << " isovalues, not " << count);
+        return false;
+      }
+      svx::SampleSums& sums = frame.settings.sums;
+      sums.isoCount = count;
+      for (int i = 0; i < count; ++i)
+      {
+        sums.isoValues[i] = static_cast<float>((values->GetValue(i) - codec.offset()) / codec.scale());
+      }
+      std::sort(sums.isoValues, sums.isoValues + count);
+      break;
+    }
     default:
     {
       static const char* const names[] = { "composite", "maximum intensity", "minimum intensity",
         "average intensity", "additive", "isosurface", "slice" };
       const bool named = this->BlendMode >= 0 && this->BlendMode < 7;
       vtkErrorMacro("the " << (named ? names[this->BlendMode] : "unknown") << " blend mode (" << this->BlendMode
-                           << ") is not drawn by this mapper yet; composite, maximum, minimum and average "
-                              "intensity and additive are");
+                           << ") is not drawn by this mapper; composite, maximum, minimum and average "
+                              "intensity, additive and isosurface are");
       return false;
     }
   }

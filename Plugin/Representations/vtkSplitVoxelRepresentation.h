@@ -51,7 +51,8 @@ public:
   void SetReconstructionMode(int mode);
   void SetInputKind(int kind);
   void SetMemoryBudget(int mebibytes); ///< MiB; 0: the mapper's default
-  /// vtkVolumeMapper's blend mode (composite, maximum, minimum or average intensity, additive).
+  /// vtkVolumeMapper's blend mode (composite, maximum, minimum or average intensity, additive,
+  /// isosurface).
   void SetMapperBlendMode(int mode);
   /// vtkVolumeMapper's cropping: on or off, the region planes (xmin, xmax, ymin, ymax, zmin,
   /// zmax in the data's coordinates) and which of the 27 regions are kept (its flags).

@@ -182,6 +182,27 @@ TEST(RayCaster, AverageAndAdditiveBlendingSumTheSamplesOpacityTimesValue)
   EXPECT_NEAR(p.r, sample(FrontTau, 1), 1e-5f);
 }
 
+TEST(RayCaster, IsosurfaceBlendingCompositesEachCrossing)
+{
+  // Through the face-on split voxel the values go from 2 (back) to 1 (front): an isovalue of
+  // 1.5 is crossed once, at the plane, and draws its colour (code 2's, the nearest) with its
+  // opacity over one unit distance; an isovalue that no value reaches draws nothing.
+  const svx::Plane plane{ { 1, 0, 0 }, 0.0f };
+  for (const float isovalue : { 1.5f, 3.0f })
+  {
+    svx::Renderer renderer(singleVoxel(plane));
+    svx::RenderSettings s = unshaded();
+    s.blend = svx::BlendMode::Isosurface;
+    s.sums.isoCount = 1;
+    s.sums.isoValues[0] = isovalue;
+    const glm::vec4 p = renderer.render(rayCamera({ -5.0f, 0.5f, 0.5f }, { 1, 0, 0 }), twoMaterials(), s).rgba[0];
+    const float expected = isovalue < 2.0f ? opacity(BackTau, 1.0f) : 0.0f;
+    EXPECT_NEAR(p.a, expected, 1e-5f) << isovalue;
+    EXPECT_NEAR(p.b, expected, 1e-5f) << isovalue;
+    EXPECT_EQ(p.r, 0.0f) << isovalue;
+  }
+}
+
 TEST(RayCaster, EdgeOnStaysOnOneSide)
 {
   const svx::Plane plane{ { 1, 0, 0 }, 0.0f };

@@ -487,10 +487,32 @@ def test_average_and_additive_agree_with_vtks_gpu_mapper(mode):
     assert psnr(svx, render(ball, prop, "svx", plain)) < 30.0, "the blend mode changes the picture"
 
 
+def test_isosurfaces_agree_with_vtks_gpu_mapper():
+    # Two of the graded ball's level sets (a sphere inside a sphere), unshaded; VTK's
+    # fixed-point mapper does not draw isosurfaces, its GPU mapper (here on Mesa) is the reference.
+    ball = graded_ball()
+    prop = ramp_property(ball, shade=False)
+
+    def isosurfaces(mapper, volume, bounds):
+        mapper.SetBlendModeToIsoSurface()
+        volume.GetProperty().GetIsoSurfaceValues().SetValue(0, 200.0)
+        volume.GetProperty().GetIsoSurfaceValues().SetValue(1, 120.0)
+
+    drawn_by_gpu = render(ball, prop, "gpu", isosurfaces)
+    if not drawn(drawn_by_gpu).any():
+        pytest.skip("VTK's GPU mapper draws no isosurface here")
+    svx = render(ball, prop, "svx", isosurfaces)
+    agreement = interior_psnr(svx, drawn_by_gpu)
+    print("graded ball, two isosurfaces: %.1f dB against VTK's GPU mapper, %.2f %% misplaced" % (
+        agreement, 100.0 * misplaced(svx, drawn_by_gpu)))
+    assert agreement >= 33.0, agreement
+    assert misplaced(svx, drawn_by_gpu) < 0.01
+
+
 def test_blend_mode_changed_between_frames():
     """The brick cache's visibility follows the blend mode: maximum intensity after composite
-    frames (whose cut left transparent bricks out) equals it drawn first; unsupported modes are
-    a VTK error and no picture."""
+    frames (whose cut left transparent bricks out) equals it drawn first; an unknown mode is a
+    VTK error and no picture."""
     image = graded_box(200)
     prop = ramp_property(image, shade=False)
     prop.GetScalarOpacity().AddPoint(120.0, 0.0)  # values below 120 clear: whole bricks left out
@@ -509,7 +531,7 @@ def test_blend_mode_changed_between_frames():
     assert np.array_equal(read_window(window), first)
     errors = []
     mapper.AddObserver("ErrorEvent", lambda caller, event: errors.append(event))
-    mapper.SetBlendModeToIsoSurface()
+    mapper.SetBlendMode(99)  # no blend mode VTK defines
     window.Render()
     assert errors and not drawn(read_window(window)).any()
 

@@ -101,6 +101,9 @@ struct Accumulator
   /// and the samples counted (lengths over the sample step).
   float sum = 0.0f;
   float samples = 0.0f;
+  /// Isosurface blending: the code of the last segment, once there is one.
+  uint16_t lastCode = 0;
+  bool lastSeen = false;
 
   SVX_HOSTDEV bool saturated(float limit) const { return result.alpha >= limit; }
 
@@ -129,11 +132,39 @@ struct Accumulator
       sum += n * opacityFromExtinction(tau, sums.step) * static_cast<float>(code) * sums.perCode;
     }
   }
+  /// A segment of one code for isosurfaces: every isovalue between the last segment's code and
+  /// this one's, in the order the ray crosses them, its colour and opacity composited.
+  SVX_HOSTDEV void takeCrossings(const TransferFunctionView& transfer, const SampleSums& sums, uint16_t code,
+    float t0, float hitOpacity)
+  {
+    if (lastSeen && code != lastCode)
+    {
+      const float from = static_cast<float>(lastCode), to = static_cast<float>(code);
+      const bool rising = to > from;
+      for (int k = 0; k < sums.isoCount; ++k)
+      {
+        const float v = sums.isoValues[rising ? k : sums.isoCount - 1 - k];
+        if (rising ? (v > from && v <= to) : (v < from && v >= to))
+        {
+          const uint16_t at = static_cast<uint16_t>(v + 0.5f);
+          const glm::vec4 entry = transfer.lookup(at);
+          // The isovalue's opacity over one unit distance, as VTK's mappers composite a crossing.
+          add(glm::vec3(entry), entry.a, t0, t0 + transfer.unitDistance, at, hitOpacity);
+        }
+      }
+    }
+    lastCode = code;
+    lastSeen = true;
+  }
   /// The pixel of a blend other than composite. Maximum and minimum: the extreme code's colour
   /// and its opacity over one unit distance; average and additive: the gray level of the mean or
   /// the sum, opaque where the ray took samples; as VTK's mappers draw them.
   SVX_HOSTDEV void finishBlend(const TransferFunctionView& transfer, BlendMode blend)
   {
+    if (blend == BlendMode::Isosurface)
+    {
+      return; // composited as the ray went
+    }
     if (blend == BlendMode::Average || blend == BlendMode::Additive)
     {
       if (samples > 0.0f)
@@ -185,6 +216,9 @@ SVX_HOSTDEV inline bool takenByBlend(const RenderScene& scene, uint16_t code, fl
     case BlendMode::Maximum:
     case BlendMode::Minimum:
       acc.takeExtreme(code, scene.blend == BlendMode::Maximum);
+      return true;
+    case BlendMode::Isosurface:
+      acc.takeCrossings(scene.transfer, scene.sums, code, t0, scene.hitOpacity);
       return true;
     default:
       acc.takeSum(scene.transfer, scene.sums, code, scene.blend == BlendMode::Average, t0, t1);

@@ -57,8 +57,14 @@ enum class BlendMode : int
   /// range, of opacity times the value (normalised to the code range), as a gray level.
   Average = 3,
   /// VTK's additive: the sum over the ray's samples of opacity times the normalised value.
-  Additive = 4
+  Additive = 4,
+  /// VTK's isosurface: where the values along the ray cross an isovalue, that value's colour
+  /// and its opacity over one unit distance, composited front to back (unshaded).
+  Isosurface = 5
 };
+
+/// The most isovalues a frame takes.
+constexpr int MaxIsoValues = 8;
 
 /// Average and additive blending: what a sample is (RenderScene::sums).
 struct SampleSums
@@ -67,6 +73,9 @@ struct SampleSums
   float perCode = 1.0f;     ///< 1 / (codes - 1): a code's value normalised to [0, 1]
   uint16_t averageLow = 0;  ///< the codes the average takes
   uint16_t averageHigh = 0xFFFF;
+  /// Isosurface blending: the isovalues, in (fractional) codes, ascending.
+  int isoCount = 0;
+  float isoValues[MaxIsoValues] = {};
 };
 
 /// A light as samples take it, as VTK's mappers take the renderer's lights: a direction,
