@@ -74,7 +74,7 @@ def main():
               "Where it misses: gradient opacity on the graded ball, whose gradients are weak everywhere (VTK "
               "takes its gradient magnitudes from its own per-voxel table)." % (len(held), len(rows))]
     lines += ["", "Average intensity, additive and isosurface blending, which VTK's fixed-point mapper does not draw, are "
-              "checked against VTK's GPU mapper in the test (isosurfaces unshaded for now). "
+              "checked against VTK's GPU mapper in the test. "
               "Shading takes the renderer's lights as VTK's mappers do: a headlight along each ray, other lights "
               "(scene lights, camera lights, a vtkLightKit's) directional, lighting the side the gradient points away "
               "from. A vtkVolume whose matrix is not "

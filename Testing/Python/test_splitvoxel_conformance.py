@@ -487,11 +487,13 @@ def test_average_and_additive_agree_with_vtks_gpu_mapper(mode):
     assert psnr(svx, render(ball, prop, "svx", plain)) < 30.0, "the blend mode changes the picture"
 
 
-def test_isosurfaces_agree_with_vtks_gpu_mapper():
-    # Two of the graded ball's level sets (a sphere inside a sphere), unshaded; VTK's
-    # fixed-point mapper does not draw isosurfaces, its GPU mapper (here on Mesa) is the reference.
+@pytest.mark.parametrize("shade", [False, True])
+def test_isosurfaces_agree_with_vtks_gpu_mapper(shade):
+    # Two of the graded ball's level sets (a sphere inside a sphere), unshaded and under the
+    # headlight; VTK's fixed-point mapper does not draw isosurfaces, its GPU mapper (here on
+    # Mesa) is the reference.
     ball = graded_ball()
-    prop = ramp_property(ball, shade=False)
+    prop = ramp_property(ball, shade=shade)
 
     def isosurfaces(mapper, volume, bounds):
         mapper.SetBlendModeToIsoSurface()
@@ -503,8 +505,8 @@ def test_isosurfaces_agree_with_vtks_gpu_mapper():
         pytest.skip("VTK's GPU mapper draws no isosurface here")
     svx = render(ball, prop, "svx", isosurfaces)
     agreement = interior_psnr(svx, drawn_by_gpu)
-    print("graded ball, two isosurfaces: %.1f dB against VTK's GPU mapper, %.2f %% misplaced" % (
-        agreement, 100.0 * misplaced(svx, drawn_by_gpu)))
+    print("graded ball, two isosurfaces%s: %.1f dB against VTK's GPU mapper, %.2f %% misplaced" % (
+        ", shaded" if shade else "", agreement, 100.0 * misplaced(svx, drawn_by_gpu)))
     assert agreement >= 33.0, agreement
     assert misplaced(svx, drawn_by_gpu) < 0.01
 

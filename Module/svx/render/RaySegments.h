@@ -133,9 +133,11 @@ struct Accumulator
     }
   }
   /// A segment of one code for isosurfaces: every isovalue between the last segment's code and
-  /// this one's, in the order the ray crosses them, its colour and opacity composited.
+  /// this one's, in the order the ray crosses them, its colour (under lightOf(), the segment's
+  /// light) and opacity composited.
+  template<class LightOf>
   SVX_HOSTDEV void takeCrossings(const TransferFunctionView& transfer, const SampleSums& sums, uint16_t code,
-    float t0, float hitOpacity)
+    float t0, float hitOpacity, LightOf&& lightOf)
   {
     if (lastSeen && code != lastCode)
     {
@@ -149,7 +151,7 @@ struct Accumulator
           const uint16_t at = static_cast<uint16_t>(v + 0.5f);
           const glm::vec4 entry = transfer.lookup(at);
           // The isovalue's opacity over one unit distance, as VTK's mappers composite a crossing.
-          add(glm::vec3(entry), entry.a, t0, t0 + transfer.unitDistance, at, hitOpacity);
+          add(lightOf().on(glm::vec3(entry)), entry.a, t0, t0 + transfer.unitDistance, at, hitOpacity);
         }
       }
     }
@@ -205,9 +207,12 @@ struct Accumulator
     result.alpha += transmitted * a;
   }
 };
-/// A blend other than composite: a segment [t0, t1] of a code taken for the ray's extreme or
-/// sums (true); composite blending: false, the caller adds the segment.
-SVX_HOSTDEV inline bool takenByBlend(const RenderScene& scene, uint16_t code, float t0, float t1, Accumulator& acc)
+/// A blend other than composite: a segment [t0, t1] of a code taken for the ray's extreme, sums
+/// or isosurfaces (lightOf(): the segment's light, asked for where an isosurface is crossed);
+/// composite blending: false, the caller adds the segment.
+template<class LightOf>
+SVX_HOSTDEV inline bool takenByBlend(
+  const RenderScene& scene, uint16_t code, float t0, float t1, Accumulator& acc, LightOf&& lightOf)
 {
   switch (scene.blend)
   {
@@ -218,7 +223,7 @@ SVX_HOSTDEV inline bool takenByBlend(const RenderScene& scene, uint16_t code, fl
       acc.takeExtreme(code, scene.blend == BlendMode::Maximum);
       return true;
     case BlendMode::Isosurface:
-      acc.takeCrossings(scene.transfer, scene.sums, code, t0, scene.hitOpacity);
+      acc.takeCrossings(scene.transfer, scene.sums, code, t0, scene.hitOpacity, lightOf);
       return true;
     default:
       acc.takeSum(scene.transfer, scene.sums, code, scene.blend == BlendMode::Average, t0, t1);
@@ -244,7 +249,7 @@ constexpr float BoundaryStrength = 3.0e38f;
 SVX_HOSTDEV inline void addLitCode(
   const RenderScene& scene, uint16_t code, const Light& light, float t0, float t1, Accumulator& acc)
 {
-  if (takenByBlend(scene, code, t0, t1, acc))
+  if (takenByBlend(scene, code, t0, t1, acc, [&] { return light; }))
   {
     return;
   }
@@ -269,7 +274,9 @@ SVX_HOSTDEV inline void addLitEntry(const RenderScene& scene, const glm::vec4& e
 SVX_HOSTDEV inline void addCode(const RenderScene& scene, uint16_t code, const glm::vec3& voxelGradient, float strength,
   const glm::vec3& towardsEye, float t0, float t1, Accumulator& acc)
 {
-  if (takenByBlend(scene, code, t0, t1, acc))
+  const auto lightHere = [&]
+  { return lightAt(voxelGradient, strength, scene.inverseSpacing, towardsEye, scene.shading); };
+  if (takenByBlend(scene, code, t0, t1, acc, lightHere))
   {
     return;
   }

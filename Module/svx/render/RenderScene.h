@@ -59,7 +59,7 @@ enum class BlendMode : int
   /// VTK's additive: the sum over the ray's samples of opacity times the normalised value.
   Additive = 4,
   /// VTK's isosurface: where the values along the ray cross an isovalue, that value's colour
-  /// and its opacity over one unit distance, composited front to back (unshaded).
+  /// (lit as the sample there) and its opacity over one unit distance, composited front to back.
   Isosurface = 5
 };
 
@@ -249,7 +249,8 @@ struct RenderScene
   float hitOpacity = 0.5f;
   /// Clipping planes and cropping, in the coordinates of origin and spacing.
   RayClip clip;
-  /// Other than composite, every value counts (visible: every code), unshaded.
+  /// Other than composite, every value counts (visible: every code); isosurfaces are shaded,
+  /// the other blends not.
   BlendMode blend = BlendMode::Composite;
   SampleSums sums;
   /// The volume ends at its outermost voxels' centres, as VTK's bounds do (the mapper's);

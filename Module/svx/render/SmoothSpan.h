@@ -237,7 +237,7 @@ SVX_HOSTDEV inline void addSmoothSpan(const RenderScene& scene, const CellGridVi
       const glm::vec2 sides = glm::mix(c.rampSides[0], c.rampSides[1], (middle - c.rampFrom) / (c.rampTo - c.rampFrom));
       const float distance = rayPlaneDistance(c.plane, q - glm::vec3(cell)) * edge;
       const uint16_t code = roundedCode(sides.x + frontShare(edgeWidthAt(scene, g), distance) * (sides.y - sides.x));
-      if (blended && takenByBlend(scene, code, t, tEnd, acc))
+      if (blended && takenByBlend(scene, code, t, tEnd, acc, [&] { return c.rampLight; }))
       {
         t = tEnd;
         continue;
@@ -251,7 +251,24 @@ SVX_HOSTDEV inline void addSmoothSpan(const RenderScene& scene, const CellGridVi
       continue;
     }
     const uint16_t code = roundedCode(c.value(scene, g, p, q));
-    if (blended && takenByBlend(scene, code, t, tEnd, acc))
+    const auto lightHere = [&]
+    {
+      Light light = c.light;
+      if (gradient || gradientOpacity)
+      {
+        const glm::vec3 at = blockGradient(c.nb.means(), p);
+        if (gradient)
+        {
+          light = gradientLight(scene, g, at, r.towardsEye, c.v.isSplit() ? splitJump(scene, g, c.v) : 0.0f);
+        }
+        if (gradientOpacity)
+        {
+          light.opacity = gradientOpacityOf(scene, g, at);
+        }
+      }
+      return light;
+    };
+    if (blended && takenByBlend(scene, code, t, tEnd, acc, lightHere))
     {
       t = tEnd;
       continue;
@@ -259,21 +276,7 @@ SVX_HOSTDEV inline void addSmoothSpan(const RenderScene& scene, const CellGridVi
     const glm::vec4 entry = scene.transfer.lookup(code);
     if (entry.a > 0.0f)
     {
-      const float jump = c.v.isSplit() ? splitJump(scene, g, c.v) : 0.0f;
-      Light light = c.light;
-      if (gradient || gradientOpacity)
-      {
-        const glm::vec3 at = blockGradient(c.nb.means(), p);
-        if (gradient)
-        {
-          light = gradientLight(scene, g, at, r.towardsEye, jump);
-        }
-        if (gradientOpacity)
-        {
-          light.opacity = gradientOpacityOf(scene, g, at);
-        }
-      }
-      addLitEntry(scene, entry, code, light, t, tEnd, acc);
+      addLitEntry(scene, entry, code, lightHere(), t, tEnd, acc);
     }
     t = tEnd;
   }

@@ -165,7 +165,7 @@ SVX_HOSTDEV inline void addSampledSplitCell(const RenderScene& scene, const Cell
   const auto add = [&](float value, float a, float b, auto&& light)
   {
     const uint16_t code = roundedCode(value);
-    if (takenByBlend(scene, code, a, b, acc))
+    if (takenByBlend(scene, code, a, b, acc, light))
     {
       return;
     }
