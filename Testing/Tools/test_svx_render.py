@@ -79,6 +79,25 @@ def test_split_voxels_draw_the_input_level_of_a_store_with_baselines(scene, tmp_
     assert (np.abs(levels - linear).max(axis=2) > 2).mean() > 0.01
 
 
+def test_blend_modes(tmp_path):
+    # Each blend mode draws its own picture; average and additive are gray levels.
+    svx("generate", "phantom", tmp_path / "p.mhd", "--size", "32")
+    pictures = {}
+    for blend in ("composite", "maximum", "minimum", "average", "additive"):
+        out = tmp_path / (blend + ".png")
+        svx("render", tmp_path / "p.mhd", "--kind", "intensity", "-o", out, "--size", "64x48", "--blend", blend)
+        pictures[blend] = np.asarray(Image.open(out)).astype(int)
+    assert (pictures["composite"].max(axis=2) > 0).mean() > 0.1, "the phantom must show"
+    for blend in ("maximum", "minimum", "average", "additive"):
+        assert np.abs(pictures[blend] - pictures["composite"]).max() > 8, blend
+    for blend in ("average", "additive"):
+        picture = pictures[blend]
+        assert (picture[:, :, 0] == picture[:, :, 1]).all() and (picture[:, :, 1] == picture[:, :, 2]).all(), blend
+    r = svx("render", tmp_path / "p.mhd", "--kind", "intensity", "-o", tmp_path / "x.png", "--blend", "isosurface",
+            check=False)
+    assert r.returncode != 0 and "isosurface" in r.stderr
+
+
 def test_volume_input_is_converted_in_memory(scene):
     report = json.loads(svx("render", scene / "shapes.vti", "--kind", "labels", "-o", scene / "v.png", "--size",
                             "64x48", "--json").stdout)

@@ -67,6 +67,13 @@ void addRenderCommand(CLI::App& app)
     ->capture_default_str()
     ->check(CLI::IsMember({ "split", "nearest", "linear" }));
   cmd
+    ->add_option("--blend", args->request.blend,
+      "How a ray's samples make its pixel, as vtkVolumeMapper's blend modes: composite, the maximum or minimum "
+      "value through the transfer function, or the gray level of the average or the sum of the samples' opacity "
+      "times their normalised value")
+    ->capture_default_str()
+    ->check(CLI::IsMember({ "composite", "maximum", "minimum", "average", "additive" }));
+  cmd
     ->add_option("--split-reconstruction", args->request.reconstruction,
       "Split mode, intensities: smooth (values blended between neighbouring cells, never across a plane) or "
       "constant (the paper's)")

@@ -136,6 +136,11 @@ nlohmann::json renderToFiles(const RenderRequest& args)
 
   svx::RenderSettings settings;
   settings.mode = mode;
+  settings.blend = args.blend == "maximum" ? svx::BlendMode::Maximum
+    : args.blend == "minimum"              ? svx::BlendMode::Minimum
+    : args.blend == "average"              ? svx::BlendMode::Average
+    : args.blend == "additive"             ? svx::BlendMode::Additive
+                                           : svx::BlendMode::Composite;
   settings.cut.pixelTolerance = static_cast<float>(args.tolerance);
   settings.cut.forcedLevel = args.level;
   settings.cut.inputLevel = args.inputLevel;

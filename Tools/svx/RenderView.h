@@ -23,6 +23,7 @@ struct RenderRequest
   int width = 800;
   int height = 600;
   std::string mode = "split";            ///< split, nearest or linear
+  std::string blend = "composite";       ///< composite, maximum, minimum, average or additive
   std::string reconstruction = "smooth"; ///< split mode: smooth or constant
   std::string shading = "gradient";      ///< split mode: gradient, planes or paper
   double edgeWidth = svx::Reconstruction{}.edgeWidth;
