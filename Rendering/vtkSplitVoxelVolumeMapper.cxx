@@ -630,6 +630,7 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
   }
   frame.camera.parallel = camera->GetParallelProjection() != 0;
   frame.camera.parallelScale = static_cast<float>(camera->GetParallelScale());
+  const svx::ValueCodec& codec = in.Source->info().codec;
   switch (this->BlendMode)
   {
     case vtkVolumeMapper::COMPOSITE_BLEND:
@@ -645,12 +646,11 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
     {
       frame.settings.blend = svx::BlendMode::Average;
       // The values the average takes (AverageIPScalarRange), as codes.
-      const svx::ValueCodec& codec = this->Internal->Source->info().codec;
       if (codec.kind() == svx::VolumeKind::Intensity)
       {
         const double* range = this->GetAverageIPScalarRange();
-        frame.settings.sums.averageLow = codec.encode(std::max(range[0], -1e300));
-        frame.settings.sums.averageHigh = codec.encode(std::min(range[1], 1e300));
+        frame.settings.blending.averageLow = codec.encode(std::max(range[0], -1e300));
+        frame.settings.blending.averageHigh = codec.encode(std::min(range[1], 1e300));
       }
       break;
     }
@@ -661,7 +661,6 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
     {
       // The property's isovalues, as (fractional) codes, ascending.
       frame.settings.blend = svx::BlendMode::Isosurface;
-      const svx::ValueCodec& codec = this->Internal->Source->info().codec;
       vtkContourValues* values = property->GetIsoSurfaceValues();
       const int count = values ? values->GetNumberOfContours() : 0;
       if (codec.kind() != svx::VolumeKind::Intensity)
@@ -674,13 +673,13 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
         vtkErrorMacro("the isosurface blend mode takes at most " << svx::MaxIsoValues << " isovalues, not " << count);
         return false;
       }
-      svx::SampleSums& sums = frame.settings.sums;
-      sums.isoCount = count;
+      svx::BlendParameters& blending = frame.settings.blending;
+      blending.isoCount = count;
       for (int i = 0; i < count; ++i)
       {
-        sums.isoValues[i] = static_cast<float>((values->GetValue(i) - codec.offset()) / codec.scale());
+        blending.isoValues[i] = static_cast<float>((values->GetValue(i) - codec.offset()) / codec.scale());
       }
-      std::sort(sums.isoValues, sums.isoValues + count);
+      std::sort(blending.isoValues, blending.isoValues + count);
       break;
     }
     default:

@@ -164,7 +164,7 @@ TEST(RayCaster, AverageAndAdditiveBlendingSumTheSamplesOpacityTimesValue)
     svx::Renderer renderer(singleVoxel(plane));
     svx::RenderSettings s = unshaded();
     s.blend = blend;
-    s.sums.step = h;
+    s.blending.step = h;
     const glm::vec4 p = renderer.render(rayCamera({ -5.0f, 0.5f, 0.5f }, { 1, 0, 0 }), twoMaterials(), s).rgba[0];
     const float expected = blend == svx::BlendMode::Additive ? sum : sum / ((backLength + frontLength) / h);
     EXPECT_NEAR(p.r, expected, 1e-5f) << static_cast<int>(blend);
@@ -175,9 +175,9 @@ TEST(RayCaster, AverageAndAdditiveBlendingSumTheSamplesOpacityTimesValue)
   svx::Renderer renderer(singleVoxel(plane));
   svx::RenderSettings s = unshaded();
   s.blend = svx::BlendMode::Average;
-  s.sums.step = h;
-  s.sums.averageLow = 1;
-  s.sums.averageHigh = 1;
+  s.blending.step = h;
+  s.blending.averageLow = 1;
+  s.blending.averageHigh = 1;
   const glm::vec4 p = renderer.render(rayCamera({ -5.0f, 0.5f, 0.5f }, { 1, 0, 0 }), twoMaterials(), s).rgba[0];
   EXPECT_NEAR(p.r, sample(FrontTau, 1), 1e-5f);
 }
@@ -193,8 +193,8 @@ TEST(RayCaster, IsosurfaceBlendingCompositesEachCrossing)
     svx::Renderer renderer(singleVoxel(plane));
     svx::RenderSettings s = unshaded();
     s.blend = svx::BlendMode::Isosurface;
-    s.sums.isoCount = 1;
-    s.sums.isoValues[0] = isovalue;
+    s.blending.isoCount = 1;
+    s.blending.isoValues[0] = isovalue;
     const glm::vec4 p = renderer.render(rayCamera({ -5.0f, 0.5f, 0.5f }, { 1, 0, 0 }), twoMaterials(), s).rgba[0];
     const float expected = isovalue < 2.0f ? opacity(BackTau, 1.0f) : 0.0f;
     EXPECT_NEAR(p.a, expected, 1e-5f) << isovalue;

@@ -25,7 +25,7 @@ namespace svx
 class VisibleCodes
 {
 public:
-  /// every: each code counts as visible (maximum and minimum blending).
+  /// every: each code counts as visible (blends other than composite).
   explicit VisibleCodes(const TransferFunctionTable& table, bool every = false);
   /// True when some code in [low, high] has extinction > 0.
   bool any(uint16_t low, uint16_t high) const;

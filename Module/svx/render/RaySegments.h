@@ -117,11 +117,11 @@ struct Accumulator
   }
   /// A segment [t0, t1] of one code for the sums: as many samples as the step fits in it, each
   /// its opacity over the step times its normalised value.
-  SVX_HOSTDEV void takeSum(const TransferFunctionView& transfer, const SampleSums& sums, uint16_t code, bool average,
-    float t0, float t1)
+  SVX_HOSTDEV void takeSum(const TransferFunctionView& transfer, const BlendParameters& blending, uint16_t code,
+    bool average, float t0, float t1)
   {
-    const float n = (t1 - t0) / sums.step;
-    if (!(n > 0.0f) || (average && (code < sums.averageLow || code > sums.averageHigh)))
+    const float n = (t1 - t0) / blending.step;
+    if (!(n > 0.0f) || (average && (code < blending.averageLow || code > blending.averageHigh)))
     {
       return;
     }
@@ -129,23 +129,23 @@ struct Accumulator
     const float tau = transfer.lookup(code).a;
     if (tau > 0.0f)
     {
-      sum += n * opacityFromExtinction(tau, sums.step) * static_cast<float>(code) * sums.perCode;
+      sum += n * opacityFromExtinction(tau, blending.step) * static_cast<float>(code) * blending.perCode;
     }
   }
   /// A segment of one code for isosurfaces: every isovalue between the last segment's code and
   /// this one's, in the order the ray crosses them, its colour (under lightOf(), the segment's
   /// light) and opacity composited.
   template<class LightOf>
-  SVX_HOSTDEV void takeCrossings(const TransferFunctionView& transfer, const SampleSums& sums, uint16_t code,
+  SVX_HOSTDEV void takeCrossings(const TransferFunctionView& transfer, const BlendParameters& blending, uint16_t code,
     float t0, float hitOpacity, LightOf&& lightOf)
   {
     if (lastSeen && code != lastCode)
     {
       const float from = static_cast<float>(lastCode), to = static_cast<float>(code);
       const bool rising = to > from;
-      for (int k = 0; k < sums.isoCount; ++k)
+      for (int k = 0; k < blending.isoCount; ++k)
       {
-        const float v = sums.isoValues[rising ? k : sums.isoCount - 1 - k];
+        const float v = blending.isoValues[rising ? k : blending.isoCount - 1 - k];
         if (rising ? (v > from && v <= to) : (v < from && v >= to))
         {
           const uint16_t at = static_cast<uint16_t>(v + 0.5f);
@@ -223,10 +223,10 @@ SVX_HOSTDEV inline bool takenByBlend(
       acc.takeExtreme(code, scene.blend == BlendMode::Maximum);
       return true;
     case BlendMode::Isosurface:
-      acc.takeCrossings(scene.transfer, scene.sums, code, t0, scene.hitOpacity, lightOf);
+      acc.takeCrossings(scene.transfer, scene.blending, code, t0, scene.hitOpacity, lightOf);
       return true;
     default:
-      acc.takeSum(scene.transfer, scene.sums, code, scene.blend == BlendMode::Average, t0, t1);
+      acc.takeSum(scene.transfer, scene.blending, code, scene.blend == BlendMode::Average, t0, t1);
       return true;
   }
 }

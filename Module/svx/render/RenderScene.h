@@ -66,8 +66,9 @@ enum class BlendMode : int
 /// The most isovalues a frame takes.
 constexpr int MaxIsoValues = 8;
 
-/// Average and additive blending: what a sample is (RenderScene::sums).
-struct SampleSums
+/// What the blends other than composite and the extremes take (RenderScene::blending): what a
+/// sample of average and additive is, the average's codes, the isovalues.
+struct BlendParameters
 {
   float step = 1.0f;        ///< the length a sample stands for (VTK's sample distance)
   float perCode = 1.0f;     ///< 1 / (codes - 1): a code's value normalised to [0, 1]
@@ -252,7 +253,7 @@ struct RenderScene
   /// Other than composite, every value counts (visible: every code); isosurfaces are shaded,
   /// the other blends not.
   BlendMode blend = BlendMode::Composite;
-  SampleSums sums;
+  BlendParameters blending;
   /// The volume ends at its outermost voxels' centres, as VTK's bounds do (the mapper's);
   /// otherwise at their outer faces, every cell whole.
   bool centreBounds = false;

@@ -102,6 +102,17 @@ void Renderer::waitForLoading()
     if (c && !c->idle())
     {
       c->waitForLoaded(FrameInterval);
+    }
+  }
+  rethrowLoadingErrors();
+}
+
+void Renderer::rethrowLoadingErrors() const
+{
+  for (const BrickCache* c : { Cache.get(), InputCache.get() })
+  {
+    if (c)
+    {
       c->rethrowLoadingError();
     }
   }
@@ -178,7 +189,7 @@ RenderedImage Renderer::render(
   const VolumeInfo& info = Volume->info();
   const glm::vec3 origin(info.origin);
   const glm::vec3 spacing(info.spacing);
-  // Maximum and minimum blending take every value, whatever the transfer function shows.
+  // Blends other than composite take every value, whatever the transfer function shows.
   const VisibleCodes visible(transfer, settings.blend != BlendMode::Composite);
   const bool labels = info.kind() == VolumeKind::Labels;
   const int brickSize = octree.brickSize();
@@ -281,20 +292,11 @@ RenderedImage Renderer::render(
       InputCache->request(std::move(input));
     }
   };
-  const auto rethrowLoadingErrors = [&]
-  {
-    cache.rethrowLoadingError();
-    if (InputCache)
-    {
-      InputCache->rethrowLoadingError();
-    }
-  };
   size_t missing = resolve();
   while (missing && settings.waitForBricks)
   {
     requestMissing();
     waitForLoading();
-    rethrowLoadingErrors();
     missing = resolve();
   }
   // The missing bricks, best first. Loading threads at work get the new order now; idle ones
@@ -364,12 +366,12 @@ RenderedImage Renderer::render(
   scene.hitOpacity = settings.hitOpacity;
   scene.clip = settings.clip;
   scene.blend = settings.blend;
-  scene.sums = settings.sums;
-  if (!(scene.sums.step > 0.0f))
+  scene.blending = settings.blending;
+  if (!(scene.blending.step > 0.0f))
   {
-    scene.sums.step = scene.minSpacing / scene.reconstruction.samplesPerCell;
+    scene.blending.step = scene.minSpacing / scene.reconstruction.samplesPerCell;
   }
-  scene.sums.perCode = 1.0f / static_cast<float>(std::max(static_cast<int>(info.codec.codeCount()) - 1, 1));
+  scene.blending.perCode = 1.0f / static_cast<float>(std::max(static_cast<int>(info.codec.codeCount()) - 1, 1));
   scene.centreBounds = settings.centreBounds;
   image.cutBricks = cut.leaves.size();
   image.cutCells = cut.cells;

@@ -48,9 +48,10 @@ struct RenderSettings
   /// spacing (the data's, before a vtkVolume's matrix).
   RayClip clip;
   BlendMode blend = BlendMode::Composite;
-  /// Average and additive blending: the codes the average takes, and the length a sample
-  /// stands for (0: the input level's sample step, the smallest spacing over samplesPerCell).
-  SampleSums sums{ 0.0f };
+  /// Blends other than composite and the extremes: the codes the average takes, the
+  /// isovalues, and the length a sample stands for (0: the input level's sample step, the
+  /// smallest spacing over samplesPerCell).
+  BlendParameters blending{ 0.0f };
   /// The volume ends at its outermost voxels' centres, as VTK's bounds do (RenderScene.h).
   bool centreBounds = false;
   /// Image-space level of detail (CpuRays.h): pixels between the rays of the first grid, 0 to
@@ -150,6 +151,8 @@ public:
 
 private:
   const OctreeIndex& index(Representation representation);
+  /// The first error of either cache's loading threads, rethrown.
+  void rethrowLoadingErrors() const;
   BrickCache& cache(Representation representation, const RenderSettings& settings);
   DevicePool& devicePool(const BrickCache& cache, const RenderSettings& settings);
 
