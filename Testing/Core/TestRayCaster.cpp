@@ -117,6 +117,49 @@ TEST(RayCaster, FaceOnCrossesBothValuesInOrder)
   EXPECT_GT(frontFirst.r, backFirst.r);
 }
 
+TEST(RayCaster, ARayEndedNearlyOpaqueDrawsWhatOneCastToTheEndDraws)
+{
+  // Both values red and dense: the ray is past 0.99 opaque at the plane (1 - exp(-5 x 1.0)) and
+  // ends there. What it still lets through is filled with its last colour, so its pixel is the
+  // one cast through both values to the end, not 0.7 % darker.
+  svx::Renderer renderer(singleVoxel(svx::Plane{ { 1, 0, 0 }, 0.0f }));
+  svx::TransferFunctionTable dense;
+  dense.resize(256);
+  dense.set(1, Red, 5.0f);
+  dense.set(2, Red, 5.0f);
+  const svx::Camera camera = rayCamera({ 5.0f, 0.5f, 0.5f }, { -1, 0, 0 });
+  svx::RenderSettings toTheEnd = unshaded();
+  svx::RenderSettings endedEarly = unshaded();
+  endedEarly.earlyTermination = 0.99f;
+  const glm::vec4 full = renderer.render(camera, dense, toTheEnd).rgba[0];
+  const glm::vec4 ended = renderer.render(camera, dense, endedEarly).rgba[0];
+  EXPECT_NEAR(full.r, 1.0f - std::exp(-5.0f * 2.0f), 1e-4f);
+  EXPECT_NEAR(ended.r, full.r, 1e-3f);
+  EXPECT_NEAR(ended.a, full.a, 1e-3f);
+  EXPECT_EQ(ended.g, 0.0f);
+}
+
+TEST(RayCaster, GradientOpacityScalesTheOpacityOfEachSampleStep)
+{
+  // VTK's mappers multiply each sample's opacity (over their sample distance) by the gradient
+  // opacity; here a factor of 0.3 at every magnitude, the sample step half a voxel.
+  const svx::Plane plane{ { 1, 0, 0 }, 0.0f };
+  const svx::Plane stored = svx::decodePlane(svx::encodePlane(plane));
+  const float crossing = 2.0f * (0.5f - stored.offset / stored.normal.x) - 0.5f;
+  const float frontLength = 1.5f - crossing, backLength = crossing + 0.5f;
+  svx::Renderer renderer(singleVoxel(plane));
+  svx::TransferFunctionTable table = twoMaterials();
+  constexpr float Factor = 0.3f;
+  table.setGradientOpacity(std::vector<float>(16, Factor), 1.0f);
+  const svx::RenderSettings settings = unshaded();
+  const float step = 1.0f / settings.reconstruction.samplesPerCell;
+  const glm::vec4 pixel = renderer.render(rayCamera({ 5.0f, 0.5f, 0.5f }, { -1, 0, 0 }), table, settings).rgba[0];
+  const auto transmitted = [&](float tau, float length)
+  { return std::pow(1.0f - Factor * opacity(tau, step), length / step); };
+  EXPECT_NEAR(pixel.r, 1.0f - transmitted(FrontTau, frontLength), 1e-4f);
+  EXPECT_NEAR(pixel.a, 1.0f - transmitted(FrontTau, frontLength) * transmitted(BackTau, backLength), 1e-4f);
+}
+
 TEST(RayCaster, ACameraThatMapsItsRaysMeetsTheVolumeWhereTheWorldPlacesIt)
 {
   // The same face-on ray, the volume stretched 3 times along x in the world (the camera's rays

@@ -241,6 +241,10 @@ SVX_HOSTDEV inline RayResult castRay(
   {
     acc.finishBlend(scene.transfer, scene.blend);
   }
+  else if (acc.saturated(scene.earlyTermination))
+  {
+    acc.fillTail();
+  }
   return acc.result;
 }
 

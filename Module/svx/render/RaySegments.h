@@ -104,6 +104,8 @@ struct Accumulator
   /// Isosurface blending: the code of the last segment, once there is one.
   uint16_t lastCode = 0;
   bool lastSeen = false;
+  /// Composite blending: the colour of the last segment added.
+  glm::vec3 lastRgb{ 0.0f };
 
   SVX_HOSTDEV bool saturated(float limit) const { return result.alpha >= limit; }
 
@@ -205,6 +207,15 @@ struct Accumulator
     }
     result.color += transmitted * a * rgb;
     result.alpha += transmitted * a;
+    lastRgb = rgb;
+  }
+  /// A ray ended early, nearly opaque: what it still let through is taken as the last segment's
+  /// colour, as if that segment went on, rather than dropped (a ray ended at 0.99 would
+  /// otherwise draw 1 % darker than one cast to the end).
+  SVX_HOSTDEV void fillTail()
+  {
+    result.color += (1.0f - result.alpha) * lastRgb;
+    result.alpha = 1.0f;
   }
 };
 /// A blend other than composite: a segment [t0, t1] of a code taken for the ray's extreme, sums

@@ -371,6 +371,7 @@ RenderedImage Renderer::render(
   {
     scene.blending.step = scene.minSpacing / scene.reconstruction.samplesPerCell;
   }
+  scene.transfer.gradientStep = scene.blending.step;
   scene.blending.perCode = 1.0f / static_cast<float>(std::max(static_cast<int>(info.codec.codeCount()) - 1, 1));
   scene.centreBounds = settings.centreBounds;
   image.cutBricks = cut.leaves.size();

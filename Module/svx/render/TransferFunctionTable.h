@@ -47,7 +47,10 @@ struct TransferFunctionView
   const float* gradientFactors = nullptr;
   int gradientBins = 0;
   float binsPerUnit = 0.0f;
-  float unitDistance = 1.0f; ///< the scalar opacity's (gradient opacity, maximum and minimum)
+  float unitDistance = 1.0f; ///< the scalar opacity's (maximum and minimum)
+  /// The length whose opacity the gradient opacity scales: VTK's mappers scale each sample's
+  /// opacity, so the sample step (RenderScene::blending.step, set by the renderer).
+  float gradientStep = 1.0f;
 
   SVX_HOSTDEV glm::vec4 lookup(uint16_t code) const { return entries[code < count ? code : count - 1]; }
   SVX_HOSTDEV bool gradientOpacity() const { return gradientFactors != nullptr; }
@@ -61,10 +64,11 @@ struct TransferFunctionView
     const float bin = magnitude * binsPerUnit + 0.5f;
     return gradientFactors[bin < static_cast<float>(gradientBins - 1) ? static_cast<int>(bin) : gradientBins - 1];
   }
-  /// The extinction of opacity (per unit distance) times `factor`, as VTK scales the opacity.
+  /// The extinction tau with the opacity of one sample step times `factor`, as VTK's mappers
+  /// scale the opacity of each sample, half a voxel long in the pictures they are compared with.
   SVX_HOSTDEV float scaledExtinction(float tau, float factor) const
   {
-    return factor >= 1.0f ? tau : extinctionFromOpacity(opacityFromExtinction(tau, unitDistance) * factor, unitDistance);
+    return factor >= 1.0f ? tau : extinctionFromOpacity(opacityFromExtinction(tau, gradientStep) * factor, gradientStep);
   }
 };
 
