@@ -630,6 +630,11 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
   }
   frame.camera.parallel = camera->GetParallelProjection() != 0;
   frame.camera.parallelScale = static_cast<float>(camera->GetParallelScale());
+  // Rays start at the near clipping plane and end at the far one, as VTK's mappers' do.
+  double clippingRange[2];
+  camera->GetClippingRange(clippingRange);
+  frame.camera.clipNear = static_cast<float>(clippingRange[0]);
+  frame.camera.clipFar = static_cast<float>(clippingRange[1]);
   const svx::ValueCodec& codec = in.Source->info().codec;
   switch (this->BlendMode)
   {

@@ -190,6 +190,36 @@ TEST(RayCaster, ACameraThatMapsItsRaysMeetsTheVolumeWhereTheWorldPlacesIt)
   EXPECT_LT(image.hitDepth[0], 6.5f / cos);
 }
 
+TEST(RayCaster, RaysDrawOnlyWithinTheCamerasClippingRange)
+{
+  // Face-on along -x from x = 5: the front value from x = 1.5 to the plane, the back one after.
+  const svx::Plane plane{ { 1, 0, 0 }, 0.0f };
+  const svx::Plane stored = svx::decodePlane(svx::encodePlane(plane));
+  const float crossing = 2.0f * (0.5f - stored.offset / stored.normal.x) - 0.5f;
+  const float frontLength = 1.5f - crossing, backLength = crossing + 0.5f;
+  svx::Renderer renderer(singleVoxel(plane));
+  svx::Camera camera = rayCamera({ 5.0f, 0.5f, 0.5f }, { -1, 0, 0 });
+  // The near plane 0.25 into the front value: a quarter of it is cut away.
+  camera.clipNear = 5.0f - 1.5f + 0.25f;
+  glm::vec4 p = renderer.render(camera, twoMaterials(), unshaded()).rgba[0];
+  EXPECT_NEAR(p.r, opacity(FrontTau, frontLength - 0.25f), 1e-4f);
+  EXPECT_NEAR(p.b, (1 - opacity(FrontTau, frontLength - 0.25f)) * opacity(BackTau, backLength), 1e-4f);
+  // The far plane at the crossing: the back value is cut away.
+  camera.clipNear = 0.0f;
+  camera.clipFar = 5.0f - crossing;
+  p = renderer.render(camera, twoMaterials(), unshaded()).rgba[0];
+  EXPECT_NEAR(p.r, opacity(FrontTau, frontLength), 1e-4f);
+  EXPECT_NEAR(p.b, 0.0f, 1e-4f);
+  // A camera that maps its rays (the world 3 times the data along x): the range is in the
+  // world's depths, the opacity accumulated over the data's lengths.
+  camera = rayCamera({ 15.0f, 0.5f, 0.5f }, { -1, 0, 0 });
+  camera.mapsRays = true;
+  camera.toData = glm::mat3(glm::vec3(1.0f / 3.0f, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1));
+  camera.clipNear = 3.0f * (5.0f - 1.5f + 0.25f);
+  p = renderer.render(camera, twoMaterials(), unshaded()).rgba[0];
+  EXPECT_NEAR(p.r, opacity(FrontTau, frontLength - 0.25f), 1e-4f);
+}
+
 TEST(RayCaster, AverageAndAdditiveBlendingSumTheSamplesOpacityTimesValue)
 {
   // VTK's average intensity and additive blends through the face-on split voxel: per sample of

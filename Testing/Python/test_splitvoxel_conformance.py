@@ -123,6 +123,8 @@ def render(image, prop, mapper_name, setting, zoom=1.0):
     if hasattr(setting, "dolly"):
         camera.Dolly(setting.dolly)
     renderer.ResetCameraClippingRange()
+    if hasattr(setting, "clipping_range"):
+        setting.clipping_range(camera)
     window.Render()
     return read_window(window)
 
@@ -258,6 +260,19 @@ def camera_inside(mapper, volume, bounds):
 camera_inside.dolly = 8.0  # from ResetCamera's distance to an eighth of it: inside the box
 
 
+def near_plane_through_the_volume(mapper, volume, bounds):
+    pass
+
+
+def through_the_centre(camera):
+    # The near plane through the focal point (the volume's centre): its front half is not drawn.
+    near, far = camera.GetClippingRange()
+    camera.SetClippingRange(camera.GetDistance(), far)
+
+
+near_plane_through_the_volume.clipping_range = through_the_centre
+
+
 def cropping(flags):
     def setting(mapper, volume, bounds):
         mapper.CroppingOn()
@@ -289,7 +304,7 @@ def blend(mode):
 CHANGES_OPACITY = ("gradient opacity", "maximum intensity", "minimum intensity")
 # Settings that move the volume or the camera: each mapper samples the volume at other places.
 GEOMETRY = ("a clipping plane, the volume moved", "the volume rotated and scaled", "parallel projection",
-            "the camera inside the volume")
+            "the camera inside the volume", "the near plane through the volume")
 # How different from the plain picture a setting's is, at least, in VTK's picture and in svx's
 # (PSNR below this; parallel projection changes a picture of a 30-degree view little).
 CHANGES_BELOW = {"parallel projection": 40.0}
@@ -314,6 +329,7 @@ SETTINGS = {
     "the volume rotated and scaled": rotated_and_scaled,
     "parallel projection": parallel_projection,
     "the camera inside the volume": camera_inside,
+    "the near plane through the volume": near_plane_through_the_volume,
     "cropping, sub-volume": cropping("SubVolume"),
     "cropping, fence": cropping("Fence"),
     "cropping, inverted fence": cropping("InvertedFence"),

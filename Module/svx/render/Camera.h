@@ -20,6 +20,9 @@ struct Ray
 {
   glm::vec3 origin;
   glm::vec3 direction; ///< unit length
+  /// The part of the ray the camera's clipping range keeps (distances along it).
+  float tNear = 0.0f;
+  float tFar = 3.0e38f;
 };
 
 struct Camera
@@ -38,6 +41,10 @@ struct Camera
   bool mapsRays = false;
   glm::mat3 toData{ 1.0f };
   glm::vec3 toDataOffset{ 0.0f };
+  /// The clipping range, as vtkCamera's: depths along the view direction between which rays
+  /// draw (rays start at the near plane and end at the far one).
+  float clipNear = 0.0f;
+  float clipFar = 3.0e38f;
 
   /// Half the view height at unit distance (perspective).
   SVX_HOSTDEV float halfHeightAtUnit() const { return glm::tan(glm::radians(viewAngle) * 0.5f); }
@@ -74,7 +81,13 @@ struct PixelRays
     {
       return world;
     }
-    return { camera.toData * world.origin + camera.toDataOffset, glm::normalize(camera.toData * world.direction) };
+    // Distances in the data's coordinates: the world's times the stretch along the ray.
+    const glm::vec3 direction = camera.toData * world.direction;
+    const float stretch = glm::length(direction);
+    Ray data{ camera.toData * world.origin + camera.toDataOffset, direction / stretch };
+    data.tNear = world.tNear * stretch;
+    data.tFar = world.tFar * stretch;
+    return data;
   }
 
   /// The pixel's ray in the camera's own coordinates.
@@ -83,12 +96,22 @@ struct PixelRays
     const Camera& c = camera;
     const float sx = ((static_cast<float>(x) + 0.5f) / static_cast<float>(c.width)) * 2.0f - 1.0f;
     const float sy = ((static_cast<float>(y) + 0.5f) / static_cast<float>(c.height)) * 2.0f - 1.0f;
+    Ray r;
     if (c.parallel)
     {
-      const glm::vec3 offset = c.right * (sx * c.parallelScale * aspect) + c.up * (sy * c.parallelScale);
-      return { c.position + offset, c.forward };
+      r.origin = c.position + c.right * (sx * c.parallelScale * aspect) + c.up * (sy * c.parallelScale);
+      r.direction = c.forward;
     }
-    return { c.position, glm::normalize(c.forward + c.right * (sx * halfHeight * aspect) + c.up * (sy * halfHeight)) };
+    else
+    {
+      r.origin = c.position;
+      r.direction = glm::normalize(c.forward + c.right * (sx * halfHeight * aspect) + c.up * (sy * halfHeight));
+    }
+    // The clipping planes are at depths along the view direction; the ray's distance to them.
+    const float cosine = glm::dot(r.direction, c.forward);
+    r.tNear = c.clipNear / cosine;
+    r.tFar = c.clipFar < 3.0e38f ? c.clipFar / cosine : 3.0e38f;
+    return r;
   }
 };
 

@@ -212,8 +212,8 @@ SVX_HOSTDEV inline void marchLeaves(
 
 } // namespace raycast
 
-/// Casts one world ray, no further than tMax (opaque geometry in front, say). When `touched`
-/// is given, touched[leaf] is set for every leaf the ray enters.
+/// Casts one world ray over its clipping range, no further than tMax (opaque geometry in front,
+/// say). When `touched` is given, touched[leaf] is set for every leaf the ray enters.
 SVX_HOSTDEV inline RayResult castRay(
   const RenderScene& scene, const Ray& ray, float tMax = raycast::Infinity, uint8_t* touched = nullptr)
 {
@@ -228,8 +228,8 @@ SVX_HOSTDEV inline RayResult castRay(
                                              : glm::vec3(0.0f);
   float tEnter, tExit;
   boxSpan(r, inset, dims - inset, tEnter, tExit);
-  tEnter = glm::max(tEnter, 0.0f);
-  tExit = glm::min(tExit, tMax);
+  tEnter = glm::max(tEnter, ray.tNear);
+  tExit = glm::min(tExit, glm::min(tMax, ray.tFar));
   // Front to back over the parts that clipping planes and cropping keep (RayClip.h).
   float spans[2 * MaxKeptSpans];
   const int kept = keptSpans(scene.clip, ray.origin, ray.direction, tEnter, tExit, spans);
