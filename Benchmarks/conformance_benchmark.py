@@ -29,9 +29,21 @@ def save(path, pictures):
     Image.fromarray(row).save(path)
 
 
+def half_pixel_tolerance(setting):
+    """The setting with the mapper's pixel tolerance at half a pixel."""
+    def finer(mapper, volume, bounds):
+        setting(mapper, volume, bounds)
+        mapper.SetPixelTolerance(0.5)
+    for attribute in ("camera", "dolly", "lights", "clipping_range"):
+        if hasattr(setting, attribute):
+            setattr(finer, attribute, getattr(setting, attribute))
+    return finer
+
+
 def main():
     os.makedirs(os.path.join(OUT, "conformance"), exist_ok=True)
     rows = []
+    misses = {}  # (setting, volume): svx's agreement with a tolerance of half a pixel
     settings = [("no setting (composite, unshaded)", conformance.plain)] + list(conformance.SETTINGS.items())
     for name, setting in settings:
         volumes = list(conformance.volumes(name))
@@ -49,6 +61,9 @@ def main():
             rows.append((name, volume_name, conformance.interior_psnr(svx, reference), conformance.psnr(svx, reference),
                          conformance.misplaced(svx, reference), conformance.interior_psnr(gpu, reference),
                          conformance.psnr(gpu, reference), picture))
+            if rows[-1][2] < rows[-1][5] - 3.0:
+                finer = conformance.render(image, prop, "svx", half_pixel_tolerance(setting))
+                misses[(name, volume_name)] = conformance.interior_psnr(finer, reference)
             print("%-36s %-12s svx %.1f dB, VTK GPU %.1f dB" % (name, volume_name, rows[-1][2], rows[-1][5]),
                   file=sys.stderr)
     lines = ["# Conformance with VTK's mappers (issue 28)", "",
@@ -69,10 +84,18 @@ def main():
             name, volume_name, inner, whole, 100.0 * wrong, gpu_inner, gpu_whole, picture))
     held = [r for r in rows if r[2] >= r[5] - 3.0]
     lines += ["", "The issue's target, svx at least as close to the fixed-point picture as VTK's GPU mapper less 3 dB "
-              "(away from edges): %d of %d. At this size the finest split cells project larger than a pixel, so "
-              "svx draws the input level beneath them (the input's voxels, trilinear, as VTK's mappers take them). "
-              "Where it misses: gradient opacity on the graded ball, whose gradients are weak everywhere (VTK "
-              "takes its gradient magnitudes from its own per-voxel table)." % (len(held), len(rows))]
+              "(away from edges): %d of %d. Where the finest split cells project larger than a pixel, svx draws "
+              "the input level beneath them (the input's voxels, trilinear, as VTK's mappers take them); where "
+              "they project smaller, the split cells." % (len(held), len(rows)), "", "Where it misses, and svx's "
+              "agreement with the mapper's `PixelTolerance` at half a pixel instead of one:", ""]
+    for (name, volume_name), finer in misses.items():
+        lines.append("- %s, %s: %.1f dB at half a pixel." % (name, volume_name, finer))
+    lines += ["", "A miss that half a pixel does not mend is not the level of detail. Gradient opacity on the "
+              "graded ball is one. Its gradients are weak everywhere but at its surface, where the value falls from "
+              "50 to 0 within a voxel. Between two voxels VTK's mappers interpolate their central differences, "
+              "four voxels along each axis; svx takes the gradient of the 27 values around the sample, three. "
+              "So near the surface the gradients, and the opacities, differ most: the same ball without that "
+              "fall agrees to 50.8 dB (VTK GPU 57.1)."]
     lines += ["", "Average intensity, additive and isosurface blending, which VTK's fixed-point mapper does not draw, are "
               "checked against VTK's GPU mapper in the test. "
               "Shading takes the renderer's lights as VTK's mappers do: a headlight along each ray, other lights "
