@@ -66,8 +66,7 @@ public:
   /// Intensities, split voxels: below the split levels, draw the input's own voxels (trilinear,
   /// as VTK's mappers do) where the finest split cells project larger than PixelTolerance. A
   /// plain vtkImageData input keeps them from its conversion (2 bytes a voxel); a store has
-  /// them when it was converted with baselines. Default on. (The CUDA path draws the split
-  /// levels only, for now.)
+  /// them when it was converted with baselines. Default on, on the CPU and CUDA paths.
   vtkSetMacro(InputLevel, bool);
   vtkGetMacro(InputLevel, bool);
   vtkBooleanMacro(InputLevel, bool);

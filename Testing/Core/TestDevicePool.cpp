@@ -31,7 +31,7 @@ svx::RenderSettings settingsFor(svx::RenderMode mode)
 {
   svx::RenderSettings s;
   s.mode = mode;
-  s.cut.inputLevel = false; // the device draws the split levels only, for now
+  s.cut.inputLevel = false; // the split levels' pool alone (TestInputLevel: with the input level's)
   s.memoryBudget = size_t(256) << 20;
   s.deviceMemoryBudget = 0; // half of what the device has free when the first frame starts
   return s;

@@ -5,6 +5,7 @@
 
 #include "svx/encoding/VolumeEncoding.h"
 #include "svx/render/CutSelection.h"
+#include "svx/render/DeviceBackend.h"
 
 #include <gtest/gtest.h>
 
@@ -170,4 +171,47 @@ TEST(InputLevel, BudgetHoldsBothCaches)
   EXPECT_EQ(image.budgetBytes, settings.memoryBudget);
   EXPECT_LE(image.residentBytesPeak, settings.memoryBudget);
   EXPECT_GT(image.residentBytes, 0u);
+}
+
+TEST(InputLevel, TheDeviceDrawsItAsTheCpuLoopDoes)
+{
+  // The device's memory in host arrays (HostBackend): the input level's bricks in a pool of
+  // their own beside the split levels', read by the same per-ray code.
+  const auto source = headWithInputLevel();
+  const TransferFunctionTable table = shells();
+  const RenderedImage onCpu = Renderer(source).render(nearCamera(), table, RenderSettings());
+  Renderer device(source, std::make_unique<HostBackend>());
+  const RenderedImage drawn = device.render(nearCamera(), table, RenderSettings());
+  EXPECT_EQ(drawn.backend, "host");
+  EXPECT_TRUE(drawn.complete);
+  expectSameImage(drawn, onCpu, "device");
+  RenderSettings without;
+  without.cut.inputLevel = false;
+  EXPECT_GT(maxDifference(device.render(nearCamera(), table, without), onCpu), 0.02)
+    << "the input level changes the near view";
+}
+
+TEST(InputLevel, OnTheDeviceAnUploadLimitStandsSplitAncestorsInUntilComplete)
+{
+  const auto source = headWithInputLevel();
+  const TransferFunctionTable table = shells();
+  const RenderedImage complete = Renderer(source).render(nearCamera(), table, RenderSettings());
+  Renderer device(source, std::make_unique<HostBackend>());
+  RenderSettings settings;
+  settings.waitForBricks = false;
+  settings.deviceUploadLimit = 32 * slotLayout(Representation::Linear, source->brickSize(), true).bytes;
+  RenderedImage frame = device.render(nearCamera(), table, settings);
+  ASSERT_FALSE(frame.complete) << "a few bricks a frame: ancestors stand in at first";
+  const size_t rootBytes = slotLayout(Representation::Split, source->brickSize(), true).bytes;
+  int frames = 1;
+  for (; !frame.complete && frames < 2000; ++frames)
+  {
+    // Both pools' uploads together keep within the limit (and the root's brick, always sent).
+    EXPECT_LE(frame.bytesUploaded, settings.deviceUploadLimit + rootBytes);
+    device.waitForLoading();
+    frame = device.render(nearCamera(), table, settings);
+  }
+  ASSERT_TRUE(frame.complete);
+  EXPECT_GT(frames, 2);
+  expectSameImage(frame, complete, "once complete");
 }

@@ -6,14 +6,15 @@
 namespace svx
 {
 
-DevicePool::DevicePool(DeviceBackend& device, const SlotLayout& layout, size_t budgetBytes, size_t bricks)
+DevicePool::DevicePool(
+  DeviceBackend& device, const SlotLayout& layout, size_t budgetBytes, size_t bricks, size_t poolOffset)
   : Device(device)
   , Layout(layout)
   , Budget(budgetBytes)
+  , Offset(poolOffset)
   , Slots(layout.bytes, std::min(budgetBytes, std::max<size_t>(bricks, 1) * layout.bytes))
   , SlotGeneration(static_cast<size_t>(Slots.capacity()), 0)
 {
-  Device.allocatePool(static_cast<size_t>(Slots.capacity()) * Layout.bytes);
 }
 
 void DevicePool::beginFrame(const VisibleCodes& visible, size_t uploadLimit)
@@ -42,7 +43,7 @@ std::optional<int> DevicePool::use(const BrickKey& key, const uint8_t* hostSlot,
       // Only the macro cells' visibility depends on the transfer function.
       const size_t offset = Layout.visibleOffset;
       const size_t bytes = 2 * Layout.macroCount();
-      Uploads.push_back({ key.level, hostSlot + offset, static_cast<size_t>(*slot) * Layout.bytes + offset, bytes });
+      Uploads.push_back({ key.level, hostSlot + offset, Offset + static_cast<size_t>(*slot) * Layout.bytes + offset, bytes });
       FrameBricks += bytes;
       SlotGeneration[*slot] = Generation;
     }
@@ -57,29 +58,37 @@ std::optional<int> DevicePool::use(const BrickKey& key, const uint8_t* hostSlot,
   {
     return std::nullopt; // every slot is this frame's
   }
-  Uploads.push_back({ key.level, hostSlot, static_cast<size_t>(*slot) * Layout.bytes, Layout.bytes });
+  Uploads.push_back({ key.level, hostSlot, Offset + static_cast<size_t>(*slot) * Layout.bytes, Layout.bytes });
   FrameBricks += Layout.bytes;
   ++FrameUploads;
   SlotGeneration[*slot] = Generation;
   return slot;
 }
 
-void DevicePool::finishUploads()
+void DevicePool::finishUploads(const std::vector<DevicePool*>& pools)
 {
-  if (Uploads.empty())
+  std::vector<Upload> uploads;
+  size_t bytes = 0;
+  for (DevicePool* pool : pools)
+  {
+    uploads.insert(uploads.end(), pool->Uploads.begin(), pool->Uploads.end());
+    pool->Uploads.clear();
+    bytes += pool->FrameBricks;
+  }
+  if (uploads.empty())
   {
     return;
   }
-  std::stable_sort(Uploads.begin(), Uploads.end(), [](const Upload& a, const Upload& b) { return a.level > b.level; });
-  uint8_t* staging = Device.staging(FrameBricks);
+  std::stable_sort(uploads.begin(), uploads.end(), [](const Upload& a, const Upload& b) { return a.level > b.level; });
+  DeviceBackend& device = pools.front()->Device;
+  uint8_t* staging = device.staging(bytes);
   size_t at = 0;
-  for (const Upload& u : Uploads)
+  for (const Upload& u : uploads)
   {
     std::memcpy(staging + at, u.from, u.bytes);
-    Device.copyToPool(at, u.poolOffset, u.bytes);
+    device.copyToPool(at, u.poolOffset, u.bytes);
     at += u.bytes;
   }
-  Uploads.clear();
 }
 
 const void* DevicePool::table(DeviceBackend::Table table, const void* data, size_t bytes)

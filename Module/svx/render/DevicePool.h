@@ -26,10 +26,14 @@ class DevicePool
 {
 public:
   /// Slots laid out as `layout` within `budgetBytes` of `device` memory, never more than
-  /// `bricks`. Throws std::invalid_argument when the budget holds no slot.
-  DevicePool(DeviceBackend& device, const SlotLayout& layout, size_t budgetBytes, size_t bricks);
+  /// `bricks`, from `poolOffset` in the device's pool (which the caller allocates to hold every
+  /// pool it places there: bytes()). Throws std::invalid_argument when the budget holds no slot.
+  DevicePool(DeviceBackend& device, const SlotLayout& layout, size_t budgetBytes, size_t bricks, size_t poolOffset = 0);
 
   int capacity() const { return Slots.capacity(); }
+  /// The device memory the slots take, from poolOffset().
+  size_t bytes() const { return static_cast<size_t>(Slots.capacity()) * Layout.bytes; }
+  size_t poolOffset() const { return Offset; }
   size_t budgetBytes() const { return Budget; }
   const SlotLayout& layout() const { return Layout; }
   size_t residentBytes() const { return Slots.residentBytes(); }
@@ -37,13 +41,17 @@ public:
   /// Starts a frame: uploads of at most `uploadLimit` bytes of bricks (0: no limit); a
   /// transfer function other than the last frame's makes every slot's visibility stale.
   void beginFrame(const VisibleCodes& visible, size_t uploadLimit);
+  /// From now on this frame, uploads of at most `bytes` in all (0: no limit).
+  void limitUploads(size_t bytes) { UploadLimit = bytes; }
   /// The device slot of a brick whose brick-cache copy is `hostSlot` (layout().bytes bytes),
   /// pinned for this frame: resident already (its visibility refreshed if stale), or queued for
   /// upload now when `forced` or within the frame's upload limit and a slot is free. nullopt:
   /// not on the device this frame.
   std::optional<int> use(const BrickKey& key, const uint8_t* hostSlot, bool forced = false);
   /// Stages the frame's queued uploads and hands them to the device, coarse bricks first.
-  void finishUploads();
+  void finishUploads() { finishUploads({ this }); }
+  /// The same for pools that share the device's pool memory and staging buffer, in one staging.
+  static void finishUploads(const std::vector<DevicePool*>& pools);
 
   /// A table as rays read it this frame, uploaded only when its bytes changed since last time.
   const void* table(DeviceBackend::Table table, const void* data, size_t bytes);
@@ -68,6 +76,7 @@ private:
   DeviceBackend& Device;
   SlotLayout Layout;
   size_t Budget;
+  size_t Offset;
   BrickPool Slots;
   /// Per slot, the transfer-function generation its visibility is for.
   std::vector<uint64_t> SlotGeneration;

@@ -71,10 +71,14 @@ void LeafPlacer::drawFrom(Leaf& l, int level, const Dims& brick, int slot) const
   }
 }
 
-size_t placeOnDevice(std::vector<Leaf>& leaves, const LeafPlacer& place, BrickCache& cache, DevicePool& pool,
+size_t placeOnDevice(std::vector<Leaf>& leaves, const LeafPlacer& place, CacheOnDevice split, CacheOnDevice input,
   const VisibleCodes& visible, size_t uploadLimit)
 {
-  pool.beginFrame(visible, uploadLimit);
+  split.pool->beginFrame(visible, uploadLimit);
+  if (input.pool)
+  {
+    input.pool->beginFrame(visible, uploadLimit);
+  }
   std::vector<size_t> order(leaves.size());
   for (size_t i = 0; i < order.size(); ++i)
   {
@@ -84,23 +88,35 @@ size_t placeOnDevice(std::vector<Leaf>& leaves, const LeafPlacer& place, BrickCa
   const auto onDevice = [&](const BrickKey& key) -> std::optional<int>
   {
     // The brick cache's slot (the visible box is read there), if the device has the brick too.
-    const std::optional<int> host = cache.use(key);
-    return host && pool.use(key, cache.slotData(*host), key.level == place.root()) ? host : std::nullopt;
+    const std::optional<int> host = split.cache->use(key);
+    return host && split.pool->use(key, split.cache->slotData(*host), key.level == place.root()) ? host : std::nullopt;
   };
   size_t standIns = 0;
+  bool inputLimited = false;
   for (const size_t i : order)
   {
     Leaf& l = leaves[i];
-    if (const std::optional<int> slot = pool.use(place.key(l), cache.slotData(l.slot), l.level == place.root()))
+    const CacheOnDevice& home = l.input ? input : split;
+    if (l.input && !inputLimited && uploadLimit)
+    {
+      // The input level's leaves come last (level 0): theirs is what the split levels left of
+      // the frame's uploads.
+      const size_t used = split.pool->bytesUploaded();
+      input.pool->limitUploads(used < uploadLimit ? uploadLimit - used : 1);
+      inputLimited = true;
+    }
+    if (const std::optional<int> slot =
+          home.pool->use(place.key(l), home.cache->slotData(l.slot), l.level == place.root()))
     {
       l.slot = *slot;
       continue;
     }
     place.fromAncestor(l, onDevice);
-    l.slot = *pool.use(place.key(l), cache.slotData(l.slot));
+    l.slot = *split.pool->use(place.key(l), split.cache->slotData(l.slot));
     ++standIns;
   }
-  pool.finishUploads();
+  DevicePool::finishUploads(input.pool ? std::vector<DevicePool*>{ split.pool, input.pool }
+                                       : std::vector<DevicePool*>{ split.pool });
   return standIns;
 }
 

@@ -64,11 +64,19 @@ private:
   int BrickSize;
 };
 
-/// Gives the leaves, placed in the brick cache's slots, the device's slots for their bricks,
+/// A brick cache and the device pool that mirrors it.
+struct CacheOnDevice
+{
+  BrickCache* cache = nullptr;
+  DevicePool* pool = nullptr;
+};
+
+/// Gives the leaves, placed in the brick caches' slots, the device's slots for their bricks,
 /// coarse first (an ancestor is there before the bricks it stands for): resident, uploaded now
-/// (within `uploadLimit` bytes, 0: any), or else the finest ancestor on the device. Returns how
-/// many leaves an ancestor stands for.
-size_t placeOnDevice(std::vector<Leaf>& leaves, const LeafPlacer& place, BrickCache& cache, DevicePool& pool,
+/// (within `uploadLimit` bytes for both pools, 0: any), or else the finest ancestor on the
+/// device. `split`: the cut's levels; `input`: the input level's leaves (Leaf::input), absent
+/// without one. Returns how many leaves an ancestor stands for.
+size_t placeOnDevice(std::vector<Leaf>& leaves, const LeafPlacer& place, CacheOnDevice split, CacheOnDevice input,
   const VisibleCodes& visible, size_t uploadLimit);
 
 } // namespace svx

@@ -82,7 +82,8 @@ Renderer::Renderer(std::shared_ptr<const VolumeSource> volume, std::unique_ptr<D
 
 Renderer::~Renderer()
 {
-  Pool.reset(); // before its device
+  Pool.reset(); // before their device
+  InputPool.reset();
 }
 
 const OctreeIndex& Renderer::index(Representation representation)
@@ -136,12 +137,13 @@ uint64_t Renderer::bricksEvicted() const
 BrickCache& Renderer::cache(Representation representation, const RenderSettings& settings)
 {
   const size_t budget = settings.memoryBudget ? settings.memoryBudget : defaultMemoryBudget();
-  // The input level beneath split levels, on the CPU (the device pool mirrors one cache).
-  const bool input = !Device && settings.cut.inputLevel && index(representation).hasInputLevel();
+  // The input level beneath split levels.
+  const bool input = settings.cut.inputLevel && index(representation).hasInputLevel();
   if (!Cache || Cache->representation() != representation || CacheBudget != budget || (InputCache != nullptr) != input)
   {
     CacheBudget = budget;
     Pool.reset();
+    InputPool.reset();
     Cache.reset(); // their memory back before the next take their own
     InputCache.reset();
     size_t splitBudget = budget;
@@ -163,12 +165,29 @@ DevicePool& Renderer::devicePool(const BrickCache& cache, const RenderSettings& 
     DefaultDeviceBudget = Device->freeBytes() / 2; // once: the pool itself takes from what is free
   }
   const size_t budget = settings.deviceMemoryBudget ? settings.deviceMemoryBudget : *DefaultDeviceBudget;
-  if (!Pool || Pool->budgetBytes() != budget)
+  if (!Pool || Pool->budgetBytes() + (InputPool ? InputPool->bytes() : 0) != budget ||
+    (InputPool != nullptr) != (InputCache != nullptr))
   {
     Pool.reset();
-    Pool = std::make_unique<DevicePool>(*Device, cache.layout(), budget, cache.brickCount());
+    InputPool.reset();
+    // As the brick caches share theirs: the input level's slots up to half the budget, as far as
+    // its bricks need, first in the device's memory; the split levels' after them.
+    size_t splitBudget = budget;
+    if (InputCache)
+    {
+      InputPool = std::make_unique<DevicePool>(*Device, InputCache->layout(), budget / 2, InputCache->brickCount());
+      splitBudget = budget - InputPool->bytes();
+    }
+    Pool = std::make_unique<DevicePool>(
+      *Device, cache.layout(), splitBudget, cache.brickCount(), InputPool ? InputPool->bytes() : 0);
+    Device->allocatePool(Pool->poolOffset() + Pool->bytes());
   }
   return *Pool;
+}
+
+size_t Renderer::deviceBudgetBytes() const
+{
+  return (Pool ? Pool->budgetBytes() : 0) + (InputPool ? InputPool->bytes() : 0);
 }
 
 RenderedImage Renderer::render(
@@ -210,8 +229,11 @@ RenderedImage Renderer::render(
   {
     fits = std::min(fits, fitting(pool->capacity(), static_cast<size_t>(pool->capacity()) >= cache.brickCount()));
   }
-  // Leaves of the input level have their own cache (no ancestor there: the split cache's).
-  const size_t inputFits = InputCache ? static_cast<size_t>(InputCache->capacity()) : 0;
+  // Leaves of the input level have their own cache and device pool (no ancestor there: the
+  // split levels').
+  const size_t inputFits = !InputCache ? 0
+    : InputPool ? static_cast<size_t>(std::min(InputCache->capacity(), InputPool->capacity()))
+                : static_cast<size_t>(InputCache->capacity());
   const auto fitsCaches = [&](const Cut& c)
   {
     const size_t input = InputCache
@@ -233,7 +255,7 @@ RenderedImage Renderer::render(
     if (coarsest)
     {
       throw std::runtime_error("a memory budget of " + std::to_string(CacheBudget >> 20) +
-        " MiB" + (pool ? " (device: " + std::to_string(pool->budgetBytes() >> 20) + " MiB)" : std::string()) +
+        " MiB" + (pool ? " (device: " + std::to_string(deviceBudgetBytes() >> 20) + " MiB)" : std::string()) +
         " holds no cut of this volume (" + std::to_string(cache.layout().bytes) + " bytes per brick)");
     }
     if (request.forcedLevel >= 0)
@@ -335,8 +357,8 @@ RenderedImage Renderer::render(
   }
   if (pool)
   {
-    image.bricksMissing += placeOnDevice(leaves, place, cache, *pool, visible,
-      settings.waitForBricks ? 0 : settings.deviceUploadLimit);
+    image.bricksMissing += placeOnDevice(leaves, place, { &cache, pool }, { InputCache.get(), InputPool.get() },
+      visible, settings.waitForBricks ? 0 : settings.deviceUploadLimit);
   }
   image.complete = image.bricksMissing == 0;
 
@@ -392,7 +414,11 @@ RenderedImage Renderer::render(
     // The same scene with the device's pointers; tables sent only when they changed.
     using Table = DeviceBackend::Table;
     RenderScene onDevice = scene;
-    onDevice.pool.bytes = Device->pool();
+    onDevice.pool.bytes = Device->pool() + pool->poolOffset();
+    if (InputPool)
+    {
+      onDevice.inputPool.bytes = Device->pool() + InputPool->poolOffset();
+    }
     onDevice.leaves = static_cast<const Leaf*>(pool->table(Table::Leaves, leaves.data(), leaves.size() * sizeof(Leaf)));
     onDevice.index = static_cast<const int32_t*>(pool->table(Table::Index, cut.index.data(), cut.index.size() * sizeof(int32_t)));
     onDevice.transfer.entries = static_cast<const glm::vec4*>(
@@ -406,13 +432,19 @@ RenderedImage Renderer::render(
       pool->table(Table::Visible, scene.visible.below, static_cast<size_t>(scene.visible.count + 1) * sizeof(uint32_t)));
     pool->table(Table::RayLimits, rayLimits, rayLimits ? pixels * sizeof(float) : 0);
     image.device = Device->castRays(onDevice, camera, sampling, out);
-    image.deviceBudgetBytes = pool->budgetBytes();
-    image.deviceResidentBytes = pool->residentBytes();
-    image.bytesUploaded = pool->bytesUploaded();
+    image.deviceBudgetBytes = deviceBudgetBytes();
     image.tableBytesUploaded = pool->tableBytesUploaded();
-    image.bricksUploaded = pool->bricksUploaded();
-    image.deviceBricksUsed = pool->bricksUsed();
-    image.deviceBricksHit = pool->bricksHit();
+    for (const DevicePool* p : { pool, InputPool.get() })
+    {
+      if (p)
+      {
+        image.deviceResidentBytes += p->residentBytes();
+        image.bytesUploaded += p->bytesUploaded();
+        image.bricksUploaded += p->bricksUploaded();
+        image.deviceBricksUsed += p->bricksUsed();
+        image.deviceBricksHit += p->bricksHit();
+      }
+    }
   }
   else
   {

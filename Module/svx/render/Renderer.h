@@ -155,17 +155,20 @@ private:
   void rethrowLoadingErrors() const;
   BrickCache& cache(Representation representation, const RenderSettings& settings);
   DevicePool& devicePool(const BrickCache& cache, const RenderSettings& settings);
+  /// The device pools' budget: the split levels' and what the input level's slots take.
+  size_t deviceBudgetBytes() const;
 
   std::shared_ptr<const VolumeSource> Volume;
   std::map<Representation, std::unique_ptr<OctreeIndex>> Indexes;
   /// Of the representation drawn last (another one replaces it).
   std::unique_ptr<BrickCache> Cache;
-  /// Split levels on the CPU: the input level's bricks beneath them, where the volume keeps it
-  /// and the settings take it.
+  /// Split levels: the input level's bricks beneath them, where the volume keeps it and the
+  /// settings take it.
   std::unique_ptr<BrickCache> InputCache;
   size_t CacheBudget = 0; ///< what the two were made for
   std::unique_ptr<DeviceBackend> Device;
-  std::unique_ptr<DevicePool> Pool; ///< for Cache's representation
+  std::unique_ptr<DevicePool> Pool;      ///< for Cache's representation
+  std::unique_ptr<DevicePool> InputPool; ///< for InputCache's bricks, in the same device memory
   std::optional<size_t> DefaultDeviceBudget;
 };
 
