@@ -91,11 +91,12 @@ def main():
     for (name, volume_name), finer in misses.items():
         lines.append("- %s, %s: %.1f dB at half a pixel." % (name, volume_name, finer))
     lines += ["", "A miss that half a pixel does not mend is not the level of detail. Gradient opacity on the "
-              "graded ball is one. Its gradients are weak everywhere but at its surface, where the value falls from "
-              "50 to 0 within a voxel. Between two voxels VTK's mappers interpolate their central differences, "
-              "four voxels along each axis; svx takes the gradient of the 27 values around the sample, three. "
-              "So near the surface the gradients, and the opacities, differ most: the same ball without that "
-              "fall agrees to 50.8 dB (VTK GPU 57.1)."]
+              "graded ball is one. Its gradient opacity, (m - 5) / 35 at magnitudes m of about 8 values a voxel, "
+              "is the small difference of two near numbers, so that a small difference of the gradient is a large "
+              "one of opacity. A gradient opacity proportional to m (m / 20) agrees to 50.7 dB (VTK GPU 51.8); "
+              "VTK's own gradient estimate (the central differences of the 8 cells around each sample, four cells "
+              "along each axis, where svx takes three) was tried and mends 1.2 dB only (45.9), not worth the "
+              "wider apron every brick of the input level would need."]
     lines += ["", "Average intensity, additive and isosurface blending, which VTK's fixed-point mapper does not draw, are "
               "checked against VTK's GPU mapper in the test. "
               "Shading takes the renderer's lights as VTK's mappers do: a headlight along each ray, other lights "
