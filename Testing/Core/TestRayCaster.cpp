@@ -117,11 +117,12 @@ TEST(RayCaster, FaceOnCrossesBothValuesInOrder)
   EXPECT_GT(frontFirst.r, backFirst.r);
 }
 
-TEST(RayCaster, ARayEndedNearlyOpaqueDrawsWhatOneCastToTheEndDraws)
+TEST(RayCaster, ARayEndedNearlyOpaqueDrawsAsOneCastOnToVTKsThreshold)
 {
   // Both values red and dense: the ray is past 0.99 opaque at the plane (1 - exp(-5 x 1.0)) and
-  // ends there. What it still lets through is filled with its last colour, so its pixel is the
-  // one cast through both values to the end, not 0.7 % darker.
+  // ends there. What it still lets through, up to what VTK's GPU mapper leaves (1/255), is
+  // filled with its last colour: its pixel is within one 8-bit step of the one cast through both
+  // values to the end, not 0.7 % darker.
   svx::Renderer renderer(singleVoxel(svx::Plane{ { 1, 0, 0 }, 0.0f }));
   svx::TransferFunctionTable dense;
   dense.resize(256);
@@ -134,8 +135,9 @@ TEST(RayCaster, ARayEndedNearlyOpaqueDrawsWhatOneCastToTheEndDraws)
   const glm::vec4 full = renderer.render(camera, dense, toTheEnd).rgba[0];
   const glm::vec4 ended = renderer.render(camera, dense, endedEarly).rgba[0];
   EXPECT_NEAR(full.r, 1.0f - std::exp(-5.0f * 2.0f), 1e-4f);
-  EXPECT_NEAR(ended.r, full.r, 1e-3f);
-  EXPECT_NEAR(ended.a, full.a, 1e-3f);
+  EXPECT_NEAR(ended.a, 1.0f - 1.0f / 255.0f, 1e-5f);
+  EXPECT_NEAR(ended.r, ended.a, 1e-5f);
+  EXPECT_LT(full.r - ended.r, 1.0f / 255.0f);
   EXPECT_EQ(ended.g, 0.0f);
 }
 

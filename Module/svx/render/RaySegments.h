@@ -209,13 +209,18 @@ struct Accumulator
     result.alpha += transmitted * a;
     lastRgb = rgb;
   }
-  /// A ray ended early, nearly opaque: what it still let through is taken as the last segment's
-  /// colour, as if that segment went on, rather than dropped (a ray ended at 0.99 would
-  /// otherwise draw 1 % darker than one cast to the end).
+  /// A ray ended early, nearly opaque: what it still let through, up to what VTK's GPU mapper
+  /// lets through where it ends its rays (one 8-bit step of the background), is taken as the
+  /// last segment's colour, as if that segment went on (a ray ended at 0.99 would otherwise
+  /// draw up to 1 % darker than VTK's).
   SVX_HOSTDEV void fillTail()
   {
-    result.color += (1.0f - result.alpha) * lastRgb;
-    result.alpha = 1.0f;
+    constexpr float VtkOpacityThreshold = 1.0f - 1.0f / 255.0f;
+    if (result.alpha < VtkOpacityThreshold)
+    {
+      result.color += (VtkOpacityThreshold - result.alpha) * lastRgb;
+      result.alpha = VtkOpacityThreshold;
+    }
   }
 };
 /// A blend other than composite: a segment [t0, t1] of a code taken for the ray's extreme, sums
