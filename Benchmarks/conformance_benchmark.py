@@ -83,11 +83,12 @@ def main():
         lines.append("| %s | %s | %.1f / %.1f | %.2f %% | %.1f / %.1f | ![](%s) |" % (
             name, volume_name, inner, whole, 100.0 * wrong, gpu_inner, gpu_whole, picture))
     held = [r for r in rows if r[2] >= r[5] - 3.0]
-    lines += ["", "The issue's target, svx at least as close to the fixed-point picture as VTK's GPU mapper less 3 dB "
-              "(away from edges): %d of %d. Where the finest split cells project larger than a pixel, svx draws "
+    held_whole = [r for r in rows if r[3] >= r[6] - 3.0]
+    lines += ["", "The issue's target, svx at least as close to the fixed-point picture as VTK's GPU mapper less 3 dB: "
+              "%d of %d away from edges, %d of %d over the whole window. Where the finest split cells project larger than a pixel, svx draws "
               "the input level beneath them (the input's voxels, trilinear, as VTK's mappers take them); where "
-              "they project smaller, the split cells." % (len(held), len(rows)), "", "Where it misses, and svx's "
-              "agreement with the mapper's `PixelTolerance` at half a pixel instead of one:", ""]
+              "they project smaller, the split cells." % (len(held), len(rows), len(held_whole), len(rows)), "", "Where it misses away from "
+              "edges, and svx's agreement there with the mapper's `PixelTolerance` at half a pixel instead of one:", ""]
     for (name, volume_name), finer in misses.items():
         lines.append("- %s, %s: %.1f dB at half a pixel." % (name, volume_name, finer))
     lines += ["", "A miss that half a pixel does not mend is not the level of detail. Gradient opacity on the "
