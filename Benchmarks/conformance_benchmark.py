@@ -98,6 +98,14 @@ def main():
               "VTK's own gradient estimate (the central differences of the 8 cells around each sample, four cells "
               "along each axis, where svx takes three) was tried and mends 1.2 dB only (45.9), not worth the "
               "wider apron every brick of the input level would need."]
+    lines += ["", "When the issue was filed (its own table: `ct_engine` and `ct_headsq` at 300x300, svx against VTK's "
+              "fixed-point mapper, VTK's GPU mapper in brackets): plain composite, shaded 25.5 dB (30.6); unshaded "
+              "34.5 (36.6); gradient opacity ignored, 22.9 (31.3); maximum intensity ignored, 19.2 (38.0); minimum "
+              "intensity ignored, 8.4 (equal); a clipping plane ignored, 16.5 (31.7); cropping ignored, 14.0 (32.6); "
+              "the vtkVolume rotated and scaled 16.9 (25.3); parallel projection 24.0 (30.7); another origin and "
+              "spacing 25.0 (30.6); `ct_headsq` 16.3 (31.9); the camera inside the volume 12.6 (17.3); zoomed in 4x "
+              "17.0 (22.4). Average intensity, additive and isosurface blending, cell data and the renderer's "
+              "lights were not drawn."]
     lines += ["", "Average intensity, additive and isosurface blending, which VTK's fixed-point mapper does not draw, are "
               "checked against VTK's GPU mapper in the test. "
               "Shading takes the renderer's lights as VTK's mappers do: a headlight along each ray, other lights "
