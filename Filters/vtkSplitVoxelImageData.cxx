@@ -1,5 +1,7 @@
 #include "vtkSplitVoxelImageData.h"
 
+#include <algorithm>
+
 #include "svx/octree/VolumeSource.h"
 
 #include "vtkDoubleArray.h"
@@ -80,6 +82,7 @@ void vtkSplitVoxelImageData::SetVolumeSource(std::shared_ptr<const svx::VolumeSo
     this->GetFieldData()->RemoveArray(FractionsArray);
   }
   this->Source = std::move(source);
+  this->HasPiece = false;
   if (this->Source)
   {
     const svx::VolumeInfo& info = this->Source->info();
@@ -95,6 +98,52 @@ void vtkSplitVoxelImageData::SetVolumeSource(std::shared_ptr<const svx::VolumeSo
 void vtkSplitVoxelImageData::SetSplitVoxelVolume(std::shared_ptr<const svx::SplitVoxelVolume> volume)
 {
   this->SetVolumeSource(volume ? svx::memorySource(std::move(volume)) : nullptr);
+}
+
+void vtkSplitVoxelImageData::SetPiece(const int lo[3], const int hi[3])
+{
+  this->HasPiece = true;
+  bool empty = false;
+  for (int a = 0; a < 3; ++a)
+  {
+    this->PieceLo[a] = lo[a];
+    this->PieceHi[a] = hi[a];
+    empty = empty || hi[a] <= lo[a];
+  }
+  if (empty)
+  {
+    this->SetExtent(0, -1, 0, -1, 0, -1);
+  }
+  else
+  {
+    this->SetExtent(lo[0], hi[0] - 1, lo[1], hi[1] - 1, lo[2], hi[2] - 1);
+  }
+  this->Modified();
+}
+
+void vtkSplitVoxelImageData::GetPiece(int lo[3], int hi[3]) const
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    lo[a] = this->HasPiece ? this->PieceLo[a] : 0;
+    hi[a] = this->HasPiece ? this->PieceHi[a] : (this->Source ? this->Source->info().dims[a] : 0);
+  }
+}
+
+bool vtkSplitVoxelImageData::IsPiece() const
+{
+  if (!this->HasPiece || !this->Source)
+  {
+    return false;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    if (this->PieceLo[a] != 0 || this->PieceHi[a] != this->Source->info().dims[a])
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 std::string vtkSplitVoxelImageData::GetKind() const
@@ -154,10 +203,14 @@ void vtkSplitVoxelImageData::CopyVolumeFrom(vtkDataObject* source)
   if (auto* other = vtkSplitVoxelImageData::SafeDownCast(source))
   {
     this->Source = other->Source;
+    this->HasPiece = other->HasPiece;
+    std::copy(other->PieceLo, other->PieceLo + 3, this->PieceLo);
+    std::copy(other->PieceHi, other->PieceHi + 3, this->PieceHi);
   }
   else
   {
     this->Source.reset();
+    this->HasPiece = false;
   }
 }
 
@@ -178,6 +231,7 @@ void vtkSplitVoxelImageData::Initialize()
 {
   this->Superclass::Initialize();
   this->Source.reset();
+  this->HasPiece = false;
 }
 
 unsigned long vtkSplitVoxelImageData::GetActualMemorySize()

@@ -65,6 +65,17 @@ public:
   /// Name given to the scalars resampled from this volume (the converted input's array name).
   const char* GetScalarsName() const;
 
+  ///@{
+  /// The piece of the volume this data stands for, voxels [lo, hi): the whole volume, unless a
+  /// parallel reader gave each rank a piece (vtkSplitVoxelReader under a parallel server). The
+  /// extent is the piece's (none for an empty piece), and vtkSplitVoxelVolumeMapper draws only
+  /// the piece's part of the volume. SetVolumeSource makes it the whole volume again.
+  void SetPiece(const int lo[3], const int hi[3]);
+  void GetPiece(int lo[3], int hi[3]) const;
+  /// True when the piece is less than the whole volume.
+  bool IsPiece() const;
+  ///@}
+
   void ShallowCopy(vtkDataObject* source) override;
   void DeepCopy(vtkDataObject* source) override;
   void Initialize() override;
@@ -94,6 +105,9 @@ private:
   void CopyVolumeFrom(vtkDataObject* source);
 
   std::shared_ptr<const svx::VolumeSource> Source;
+  bool HasPiece = false;
+  int PieceLo[3] = { 0, 0, 0 };
+  int PieceHi[3] = { 0, 0, 0 };
 };
 
 #endif

@@ -4,6 +4,7 @@
 
 #include "svx/store/Store.h"
 #include "svx/store/StoreReader.h"
+#include "svx/octree/Pieces.h"
 #include "svx/octree/VolumeSource.h"
 
 #include "vtkDemandDrivenPipeline.h"
@@ -13,7 +14,29 @@
 #include "vtkObjectFactory.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include <vector>
+
 vtkStandardNewMacro(vtkSplitVoxelReader);
+
+namespace
+{
+/// The store in `pieces` boxes of whole bricks of its finest split level, balanced by the
+/// bricks' stored bytes (a uniform brick counts as a little: it is read and skipped).
+std::vector<svx::VoxelBox> piecesOf(const svx::VolumeSource& source, int pieces)
+{
+  const std::vector<int> levels = source.splitLevels();
+  const int finest = levels.empty() ? 0 : levels.front();
+  std::vector<size_t> bytes = source.brickBytes(svx::Representation::Split, finest);
+  const svx::Dims dims = source.info().dims;
+  const int brickVoxels = source.brickSize() << finest;
+  std::vector<double> weights(svx::voxelCount(svx::blockGridDims(dims, brickVoxels)), 1.0);
+  for (size_t i = 0; i < weights.size() && i < bytes.size(); ++i)
+  {
+    weights[i] = 64.0 + static_cast<double>(bytes[i]);
+  }
+  return svx::splitIntoPieces(dims, brickVoxels, weights, pieces);
+}
+} // namespace
 
 vtkSplitVoxelReader::vtkSplitVoxelReader()
 {
@@ -79,6 +102,7 @@ int vtkSplitVoxelReader::RequestInformation(vtkInformation*, vtkInformationVecto
     outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
     outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
     outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
+    outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
     return 1;
   }
   catch (const std::exception& e)
@@ -93,8 +117,24 @@ int vtkSplitVoxelReader::RequestData(vtkInformation*, vtkInformationVector**, vt
   vtkSplitVoxelImageData* output = vtkSplitVoxelImageData::GetData(outputVector);
   try
   {
-    output->SetVolumeSource(svx::storeSource(this->FileName,
-      this->ReadIncomplete ? svx::StoreReader::Incomplete::ReadWhatIsThere : svx::StoreReader::Incomplete::Refuse));
+    std::shared_ptr<const svx::VolumeSource> source = svx::storeSource(this->FileName,
+      this->ReadIncomplete ? svx::StoreReader::Incomplete::ReadWhatIsThere : svx::StoreReader::Incomplete::Refuse);
+    vtkInformation* outInfo = outputVector->GetInformationObject(0);
+    const int piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+      ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+      : 0;
+    const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+      ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+      : 1;
+    const std::vector<svx::VoxelBox> boxes = pieces > 1 ? piecesOf(*source, pieces) : std::vector<svx::VoxelBox>();
+    output->SetVolumeSource(std::move(source));
+    if (pieces > 1 && piece >= 0 && piece < pieces)
+    {
+      const svx::VoxelBox& box = boxes[static_cast<size_t>(piece)];
+      const int lo[3] = { box.lo.x, box.lo.y, box.lo.z };
+      const int hi[3] = { box.hi.x, box.hi.y, box.hi.z };
+      output->SetPiece(lo, hi);
+    }
     return 1;
   }
   catch (const std::exception& e)

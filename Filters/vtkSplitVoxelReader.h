@@ -9,6 +9,10 @@
  * unless ReadIncomplete is on: then a store that a conversion is still writing reads as what
  * it holds so far (each read a consistent state; bricks not yet written are empty), and every
  * re-execution (Modified(), ParaView's Reload Files) shows what has arrived since.
+ *
+ * Asked for piece i of n (the ranks of a parallel server, or UpdatePiece), it gives piece i of
+ * the store split into n boxes of whole bricks, balanced by the bricks' stored bytes
+ * (vtkSplitVoxelImageData::GetPiece): each rank opens the store, reads and draws its own box.
  */
 #ifndef vtkSplitVoxelReader_h
 #define vtkSplitVoxelReader_h

@@ -26,6 +26,7 @@ set(svx_sources
   svx/octree/LevelLayout.cpp
   svx/octree/MemoryLevels.cpp
   svx/octree/OctreeBuilder.cpp
+  svx/octree/Pieces.cpp
   svx/octree/Pyramid.cpp
   svx/octree/SplitVoxelLevel.cpp
   svx/octree/SplitVoxelVolume.cpp

@@ -713,6 +713,42 @@ bool vtkSplitVoxelVolumeMapper::PrepareFrame(
         planeInData(planes->GetItem(i), vol->GetMatrix(), frame.toData);
     }
   }
+  // A parallel reader's piece: the planes between it and the other ranks' pieces, half-way
+  // between the voxels on either side (each rank draws its own voxels, and nothing twice).
+  if (data->IsPiece())
+  {
+    int lo[3], hi[3];
+    data->GetPiece(lo, hi);
+    const svx::VolumeInfo& v = in.Source->info();
+    const bool empty = hi[0] <= lo[0] || hi[1] <= lo[1] || hi[2] <= lo[2];
+    if (empty && frame.settings.clip.planeCount < svx::MaxClipPlanes)
+    {
+      // More ranks than bricks: this one's piece is empty, and a plane that keeps nothing draws it.
+      frame.settings.clip.planes[frame.settings.clip.planeCount++] = glm::vec4(0.0f, 0.0f, 0.0f, -1.0f);
+    }
+    for (int a = 0; a < 3 && !empty; ++a)
+    {
+      for (const bool upper : { false, true })
+      {
+        const int at = upper ? hi[a] : lo[a];
+        if (at <= 0 || at >= v.dims[a])
+        {
+          continue; // the volume's own face
+        }
+        if (frame.settings.clip.planeCount == svx::MaxClipPlanes)
+        {
+          vtkErrorMacro("a piece's faces and the clipping planes: this mapper takes at most " << svx::MaxClipPlanes
+                                                                                          << " planes");
+          return false;
+        }
+        glm::vec4 plane(0.0f);
+        const double face = v.origin[a] + (at - 0.5) * v.spacing[a];
+        plane[a] = upper ? -1.0f : 1.0f;
+        plane.w = static_cast<float>(upper ? face : -face);
+        frame.settings.clip.planes[frame.settings.clip.planeCount++] = plane;
+      }
+    }
+  }
   if (this->Cropping)
   {
     const double* c = this->CroppingRegionPlanes;

@@ -17,6 +17,7 @@ add_executable(svxCoreTests
   TestMeshVoxelizer.cpp
   TestVdbFile.cpp
   TestPhantoms.cpp
+  TestPieces.cpp
   TestPlaneCode.cpp
   TestPlanePlacement.cpp
   TestRayCaster.cpp

@@ -231,6 +231,12 @@ public:
     return Reader->readBrickRanges(representation, level);
   }
 
+  std::vector<size_t> brickBytes(Representation representation, int level) const override
+  {
+    const std::lock_guard<std::mutex> lock(Mutex);
+    return Reader->readBrickBytes(representation, level);
+  }
+
   std::unique_ptr<BrickReader> openBrickReader() const override
   {
     return std::make_unique<StoreBrickReader>(Path, WhenIncomplete);

@@ -46,6 +46,9 @@ public:
   /// Smallest and largest value code of every brick of a level (brickSize() cells on a side),
   /// bricks in x-fastest order.
   virtual std::vector<std::pair<uint16_t, uint16_t>> brickRanges(Representation representation, int level) const = 0;
+  /// Stored bytes of every brick of a level (x-fastest): what each costs to read and draw. Empty
+  /// for a volume in memory.
+  virtual std::vector<size_t> brickBytes(Representation, int) const { return {}; }
   /// A reader of single bricks, independent of every other (its own store connection).
   virtual std::unique_ptr<BrickReader> openBrickReader() const = 0;
 

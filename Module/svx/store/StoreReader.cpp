@@ -78,7 +78,8 @@ ValueLevel StoreReader::readValueLevel(Representation representation, int level)
   return out;
 }
 
-std::vector<std::pair<uint16_t, uint16_t>> StoreReader::readBrickRanges(Representation representation, int level)
+void StoreReader::visitBrickRows(
+  Representation representation, int level, const std::function<void(size_t, const store::StoredBrick&)>& visit)
 {
   requireComplete();
   const std::lock_guard<std::mutex> lock(Mutex);
@@ -89,17 +90,33 @@ std::vector<std::pair<uint16_t, uint16_t>> StoreReader::readBrickRanges(Represen
       Path + ": the store has no " + representationName(representation) + " level " + std::to_string(level));
   }
   const Dims grid = blockGridDims(shape->dims, Info.brickSize);
-  std::vector<std::pair<uint16_t, uint16_t>> ranges(voxelCount(grid), { 0xFFFF, 0 });
   SqliteStatement query = Db->prepare(
     "SELECT " + std::string(store::BrickColumns) + " FROM bricks WHERE representation = ? AND level = ?");
   query.bind(1, std::string(representationName(representation))).bind(2, level);
   while (query.step())
   {
     const store::StoredBrick b = store::readBrickRow(query, Path, representation, level, grid, false);
-    ranges[linearIndex(grid, b.coord.x, b.coord.y, b.coord.z)] = { static_cast<uint16_t>(b.minCode),
-      static_cast<uint16_t>(b.maxCode) };
+    visit(linearIndex(grid, b.coord.x, b.coord.y, b.coord.z), b);
   }
+}
+
+std::vector<std::pair<uint16_t, uint16_t>> StoreReader::readBrickRanges(Representation representation, int level)
+{
+  const LevelSummary* shape = Info.find(representation, level);
+  std::vector<std::pair<uint16_t, uint16_t>> ranges(
+    shape ? voxelCount(blockGridDims(shape->dims, Info.brickSize)) : 0, { 0xFFFF, 0 });
+  visitBrickRows(representation, level, [&](size_t i, const store::StoredBrick& b)
+    { ranges[i] = { static_cast<uint16_t>(b.minCode), static_cast<uint16_t>(b.maxCode) }; });
   return ranges;
+}
+
+std::vector<size_t> StoreReader::readBrickBytes(Representation representation, int level)
+{
+  const LevelSummary* shape = Info.find(representation, level);
+  std::vector<size_t> bytes(shape ? voxelCount(blockGridDims(shape->dims, Info.brickSize)) : 0, 0);
+  visitBrickRows(representation, level,
+    [&](size_t i, const store::StoredBrick& b) { bytes[i] = static_cast<size_t>(b.dataBytes); });
+  return bytes;
 }
 
 std::vector<SplitVoxel> StoreReader::readSplitBrick(int level, const Dims& coord)

@@ -10,6 +10,7 @@
 #include "Store.h"
 #include "../octree/ValueLevel.h"
 
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -19,6 +20,10 @@
 
 namespace svx
 {
+namespace store
+{
+struct StoredBrick;
+}
 
 class StoreReader
 {
@@ -48,6 +53,9 @@ public:
   /// Smallest and largest code of every brick of a level (x-fastest), from the statistics
   /// stored with the bricks.
   std::vector<std::pair<uint16_t, uint16_t>> readBrickRanges(Representation representation, int level);
+  /// Stored bytes of every brick of a level (x-fastest; 0 for a uniform brick): what reading and
+  /// drawing each costs, for splitting the store into pieces (Pieces.h).
+  std::vector<size_t> readBrickBytes(Representation representation, int level);
   /// Decodes every brick of the store one at a time, verifying its checksums and value codes;
   /// throws StoreError naming the first damaged brick (its level and position). Works on
   /// incomplete stores too (it checks the bricks they hold). Returns the bricks checked.
@@ -55,6 +63,9 @@ public:
 
 private:
   void requireComplete() const;
+  /// Calls visit(index, brick) for every stored brick row of a level, index x-fastest in its grid.
+  void visitBrickRows(
+    Representation representation, int level, const std::function<void(size_t, const store::StoredBrick&)>& visit);
 
   /// The code missing bricks read as, when the store is incomplete and that is allowed.
   std::optional<uint16_t> missingCode() const;

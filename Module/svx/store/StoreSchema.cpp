@@ -287,6 +287,7 @@ StoredBrick readBrickRow(const SqliteStatement& row, const std::string& path, Re
   }
   b.splitVoxels = row.integer(7);
   const int64_t dataBytes = row.isNull(8) ? -1 : row.integer(8);
+  b.dataBytes = dataBytes < 0 ? 0 : dataBytes;
   const std::string where = brickName(path, representation, level, b.coord);
   if (row.integer(9) != brickChecksum(representation, level, b.coord, b.minCode, b.maxCode, b.empty, b.uniformCode,
                          b.splitVoxels, dataBytes))

@@ -31,6 +31,7 @@ struct StoredBrick
   int64_t empty = 0;
   std::optional<int64_t> uniformCode;
   int64_t splitVoxels = 0;
+  int64_t dataBytes = 0; ///< stored bytes of data (0 for a uniform brick)
   std::vector<uint8_t> data;
 };
 /// The columns readBrickRow takes, in its order; `data` follows them when it is wanted.
