@@ -1,5 +1,7 @@
 #include "vtkSplitVoxelImageData.h"
 
+#include "vtkMath.h"
+
 #include <algorithm>
 
 #include "svx/octree/VolumeSource.h"
@@ -127,6 +129,25 @@ void vtkSplitVoxelImageData::GetPiece(int lo[3], int hi[3]) const
   {
     lo[a] = this->HasPiece ? this->PieceLo[a] : 0;
     hi[a] = this->HasPiece ? this->PieceHi[a] : (this->Source ? this->Source->info().dims[a] : 0);
+  }
+}
+
+void vtkSplitVoxelImageData::GetPieceBounds(double bounds[6]) const
+{
+  int lo[3], hi[3];
+  this->GetPiece(lo, hi);
+  if (!this->Source || hi[0] <= lo[0] || hi[1] <= lo[1] || hi[2] <= lo[2])
+  {
+    vtkMath::UninitializeBounds(bounds);
+    return;
+  }
+  const svx::VolumeInfo& info = this->Source->info();
+  for (int a = 0; a < 3; ++a)
+  {
+    const double first = lo[a] == 0 ? 0.0 : lo[a] - 0.5;
+    const double last = hi[a] == info.dims[a] ? info.dims[a] - 1.0 : hi[a] - 0.5;
+    bounds[2 * a] = info.origin[a] + first * info.spacing[a];
+    bounds[2 * a + 1] = info.origin[a] + last * info.spacing[a];
   }
 }
 

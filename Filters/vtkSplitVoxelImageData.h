@@ -74,6 +74,12 @@ public:
   void GetPiece(int lo[3], int hi[3]) const;
   /// True when the piece is less than the whole volume.
   bool IsPiece() const;
+  /// What the mapper draws of the piece, in the data's coordinates: from its outer voxels'
+  /// centres where it meets the volume's faces (VTK's bounds), to half-way between its voxels and
+  /// the next piece's where it meets another piece. What a parallel server's compositing must
+  /// take for the piece's bounds (its extent ends half a voxel short of its neighbour's). Empty
+  /// (uninitialized) bounds for an empty piece.
+  void GetPieceBounds(double bounds[6]) const;
   ///@}
 
   void ShallowCopy(vtkDataObject* source) override;

@@ -470,6 +470,17 @@ void vtkSplitVoxelVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     vol, ren, size, size, size, origin, static_cast<float>(std::clamp(nearest, 1e-6, 1.0)), in.Pixels.data());
 }
 
+double* vtkSplitVoxelVolumeMapper::GetBounds()
+{
+  auto* data = vtkSplitVoxelImageData::SafeDownCast(this->GetDataSetInput());
+  if (data && data->IsPiece())
+  {
+    data->GetPieceBounds(this->Bounds);
+    return this->Bounds;
+  }
+  return this->Superclass::GetBounds();
+}
+
 bool vtkSplitVoxelVolumeMapper::RenderToImage(
   vtkRenderer* ren, vtkVolume* vol, int width, int height, vtkImageData* output)
 {

@@ -274,6 +274,10 @@ public:
   ///@}
 
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  /// The input's bounds; for a store's piece under a parallel server, what the mapper draws of it
+  /// (vtkSplitVoxelImageData::GetPieceBounds), so that the compositing keeps all of it.
+  double* GetBounds() override;
+  using vtkVolumeMapper::GetBounds;
 
   /// Renders the volume as `ren`'s active camera sees it into `output` (width x height pixels,
   /// point arrays "RGBA": float, premultiplied, and "HitValue": the data value where each ray's

@@ -1,5 +1,6 @@
 #include "vtkSplitVoxelRepresentation.h"
 
+#include "vtkSplitVoxelImageData.h"
 #include "vtkSplitVoxelVolumeMapper.h"
 
 #include "vtkAlgorithmOutput.h"
@@ -65,7 +66,20 @@ int vtkSplitVoxelRepresentation::RequestData(
   if (input)
   {
     this->Cache->ShallowCopy(input);
-    this->OutlineSource->SetBounds(this->Cache->GetBounds());
+    // A store's piece under a parallel server (vtkSplitVoxelReader): its bounds reach half-way
+    // to the next piece's voxels, as far as the mapper draws it, so that the compositing keeps
+    // every pixel it draws.
+    auto* piece = vtkSplitVoxelImageData::SafeDownCast(this->Cache);
+    double bounds[6];
+    if (piece && piece->IsPiece())
+    {
+      piece->GetPieceBounds(bounds);
+    }
+    else
+    {
+      this->Cache->GetBounds(bounds);
+    }
+    this->OutlineSource->SetBounds(bounds);
     this->OutlineSource->GetBounds(this->DataBounds);
     this->DataSize = this->Cache->GetActualMemorySize();
   }
@@ -90,7 +104,8 @@ int vtkSplitVoxelRepresentation::ProcessViewRequest(
     outInfo->Set(vtkPVRenderView::NEED_ORDERED_COMPOSITING(), 1);
     vtkPVRenderView::SetGeometryBounds(inInfo, this, this->DataBounds);
     vtkPVRenderView::SetRequiresDistributedRendering(inInfo, this, true);
-    vtkPVRenderView::SetOrderedCompositingConfiguration(inInfo, this, vtkPVRenderView::USE_BOUNDS_FOR_REDISTRIBUTION);
+    vtkPVRenderView::SetOrderedCompositingConfiguration(
+      inInfo, this, vtkPVRenderView::USE_BOUNDS_FOR_REDISTRIBUTION, vtkMath::AreBoundsInitialized(this->DataBounds) ? this->DataBounds : nullptr);
   }
   else if (requestType == vtkPVView::REQUEST_UPDATE_LOD())
   {

@@ -1,6 +1,8 @@
 """pvpython, connected to a pvserver on localhost (one process, or several under MPI, each with
 its piece): the "Split Voxel" representation renders on the server, with the client's colour map, and draws what ParaView's own Volume representation
-draws of the same data and transfer functions; a store opened on the server draws too.
+draws of the same data and transfer functions; a store opened on the server draws too, the
+same picture under one rank and under several (each rank draws its piece of the store: the
+baseline is the single server's picture).
 
 Arguments: the server's port, the plugin library, then the svx tool.
 """
@@ -11,8 +13,8 @@ import sys
 import tempfile
 
 import numpy as np
-from paraview.simple import ColorBy, Connect, GetColorTransferFunction, LoadPlugin, OpenDataFile, Show, Wavelet
-from views import screenshot, view_of
+from paraview.simple import ColorBy, Connect, GetActiveCamera, GetColorTransferFunction, LoadPlugin, OpenDataFile, Show, Wavelet
+from views import matches_baseline, screenshot, view_of
 
 port, plugin, svx = int(sys.argv[1]), sys.argv[2], sys.argv[3]
 assert Connect("localhost", port), "no server on port %d" % port
@@ -40,14 +42,17 @@ assert against < 8, against
 
 volume = os.path.join(tmp, "shapes.vti")
 store = os.path.join(tmp, "shapes.svx")
-subprocess.run([svx, "generate", "shapes", volume, "--size", "48"], check=True, stdout=subprocess.DEVNULL)
+# 128 voxels a side: 2 x 2 x 2 bricks at the finest level, so that several ranks split them.
+subprocess.run([svx, "generate", "shapes", volume, "--size", "128"], check=True, stdout=subprocess.DEVNULL)
 subprocess.run([svx, "convert", volume, store, "--kind", "labels"], check=True, stdout=subprocess.DEVNULL)
 display.Visibility = 0
 stored = Show(OpenDataFile(store), view)
 stored.SetRepresentationType("Split Voxel")
 ColorBy(stored, ("FIELD", "labels"))
 view.ResetCamera()
-labels = screenshot(view, tmp, "store")
+GetActiveCamera().Zoom(3.0)  # a voxel over several pixels: a strip left out between pieces would show
+labels = screenshot(view, tmp, "store_on_a_server")
 lit = (np.abs(labels - BACKGROUND * 255).sum(axis=2) > 12).mean()
 print("a store on the server: %.3f of the pixels drawn" % lit)
 assert lit > 0.05, lit
+assert matches_baseline(svx, tmp, "store_on_a_server"), "the store's picture differs from the single server's"

@@ -99,6 +99,21 @@ def test_pieces_cover_the_store_once_in_whole_bricks(tmp_path):
             owners[lo[2]:hi[2], lo[1]:hi[1], lo[0]:hi[0]] += 1
         assert (owners == 1).all(), n
 
+    # What a piece's mapper draws, and reports as its bounds to the compositing: out to half-way
+    # between its voxels and its neighbour's, so that no pixel between the pieces is left out.
+    first, second = piece(path, 0, 2), piece(path, 1, 2)
+    (lo, hi), spacing, origin = box_of(first), whole.GetSpacing(), whole.GetOrigin()
+    axis = next(a for a in range(3) if hi[a] < dims[a])
+    bounds = [0.0] * 6
+    first.GetPieceBounds(bounds)
+    assert np.isclose(bounds[2 * axis + 1], origin[axis] + (hi[axis] - 0.5) * spacing[axis])
+    second.GetPieceBounds(bounds)
+    assert np.isclose(bounds[2 * axis], origin[axis] + (hi[axis] - 0.5) * spacing[axis])
+    assert np.allclose(bounds[2 * axis + 1], whole.GetBounds()[2 * axis + 1])
+    mapper = splitvoxel.vtkSplitVoxelVolumeMapper()
+    mapper.SetInputData(second)
+    assert np.allclose(mapper.GetBounds(), bounds)
+
 
 def test_pieces_composited_front_to_back_are_the_whole_picture(tmp_path):
     # The ball crosses every boundary between the pieces; shaded, so that gradients read across
