@@ -14,8 +14,10 @@ namespace svx
 
 namespace
 {
-/// Decoded bricks the loading threads keep for their neighbours' aprons.
-constexpr size_t DecodedBudget = size_t(64) << 20;
+/// Decoded bricks the loading threads keep for their neighbours' aprons: 32 MiB drew the first
+/// frame of a 1024^3 label store as fast as 64 did (16: 10 % slower, 4: twice as slow), and
+/// every renderer, each rank of a parallel server's, keeps that much less (33 MiB there).
+constexpr size_t DecodedBudget = size_t(32) << 20;
 
 size_t bricksOf(const VolumeSource& volume, Representation representation)
 {
