@@ -159,6 +159,9 @@ def run_row(args):
         reader.Update()
         data = splitvoxel.vtkSplitVoxelImageData()
         data.ShallowCopy(reader.GetOutput())
+        if not data.HasSplitVoxels():
+            sys.exit("render_speed.py: cannot read the store %s (timing empty frames would mean nothing)"
+                     % reader.GetFileName())
         volume.SetProperty(volume_property(args, data))
         mapper = splitvoxel.vtkSplitVoxelVolumeMapper()
         mapper.SetInputData(data)
