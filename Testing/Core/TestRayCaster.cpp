@@ -72,6 +72,14 @@ glm::vec4 castOne(const svx::Plane& plane, const glm::vec3& from, const glm::vec
   return image.rgba[0];
 }
 
+/// Where a ray along x crosses `plane` (normal along x) of the single voxel, in world units (the
+/// block spans [-0.5, 1.5]), as the renderer sees the plane: decoded from its stored code.
+float storedCrossing(const svx::Plane& plane)
+{
+  const svx::Plane stored = svx::decodePlane(svx::encodePlane(plane));
+  return 2.0f * (0.5f - stored.offset / stored.normal.x) - 0.5f;
+}
+
 float opacity(float tau, float length)
 {
   return 1.0f - std::exp(-tau * length);
@@ -99,8 +107,7 @@ TEST(RayCaster, FaceOnCrossesBothValuesInOrder)
   const svx::Plane plane{ { 1, 0, 0 }, 0.0f }; // x = 0.5 of the block (world 0.5), front at +x
   // The renderer sees the plane as stored: the crossing of its decoded plane, in world units
   // (the block spans world [-0.5, 1.5]); it lies within 0.002 of 0.5.
-  const svx::Plane stored = svx::decodePlane(svx::encodePlane(plane));
-  const float crossing = 2.0f * (0.5f - stored.offset / stored.normal.x) - 0.5f;
+  const float crossing = storedCrossing(plane);
   ASSERT_NEAR(crossing, 0.5f, 2e-3f);
   const float backLength = crossing + 0.5f;
   const float frontLength = 1.5f - crossing;
@@ -146,8 +153,7 @@ TEST(RayCaster, GradientOpacityScalesTheOpacityOfEachSampleStep)
   // VTK's mappers multiply each sample's opacity (over their sample distance) by the gradient
   // opacity; here a factor of 0.3 at every magnitude, the sample step half a voxel.
   const svx::Plane plane{ { 1, 0, 0 }, 0.0f };
-  const svx::Plane stored = svx::decodePlane(svx::encodePlane(plane));
-  const float crossing = 2.0f * (0.5f - stored.offset / stored.normal.x) - 0.5f;
+  const float crossing = storedCrossing(plane);
   const float frontLength = 1.5f - crossing, backLength = crossing + 0.5f;
   svx::Renderer renderer(singleVoxel(plane));
   svx::TransferFunctionTable table = twoMaterials();
@@ -169,8 +175,7 @@ TEST(RayCaster, ACameraThatMapsItsRaysMeetsTheVolumeWhereTheWorldPlacesIt)
   // places it, and each value's opacity accumulates over its length in the data's coordinates
   // (as VTK's mappers take the opacity's unit distance), a third of the world's.
   const svx::Plane plane{ { 1, 0, 0 }, 0.0f };
-  const svx::Plane stored = svx::decodePlane(svx::encodePlane(plane));
-  const float crossing = 2.0f * (0.5f - stored.offset / stored.normal.x) - 0.5f;
+  const float crossing = storedCrossing(plane);
   svx::Renderer renderer(singleVoxel(plane));
   // World = (3 x, y + 0.25 x, z): data = (x / 3, y - x / 12, z). In the data the ray runs
   // along (1/3, -1/12, 0), its y from 0.75 to 0.25 while it crosses the volume, each unit of
@@ -196,8 +201,7 @@ TEST(RayCaster, RaysDrawOnlyWithinTheCamerasClippingRange)
 {
   // Face-on along -x from x = 5: the front value from x = 1.5 to the plane, the back one after.
   const svx::Plane plane{ { 1, 0, 0 }, 0.0f };
-  const svx::Plane stored = svx::decodePlane(svx::encodePlane(plane));
-  const float crossing = 2.0f * (0.5f - stored.offset / stored.normal.x) - 0.5f;
+  const float crossing = storedCrossing(plane);
   const float frontLength = 1.5f - crossing, backLength = crossing + 0.5f;
   svx::Renderer renderer(singleVoxel(plane));
   svx::Camera camera = rayCamera({ 5.0f, 0.5f, 0.5f }, { -1, 0, 0 });
@@ -228,8 +232,7 @@ TEST(RayCaster, AverageAndAdditiveBlendingSumTheSamplesOpacityTimesValue)
   // the step h, opacity over h times the value normalised to the code range, summed (additive)
   // or averaged over the samples (average); a gray, opaque pixel.
   const svx::Plane plane{ { 1, 0, 0 }, 0.0f };
-  const svx::Plane stored = svx::decodePlane(svx::encodePlane(plane));
-  const float crossing = 2.0f * (0.5f - stored.offset / stored.normal.x) - 0.5f;
+  const float crossing = storedCrossing(plane);
   const float backLength = crossing + 0.5f, frontLength = 1.5f - crossing;
   const float h = 0.25f;
   const auto sample = [&](float tau, int code) { return opacity(tau, h) * static_cast<float>(code) / 255.0f; };

@@ -299,7 +299,7 @@ SVX_HOSTDEV inline void addCode(const RenderScene& scene, uint16_t code, const g
   const glm::vec4 entry = scene.transfer.lookup(code);
   if (entry.a > 0.0f)
   {
-    const Light light = lightAt(voxelGradient, strength, scene.inverseSpacing, towardsEye, scene.shading);
+    const Light light = lightHere();
     const float factor = scene.transfer.gradientOpacity()
       ? scene.transfer.gradientFactor(glm::length(voxelGradient * scene.inverseSpacing))
       : 1.0f;
