@@ -45,6 +45,7 @@ set(svx_sources
   svx/store/Store.cpp
   svx/store/StoreReader.cpp
   svx/store/StoreSchema.cpp
+  svx/store/StorePieces.cpp
   svx/store/StoreWriter.cpp
   svx/store/VolumeInfoJson.cpp
   svx/store/WriteLock.cpp)

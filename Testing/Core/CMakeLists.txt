@@ -27,6 +27,7 @@ add_executable(svxCoreTests
   TestOctree.cpp
   TestStore.cpp
   TestStoreIntegrity.cpp
+  TestStorePieces.cpp
   TestValueCodec.cpp
   TestVolumeHeader.cpp
   TestVoxelSplitCode.cpp)

@@ -7,6 +7,7 @@
 
 #include "svx/octree/Conversion.h"
 #include "svx/octree/OctreeBuilder.h"
+#include "svx/store/StorePieces.h"
 #include "svx/store/StoreWriter.h"
 
 #include <string>
@@ -14,14 +15,18 @@
 namespace svx::test
 {
 
-/// Returns the writer's state on opening (New, Resumable or UpToDate).
+/// Returns the writer's state on opening (New, Resumable or UpToDate). With pieces > 1: builds
+/// piece `piece` of the store at `path` alone (StorePieces.h), for mergeStorePieces; its codec
+/// is the whole volume's, as the ranks of a parallel conversion agree on it.
 inline StoreWriter::State buildStore(const std::string& path, const std::vector<uint8_t>& values, const Dims& dims,
-  VolumeKind kind, const OctreeOptions& octree, const TaskOptions& options = {})
+  VolumeKind kind, const OctreeOptions& octree, const TaskOptions& options = {}, int piece = 0, int pieces = 1)
 {
   VolumeInfo info;
   info.dims = dims;
   info.fit = octree.fit.forKind(kind);
-  StoreWriter writer(path, info, kind, octree.brickSize, octree.baselines, "test input", options);
+  const bool inPieces = pieces > 1;
+  StoreWriter writer(inPieces ? storePiecePath(path, piece, pieces) : path, info, kind, octree.brickSize,
+    octree.baselines, inPieces ? pieceInput("test input", piece, pieces) : "test input", options);
   const StoreWriter::State state = writer.state();
   if (state == StoreWriter::State::UpToDate)
   {
@@ -39,15 +44,23 @@ inline StoreWriter::State buildStore(const std::string& path, const std::vector<
   std::vector<uint16_t> codes(values.size());
   encodeValues(values.data(), values.size(), info.codec, codes.data());
   OctreeBuilder builder(info, octree.brickSize, octree.baselines, writer, options);
+  if (inPieces)
+  {
+    const auto [begin, end] = pieceSlabs(builder.slabCount(), piece, pieces);
+    builder.setSlabs(begin, end);
+  }
   const size_t slice = static_cast<size_t>(dims.x) * dims.y;
-  for (int slab = builder.firstPendingSlab(); slab < builder.slabCount(); ++slab)
+  for (int slab = builder.firstPendingSlab(); slab < builder.slabEnd(); ++slab)
   {
     // Only the slices the slab asks for, as a streamed reader would give them.
     const auto [z0, z1] = builder.slabInput(slab);
     const std::vector<uint16_t> part(codes.begin() + slice * z0, codes.begin() + slice * z1);
     builder.addSlab(slab, SlabView<uint16_t>(part.data(), dims, z0, z1));
   }
-  builder.buildCoarserLevels();
+  if (!inPieces)
+  {
+    builder.buildCoarserLevels();
+  }
   return state;
 }
 

@@ -49,6 +49,7 @@ OctreeBuilder::OctreeBuilder(
     RootLevel = std::max(RootLevel, shape.level);
   }
   SlabCount = rowCount(FirstLevel);
+  SlabEnd = SlabCount;
   DirectFit = info.codec.kind() == VolumeKind::Labels && info.fit.coarseFit == CoarseFit::Direct;
   Progress = Sink.progress();
   Progress.rowsDone.resize(static_cast<size_t>(RootLevel + 1), 0);
@@ -59,9 +60,20 @@ int OctreeBuilder::rowCount(int level) const
   return (levelDims(Info.dims, level).z + BrickSize - 1) / BrickSize;
 }
 
+void OctreeBuilder::setSlabs(int begin, int end)
+{
+  if (begin < 0 || end > SlabCount || begin > end)
+  {
+    throw std::invalid_argument("slabs [" + std::to_string(begin) + ", " + std::to_string(end) + ") are not within the " +
+      std::to_string(SlabCount) + " slabs of the volume");
+  }
+  SlabBegin = begin;
+  SlabEnd = end;
+}
+
 int OctreeBuilder::firstPendingSlab() const
 {
-  return Progress.rows(FirstLevel);
+  return std::max(SlabBegin, Progress.rows(FirstLevel));
 }
 
 std::pair<int, int> OctreeBuilder::slabInput(int slab) const
@@ -139,8 +151,14 @@ void OctreeBuilder::commit(
 
 void OctreeBuilder::addSlab(int slab, const SlabView<uint16_t>& codes)
 {
-  const double begin = Phase1Share * slab / SlabCount;
-  const double end = Phase1Share * (slab + 1) / SlabCount;
+  if (slab < SlabBegin || slab >= SlabEnd)
+  {
+    throw std::invalid_argument("slab " + std::to_string(slab) + " is not one of this build's");
+  }
+  // A piece's progress is its own slabs'; a whole build leaves a share to the coarser levels.
+  const double share = SlabEnd - SlabBegin < SlabCount ? 1.0 : Phase1Share;
+  const double begin = share * (slab - SlabBegin) / (SlabEnd - SlabBegin);
+  const double end = share * (slab - SlabBegin + 1) / (SlabEnd - SlabBegin);
   const TaskOptions options = stage(begin, end);
   const int rowBegin = slab * BrickSize;
   const int rowEnd = std::min((slab + 1) * BrickSize, levelDims(Info.dims, FirstLevel).z);
@@ -299,6 +317,11 @@ std::vector<LevelRows> OctreeBuilder::halvedPyramidRows(int level, int rowBegin,
 
 void OctreeBuilder::buildCoarserLevels()
 {
+  if (Progress.rows(FirstLevel) < SlabCount)
+  {
+    throw std::logic_error("the coarser levels need every slab of the first level; " +
+      std::to_string(Progress.rows(FirstLevel)) + " of " + std::to_string(SlabCount) + " are done");
+  }
   int totalRows = 0;
   for (int level = FirstLevel + 1; level <= RootLevel; ++level)
   {

@@ -42,7 +42,11 @@ public:
     bool inputLevel = false);
 
   int slabCount() const { return SlabCount; }
-  /// The first slab an earlier build did not finish (0 for a new build).
+  /// A piece of a parallel build (StorePieces.h): phase 1 of slabs [begin, end) alone, whose
+  /// rows another build merges before it makes the coarser levels. The default: every slab.
+  void setSlabs(int begin, int end);
+  int slabEnd() const { return SlabEnd; }
+  /// The first slab an earlier build did not finish (the first slab for a new build).
   int firstPendingSlab() const;
   /// Input slices [first, second) that slab k needs: its own plus the fit's overlap.
   std::pair<int, int> slabInput(int slab) const;
@@ -83,6 +87,8 @@ private:
   int FirstLevel;
   int RootLevel;
   int SlabCount;
+  int SlabBegin = 0;
+  int SlabEnd = 0;
   bool DirectFit;
   std::vector<LevelShape> Levels;
   BuildProgress Progress;

@@ -24,6 +24,12 @@ namespace
 /// Where a build keeps label statistics (LevelSink.h) until it finishes.
 constexpr const char* StatisticsTable = "label_statistics";
 
+void createStatisticsTable(SqliteDatabase& db)
+{
+  db.execute("CREATE TABLE IF NOT EXISTS " + std::string(StatisticsTable) +
+    "(level INTEGER NOT NULL, z INTEGER NOT NULL, data BLOB NOT NULL, PRIMARY KEY(level, z)) WITHOUT ROWID");
+}
+
 } // namespace
 
 StoreWriter::StoreWriter(const std::string& path, const VolumeInfo& info, VolumeKind kind, int brickSize,
@@ -185,8 +191,7 @@ void StoreWriter::commit(
   }
   if (!statistics.empty())
   {
-    Db->execute("CREATE TABLE IF NOT EXISTS " + std::string(StatisticsTable) +
-      "(level INTEGER NOT NULL, z INTEGER NOT NULL, data BLOB NOT NULL, PRIMARY KEY(level, z)) WITHOUT ROWID");
+    createStatisticsTable(*Db);
     SqliteStatement put = Db->prepare("INSERT OR REPLACE INTO " + std::string(StatisticsTable) + " VALUES (?, ?, ?)");
     for (const PackedLabelRow& r : statistics)
     {
@@ -196,6 +201,36 @@ void StoreWriter::commit(
   store::setMeta(*Db, "progress", store::progressToJson(progress));
   store::sealMeta(*Db);
   transaction.commit();
+  Progress = progress;
+}
+
+void StoreWriter::takePiece(const std::string& piece, const BuildProgress& progress)
+{
+  Db->prepare("ATTACH DATABASE ? AS piece").bind(1, piece).run();
+  try
+  {
+    SqliteTransaction transaction(*Db);
+    Db->execute("INSERT OR REPLACE INTO bricks SELECT * FROM piece.bricks");
+    SqliteStatement statistics =
+      Db->prepare("SELECT 1 FROM piece.sqlite_master WHERE type = 'table' AND name = ?");
+    statistics.bind(1, std::string(StatisticsTable));
+    if (statistics.step())
+    {
+      createStatisticsTable(*Db);
+      Db->execute("INSERT OR REPLACE INTO " + std::string(StatisticsTable) + " SELECT * FROM piece." +
+        std::string(StatisticsTable));
+    }
+    statistics.reset();
+    store::setMeta(*Db, "progress", store::progressToJson(progress));
+    store::sealMeta(*Db);
+    transaction.commit();
+  }
+  catch (...)
+  {
+    Db->tryExecute("DETACH DATABASE piece");
+    throw;
+  }
+  Db->execute("DETACH DATABASE piece");
   Progress = progress;
 }
 

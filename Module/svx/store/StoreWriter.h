@@ -58,6 +58,10 @@ public:
   std::vector<PackedLabelRow> readStatistics(int level, int zBegin, int zEnd) override;
   void dropStatistics(int level) override;
   BuildProgress progress() override { return Progress; }
+  /// Copies every brick and label-statistics row of the store at `piece` (a piece of a parallel
+  /// build of this store: StorePieces.h) into this one, with the progress it completes, in
+  /// one transaction.
+  void takePiece(const std::string& piece, const BuildProgress& progress);
   /// Marks the store complete, drops the label statistics and turns it back into a single,
   /// compact file (no WAL).
   void finish() override;
