@@ -10,6 +10,9 @@ vtk_module_add_module(SplitVoxel::Filters
     vtkSplitVoxelWriter
   HEADERS
     vtkSplitVoxelScalarTypes.h
+  SOURCES
+    vtkSplitVoxelRanks.cxx
   PRIVATE_HEADERS
-    vtkSplitVoxelPipeline.h)
+    vtkSplitVoxelPipeline.h
+    vtkSplitVoxelRanks.h)
 vtk_module_link(SplitVoxel::Filters PUBLIC svxcore PRIVATE svxvdb svximageio)

@@ -2,12 +2,14 @@
 
 #include "vtkSplitVoxelImageData.h"
 #include "vtkSplitVoxelPipeline.h"
+#include "vtkSplitVoxelRanks.h"
 #include "vtkSplitVoxelScalarTypes.h"
 
 #include "svx/encoding/VolumeEncoding.h"
 #include "svx/octree/MemoryLevels.h"
 #include "svx/octree/OctreeBuilder.h"
 #include "svx/octree/VolumeSource.h"
+#include "svx/store/StorePieces.h"
 #include "svx/store/StoreWriter.h"
 
 #include "vtkDataArray.h"
@@ -22,6 +24,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 
 vtkStandardNewMacro(vtkSplitVoxelConverter);
@@ -63,21 +66,44 @@ struct vtkSplitVoxelConverter::Run
 
   int slabThickness = 1; ///< input slices per scan slab: those of one brick row
 
+  // A conversion in pieces (svx/store/StorePieces.h): this process builds piece `piece` of
+  // `pieces` beside the store; with `ranks`, every piece at once, merged on rank 0.
+  int piece = 0;
+  int pieces = 1;
+  vtkMultiProcessController* ranks = nullptr;
+  bool ranksStopped = false; ///< an agreement failed: the ranks exchange nothing more
+  std::optional<svx::ValueCodec> resumedCodec; ///< a resumed piece's, which the ranks' scan must give again
+  int scanEnd = 0;           ///< the scan's slabs: [0, scanEnd), or the rank's own
+
+  bool inPieces() const { return pieces > 1; }
   int scanSlabs() const { return (info.dims.z + slabThickness - 1) / slabThickness; }
   /// Input slices [z0, z1) (volume indices) the current step needs.
   std::pair<int, int> slices() const
   {
-    if (phase == Phase::Scan)
+    if (phase == Phase::Scan && slab < scanEnd)
     {
       return { slab * slabThickness, std::min(info.dims.z, (slab + 1) * slabThickness) };
     }
-    if (phase == Phase::Build && slab < builder->slabCount())
+    if (phase == Phase::Build && slab < builder->slabEnd())
     {
       return builder->slabInput(slab);
     }
     return { 0, 1 }; // nothing more to read: one slice keeps the pipeline going
   }
-  bool needsInput() const { return phase == Phase::Scan || (phase == Phase::Build && slab < builder->slabCount()); }
+  bool needsInput() const
+  {
+    return (phase == Phase::Scan && slab < scanEnd) || (phase == Phase::Build && slab < builder->slabEnd());
+  }
+  /// With ranks: whether every rank's part went well (false stops every rank here).
+  bool agree(bool ok)
+  {
+    if (!ranks || ranksStopped)
+    {
+      return ok;
+    }
+    ranksStopped = !vtkSplitVoxelRanks::Agree(ranks, ok);
+    return !ranksStopped;
+  }
 };
 
 vtkSplitVoxelConverter::vtkSplitVoxelConverter()
@@ -144,9 +170,45 @@ int vtkSplitVoxelConverter::RequestInformation(
   return 1;
 }
 
-void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo)
+void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo, int piece, int pieces)
 {
   auto run = std::make_unique<Run>();
+  if (pieces > 1 && !this->FileName.empty())
+  {
+    run->piece = piece;
+    run->pieces = pieces;
+    run->ranks = vtkSplitVoxelRanks::ForPieces(piece, pieces);
+  }
+  try
+  {
+    this->StartRun(inInfo, *run);
+  }
+  catch (...)
+  {
+    run->agree(false);
+    throw;
+  }
+  this->Current = std::move(run);
+  if (this->Current->phase == Run::Phase::Scan)
+  {
+    // 8- and 16-bit intensities map to codes by their type alone: no scan is needed.
+    const bool byType = this->Current->kind == svx::VolumeKind::Intensity && this->Current->typeKnown &&
+      svx::scalarTypeBytes(this->Current->info.scalarType) <= 2;
+    if (byType)
+    {
+      this->Current->info.codec = svx::ValueCodec::forIntensity(this->Current->info.scalarType, 0.0, 0.0);
+      this->StartBuild();
+    }
+  }
+  else if (this->Current->phase == Run::Phase::Build)
+  {
+    this->StartBuild();
+  }
+}
+
+void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo, Run& runRef)
+{
+  Run* run = &runRef;
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), run->wholeExtent);
   const int* e = run->wholeExtent;
   run->info.dims = svx::Dims(e[1] - e[0] + 1, e[3] - e[2] + 1, e[5] - e[4] + 1);
@@ -232,38 +294,50 @@ void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo)
       setType(named->GetDataType());
     }
   }
-  if (!this->FileName.empty())
+  run->scanEnd = run->scanSlabs();
+  if (run->ranks)
   {
-    run->store = std::make_unique<svx::StoreWriter>(
-      this->FileName, run->info, run->kind, this->BrickSize, this->Baselines, this->InputDescription, run->options);
-    if (run->store->state() == svx::StoreWriter::State::UpToDate)
+    // Each rank scans its own slabs; the ranks then agree on the codec (FinishScan).
+    run->slab = svx::pieceSlabs(run->scanSlabs(), run->piece, run->pieces).first;
+    run->scanEnd = svx::pieceSlabs(run->scanSlabs(), run->piece, run->pieces).second;
+  }
+  if (this->FileName.empty())
+  {
+    return;
+  }
+  if (run->inPieces() &&
+    svx::isStoreUpToDate(this->FileName, run->info, run->kind, this->BrickSize, this->Baselines,
+      this->InputDescription))
+  {
+    run->phase = Run::Phase::Done;
+    run->outcome = "up to date";
+    return;
+  }
+  const std::string path = run->inPieces() ? svx::storePiecePath(this->FileName, run->piece, run->pieces)
+                                           : this->FileName;
+  const std::string input =
+    run->inPieces() ? svx::pieceInput(this->InputDescription, run->piece, run->pieces) : this->InputDescription;
+  run->store = std::make_unique<svx::StoreWriter>(
+    path, run->info, run->kind, this->BrickSize, this->Baselines, input, run->options);
+  if (run->store->state() == svx::StoreWriter::State::UpToDate)
+  {
+    run->phase = Run::Phase::Done;
+    run->outcome = "up to date";
+  }
+  else if (run->store->state() == svx::StoreWriter::State::Resumable)
+  {
+    run->info = run->store->resumedInfo();
+    run->typeKnown = true;
+    run->outcome = "resumed";
+    if (run->ranks)
     {
-      run->phase = Run::Phase::Done;
-      run->outcome = "up to date";
+      // The ranks agree on the codec together, whether their pieces are new or resumed.
+      run->resumedCodec = run->info.codec;
     }
-    else if (run->store->state() == svx::StoreWriter::State::Resumable)
+    else
     {
-      run->info = run->store->resumedInfo();
-      run->typeKnown = true;
-      run->outcome = "resumed";
       run->phase = Run::Phase::Build;
     }
-  }
-  this->Current = std::move(run);
-  if (this->Current->phase == Run::Phase::Scan)
-  {
-    // 8- and 16-bit intensities map to codes by their type alone: no scan is needed.
-    const bool byType = this->Current->kind == svx::VolumeKind::Intensity && this->Current->typeKnown &&
-      svx::scalarTypeBytes(this->Current->info.scalarType) <= 2;
-    if (byType)
-    {
-      this->Current->info.codec = svx::ValueCodec::forIntensity(this->Current->info.scalarType, 0.0, 0.0);
-      this->StartBuild();
-    }
-  }
-  else if (this->Current->phase == Run::Phase::Build)
-  {
-    this->StartBuild();
   }
 }
 
@@ -298,22 +372,37 @@ void vtkSplitVoxelConverter::StartBuild()
   run.builder =
     std::make_unique<svx::OctreeBuilder>(run.info, this->BrickSize, this->Baselines, *sink, options, inputLevel);
   run.builder->setSurfacePlanes(this->SurfacePlanes);
+  if (run.inPieces())
+  {
+    run.builder->setPiece(run.piece, run.pieces);
+  }
   run.slab = run.builder->firstPendingSlab();
 }
 
 int vtkSplitVoxelConverter::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
   try
   {
     if (!this->Current)
     {
-      this->StartRun(inInfo);
+      const int piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+        ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+        : 0;
+      const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+        ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+        : 1;
+      this->StartRun(inInfo, piece, pieces);
     }
   }
   catch (const std::exception& e)
   {
+    if (this->Current)
+    {
+      this->Current->agree(false);
+    }
     this->Current.reset();
     vtkErrorMacro("cannot start the conversion: " << e.what());
     return 0;
@@ -327,6 +416,10 @@ int vtkSplitVoxelConverter::RequestUpdateExtent(
     extent[5] = this->Current->wholeExtent[4] + z1 - 1;
   }
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+  // Exactly these slices, also when this output was asked for a piece: the piece number would
+  // have the executive cut the extent again.
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
   return 1;
 }
 
@@ -396,19 +489,107 @@ void vtkSplitVoxelConverter::ProcessSlab(vtkImageData* input, vtkDataArray* scal
   ++run.slab;
   if (run.phase == Run::Phase::Scan)
   {
-    this->UpdateProgress(ScanShare * run.slab / run.scanSlabs());
+    this->UpdateProgress(ScanShare * run.slab / run.scanEnd);
     if (this->GetAbortExecute())
     {
       throw svx::Cancelled();
     }
-    if (run.slab == run.scanSlabs())
+  }
+}
+
+void vtkSplitVoxelConverter::FinishScan()
+{
+  Run& run = *this->Current;
+  if (run.ranks)
+  {
+    if (!run.agree(true))
     {
-      run.info.codec = run.kind == svx::VolumeKind::Labels
-        ? svx::ValueCodec::forLabels(std::vector<double>(run.labels.begin(), run.labels.end()))
-        : svx::ValueCodec::forIntensity(run.info.scalarType, run.lowest, run.highest);
-      this->StartBuild();
+      throw std::runtime_error("another rank's conversion failed (its log says why)");
+    }
+    if (run.kind == svx::VolumeKind::Labels)
+    {
+      vtkSplitVoxelRanks::CombineLabels(run.ranks, run.labels);
+    }
+    else
+    {
+      vtkSplitVoxelRanks::CombineRange(run.ranks, run.sawValues, run.lowest, run.highest);
+    }
+    // A rank whose piece holds no slab learns the scalar type from the information alone.
+  }
+  if (run.labels.size() > 65536)
+  {
+    throw std::invalid_argument("a label volume may hold at most 65536 distinct labels");
+  }
+  run.info.codec = run.kind == svx::VolumeKind::Labels
+    ? svx::ValueCodec::forLabels(std::vector<double>(run.labels.begin(), run.labels.end()))
+    : svx::ValueCodec::forIntensity(run.info.scalarType, run.lowest, run.highest);
+  if (run.resumedCodec && !(*run.resumedCodec == run.info.codec))
+  {
+    throw std::runtime_error("the input's values changed since piece " + std::to_string(run.piece) +
+      " was begun: convert again with --force (Force) to start over");
+  }
+  this->StartBuild();
+}
+
+void vtkSplitVoxelConverter::FinishBuild()
+{
+  Run& run = *this->Current;
+  if (!run.inPieces())
+  {
+    run.builder->buildCoarserLevels();
+    run.phase = Run::Phase::Done;
+    return;
+  }
+  if (run.ranks)
+  {
+    // Every piece has its slabs: each makes its rows of the coarser levels, level by level,
+    // from the level below that every piece has made.
+    const std::string failed = "another rank's conversion failed (its log says why)";
+    if (!run.agree(true))
+    {
+      throw std::runtime_error(failed);
+    }
+    svx::StorePiecesReader finer(this->FileName, run.pieces);
+    for (int level = run.builder->firstLevel() + 1; level <= run.builder->lastPieceLevel(); ++level)
+    {
+      run.builder->buildPieceLevel(level, finer);
+      if (!run.agree(true))
+      {
+        throw std::runtime_error(failed);
+      }
     }
   }
+  // The piece is complete: released, for the merge to take.
+  run.builder.reset();
+  run.store.reset();
+  if (!run.ranks)
+  {
+    run.phase = Run::Phase::Done;
+    return;
+  }
+  std::string problem;
+  if (run.piece == 0)
+  {
+    svx::TaskOptions options = run.options;
+    options.progress = [this](double fraction)
+    {
+      this->UpdateProgress(fraction);
+      return !this->GetAbortExecute();
+    };
+    try
+    {
+      svx::mergeStorePieces(this->FileName, run.pieces, options);
+    }
+    catch (const std::exception& e)
+    {
+      problem = e.what();
+    }
+  }
+  if (!run.agree(problem.empty()))
+  {
+    throw std::runtime_error(problem.empty() ? "the merge on rank 0 failed (its log says why)" : problem);
+  }
+  run.phase = Run::Phase::Done;
 }
 
 void vtkSplitVoxelConverter::Finish(vtkSplitVoxelImageData* output)
@@ -419,12 +600,23 @@ void vtkSplitVoxelConverter::Finish(vtkSplitVoxelImageData* output)
   {
     source = svx::memorySource(std::make_shared<const svx::SplitVoxelVolume>(run.memory->release()));
   }
+  else if (run.inPieces() && !run.ranks)
+  {
+    // A piece alone: no store to show until the pieces are merged.
+    output->Initialize();
+    this->LastOutcome = run.outcome;
+    return;
+  }
   else
   {
     run.store.reset();
     source = svx::storeSource(this->FileName);
   }
   output->SetVolumeSource(source);
+  if (run.ranks)
+  {
+    output->SetPieceOfVolume(run.piece, run.pieces);
+  }
   this->LastOutcome = run.outcome;
 }
 
@@ -474,10 +666,13 @@ int vtkSplitVoxelConverter::RequestData(
       }
       this->ProcessSlab(input, scalars);
     }
+    if (this->Current->phase == Run::Phase::Scan && !this->Current->needsInput())
+    {
+      this->FinishScan();
+    }
     if (this->Current->phase == Run::Phase::Build && !this->Current->needsInput())
     {
-      this->Current->builder->buildCoarserLevels();
-      this->Current->phase = Run::Phase::Done;
+      this->FinishBuild();
     }
     if (this->Current->phase != Run::Phase::Done)
     {
@@ -488,11 +683,13 @@ int vtkSplitVoxelConverter::RequestData(
   }
   catch (const svx::Cancelled&)
   {
+    this->Current->agree(false);
     output->Initialize();
   }
   catch (const std::exception& e)
   {
     vtkErrorMacro("conversion failed: " << e.what());
+    this->Current->agree(false);
     output->Initialize();
     this->Current.reset();
     return 0;

@@ -244,8 +244,13 @@ private:
   void operator=(const vtkSplitVoxelConverter&) = delete;
 
   struct Run;
-  void StartRun(vtkInformation* inInfo);
+  void StartRun(vtkInformation* inInfo, int piece, int pieces);
+  void StartRun(vtkInformation* inInfo, Run& run);
   void ProcessSlab(vtkImageData* input, vtkDataArray* scalars);
+  /// The scan is done (with ranks: every rank's): the codec, then the build.
+  void FinishScan();
+  /// Phase 1 is done: the coarser levels; in pieces, with ranks, the merge on rank 0.
+  void FinishBuild();
   void StartBuild();
   void Finish(vtkSplitVoxelImageData* output);
 

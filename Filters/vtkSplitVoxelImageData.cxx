@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "svx/octree/Pieces.h"
 #include "svx/octree/VolumeSource.h"
 
 #include "vtkDoubleArray.h"
@@ -121,6 +122,30 @@ void vtkSplitVoxelImageData::SetPiece(const int lo[3], const int hi[3])
     this->SetExtent(lo[0], hi[0] - 1, lo[1], hi[1] - 1, lo[2], hi[2] - 1);
   }
   this->Modified();
+}
+
+void vtkSplitVoxelImageData::SetPieceOfVolume(int piece, int pieces)
+{
+  const svx::VolumeSource* source = this->GetVolumeSource().get();
+  if (!source || pieces < 2 || piece < 0 || piece >= pieces)
+  {
+    return;
+  }
+  const std::vector<int> levels = source->splitLevels();
+  const int finest = levels.empty() ? 0 : levels.front();
+  const std::vector<size_t> bytes = source->brickBytes(svx::Representation::Split, finest);
+  const svx::Dims dims = source->info().dims;
+  const int brickVoxels = source->brickSize() << finest;
+  // A uniform brick counts as a little: it is read and skipped.
+  std::vector<double> weights(svx::voxelCount(svx::blockGridDims(dims, brickVoxels)), 1.0);
+  for (size_t i = 0; i < weights.size() && i < bytes.size(); ++i)
+  {
+    weights[i] = 64.0 + static_cast<double>(bytes[i]);
+  }
+  const svx::VoxelBox box = svx::splitIntoPieces(dims, brickVoxels, weights, pieces)[static_cast<size_t>(piece)];
+  const int lo[3] = { box.lo.x, box.lo.y, box.lo.z };
+  const int hi[3] = { box.hi.x, box.hi.y, box.hi.z };
+  this->SetPiece(lo, hi);
 }
 
 void vtkSplitVoxelImageData::GetPiece(int lo[3], int hi[3]) const

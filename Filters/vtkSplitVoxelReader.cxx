@@ -4,7 +4,6 @@
 
 #include "svx/store/Store.h"
 #include "svx/store/StoreReader.h"
-#include "svx/octree/Pieces.h"
 #include "svx/octree/VolumeSource.h"
 
 #include "vtkDemandDrivenPipeline.h"
@@ -14,29 +13,8 @@
 #include "vtkObjectFactory.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
-#include <vector>
 
 vtkStandardNewMacro(vtkSplitVoxelReader);
-
-namespace
-{
-/// The store in `pieces` boxes of whole bricks of its finest split level, balanced by the
-/// bricks' stored bytes (a uniform brick counts as a little: it is read and skipped).
-std::vector<svx::VoxelBox> piecesOf(const svx::VolumeSource& source, int pieces)
-{
-  const std::vector<int> levels = source.splitLevels();
-  const int finest = levels.empty() ? 0 : levels.front();
-  std::vector<size_t> bytes = source.brickBytes(svx::Representation::Split, finest);
-  const svx::Dims dims = source.info().dims;
-  const int brickVoxels = source.brickSize() << finest;
-  std::vector<double> weights(svx::voxelCount(svx::blockGridDims(dims, brickVoxels)), 1.0);
-  for (size_t i = 0; i < weights.size() && i < bytes.size(); ++i)
-  {
-    weights[i] = 64.0 + static_cast<double>(bytes[i]);
-  }
-  return svx::splitIntoPieces(dims, brickVoxels, weights, pieces);
-}
-} // namespace
 
 vtkSplitVoxelReader::vtkSplitVoxelReader()
 {
@@ -126,15 +104,8 @@ int vtkSplitVoxelReader::RequestData(vtkInformation*, vtkInformationVector**, vt
     const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
       ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
       : 1;
-    const std::vector<svx::VoxelBox> boxes = pieces > 1 ? piecesOf(*source, pieces) : std::vector<svx::VoxelBox>();
     output->SetVolumeSource(std::move(source));
-    if (pieces > 1 && piece >= 0 && piece < pieces)
-    {
-      const svx::VoxelBox& box = boxes[static_cast<size_t>(piece)];
-      const int lo[3] = { box.lo.x, box.lo.y, box.lo.z };
-      const int hi[3] = { box.hi.x, box.hi.y, box.hi.z };
-      output->SetPiece(lo, hi);
-    }
+    output->SetPieceOfVolume(piece, pieces);
     return 1;
   }
   catch (const std::exception& e)

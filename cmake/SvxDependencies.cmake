@@ -53,8 +53,8 @@ if (SVX_ENABLE_VTK)
   find_package(VTK 9.1 REQUIRED COMPONENTS
     CommonCore CommonDataModel CommonExecutionModel IOImage IOXML IOLegacy IOGeometry IOPLY
     RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2 InteractionStyle
-    ImagingCore FiltersCore FiltersGeneral FiltersSources
-    OPTIONAL_COMPONENTS WrappingPythonCore Python)
+    ImagingCore FiltersCore FiltersGeneral FiltersSources ParallelCore
+    OPTIONAL_COMPONENTS WrappingPythonCore Python ParallelMPI)
   set(SVX_HAVE_VTK ON)
   find_package(Python3 COMPONENTS Interpreter)
 endif ()

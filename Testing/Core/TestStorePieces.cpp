@@ -105,7 +105,7 @@ protected:
 
 class MergedPieces
   : public StorePieces
-  , public ::testing::WithParamInterface<std::tuple<svx::VolumeKind, svx::CoarseFit, bool, int>>
+  , public ::testing::WithParamInterface<std::tuple<svx::VolumeKind, svx::CoarseFit, bool, int, bool>>
 {
 };
 } // namespace
@@ -132,11 +132,23 @@ TEST(StorePieceSlabs, RunsOfSlabsInOrderCoverEveryOneOnce)
 
 TEST_P(MergedPieces, AreTheSerialStoreBrickForBrick)
 {
-  const auto [kind, coarseFit, baselines, pieces] = GetParam();
+  const auto [kind, coarseFit, baselines, pieces, together] = GetParam();
   Octree.fit.coarseFit = coarseFit;
   Octree.baselines = baselines;
   const std::vector<uint8_t> values = kind == svx::VolumeKind::Labels ? Labels : svx::makeSheppLogan(Dims);
-  buildPieces(values, kind, pieces);
+  if (together)
+  {
+    svx::test::buildPiecesTogether(Merged, values, Dims, kind, Octree, pieces);
+    // Each piece made its rows of the levels up to the last that has a row for each.
+    const svx::StoreInfo piece = svx::readStoreInfo(svx::storePiecePath(Merged, pieces - 1, pieces));
+    EXPECT_EQ(piece.progress.rows(2), 3);
+    EXPECT_EQ(piece.progress.rows(3), pieces == 2 ? 2 : 0);
+    EXPECT_EQ(piece.progress.rows(4), 0);
+  }
+  else
+  {
+    buildPieces(values, kind, pieces);
+  }
   EXPECT_EQ(svx::mergeStorePieces(Merged, pieces), "merged");
   for (int i = 0; i < pieces; ++i)
   {
@@ -147,12 +159,17 @@ TEST_P(MergedPieces, AreTheSerialStoreBrickForBrick)
 }
 
 INSTANTIATE_TEST_SUITE_P(LabelsAndIntensities, MergedPieces,
-  ::testing::Values(std::make_tuple(svx::VolumeKind::Labels, svx::CoarseFit::Direct, false, 2),
-    std::make_tuple(svx::VolumeKind::Labels, svx::CoarseFit::Direct, true, 3),
-    std::make_tuple(svx::VolumeKind::Labels, svx::CoarseFit::Hierarchy, false, 2),
-    std::make_tuple(svx::VolumeKind::Intensity, svx::CoarseFit::Hierarchy, true, 2),
+  ::testing::Values(std::make_tuple(svx::VolumeKind::Labels, svx::CoarseFit::Direct, false, 2, false),
+    std::make_tuple(svx::VolumeKind::Labels, svx::CoarseFit::Direct, true, 3, false),
+    std::make_tuple(svx::VolumeKind::Labels, svx::CoarseFit::Hierarchy, false, 2, false),
+    std::make_tuple(svx::VolumeKind::Intensity, svx::CoarseFit::Hierarchy, true, 2, false),
     // More pieces than slabs: some are empty.
-    std::make_tuple(svx::VolumeKind::Intensity, svx::CoarseFit::Hierarchy, false, 7)));
+    std::make_tuple(svx::VolumeKind::Intensity, svx::CoarseFit::Hierarchy, false, 7, false),
+    // Ranks together also make coarser levels, each its rows, from each other's.
+    std::make_tuple(svx::VolumeKind::Labels, svx::CoarseFit::Direct, true, 2, true),
+    std::make_tuple(svx::VolumeKind::Labels, svx::CoarseFit::Direct, false, 3, true),
+    std::make_tuple(svx::VolumeKind::Intensity, svx::CoarseFit::Hierarchy, true, 2, true),
+    std::make_tuple(svx::VolumeKind::Intensity, svx::CoarseFit::Hierarchy, false, 3, true)));
 
 TEST_F(StorePieces, APieceOrAMergeStoppedPartWayResumesToTheSerialStore)
 {

@@ -7,6 +7,8 @@ target_link_libraries(svxexpatfix PRIVATE ${CMAKE_DL_LIBS})
 add_executable(svx
   main.cpp
   ConvertVolume.cpp
+  MergeCommand.cpp
+  MpiSession.cpp
   GeneratedVolumes.cpp
   ImageFiles.cpp
   CompareCommand.cpp
@@ -30,7 +32,12 @@ target_link_libraries(svx PRIVATE
   -Wl,--no-as-needed svxexpatfix -Wl,--as-needed
   SplitVoxel::Filters SplitVoxel::Rendering svxcore svxvdb svximageio svx_openimageio CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::IOGeometry VTK::IOPLY VTK::IOImage VTK::IOXML
-  VTK::IOLegacy VTK::RenderingCore)
+  VTK::IOLegacy VTK::RenderingCore VTK::ParallelCore)
+if (TARGET VTK::ParallelMPI)
+  # mpirun -np N svx convert: each rank a piece (MpiSession.h).
+  target_link_libraries(svx PRIVATE VTK::ParallelMPI)
+  target_compile_definitions(svx PRIVATE SVX_HAVE_MPI)
+endif ()
 if (TARGET svxcuda)
   target_link_libraries(svx PRIVATE svxcuda)
 endif ()

@@ -15,6 +15,7 @@ namespace svxtool
 {
 
 void addConvertCommand(CLI::App& app);
+void addMergeCommand(CLI::App& app);
 void addInfoCommand(CLI::App& app);
 void addResampleCommand(CLI::App& app);
 void addGenerateCommand(CLI::App& app);

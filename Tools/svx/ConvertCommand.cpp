@@ -1,11 +1,13 @@
 // svx convert INPUT OUTPUT --kind labels|intensity [...]
 #include "Commands.h"
 #include "ConvertVolume.h"
+#include "MpiSession.h"
 #include "StoreReport.h"
 #include "VolumeFiles.h"
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -21,6 +23,7 @@ struct ConvertArguments
   std::string grid;
   ConversionSettings settings;
   bool json = false;
+  int piece = -1;
 };
 
 void runConvert(ConvertArguments& args)
@@ -29,7 +32,28 @@ void runConvert(ConvertArguments& args)
   args.settings.progress = !args.json;
   args.settings.inputName = args.input;
   args.settings.inputDescription = describeFile(args.input) + (args.grid.empty() ? "" : ", grid " + args.grid);
+  if (args.piece >= 0 && args.settings.pieces < 2)
+  {
+    throw CommandError{ "--piece needs --pieces N, with N at least 2" };
+  }
+  if (args.piece < 0 && args.settings.pieces > 1 && MpiSession::ranks() != args.settings.pieces)
+  {
+    throw CommandError{ "--pieces " + std::to_string(args.settings.pieces) + " needs --piece I, or as many ranks (mpirun -np " +
+      std::to_string(args.settings.pieces) + ")" };
+  }
+  if (args.piece < 0 && MpiSession::ranks() > 1)
+  {
+    // mpirun -np N svx convert: rank i converts piece i, and the ranks merge the store.
+    args.settings.pieces = MpiSession::ranks();
+    args.piece = MpiSession::rank();
+  }
+  args.settings.piece = std::max(0, args.piece);
+  args.settings.progress = args.settings.progress && MpiSession::rank() == 0;
   const nlohmann::json report = convertToStore(reader, args.output, args.settings);
+  if (MpiSession::rank() != 0)
+  {
+    return; // rank 0 reports for every rank
+  }
   if (args.json)
   {
     std::cout << report.dump(2) << "\n";
@@ -37,6 +61,11 @@ void runConvert(ConvertArguments& args)
   }
   printReport(std::cout, report);
   const nlohmann::json& c = report["conversion"];
+  if (c.contains("piece"))
+  {
+    std::cout << "  piece " << c["piece"].get<int>() << " of " << c["pieces"].get<int>() << " converted; once every piece is, "
+              << "'svx merge " << args.output << " --pieces " << c["pieces"].get<int>() << "' makes the store\n";
+  }
   std::cout << "  converted in " << c["seconds"].get<double>() << " s on " << c["threads"].get<int>() << " thread(s), "
             << c["input_mb_per_s"].get<double>() << " MB/s of input\n";
   if (c.contains("agreement"))
@@ -129,6 +158,16 @@ void addConvertCommand(CLI::App& app)
   cmd->add_flag("--verify", s.verify,
     "Sample the finest level at every input voxel and report how many values came back equal (reads the whole input)");
   cmd->add_flag("--force", s.force, "Replace OUTPUT whatever it is, and start over instead of resuming");
+  cmd
+    ->add_option("--piece", args->piece,
+      "Convert only piece I (from 0) of --pieces: a run of the input's slabs, into OUTPUT.piece-I-of-N; run the "
+      "pieces at once (separate processes or machines sharing the folder), then 'svx merge OUTPUT --pieces N'")
+    ->check(CLI::NonNegativeNumber);
+  cmd
+    ->add_option("--pieces", s.pieces,
+      "N: convert in N pieces (with --piece). Under 'mpirun -np N svx convert' each rank converts its piece and "
+      "the ranks merge the store, without --piece")
+    ->check(CLI::Range(1, 4096));
   cmd->add_flag("--json", args->json, "Print the result as JSON (the keys of 'svx info --json' plus 'conversion')");
   cmd->callback([args] { runConvert(*args); });
 }

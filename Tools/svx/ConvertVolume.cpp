@@ -1,6 +1,7 @@
 #include "ConvertVolume.h"
 
 #include "Commands.h"
+#include "MpiSession.h"
 #include "Progress.h"
 #include "StoreReport.h"
 #include "VolumeFiles.h"
@@ -9,6 +10,7 @@
 #include "svx/octree/VolumeSource.h"
 #include "svx/resample/Reconstruction.h"
 #include "svx/store/Store.h"
+#include "svx/store/StorePieces.h"
 #include "svx/store/WriteLock.h"
 
 #include "vtkDataArray.h"
@@ -73,7 +75,9 @@ nlohmann::json verify(vtkAlgorithm* source, const svx::VolumeSource& volume, con
 
 nlohmann::json convertToStore(vtkAlgorithm* source, const std::string& output, const ConversionSettings& settings)
 {
-  prepareOutput(output, settings.force);
+  // In pieces, each process replaces only its own piece.
+  prepareOutput(settings.pieces > 1 ? svx::storePiecePath(output, settings.piece, settings.pieces) : output,
+    settings.force);
   vtkNew<vtkSplitVoxelConverter> converter;
   converter->SetInputConnection(source->GetOutputPort());
   if (!settings.arrayName.empty())
@@ -100,24 +104,52 @@ nlohmann::json convertToStore(vtkAlgorithm* source, const std::string& output, c
   {
     showProgress(converter, "converting");
   }
+  const bool inPieces = settings.pieces > 1;
+  if (inPieces && (settings.piece < 0 || settings.piece >= settings.pieces))
+  {
+    throw CommandError{ "--piece must be from 0 to " + std::to_string(settings.pieces - 1) + ", got " +
+      std::to_string(settings.piece) };
+  }
+  if (inPieces && settings.verify)
+  {
+    throw CommandError{ "--verify reads the whole input: verify the merged store instead (svx info --check)" };
+  }
   const auto start = std::chrono::steady_clock::now();
-  converter->Update();
+  if (inPieces)
+  {
+    converter->UpdatePiece(settings.piece, settings.pieces, 0);
+  }
+  else
+  {
+    converter->Update();
+  }
   throwIfVtkFailed("cannot convert " + settings.inputName + " to " + output);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const bool merged = !inPieces || MpiSession::ranks() == settings.pieces;
   vtkSplitVoxelImageData* result = converter->GetOutput();
-  if (!result || !result->HasSplitVoxels())
+  if (merged && (!result || !result->HasSplitVoxels()))
   {
     throw CommandError{ "conversion produced nothing" };
   }
-  nlohmann::json report = storeReport(output, svx::readStoreInfo(output));
-  const svx::VolumeInfo& info = result->GetVolumeSource()->info();
-  const double inputBytes = static_cast<double>(svx::voxelCount(info.dims)) * svx::scalarTypeBytes(info.scalarType);
+  const std::string written = merged ? output : svx::storePiecePath(output, settings.piece, settings.pieces);
+  const svx::StoreInfo stored = svx::readStoreInfo(written);
+  nlohmann::json report = storeReport(written, stored);
+  const svx::VolumeInfo& info = stored.volume;
+  // A piece alone reads its share of the input.
+  const double share = merged ? 1.0 : 1.0 / settings.pieces;
+  const double inputBytes =
+    share * static_cast<double>(svx::voxelCount(info.dims)) * svx::scalarTypeBytes(info.scalarType);
   nlohmann::json conversion = {
     { "outcome", converter->GetLastOutcome() },
     { "seconds", seconds },
     { "threads", settings.threads > 0 ? settings.threads : tbb::info::default_concurrency() },
     { "input_mb_per_s", inputBytes / 1e6 / seconds },
   };
+  if (inPieces)
+  {
+    conversion["pieces"] = settings.pieces;
+    conversion[merged ? "ranks" : "piece"] = merged ? settings.pieces : settings.piece;
+  }
   if (settings.verify)
   {
     conversion.update(verify(source, *result->GetVolumeSource(), settings.arrayName, settings.threads));

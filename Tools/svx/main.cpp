@@ -1,5 +1,6 @@
 // svx: split-voxel volumes from the command line.
 #include "Commands.h"
+#include "MpiSession.h"
 #include "VolumeFiles.h"
 
 #include "svx/InputFile.h"
@@ -12,6 +13,7 @@
 
 int main(int argc, char** argv)
 {
+  const svxtool::MpiSession mpi(&argc, &argv);
   CLI::App app("svx: split-voxel volumes (Agus et al. 2010) from the command line.\n"
                "Run 'svx COMMAND --help' for the options of each command.",
     "svx");
@@ -19,6 +21,7 @@ int main(int argc, char** argv)
   app.set_help_all_flag("--help-all", "Print the help of every command");
   app.set_version_flag("--version", "svx " SVX_VERSION);
   svxtool::addConvertCommand(app);
+  svxtool::addMergeCommand(app);
   svxtool::addInfoCommand(app);
   svxtool::addResampleCommand(app);
   svxtool::addRenderCommand(app);

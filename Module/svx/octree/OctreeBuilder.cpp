@@ -3,9 +3,11 @@
 #include "../fit/DirectLabelFit.h"
 #include "Conversion.h"
 #include "Pyramid.h"
+#include "Pieces.h"
 
 #include <algorithm>
 #include <stdexcept>
+#include <tuple>
 
 namespace svx
 {
@@ -60,15 +62,42 @@ int OctreeBuilder::rowCount(int level) const
   return (levelDims(Info.dims, level).z + BrickSize - 1) / BrickSize;
 }
 
-void OctreeBuilder::setSlabs(int begin, int end)
+void OctreeBuilder::setPiece(int piece, int pieces)
 {
-  if (begin < 0 || end > SlabCount || begin > end)
+  if (pieces < 1 || piece < 0 || piece >= pieces)
   {
-    throw std::invalid_argument("slabs [" + std::to_string(begin) + ", " + std::to_string(end) + ") are not within the " +
-      std::to_string(SlabCount) + " slabs of the volume");
+    throw std::invalid_argument("piece " + std::to_string(piece) + " of " + std::to_string(pieces) + " is not a piece");
   }
-  SlabBegin = begin;
-  SlabEnd = end;
+  Piece = piece;
+  Pieces = pieces;
+  std::tie(SlabBegin, SlabEnd) = pieceSlabs(SlabCount, piece, pieces);
+}
+
+int OctreeBuilder::lastPieceLevel() const
+{
+  int level = FirstLevel;
+  while (level < RootLevel && rowCount(level + 1) >= Pieces)
+  {
+    ++level;
+  }
+  return level;
+}
+
+void OctreeBuilder::buildPieceLevel(int level, LevelSink& finer)
+{
+  if (level <= FirstLevel || level > lastPieceLevel())
+  {
+    throw std::invalid_argument("level " + std::to_string(level) + " is not one that pieces make");
+  }
+  const auto [rowBegin, rowEnd] = pieceSlabs(rowCount(level), Piece, Pieces);
+  for (int row = std::max(rowBegin, Progress.rows(level)); row < rowEnd; ++row)
+  {
+    buildRow(finer, level, row, 1.0, 1.0);
+  }
+  if (Options.progress && !Options.progress(1.0))
+  {
+    throw Cancelled();
+  }
 }
 
 int OctreeBuilder::firstPendingSlab() const
@@ -156,7 +185,7 @@ void OctreeBuilder::addSlab(int slab, const SlabView<uint16_t>& codes)
     throw std::invalid_argument("slab " + std::to_string(slab) + " is not one of this build's");
   }
   // A piece's progress is its own slabs'; a whole build leaves a share to the coarser levels.
-  const double share = SlabEnd - SlabBegin < SlabCount ? 1.0 : Phase1Share;
+  const double share = Pieces > 1 ? 1.0 : Phase1Share;
   const double begin = share * (slab - SlabBegin) / (SlabEnd - SlabBegin);
   const double end = share * (slab - SlabBegin + 1) / (SlabEnd - SlabBegin);
   const TaskOptions options = stage(begin, end);
@@ -222,7 +251,8 @@ void OctreeBuilder::addSlab(int slab, const SlabView<uint16_t>& codes)
   }
 }
 
-std::vector<SplitVoxel> OctreeBuilder::hierarchyRows(int level, int rowBegin, int rowEnd, double begin, double end)
+std::vector<SplitVoxel> OctreeBuilder::hierarchyRows(
+  LevelSink& finerSink, int level, int rowBegin, int rowEnd, double begin, double end)
 {
   // Fitted, as blocks of 4^3, to the octant values of the finer level's split voxels, with the
   // overlap in octants; the octants (8 codes per finer cell) are made a few rows at a time, so
@@ -233,7 +263,7 @@ std::vector<SplitVoxel> OctreeBuilder::hierarchyRows(int level, int rowBegin, in
   const int reach = (coarse.overlap + 1) / 2;
   const int z0 = std::max(0, 2 * rowBegin - reach);
   const int z1 = std::min(fineDims.z, 2 * rowEnd + reach);
-  const std::vector<SplitVoxel> finer = Sink.readSplit(level - 1, z0, z1);
+  const std::vector<SplitVoxel> finer = finerSink.readSplit(level - 1, z0, z1);
   const size_t finePlane = static_cast<size_t>(fineDims.x) * static_cast<size_t>(fineDims.y);
   std::vector<SplitVoxel> voxels;
   for (int c0 = rowBegin; c0 < rowEnd; c0 += ChunkRows)
@@ -252,8 +282,8 @@ std::vector<SplitVoxel> OctreeBuilder::hierarchyRows(int level, int rowBegin, in
   return voxels;
 }
 
-std::vector<SplitVoxel> OctreeBuilder::directRows(
-  int level, int rowBegin, int rowEnd, double begin, double end, std::vector<PackedLabelRow>& statistics)
+std::vector<SplitVoxel> OctreeBuilder::directRows(LevelSink& finerSink, int level, int rowBegin, int rowEnd,
+  double begin, double end, std::vector<PackedLabelRow>& statistics)
 {
   // The label statistics of a few rows at a time, with a row of neighbours on either side for
   // the shading planes; each row is merged once, from two rows of the level below, and kept
@@ -264,7 +294,8 @@ std::vector<SplitVoxel> OctreeBuilder::directRows(
   quiet.progress = nullptr;
   const auto mergedRow = [&](int z)
   {
-    const std::vector<PackedLabelRow> finer = Sink.readStatistics(level - 1, 2 * z, std::min(fineDims.z, 2 * z + 2));
+    const std::vector<PackedLabelRow> finer =
+      finerSink.readStatistics(level - 1, 2 * z, std::min(fineDims.z, 2 * z + 2));
     return mergeLabelStatistics(unpackLabelStatistics(finer, fineDims), dims, z, z + 1, quiet);
   };
   LabelStatisticsRows window;
@@ -294,7 +325,8 @@ std::vector<SplitVoxel> OctreeBuilder::directRows(
   return voxels;
 }
 
-std::vector<LevelRows> OctreeBuilder::halvedPyramidRows(int level, int rowBegin, int rowEnd, const TaskOptions& options)
+std::vector<LevelRows> OctreeBuilder::halvedPyramidRows(
+  LevelSink& finer, int level, int rowBegin, int rowEnd, const TaskOptions& options)
 {
   const Dims fineDims = levelDims(Info.dims, level - 1);
   const Dims dims = levelDims(Info.dims, level);
@@ -303,7 +335,7 @@ std::vector<LevelRows> OctreeBuilder::halvedPyramidRows(int level, int rowBegin,
   {
     const int f0 = 2 * rowBegin;
     const int f1 = std::min(fineDims.z, 2 * rowEnd);
-    const std::vector<uint16_t> fine = Sink.readValues(r, level - 1, f0, f1);
+    const std::vector<uint16_t> fine = finer.readValues(r, level - 1, f0, f1);
     LevelRows halved;
     halved.representation = r;
     halved.level = level;
@@ -313,6 +345,27 @@ std::vector<LevelRows> OctreeBuilder::halvedPyramidRows(int level, int rowBegin,
     rows.push_back(std::move(halved));
   }
   return rows;
+}
+
+void OctreeBuilder::buildRow(LevelSink& finer, int level, int row, double begin, double end)
+{
+  const int rowBegin = row * BrickSize;
+  const int rowEnd = std::min(rowBegin + BrickSize, levelDims(Info.dims, level).z);
+  std::vector<LevelRows> rows;
+  std::vector<PackedLabelRow> statistics;
+  rows.push_back(splitRows(level, rowBegin, rowEnd,
+    DirectFit ? directRows(finer, level, rowBegin, rowEnd, begin, end, statistics)
+              : hierarchyRows(finer, level, rowBegin, rowEnd, begin, end)));
+  if (Baselines)
+  {
+    std::vector<LevelRows> halved = halvedPyramidRows(finer, level, rowBegin, rowEnd, stage(begin, end));
+    rows.insert(rows.end(), std::make_move_iterator(halved.begin()), std::make_move_iterator(halved.end()));
+  }
+  commit(rows, statistics, level, row + 1);
+  if (Options.progress && !Options.progress(begin))
+  {
+    throw Cancelled();
+  }
 }
 
 void OctreeBuilder::buildCoarserLevels()
@@ -330,8 +383,7 @@ void OctreeBuilder::buildCoarserLevels()
   int rowsSoFar = 0;
   for (int level = FirstLevel + 1; level <= RootLevel; ++level)
   {
-    const Dims dims = levelDims(Info.dims, level);
-    for (int row = 0; row < rowCount(level); ++row, ++rowsSoFar)
+      for (int row = 0; row < rowCount(level); ++row, ++rowsSoFar)
     {
       if (row < Progress.rows(level))
       {
@@ -339,23 +391,7 @@ void OctreeBuilder::buildCoarserLevels()
       }
       const double begin = Phase1Share + (1.0 - Phase1Share) * rowsSoFar / totalRows;
       const double end = Phase1Share + (1.0 - Phase1Share) * (rowsSoFar + 1) / totalRows;
-      const int rowBegin = row * BrickSize;
-      const int rowEnd = std::min(rowBegin + BrickSize, dims.z);
-      std::vector<LevelRows> rows;
-      std::vector<PackedLabelRow> statistics;
-      rows.push_back(splitRows(level, rowBegin, rowEnd,
-        DirectFit ? directRows(level, rowBegin, rowEnd, begin, end, statistics)
-                  : hierarchyRows(level, rowBegin, rowEnd, begin, end)));
-      if (Baselines)
-      {
-        std::vector<LevelRows> halved = halvedPyramidRows(level, rowBegin, rowEnd, stage(begin, end));
-        rows.insert(rows.end(), std::make_move_iterator(halved.begin()), std::make_move_iterator(halved.end()));
-      }
-      commit(rows, statistics, level, row + 1);
-      if (Options.progress && !Options.progress(begin))
-      {
-        throw Cancelled();
-      }
+      buildRow(Sink, level, row, begin, end);
     }
     if (DirectFit)
     {

@@ -42,10 +42,18 @@ public:
     bool inputLevel = false);
 
   int slabCount() const { return SlabCount; }
-  /// A piece of a parallel build (StorePieces.h): phase 1 of slabs [begin, end) alone, whose
-  /// rows another build merges before it makes the coarser levels. The default: every slab.
-  void setSlabs(int begin, int end);
+  /// Piece `piece` of `pieces` of a parallel build (StorePieces.h): phase 1 of its run of
+  /// slabs alone (pieceSlabs), and then, with buildPieceLevel, its run of the rows of each
+  /// level up to lastPieceLevel. Another build merges the pieces and makes the rest.
+  void setPiece(int piece, int pieces);
   int slabEnd() const { return SlabEnd; }
+  /// The coarsest level the pieces of a parallel build make, each its run of rows: the last
+  /// that has a brick row for every piece (the first split level at least).
+  int lastPieceLevel() const;
+  /// This piece's rows of a level above the first (up to lastPieceLevel), resuming; the rows
+  /// of the level below come from `finer`, which reads every piece's (each piece must have
+  /// finished that level).
+  void buildPieceLevel(int level, LevelSink& finer);
   /// The first slab an earlier build did not finish (the first slab for a new build).
   int firstPendingSlab() const;
   /// Input slices [first, second) that slab k needs: its own plus the fit's overlap.
@@ -53,8 +61,11 @@ public:
   /// Processes slab k; `codes` must cover slabInput(k).
   void addSlab(int slab, const SlabView<uint16_t>& codes);
   /// Phase 2: every level above the first, resuming where an earlier build stopped; then
-  /// marks the sink complete.
+  /// marks the sink complete. Needs every slab of the first level.
   void buildCoarserLevels();
+  /// Brick rows of a level (brick z).
+  int rowCount(int level) const;
+  int firstLevel() const { return FirstLevel; }
 
   const std::vector<LevelShape>& levels() const { return Levels; }
 
@@ -68,15 +79,18 @@ private:
   /// (CoarseFit::Hierarchy), or to the label statistics merged from the level below, which
   /// are appended to `statistics` for the level above (CoarseFit::Direct). begin and end: the
   /// progress fractions the rows span.
-  std::vector<SplitVoxel> hierarchyRows(int level, int rowBegin, int rowEnd, double begin, double end);
-  std::vector<SplitVoxel> directRows(
-    int level, int rowBegin, int rowEnd, double begin, double end, std::vector<PackedLabelRow>& statistics);
+  std::vector<SplitVoxel> hierarchyRows(
+    LevelSink& finer, int level, int rowBegin, int rowEnd, double begin, double end);
+  std::vector<SplitVoxel> directRows(LevelSink& finer, int level, int rowBegin, int rowEnd, double begin, double end,
+    std::vector<PackedLabelRow>& statistics);
   /// The nearest and linear pyramids' rows, halved from the level below.
-  std::vector<LevelRows> halvedPyramidRows(int level, int rowBegin, int rowEnd, const TaskOptions& options);
+  std::vector<LevelRows> halvedPyramidRows(
+    LevelSink& finer, int level, int rowBegin, int rowEnd, const TaskOptions& options);
+  /// Makes and commits brick row `row` of a coarse level from `finer`'s level below.
+  void buildRow(LevelSink& finer, int level, int row, double begin, double end);
   void commit(
     const std::vector<LevelRows>& rows, const std::vector<PackedLabelRow>& statistics, int level, int rowsDone);
   TaskOptions stage(double begin, double end) const;
-  int rowCount(int level) const;
 
   VolumeInfo Info;
   int BrickSize;
@@ -87,6 +101,8 @@ private:
   int FirstLevel;
   int RootLevel;
   int SlabCount;
+  int Piece = 0;
+  int Pieces = 1;
   int SlabBegin = 0;
   int SlabEnd = 0;
   bool DirectFit;

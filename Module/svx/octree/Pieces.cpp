@@ -114,4 +114,10 @@ std::vector<VoxelBox> splitIntoPieces(const Dims& volumeDims, int brickSize, con
   return boxes;
 }
 
+std::pair<int, int> pieceSlabs(int rows, int piece, int pieces)
+{
+  const auto at = [&](int i) { return static_cast<int>(static_cast<long long>(rows) * i / pieces); };
+  return { at(piece), at(piece + 1) };
+}
+
 } // namespace svx

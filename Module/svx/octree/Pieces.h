@@ -9,6 +9,7 @@
 
 #include "../Volume.h"
 
+#include <utility>
 #include <vector>
 
 namespace svx
@@ -30,5 +31,9 @@ struct VoxelBox
 /// the pieces beyond them are empty. Throws std::invalid_argument on a weight count that does not
 /// match the grid or fewer than one piece.
 std::vector<VoxelBox> splitIntoPieces(const Dims& volumeDims, int brickSize, const std::vector<double>& weights, int pieces);
+
+/// Rows [first, second) of piece `piece` of `pieces` of `rows` (a level's brick rows, the
+/// slabs of a parallel conversion: StorePieces.h): even runs, in order.
+std::pair<int, int> pieceSlabs(int rows, int piece, int pieces);
 
 } // namespace svx

@@ -1,14 +1,15 @@
 #include "StorePieces.h"
 
 #include "Store.h"
+#include "StoreSchema.h"
 #include "StoreWriter.h"
 #include "VolumeInfoJson.h"
 #include "WriteLock.h"
 #include "../octree/OctreeBuilder.h"
 
+#include <algorithm>
 #include <filesystem>
-#include <memory>
-#include <vector>
+#include <stdexcept>
 
 namespace svx
 {
@@ -31,15 +32,114 @@ std::string storePiecePath(const std::string& store, int piece, int pieces)
   return store + ".piece-" + std::to_string(piece) + "-of-" + std::to_string(pieces);
 }
 
-std::pair<int, int> pieceSlabs(int slabCount, int piece, int pieces)
-{
-  const auto at = [&](int i) { return static_cast<int>(static_cast<long long>(slabCount) * i / pieces); };
-  return { at(piece), at(piece + 1) };
-}
-
 std::string pieceInput(const std::string& input, int piece, int pieces)
 {
   return input + pieceSuffix(piece, pieces);
+}
+
+StorePiecesReader::StorePiecesReader(const std::string& store, int pieces)
+{
+  for (int i = 0; i < pieces; ++i)
+  {
+    const std::string path = storePiecePath(store, i, pieces);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+    {
+      throw StoreError(path + ": " + pieceName(i, pieces) + " of " + store + " is missing");
+    }
+    Pieces.push_back(std::make_unique<SqliteDatabase>(path, SqliteDatabase::Mode::ReadOnly));
+  }
+  Info = store::readInfo(*Pieces.front());
+}
+
+StorePiecesReader::~StorePiecesReader() = default;
+
+std::vector<StorePiecesReader::Part> StorePiecesReader::parts(int level, int zBegin, int zEnd) const
+{
+  const int rows = static_cast<int>(Pieces.size());
+  const int cells = levelDims(Info.volume.dims, level).z;
+  const int brickRows = (cells + Info.brickSize - 1) / Info.brickSize;
+  std::vector<Part> found;
+  for (int i = 0; i < rows; ++i)
+  {
+    const auto [first, last] = pieceSlabs(brickRows, i, rows);
+    const int z0 = std::max(zBegin, first * Info.brickSize);
+    const int z1 = std::min(zEnd, std::min(cells, last * Info.brickSize));
+    if (z0 < z1)
+    {
+      found.push_back({ static_cast<size_t>(i), z0, z1 });
+    }
+  }
+  return found;
+}
+
+std::vector<SplitVoxel> StorePiecesReader::readSplit(int level, int zBegin, int zEnd)
+{
+  std::vector<SplitVoxel> cells;
+  for (const Part& p : parts(level, zBegin, zEnd))
+  {
+    const std::vector<SplitVoxel> more = store::readSplitCells(*Pieces[p.piece], Info, level, p.zBegin, p.zEnd);
+    cells.insert(cells.end(), more.begin(), more.end());
+  }
+  return cells;
+}
+
+std::vector<uint16_t> StorePiecesReader::readValues(Representation representation, int level, int zBegin, int zEnd)
+{
+  std::vector<uint16_t> cells;
+  for (const Part& p : parts(level, zBegin, zEnd))
+  {
+    const std::vector<uint16_t> more =
+      store::readValueCells(*Pieces[p.piece], Info, representation, level, p.zBegin, p.zEnd);
+    cells.insert(cells.end(), more.begin(), more.end());
+  }
+  return cells;
+}
+
+std::vector<PackedLabelRow> StorePiecesReader::readStatistics(int level, int zBegin, int zEnd)
+{
+  std::vector<PackedLabelRow> rows;
+  for (const Part& p : parts(level, zBegin, zEnd))
+  {
+    std::vector<PackedLabelRow> more = store::readLabelStatistics(*Pieces[p.piece], level, p.zBegin, p.zEnd);
+    rows.insert(rows.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+  }
+  return rows;
+}
+
+void StorePiecesReader::commit(const std::vector<LevelRows>&, const std::vector<PackedLabelRow>&, const BuildProgress&)
+{
+  throw std::logic_error("the pieces' reader does not write");
+}
+
+void StorePiecesReader::dropStatistics(int)
+{
+  throw std::logic_error("the pieces' reader does not write");
+}
+
+void StorePiecesReader::finish()
+{
+  throw std::logic_error("the pieces' reader does not write");
+}
+
+bool isStoreUpToDate(const std::string& store, const VolumeInfo& info, VolumeKind kind, int brickSize,
+  bool baselines, const std::string& input)
+{
+  try
+  {
+    if (!looksLikeSqlite(store))
+    {
+      return false;
+    }
+    const StoreInfo existing = readStoreInfo(store);
+    return existing.complete &&
+      store::buildSettings(existing.volume, existing.volume.kind(), existing.brickSize, existing.baselines,
+        existing.input) == store::buildSettings(info, kind, brickSize, baselines, input);
+  }
+  catch (const std::exception&)
+  {
+    return false;
+  }
 }
 
 std::string mergeStorePieces(const std::string& store, int pieces, const TaskOptions& options)
@@ -96,11 +196,31 @@ std::string mergeStorePieces(const std::string& store, int pieces, const TaskOpt
   const std::vector<LevelShape> shapes =
     octreeLevels(volume.dims, volume.fit.blockSize, first.brickSize, first.baselines, false);
   const int firstLevel = levelOfBlockSize(volume.fit.blockSize);
-  const int slabCount = (levelDims(volume.dims, firstLevel).z + first.brickSize - 1) / first.brickSize;
+  const auto brickRows = [&](int level)
+  { return (levelDims(volume.dims, level).z + first.brickSize - 1) / first.brickSize; };
+  int rootLevel = firstLevel;
+  for (const LevelShape& shape : shapes)
+  {
+    rootLevel = std::max(rootLevel, shape.level);
+  }
+  // Every piece must have its first-level slabs; levels above, while every piece has its rows
+  // of them (ranks that ran together make some), are taken too; the merge makes the rest.
+  const auto piecesHave = [&](int level)
+  {
+    for (int i = 0; i < pieces; ++i)
+    {
+      const auto [begin, end] = pieceSlabs(brickRows(level), i, pieces);
+      if (begin < end && infos[static_cast<size_t>(i)].progress.rows(level) < end)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
   for (int i = 0; i < pieces; ++i)
   {
     const int done = infos[static_cast<size_t>(i)].progress.rows(firstLevel);
-    const auto [begin, end] = pieceSlabs(slabCount, i, pieces);
+    const auto [begin, end] = pieceSlabs(brickRows(firstLevel), i, pieces);
     if (begin < end && done < end)
     {
       throw StoreError(storePiecePath(store, i, pieces) + ": " + pieceName(i, pieces) + " is unfinished (" +
@@ -108,6 +228,23 @@ std::string mergeStorePieces(const std::string& store, int pieces, const TaskOpt
         " slabs): convert it again to resume it");
     }
   }
+  int lastTaken = firstLevel;
+  while (lastTaken < rootLevel && piecesHave(lastTaken + 1))
+  {
+    ++lastTaken;
+  }
+  /// What the store has once the pieces up to i are in it.
+  const auto progressTo = [&](int i)
+  {
+    BuildProgress progress = infos[static_cast<size_t>(i)].progress;
+    progress.rowsDone.resize(static_cast<size_t>(rootLevel + 1), 0);
+    for (int level = firstLevel; level <= rootLevel; ++level)
+    {
+      progress.rowsDone[static_cast<size_t>(level)] =
+        level <= lastTaken ? pieceSlabs(brickRows(level), i, pieces).second : 0;
+    }
+    return progress;
+  };
 
   std::string outcome = "merged";
   {
@@ -129,7 +266,7 @@ std::string mergeStorePieces(const std::string& store, int pieces, const TaskOpt
       int done = writer.progress().rows(firstLevel);
       for (int i = 0; i < pieces; ++i)
       {
-        const auto [begin, end] = pieceSlabs(slabCount, i, pieces);
+        const auto [begin, end] = pieceSlabs(brickRows(firstLevel), i, pieces);
         if (end <= done || begin == end)
         {
           continue;
@@ -138,7 +275,7 @@ std::string mergeStorePieces(const std::string& store, int pieces, const TaskOpt
         {
           throw StoreError(store + ": an earlier merge left " + std::to_string(done) + " slabs, not a piece's end");
         }
-        writer.takePiece(storePiecePath(store, i, pieces), infos[static_cast<size_t>(i)].progress);
+        writer.takePiece(storePiecePath(store, i, pieces), progressTo(i));
         done = end;
       }
       OctreeBuilder builder(volume, first.brickSize, first.baselines, writer, options);

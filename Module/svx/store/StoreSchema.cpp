@@ -523,4 +523,31 @@ std::vector<uint16_t> readValueBrick(SqliteDatabase& db, const StoreInfo& info, 
   return readOneBrick<uint16_t>(db, info, representation, level, coord, missing);
 }
 
+void createStatisticsTable(SqliteDatabase& db)
+{
+  db.execute("CREATE TABLE IF NOT EXISTS " + std::string(StatisticsTable) +
+    "(level INTEGER NOT NULL, z INTEGER NOT NULL, data BLOB NOT NULL, PRIMARY KEY(level, z)) WITHOUT ROWID");
+}
+
+std::vector<PackedLabelRow> readLabelStatistics(SqliteDatabase& db, int level, int zBegin, int zEnd)
+{
+  std::vector<PackedLabelRow> rows;
+  if (db.hasTable(StatisticsTable))
+  {
+    SqliteStatement query = db.prepare(
+      "SELECT z, data FROM " + std::string(StatisticsTable) + " WHERE level = ? AND z >= ? AND z < ? ORDER BY z");
+    query.bind(1, level).bind(2, zBegin).bind(3, zEnd);
+    while (query.step() && query.integer(0) == zBegin + static_cast<int64_t>(rows.size()))
+    {
+      rows.push_back({ level, static_cast<int>(query.integer(0)), query.blob(1) });
+    }
+  }
+  if (static_cast<int>(rows.size()) != zEnd - zBegin)
+  {
+    throw StoreError(db.path() + ": the label statistics of level " + std::to_string(level) + " row " +
+      std::to_string(zBegin + static_cast<int>(rows.size())) + " are missing");
+  }
+  return rows;
+}
+
 } // namespace svx::store

@@ -14,6 +14,14 @@
 namespace svx::store
 {
 
+/// Where a build keeps label statistics (LevelSink.h) until it finishes: one zstd blob per cell
+/// row of a level.
+constexpr const char* StatisticsTable = "label_statistics";
+void createStatisticsTable(SqliteDatabase& db);
+/// The label statistics of cell rows [zBegin, zEnd) of a level; throws StoreError naming the
+/// first that is missing.
+std::vector<PackedLabelRow> readLabelStatistics(SqliteDatabase& db, int level, int zBegin, int zEnd);
+
 /// Creates the tables of schema version StoreSchemaVersion.
 void createSchema(SqliteDatabase& db);
 

@@ -19,18 +19,8 @@ namespace svx
 
 namespace fs = std::filesystem;
 
-namespace
-{
-/// Where a build keeps label statistics (LevelSink.h) until it finishes.
-constexpr const char* StatisticsTable = "label_statistics";
-
-void createStatisticsTable(SqliteDatabase& db)
-{
-  db.execute("CREATE TABLE IF NOT EXISTS " + std::string(StatisticsTable) +
-    "(level INTEGER NOT NULL, z INTEGER NOT NULL, data BLOB NOT NULL, PRIMARY KEY(level, z)) WITHOUT ROWID");
-}
-
-} // namespace
+using store::StatisticsTable;
+using store::createStatisticsTable;
 
 StoreWriter::StoreWriter(const std::string& path, const VolumeInfo& info, VolumeKind kind, int brickSize,
   bool baselines, const std::string& input, const TaskOptions& options)
@@ -236,23 +226,7 @@ void StoreWriter::takePiece(const std::string& piece, const BuildProgress& progr
 
 std::vector<PackedLabelRow> StoreWriter::readStatistics(int level, int zBegin, int zEnd)
 {
-  std::vector<PackedLabelRow> rows;
-  if (Db->hasTable(StatisticsTable))
-  {
-    SqliteStatement query = Db->prepare(
-      "SELECT z, data FROM " + std::string(StatisticsTable) + " WHERE level = ? AND z >= ? AND z < ? ORDER BY z");
-    query.bind(1, level).bind(2, zBegin).bind(3, zEnd);
-    while (query.step() && query.integer(0) == zBegin + static_cast<int64_t>(rows.size()))
-    {
-      rows.push_back({ level, static_cast<int>(query.integer(0)), query.blob(1) });
-    }
-  }
-  if (static_cast<int>(rows.size()) != zEnd - zBegin)
-  {
-    throw StoreError(Path + ": the label statistics of level " + std::to_string(level) + " row " +
-      std::to_string(zBegin + static_cast<int>(rows.size())) + " are missing");
-  }
-  return rows;
+  return store::readLabelStatistics(*Db, level, zBegin, zEnd);
 }
 
 void StoreWriter::dropStatistics(int level)

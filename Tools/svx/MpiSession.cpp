@@ -1,0 +1,67 @@
+#include "MpiSession.h"
+
+#include "vtkMultiProcessController.h"
+#ifdef SVX_HAVE_MPI
+#include "vtkMPIController.h"
+#endif
+
+#include <cstdlib>
+
+namespace svxtool
+{
+
+namespace
+{
+/// Open MPI, MPICH and PMIx launchers say so in the environment.
+bool launchedByMpi()
+{
+  for (const char* name : { "OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK" })
+  {
+    if (std::getenv(name))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+} // namespace
+
+MpiSession::MpiSession(int* argc, char*** argv)
+{
+#ifdef SVX_HAVE_MPI
+  if (launchedByMpi())
+  {
+    vtkMPIController* controller = vtkMPIController::New();
+    controller->Initialize(argc, argv);
+    vtkMultiProcessController::SetGlobalController(controller);
+  }
+#else
+  (void)argc;
+  (void)argv;
+  (void)launchedByMpi;
+#endif
+}
+
+MpiSession::~MpiSession()
+{
+  if (vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController())
+  {
+    controller->Finalize();
+    vtkMultiProcessController::SetGlobalController(nullptr);
+    controller->Delete();
+  }
+}
+
+int MpiSession::rank()
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  return controller ? controller->GetLocalProcessId() : 0;
+}
+
+int MpiSession::ranks()
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  return controller ? controller->GetNumberOfProcesses() : 1;
+}
+
+} // namespace svxtool

@@ -1,0 +1,26 @@
+/**
+ * @file MpiSession.h
+ * @brief svx under `mpirun`: MPI and VTK's global controller for the run, so that
+ * `mpirun -np N svx convert` converts in N pieces at once (vtkSplitVoxelConverter), each rank
+ * its own, merged on rank 0. Started alone, svx starts no MPI.
+ */
+#pragma once
+
+namespace svxtool
+{
+
+class MpiSession
+{
+public:
+  /// Starts MPI when an MPI launcher started this process (and svx was built with VTK's MPI).
+  MpiSession(int* argc, char*** argv);
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+
+  /// This process's rank and the ranks' count: 0 and 1 without MPI.
+  static int rank();
+  static int ranks();
+};
+
+} // namespace svxtool
