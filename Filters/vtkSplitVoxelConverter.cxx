@@ -540,11 +540,11 @@ void vtkSplitVoxelConverter::FinishBuild()
     run.phase = Run::Phase::Done;
     return;
   }
+  const std::string failed = "another rank's conversion failed (its log says why)";
   if (run.ranks)
   {
     // Every piece has its slabs: each makes its rows of the coarser levels, level by level,
     // from the level below that every piece has made.
-    const std::string failed = "another rank's conversion failed (its log says why)";
     if (!run.agree(true))
     {
       throw std::runtime_error(failed);
@@ -566,6 +566,10 @@ void vtkSplitVoxelConverter::FinishBuild()
   {
     run.phase = Run::Phase::Done;
     return;
+  }
+  if (!run.agree(true))
+  {
+    throw std::runtime_error(failed);
   }
   std::string problem;
   if (run.piece == 0)
