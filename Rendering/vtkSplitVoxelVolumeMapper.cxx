@@ -21,6 +21,7 @@
 #include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRayCastImageDisplayHelper.h"
 #include "vtkPlane.h"
@@ -36,6 +37,8 @@
 #include "vtkWeakPointer.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -563,6 +566,22 @@ void vtkSplitVoxelVolumeMapper::RecordFrame(const svx::RenderedImage& image, dou
   this->LastBytesUploaded = static_cast<vtkIdType>(image.bytesUploaded + image.tableBytesUploaded);
   Internals& in = *this->Internal;
   in.LastBackend = image.backend;
+  if (std::getenv("SVX_LOG_FRAMES"))
+  {
+    // What each rank of a parallel server drew, in its log.
+    vtkMultiProcessController* ranks = vtkMultiProcessController::GetGlobalController();
+    int lo[3] = { 0, 0, 0 }, hi[3] = { 0, 0, 0 };
+    if (vtkSplitVoxelImageData* data = this->GetSplitVoxelInput())
+    {
+      data->GetPiece(lo, hi);
+    }
+    std::fprintf(stderr,
+      "splitvoxel frame: rank %d of %d, piece [%d %d %d]-[%d %d %d]: a cut of %lld bricks, %lld bricks loaded so far, "
+      "%.1f MiB resident at most\n",
+      ranks ? ranks->GetLocalProcessId() : 0, ranks ? ranks->GetNumberOfProcesses() : 1, lo[0], lo[1], lo[2], hi[0],
+      hi[1], hi[2], static_cast<long long>(this->LastCutBricks), static_cast<long long>(this->BricksLoaded),
+      static_cast<double>(this->ResidentBytesPeak) / (1 << 20));
+  }
   if (image.coarsened && !in.WarnedCoarsened)
   {
     vtkWarningMacro("the cut at pixel tolerance "

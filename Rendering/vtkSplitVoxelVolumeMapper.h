@@ -244,7 +244,8 @@ public:
   /// The brick cache after the last frame: whether the frame drew its complete cut, how many of
   /// its bricks came from an ancestor, how many frames the last complete cut took (1: at once),
   /// whether the budget coarsened the cut; the budget, the most the cache has held, and the
-  /// bricks it has loaded and evicted.
+  /// bricks it has loaded and evicted. With the environment variable SVX_LOG_FRAMES set, each
+  /// frame also writes them to stderr, a line naming the rank (of a parallel server) and its piece.
   vtkGetMacro(LastComplete, bool);
   vtkGetMacro(LastBricksMissing, vtkIdType);
   vtkGetMacro(LastFramesUntilComplete, int);

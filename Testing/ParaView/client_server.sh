@@ -7,6 +7,8 @@
 # (see pvbatch_retrying.sh), or when the client found the server unable to render ("require
 # remote rendering which, however, is not available": then ParaView's own representations come
 # out as empty as ours, seen once in a loaded CI run); any other outcome is reported as it is.
+# The server logs each Split Voxel frame (SVX_LOG_FRAMES): the run fails unless every rank drew
+# one that loaded bricks.
 ranks=$1 server=$2 client=$3 script=$4
 shift 4
 log=$(mktemp)
@@ -14,9 +16,10 @@ trap 'rm -f "$log" "$log.server"' EXIT
 for try in 1 2 3 4 5; do
   port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("localhost", 0)); print(s.getsockname()[1])')
   if [ "$ranks" -gt 1 ]; then
-    mpirun --allow-run-as-root --oversubscribe -np "$ranks" "$server" --server-port="$port" > "$log.server" 2>&1 &
+    SVX_LOG_FRAMES=1 mpirun --allow-run-as-root --oversubscribe -x SVX_LOG_FRAMES -np "$ranks" "$server" \
+      --server-port="$port" > "$log.server" 2>&1 &
   else
-    "$server" --server-port="$port" > "$log.server" 2>&1 &
+    SVX_LOG_FRAMES=1 "$server" --server-port="$port" > "$log.server" 2>&1 &
   fi
   pid=$!
   waited=0
@@ -37,4 +40,12 @@ done
 cat "$log"
 echo "--- the server:"
 cat "$log.server"
+rank=0
+while [ $status -eq 0 ] && [ $rank -lt "$ranks" ]; do
+  if ! grep -q "splitvoxel frame: rank $rank of $ranks, .* [1-9][0-9]* bricks loaded so far" "$log.server"; then
+    echo "rank $rank of $ranks drew no frame that loaded bricks" >&2
+    status=1
+  fi
+  rank=$((rank + 1))
+done
 exit $status
