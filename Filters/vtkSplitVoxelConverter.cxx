@@ -167,6 +167,12 @@ int vtkSplitVoxelConverter::RequestInformation(
   // The output starts at index 0: its origin is the input's first voxel.
   vtkSplitVoxelPipeline::SetSampledGeometry(
     inputVector[0]->GetInformationObject(0), outputVector->GetInformationObject(0), 1);
+  // Asked for a piece, a conversion into a store converts it with the other ranks and gives
+  // the piece of the store (StartRun); the executive must not cut an extent of its own.
+  if (!this->FileName.empty())
+  {
+    outputVector->GetInformationObject(0)->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
+  }
   return 1;
 }
 
@@ -262,8 +268,11 @@ void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo, Run& runRef)
       });
   };
   vtkInformation* chosen = this->GetInputArrayInformation(0);
-  const char* chosenName =
-    chosen && chosen->Has(vtkDataObject::FIELD_NAME()) ? chosen->Get(vtkDataObject::FIELD_NAME()) : nullptr;
+  // ParaView names no array (an empty name) until one is chosen: then the active scalars.
+  const char* chosenName = chosen && chosen->Has(vtkDataObject::FIELD_NAME()) &&
+      chosen->Get(vtkDataObject::FIELD_NAME())[0] != '\0'
+    ? chosen->Get(vtkDataObject::FIELD_NAME())
+    : nullptr;
   vtkInformation* field = chosenName
     ? vtkDataObject::GetNamedFieldInformation(inInfo, vtkDataObject::FIELD_ASSOCIATION_POINTS, chosenName)
     : vtkDataObject::GetActiveFieldInformation(

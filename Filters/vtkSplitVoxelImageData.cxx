@@ -21,12 +21,19 @@ vtkSplitVoxelImageData::~vtkSplitVoxelImageData() = default;
 
 namespace
 {
+/// The name of the array of a volume's values: its scalars', and never none (ParaView's data
+/// information cannot gather an unnamed array across ranks).
+const char* valuesName(const svx::VolumeInfo& info)
+{
+  return info.scalarsName.empty() ? "values" : info.scalarsName.c_str();
+}
+
 /// The values a volume's scalars take: its labels, or its intensities' range, in a small array
 /// named as the scalars.
 vtkSmartPointer<vtkDoubleArray> valuesOf(const svx::VolumeInfo& info)
 {
   auto values = vtkSmartPointer<vtkDoubleArray>::New();
-  values->SetName(info.scalarsName.c_str());
+  values->SetName(valuesName(info));
   if (info.kind() == svx::VolumeKind::Labels)
   {
     for (double label : info.codec.labelValues())
@@ -80,7 +87,7 @@ void vtkSplitVoxelImageData::SetVolumeSource(std::shared_ptr<const svx::VolumeSo
 {
   if (this->Source)
   {
-    this->GetFieldData()->RemoveArray(this->Source->info().scalarsName.c_str());
+    this->GetFieldData()->RemoveArray(valuesName(this->Source->info()));
     this->GetFieldData()->RemoveArray(LevelsArray);
     this->GetFieldData()->RemoveArray(FractionsArray);
   }

@@ -38,6 +38,16 @@ if (SVX_PVBATCH)
         FAIL_REGULAR_EXPRESSION "Traceback|ERR\\|" RESOURCE_LOCK ${SVX_XSERVER_LOCK})
     endforeach ()
   endif ()
+  # pvbatch on two MPI ranks converting into a store, each rank its piece.
+  if (SVX_MPIRUN)
+    add_test(NAME paraview.parallel_conversion
+      COMMAND ${SVX_XVFB} /bin/sh "${CMAKE_CURRENT_SOURCE_DIR}/pvbatch_retrying.sh" "${SVX_MPIRUN}" --allow-run-as-root
+        --oversubscribe -np 2 "${SVX_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestSplitVoxelParallelConversion.py"
+        "${SVX_PLUGIN_BUILD_DIR}/SplitVoxel.so" "$<TARGET_FILE:svx>")
+    set_tests_properties(paraview.parallel_conversion PROPERTIES LABELS paraview TIMEOUT 300
+      ENVIRONMENT "PV_PLUGIN_PATH=;LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib" FAIL_REGULAR_EXPRESSION "Traceback|ERR\\|"
+      RESOURCE_LOCK ${SVX_XSERVER_LOCK})
+  endif ()
   # The GUI, played by ParaView's own test player: File > Open, Apply, the representation and
   # colouring toolbars (the plugin's GUI part, Plugin/Client).
   find_program(SVX_PARAVIEW paraview)

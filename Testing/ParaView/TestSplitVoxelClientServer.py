@@ -2,18 +2,22 @@
 its piece): the "Split Voxel" representation renders on the server, with the client's colour map, and draws what ParaView's own Volume representation
 draws of the same data and transfer functions; a store opened on the server draws too, the
 same picture under one rank and under several (each rank draws its piece of the store: the
-baseline is the single server's picture).
+baseline is the single server's picture). The server converts a volume into a store too (under
+several ranks each converts its piece, and rank 0 merges them): the store a serial `svx convert`
+makes, brick for brick.
 
 Arguments: the server's port, the plugin library, then the svx tool.
 """
 
 import os
+import sqlite3
 import subprocess
 import sys
 import tempfile
 
 import numpy as np
-from paraview.simple import ColorBy, Connect, GetActiveCamera, GetColorTransferFunction, LoadPlugin, OpenDataFile, Show, Wavelet
+from paraview.simple import (ColorBy, Connect, GetActiveCamera, GetColorTransferFunction, LoadPlugin, OpenDataFile, Show,
+                              Wavelet, XMLImageDataReader)
 from views import matches_baseline, screenshot, view_of
 
 port, plugin, svx = int(sys.argv[1]), sys.argv[2], sys.argv[3]
@@ -56,3 +60,19 @@ lit = (np.abs(labels - BACKGROUND * 255).sum(axis=2) > 12).mean()
 print("a store on the server: %.3f of the pixels drawn" % lit)
 assert lit > 0.05, lit
 assert matches_baseline(svx, tmp, "store_on_a_server"), "the store's picture differs from the single server's"
+
+
+def bricks_of(path):
+    with sqlite3.connect(path) as db:
+        return db.execute("SELECT * FROM bricks ORDER BY representation, level, bx, by, bz").fetchall()
+
+
+converted = os.path.join(tmp, "converted_on_the_server.svx")
+converter = SplitVoxelConverter(Input=XMLImageDataReader(FileName=[volume]))
+converter.Kind = 0  # labels
+converter.StoreFile = converted
+converter.UpdatePipeline()
+serial = bricks_of(store)
+print("converted on the server: %d bricks, the serial store's: %s" % (len(serial), bricks_of(converted) == serial))
+assert bricks_of(converted) == serial, "the server's conversion differs from the serial one"
+assert not [name for name in os.listdir(tmp) if ".piece-" in name], os.listdir(tmp)

@@ -172,7 +172,7 @@ std::string mergeStorePieces(const std::string& store, int pieces, const TaskOpt
     locks.push_back(std::make_unique<WriteLock>(path));
     StoreInfo info = readStoreInfo(path);
     const std::string suffix = pieceSuffix(i, pieces);
-    const bool named = info.input.size() > suffix.size() &&
+    const bool named = info.input.size() >= suffix.size() &&
       info.input.compare(info.input.size() - suffix.size(), suffix.size(), suffix) == 0;
     if (!named)
     {
