@@ -134,3 +134,15 @@ def test_a_rank_that_fails_stops_every_rank_with_an_error(volumes, tmp_path):
     assert "is not a split-voxel store" in result.stderr, result.stderr
     assert open("%s.piece-1-of-2" % store).read() == "notes, not a store\n"
     assert not store.exists()
+
+
+def test_a_generated_volume_converts_in_pieces_as_its_file_does(volumes, tmp_path):
+    """generated:shapes:X x Y x Z is made a slab at a time as it is read: the same bricks as the file."""
+    volume, kind, serial = volumes["shapes"]
+    store = tmp_path / "generated.svx"
+    for i in range(3):
+        svx("convert", "generated:shapes:200x180x288", store, "--kind", kind, "--baselines", "--piece", i, "--pieces", 3)
+    svx("merge", store, "--pieces", 3)
+    assert bricks_of(store) == bricks_of(serial)
+    bad = svx("convert", "generated:shapes:0", tmp_path / "bad.svx", "--kind", kind, check=False)
+    assert bad.returncode == 1 and "expected generated:shapes:SIZE" in bad.stderr

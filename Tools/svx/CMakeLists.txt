@@ -10,6 +10,7 @@ add_executable(svx
   MergeCommand.cpp
   MpiSession.cpp
   GeneratedVolumes.cpp
+  GeneratedVolumeSource.cpp
   ImageFiles.cpp
   CompareCommand.cpp
   ConvertCommand.cpp

@@ -66,8 +66,14 @@ void runConvert(ConvertArguments& args)
     std::cout << "  piece " << c["piece"].get<int>() << " of " << c["pieces"].get<int>() << " converted; once every piece is, "
               << "'svx merge " << args.output << " --pieces " << c["pieces"].get<int>() << "' makes the store\n";
   }
-  std::cout << "  converted in " << c["seconds"].get<double>() << " s on " << c["threads"].get<int>() << " thread(s), "
-            << c["input_mb_per_s"].get<double>() << " MB/s of input\n";
+  std::cout << "  converted in " << c["seconds"].get<double>() << " s on " << c["threads"].get<int>() << " thread(s)"
+            << (c.contains("ranks") ? " on each of " + std::to_string(c["ranks"].get<int>()) + " ranks" : "") << ", "
+            << c["input_mb_per_s"].get<double>() << " MB/s of input; peak memory";
+  for (double mib : c["peak_rss_mib"])
+  {
+    std::cout << " " << static_cast<int>(mib) << " MiB";
+  }
+  std::cout << "\n";
   if (c.contains("agreement"))
   {
     std::cout << "  resampled at the input voxels: " << 100.0 * c["agreement"].get<double>() << " % equal";
@@ -88,7 +94,12 @@ void addConvertCommand(CLI::App& app)
   CLI::App* cmd = app.add_subcommand("convert",
     "Convert a volume into a split-voxel store: the octree of every level, streamed from the input; run it again "
     "on an unfinished store to resume");
-  cmd->add_option("INPUT", args->input, std::string("Volume to convert: ") + volumeExtensions())->required();
+  cmd
+    ->add_option("INPUT", args->input,
+      std::string("Volume to convert: ") + volumeExtensions() +
+        "; or generated:shapes:SIZE or generated:phantom:SIZE (SIZE: N or XxYxZ), an embedded volume made a slab at "
+        "a time as it is read, of any size")
+    ->required();
   cmd->add_option("OUTPUT", args->output, "Split-voxel store to write (an SQLite file, by convention .svx)")
     ->required();
   cmd->add_option("--grid", args->grid, "Of a .vdb input: the grid to convert (default: the first float grid)");

@@ -23,6 +23,8 @@
 
 #include <tbb/info.h>
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <filesystem>
 
@@ -124,6 +126,11 @@ nlohmann::json convertToStore(vtkAlgorithm* source, const std::string& output, c
     converter->Update();
   }
   throwIfVtkFailed("cannot convert " + settings.inputName + " to " + output);
+  // The most memory each process (each rank, under mpirun) held: gathered while every rank is
+  // here (the ranks' conversion succeeded or failed together).
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const std::vector<double> peaks = MpiSession::gather(static_cast<double>(usage.ru_maxrss) / 1024.0);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const bool merged = !inPieces || MpiSession::ranks() == settings.pieces;
   vtkSplitVoxelImageData* result = converter->GetOutput();
@@ -150,6 +157,7 @@ nlohmann::json convertToStore(vtkAlgorithm* source, const std::string& output, c
     conversion["pieces"] = settings.pieces;
     conversion[merged ? "ranks" : "piece"] = merged ? settings.pieces : settings.piece;
   }
+  conversion["peak_rss_mib"] = peaks;
   if (settings.verify)
   {
     conversion.update(verify(source, *result->GetVolumeSource(), settings.arrayName, settings.threads));

@@ -58,6 +58,18 @@ int MpiSession::rank()
   return controller ? controller->GetLocalProcessId() : 0;
 }
 
+std::vector<double> MpiSession::gather(double value)
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (!controller || controller->GetNumberOfProcesses() < 2)
+  {
+    return { value };
+  }
+  std::vector<double> all(static_cast<size_t>(controller->GetNumberOfProcesses()), value);
+  controller->Gather(&value, all.data(), 1, 0);
+  return controller->GetLocalProcessId() == 0 ? all : std::vector<double>{ value };
+}
+
 int MpiSession::ranks()
 {
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();

@@ -6,6 +6,8 @@
  */
 #pragma once
 
+#include <vector>
+
 namespace svxtool
 {
 
@@ -21,6 +23,9 @@ public:
   /// This process's rank and the ranks' count: 0 and 1 without MPI.
   static int rank();
   static int ranks();
+  /// Every rank's `value`, in rank order, on rank 0 (a collective call: every rank makes it);
+  /// the other ranks get their own alone.
+  static std::vector<double> gather(double value);
 };
 
 } // namespace svxtool

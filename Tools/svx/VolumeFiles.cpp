@@ -1,5 +1,7 @@
 #include "VolumeFiles.h"
 
+#include "GeneratedVolumeSource.h"
+
 #include "Commands.h"
 #include "StreamingMetaImageReader.h"
 
@@ -149,6 +151,14 @@ const char* volumeExtensions()
 
 vtkSmartPointer<vtkAlgorithm> openVolume(const std::string& path, const std::string& grid)
 {
+  std::string generated;
+  svx::Dims dims(1);
+  if (parseGeneratedName(path, generated, dims))
+  {
+    vtkNew<GeneratedVolumeSource> source;
+    source->SetVolume(generated, dims, 3.0);
+    return vtkSmartPointer<vtkAlgorithm>(source.Get());
+  }
   const std::string ext = lowerExtension(path);
   if (!grid.empty() && ext != ".vdb")
   {
@@ -271,6 +281,12 @@ vtkSmartPointer<vtkImageData> readVolume(const std::string& path, const std::str
 
 std::string describeFile(const std::string& path)
 {
+  std::string generated;
+  svx::Dims dims(1);
+  if (parseGeneratedName(path, generated, dims))
+  {
+    return path; // made the same every time
+  }
   std::error_code ec;
   const auto absolute = std::filesystem::absolute(path, ec);
   if (svx::imageio::isImageStack(path))
