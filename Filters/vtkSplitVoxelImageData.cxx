@@ -141,13 +141,18 @@ void vtkSplitVoxelImageData::SetPieceOfVolume(int piece, int pieces)
   const std::vector<int> levels = source->splitLevels();
   const int finest = levels.empty() ? 0 : levels.front();
   const std::vector<size_t> bytes = source->brickBytes(svx::Representation::Split, finest);
+  const std::vector<std::pair<uint16_t, uint16_t>> ranges = source->brickRanges(svx::Representation::Split, finest);
+  const int zero = source->info().codec.zeroCode();
   const svx::Dims dims = source->info().dims;
   const int brickVoxels = source->brickSize() << finest;
-  // A uniform brick counts as a little: it is read and skipped.
-  std::vector<double> weights(svx::voxelCount(svx::blockGridDims(dims, brickVoxels)), 1.0);
-  for (size_t i = 0; i < weights.size() && i < bytes.size(); ++i)
+  // What a brick costs a rank: a slot of the brick cache unless it holds only zeros (air, drawn
+  // as nothing), plus its stored bytes to decode. An empty brick counts as a little: it is
+  // read and skipped.
+  std::vector<double> weights(svx::voxelCount(svx::blockGridDims(dims, brickVoxels)), 64.0);
+  for (size_t i = 0; i < weights.size() && i < ranges.size(); ++i)
   {
-    weights[i] = 64.0 + static_cast<double>(bytes[i]);
+    const bool empty = ranges[i].first == zero && ranges[i].second == zero;
+    weights[i] = empty ? 64.0 : 65536.0 + (i < bytes.size() ? static_cast<double>(bytes[i]) : 0.0);
   }
   const svx::VoxelBox box = svx::splitIntoPieces(dims, brickVoxels, weights, pieces)[static_cast<size_t>(piece)];
   const int lo[3] = { box.lo.x, box.lo.y, box.lo.z };

@@ -12,12 +12,13 @@ namespace svxtool
 
 namespace
 {
-/// Open MPI, MPICH and PMIx launchers say so in the environment.
+/// Open MPI's and MPICH's launchers say how many ranks they started; one (a singleton, such
+/// as a serial pvbatch that runs svx) is not a parallel run.
 bool launchedByMpi()
 {
-  for (const char* name : { "OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK" })
+  for (const char* name : { "OMPI_COMM_WORLD_SIZE", "PMI_SIZE" })
   {
-    if (std::getenv(name))
+    if (const char* size = std::getenv(name); size && std::atoi(size) > 1)
     {
       return true;
     }

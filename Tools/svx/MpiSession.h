@@ -14,7 +14,8 @@ namespace svxtool
 class MpiSession
 {
 public:
-  /// Starts MPI when an MPI launcher started this process (and svx was built with VTK's MPI).
+  /// Starts MPI when an MPI launcher started this process among several (and svx was built
+  /// with VTK's MPI).
   MpiSession(int* argc, char*** argv);
   ~MpiSession();
   MpiSession(const MpiSession&) = delete;

@@ -3,6 +3,9 @@
 #include "../store/BrickRecords.h"
 
 #include <unistd.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <algorithm>
 #include <cstring>
@@ -59,6 +62,15 @@ struct BrickCache::DecodedCache
   std::list<Entry> entries; ///< most recent at the front
   std::unordered_map<uint64_t, std::list<Entry>::iterator> byKey;
   size_t bytes = 0;
+
+  /// Once the loads are done: the aprons of the next loads are decoded again.
+  void clear()
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    entries.clear();
+    byKey.clear();
+    bytes = 0;
+  }
 
   std::shared_ptr<const DecodedBrick> find(uint64_t key)
   {
@@ -310,6 +322,17 @@ void BrickCache::work()
     if (!error)
     {
       place(key, slot);
+    }
+    if (Wanted.empty() && InFlight.empty())
+    {
+      // Every brick asked for is in: the decoded neighbours are scratch of the loading, not
+      // memory an idle renderer keeps (32 MiB for each, each rank's of a parallel server).
+      Decoded->clear();
+      std::vector<uint8_t>().swap(slot);
+#ifdef __GLIBC__
+      // glibc keeps what was freed for later allocations; the decoded bricks were many.
+      malloc_trim(0);
+#endif
     }
     Loaded.notify_all();
   }
