@@ -6,7 +6,8 @@ picture for comparing rank counts.
     Testing/ParaView/client_server.sh RANKS pvserver pvpython Benchmarks/parallel/ranks_memory.py \\
         build/Plugin/.../SplitVoxel.so STORE PICTURE.png
 
-prints one JSON line: ranks, per_rank_growth_mib, frame_ms.
+prints one JSON line: ranks, per_rank_growth_mib (largest first), per_rank_peak_mib (each
+process's high-water mark, VmHWM, in the same order), frame_ms.
 """
 
 import json
@@ -23,14 +24,14 @@ LoadPlugin(plugin, remote=False, ns=globals())
 LoadPlugin(plugin, remote=True, ns=globals())
 
 
-def server_rss_mib():
-    """Each pvserver process's resident memory, by pid."""
+def server_rss_mib(key="VmRSS:"):
+    """Each pvserver process's resident memory (or its high-water mark: VmHWM:), by pid."""
     pids = subprocess.run(["pgrep", "-x", "pvserver"], capture_output=True, text=True).stdout.split()
     rss = {}
     for pid in pids:
         with open("/proc/%s/status" % pid) as f:
             for line in f:
-                if line.startswith("VmRSS:"):
+                if line.startswith(key):
                     rss[pid] = int(line.split()[1]) / 1024.0
     return rss
 
@@ -52,6 +53,9 @@ Render(view)
 frame_ms = 1000.0 * (time.perf_counter() - start)
 SaveScreenshot(picture, view, ImageResolution=[800, 600])
 after = server_rss_mib()
-growth = sorted((after[p] - before.get(p, after[p]) for p in after), reverse=True)
-print(json.dumps({"ranks": len(after), "per_rank_growth_mib": [round(g, 1) for g in growth],
+peaks = server_rss_mib("VmHWM:")
+order = sorted(after, key=lambda p: after[p] - before.get(p, after[p]), reverse=True)
+print(json.dumps({"ranks": len(after),
+                  "per_rank_growth_mib": [round(after[p] - before.get(p, after[p]), 1) for p in order],
+                  "per_rank_peak_mib": [round(peaks.get(p, 0.0), 1) for p in order],
                   "frame_ms": round(frame_ms, 1)}))

@@ -71,7 +71,9 @@ SVX_HOSTDEV inline void clipByPlanes(const RayClip& clip, const glm::vec3& o, co
 }
 
 /// Whether clipping or cropping cuts away all of the box [lo, hi] (false when unsure: a box
-/// that every plane cuts part of may still be cut away by them together).
+/// that every plane cuts part of may still be cut away by them together). A box that only
+/// touches a plane is cut away: the brick beside a parallel server's piece, on the next piece's
+/// side, is that piece's to load and draw.
 SVX_HOSTDEV inline bool boxCutAway(const RayClip& clip, const glm::vec3& lo, const glm::vec3& hi)
 {
   for (int i = 0; i < clip.planeCount; ++i)
@@ -79,7 +81,7 @@ SVX_HOSTDEV inline bool boxCutAway(const RayClip& clip, const glm::vec3& lo, con
     // The box's corner furthest along the normal: if even it is cut away, all of the box is.
     const glm::vec3 n(clip.planes[i]);
     const glm::vec3 furthest(n.x > 0.0f ? hi.x : lo.x, n.y > 0.0f ? hi.y : lo.y, n.z > 0.0f ? hi.z : lo.z);
-    if (glm::dot(n, furthest) + clip.planes[i].w < 0.0f)
+    if (glm::dot(n, furthest) + clip.planes[i].w <= 0.0f)
     {
       return true;
     }
