@@ -129,6 +129,15 @@ vtkSplitVoxelImageData* vtkSplitVoxelConverter::GetOutput()
   return vtkSplitVoxelImageData::SafeDownCast(this->GetOutputDataObject(0));
 }
 
+void vtkSplitVoxelConverter::SetLabelValues(const std::vector<double>& values)
+{
+  if (values != this->LabelValues)
+  {
+    this->LabelValues = values;
+    this->Modified();
+  }
+}
+
 void vtkSplitVoxelConverter::SetSurfacePlanes(std::shared_ptr<const svx::SurfacePlanes> planes)
 {
   if (planes != this->SurfacePlanes)
@@ -197,12 +206,21 @@ void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo, int piece, int pie
   this->Current = std::move(run);
   if (this->Current->phase == Run::Phase::Scan)
   {
-    // 8- and 16-bit intensities map to codes by their type alone: no scan is needed.
+    // 8- and 16-bit intensities map to codes by their type alone, and labels given map to
+    // theirs: no scan is needed.
     const bool byType = this->Current->kind == svx::VolumeKind::Intensity && this->Current->typeKnown &&
       svx::scalarTypeBytes(this->Current->info.scalarType) <= 2;
-    if (byType)
+    const bool givenLabels = this->Current->kind == svx::VolumeKind::Labels && !this->LabelValues.empty();
+    if (byType || givenLabels)
     {
-      this->Current->info.codec = svx::ValueCodec::forIntensity(this->Current->info.scalarType, 0.0, 0.0);
+      Run& run = *this->Current;
+      run.info.codec = byType ? svx::ValueCodec::forIntensity(run.info.scalarType, 0.0, 0.0)
+                              : svx::ValueCodec::forLabels(this->LabelValues);
+      if (run.resumedCodec && !(*run.resumedCodec == run.info.codec))
+      {
+        throw std::invalid_argument("the labels given differ from those piece " + std::to_string(run.piece) +
+          " was begun with: give the same, or convert again with --force (Force) to start over");
+      }
       this->StartBuild();
     }
   }

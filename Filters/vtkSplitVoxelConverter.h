@@ -30,6 +30,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 class vtkSplitVoxelImageData;
 namespace svx
@@ -210,6 +211,15 @@ public:
   void SetSurfacePlanes(std::shared_ptr<const svx::SurfacePlanes> planes);
 #endif
 
+  ///@{
+  /// Labels: the values the volume holds, when they are known (0 to the number of classes of a
+  /// segmentation, say). The conversion then skips its scan of the input for them, which a
+  /// piece converted alone (svx convert --piece) makes over the whole input; a value of the
+  /// input not among them is an error. None (the default): the scan finds them.
+  void SetLabelValues(const std::vector<double>& values);
+  const std::vector<double>& GetLabelValues() const { return this->LabelValues; }
+  ///@}
+
   vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 protected:
@@ -257,6 +267,7 @@ private:
   std::unique_ptr<Run> Current;
   std::string LastOutcome;
   std::shared_ptr<const svx::SurfacePlanes> SurfacePlanes;
+  std::vector<double> LabelValues;
 };
 
 #endif

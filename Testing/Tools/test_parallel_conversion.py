@@ -146,3 +146,16 @@ def test_a_generated_volume_converts_in_pieces_as_its_file_does(volumes, tmp_pat
     assert bricks_of(store) == bricks_of(serial)
     bad = svx("convert", "generated:shapes:0", tmp_path / "bad.svx", "--kind", kind, check=False)
     assert bad.returncode == 1 and "expected generated:shapes:SIZE" in bad.stderr
+
+
+def test_labels_given_skip_the_scan_and_a_label_not_given_is_an_error(volumes, tmp_path):
+    volume, kind, serial = volumes["shapes"]
+    store = tmp_path / "given.svx"
+    for i in range(2):
+        svx("convert", volume, store, "--kind", kind, "--baselines", "--labels", "0,1-6", "--piece", i, "--pieces", 2)
+    svx("merge", store, "--pieces", 2)
+    assert bricks_of(store) == bricks_of(serial)
+    short = svx("convert", volume, tmp_path / "short.svx", "--kind", kind, "--labels", "0-5", check=False)
+    assert short.returncode == 1 and "value 6 is not in the label palette" in short.stderr, short.stderr
+    bad = svx("convert", volume, tmp_path / "bad.svx", "--kind", kind, "--labels", "4-2", check=False)
+    assert bad.returncode != 0 and "is not a value or a range" in bad.stderr, bad.stderr

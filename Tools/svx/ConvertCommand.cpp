@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <sstream>
 #include <memory>
 
 namespace svxtool
@@ -25,6 +26,41 @@ struct ConvertArguments
   bool json = false;
   int piece = -1;
 };
+
+/// "0-6" or "0,1,5-9": the values listed, each range's integers.
+std::vector<double> parseLabelList(const std::string& list)
+{
+  std::vector<double> values;
+  std::stringstream parts(list);
+  std::string part;
+  while (std::getline(parts, part, ','))
+  {
+    const size_t dash = part.find('-', 1);
+    try
+    {
+      size_t used = 0;
+      const double first = std::stod(part.substr(0, dash), &used);
+      const double last = dash == std::string::npos ? first : std::stod(part.substr(dash + 1));
+      if (last < first || last - first > 65536 || (dash == std::string::npos && used != part.size()))
+      {
+        throw std::invalid_argument(part);
+      }
+      for (double v = first; v <= last; v += 1.0)
+      {
+        values.push_back(v);
+      }
+    }
+    catch (const std::exception&)
+    {
+      throw CLI::ValidationError("--labels", "'" + part + "' is not a value or a range such as 0-6");
+    }
+  }
+  if (values.empty() || values.size() > 65536)
+  {
+    throw CLI::ValidationError("--labels", "expected 1 to 65536 values, such as 0-6 or 0,1,5-9");
+  }
+  return values;
+}
 
 void runConvert(ConvertArguments& args)
 {
@@ -169,6 +205,13 @@ void addConvertCommand(CLI::App& app)
   cmd->add_flag("--verify", s.verify,
     "Sample the finest level at every input voxel and report how many values came back equal (reads the whole input)");
   cmd->add_flag("--force", s.force, "Replace OUTPUT whatever it is, and start over instead of resuming");
+  cmd
+    ->add_option_function<std::string>(
+      "--labels", [args](const std::string& list) { args->settings.labelValues = parseLabelList(list); },
+      "Labels: the values the volume holds, as a list of values and ranges (0-6, or 0,1,5-9), when known: the "
+      "conversion then does not scan the input for them (a piece converted alone scans the whole input); a value "
+      "not listed is an error")
+    ->type_name("LIST");
   cmd
     ->add_option("--piece", args->piece,
       "Convert only piece I (from 0) of --pieces: a run of the input's slabs, into OUTPUT.piece-I-of-N; run the "

@@ -94,6 +94,11 @@ nlohmann::json convertToStore(vtkAlgorithm* source, const std::string& output, c
   converter->SetMaxIterations(settings.fit.maxIterations);
   converter->SetFitStatistics(static_cast<int>(settings.fit.statistics));
   converter->SetSurfacePlanes(settings.surfacePlanes);
+  if (!settings.labelValues.empty() && settings.kind != "labels")
+  {
+    throw CommandError{ "--labels lists the values of a label volume; this conversion is of intensities" };
+  }
+  converter->SetLabelValues(settings.labelValues);
   converter->SetCoarseFit(static_cast<int>(settings.fit.coarseFit));
   converter->SetIntensityValue(static_cast<int>(settings.fit.intensityValue));
   converter->SetPlanePlacement(static_cast<int>(settings.fit.planePlacement));

@@ -15,6 +15,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace svxtool
 {
@@ -39,6 +40,8 @@ struct ConversionSettings
   /// `svx merge`.
   int piece = 0;
   int pieces = 1;
+  /// Labels: the values the volume holds, when known (no scan for them); empty: found.
+  std::vector<double> labelValues;
 };
 
 /// Converts what `source` produces (a reader, streamed slab by slab) into the store at
