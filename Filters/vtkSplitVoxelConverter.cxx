@@ -72,6 +72,7 @@ struct vtkSplitVoxelConverter::Run
   int pieces = 1;
   vtkMultiProcessController* ranks = nullptr;
   bool ranksStopped = false; ///< an agreement failed: the ranks exchange nothing more
+  bool storeComplete = false; ///< in pieces: the store they make was already there
   std::optional<svx::ValueCodec> resumedCodec; ///< a resumed piece's, which the ranks' scan must give again
   int scanEnd = 0;           ///< the scan's slabs: [0, scanEnd), or the rank's own
 
@@ -338,6 +339,7 @@ void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo, Run& runRef)
   {
     run->phase = Run::Phase::Done;
     run->outcome = "up to date";
+    run->storeComplete = true;
     return;
   }
   const std::string path = run->inPieces() ? svx::storePiecePath(this->FileName, run->piece, run->pieces)
@@ -631,7 +633,7 @@ void vtkSplitVoxelConverter::Finish(vtkSplitVoxelImageData* output)
   {
     source = svx::memorySource(std::make_shared<const svx::SplitVoxelVolume>(run.memory->release()));
   }
-  else if (run.inPieces() && !run.ranks)
+  else if (run.inPieces() && !run.ranks && !run.storeComplete)
   {
     // A piece alone: no store to show until the pieces are merged.
     output->Initialize();

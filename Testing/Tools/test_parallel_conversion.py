@@ -159,3 +159,16 @@ def test_labels_given_skip_the_scan_and_a_label_not_given_is_an_error(volumes, t
     assert short.returncode == 1 and "value 6 is not in the label palette" in short.stderr, short.stderr
     bad = svx("convert", volume, tmp_path / "bad.svx", "--kind", kind, "--labels", "4-2", check=False)
     assert bad.returncode != 0 and "is not a value or a range" in bad.stderr, bad.stderr
+
+
+def test_a_piece_of_a_store_already_merged_is_up_to_date(volumes, tmp_path):
+    volume, kind, serial = volumes["shapes"]
+    store = tmp_path / "done.svx"
+    for i in range(2):
+        svx("convert", volume, store, "--kind", kind, "--baselines", "--piece", i, "--pieces", 2)
+    svx("merge", store, "--pieces", 2)
+    again = svx("convert", volume, store, "--kind", kind, "--baselines", "--piece", 1, "--pieces", 2, "--json")
+    assert '"outcome": "up to date"' in again.stdout
+    assert not os.path.exists("%s.piece-1-of-2" % store)
+    alone = svx("convert", volume, store, "--kind", kind, "--pieces", 2, check=False)
+    assert alone.returncode == 1 and "--pieces 2 needs --piece I" in alone.stderr, alone.stderr

@@ -68,6 +68,10 @@ void runConvert(ConvertArguments& args)
   args.settings.progress = !args.json;
   args.settings.inputName = args.input;
   args.settings.inputDescription = describeFile(args.input) + (args.grid.empty() ? "" : ", grid " + args.grid);
+  if (args.piece >= 0 && MpiSession::ranks() > 1)
+  {
+    throw CommandError{ "under mpirun each rank converts its own piece: leave --piece out" };
+  }
   if (args.piece >= 0 && args.settings.pieces < 2)
   {
     throw CommandError{ "--piece needs --pieces N, with N at least 2" };
@@ -97,7 +101,7 @@ void runConvert(ConvertArguments& args)
   }
   printReport(std::cout, report);
   const nlohmann::json& c = report["conversion"];
-  if (c.contains("piece"))
+  if (c.contains("piece") && c["outcome"] != "up to date")
   {
     std::cout << "  piece " << c["piece"].get<int>() << " of " << c["pieces"].get<int>() << " converted; once every piece is, "
               << "'svx merge " << args.output << " --pieces " << c["pieces"].get<int>() << "' makes the store\n";

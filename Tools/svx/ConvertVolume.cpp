@@ -137,7 +137,9 @@ nlohmann::json convertToStore(vtkAlgorithm* source, const std::string& output, c
   getrusage(RUSAGE_SELF, &usage);
   const std::vector<double> peaks = MpiSession::gather(static_cast<double>(usage.ru_maxrss) / 1024.0);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const bool merged = !inPieces || MpiSession::ranks() == settings.pieces;
+  // A piece alone leaves its piece, unless the whole store was already there.
+  const bool merged = !inPieces || MpiSession::ranks() == settings.pieces ||
+    std::string(converter->GetLastOutcome()) == "up to date";
   vtkSplitVoxelImageData* result = converter->GetOutput();
   if (merged && (!result || !result->HasSplitVoxels()))
   {
@@ -160,7 +162,8 @@ nlohmann::json convertToStore(vtkAlgorithm* source, const std::string& output, c
   if (inPieces)
   {
     conversion["pieces"] = settings.pieces;
-    conversion[merged ? "ranks" : "piece"] = merged ? settings.pieces : settings.piece;
+    const bool ranks = MpiSession::ranks() == settings.pieces;
+    conversion[ranks ? "ranks" : "piece"] = ranks ? settings.pieces : settings.piece;
   }
   conversion["peak_rss_mib"] = peaks;
   if (settings.verify)
