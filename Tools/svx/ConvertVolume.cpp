@@ -130,12 +130,12 @@ nlohmann::json convertToStore(vtkAlgorithm* source, const std::string& output, c
   {
     converter->Update();
   }
-  throwIfVtkFailed("cannot convert " + settings.inputName + " to " + output);
-  // The most memory each process (each rank, under mpirun) held: gathered while every rank is
-  // here (the ranks' conversion succeeded or failed together).
+  // The most memory each process (each rank, under mpirun) held: gathered from every rank
+  // whether its part went well or not, so that none waits for another.
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   const std::vector<double> peaks = MpiSession::gather(static_cast<double>(usage.ru_maxrss) / 1024.0);
+  throwIfVtkFailed("cannot convert " + settings.inputName + " to " + output);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // A piece alone leaves its piece, unless the whole store was already there.
   const bool merged = !inPieces || MpiSession::ranks() == settings.pieces ||

@@ -3,7 +3,10 @@
 #include "vtkMultiProcessController.h"
 #ifdef SVX_HAVE_MPI
 #include "vtkMPIController.h"
+#include "vtk_mpi.h"
 #endif
+
+#include <iostream>
 
 #include <cstdlib>
 
@@ -57,6 +60,18 @@ int MpiSession::rank()
 {
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   return controller ? controller->GetLocalProcessId() : 0;
+}
+
+int MpiSession::failed(int code)
+{
+#ifdef SVX_HAVE_MPI
+  if (ranks() > 1)
+  {
+    std::cerr.flush();
+    MPI_Abort(MPI_COMM_WORLD, code);
+  }
+#endif
+  return code;
 }
 
 std::vector<double> MpiSession::gather(double value)

@@ -24,6 +24,9 @@ public:
   /// This process's rank and the ranks' count: 0 and 1 without MPI.
   static int rank();
   static int ranks();
+  /// A command's failing exit code. Among several ranks a rank that fails alone would leave the
+  /// others waiting for it: the whole run is aborted instead (MPI_Abort), with `code`.
+  static int failed(int code);
   /// Every rank's `value`, in rank order, on rank 0 (a collective call: every rank makes it);
   /// the other ranks get their own alone.
   static std::vector<double> gather(double value);

@@ -57,12 +57,12 @@ int main(int argc, char** argv)
   catch (const svxtool::CommandError& e)
   {
     std::cerr << "svx: " << svx::printable(e.message) << "\n";
-    return 1;
+    return svxtool::MpiSession::failed(1);
   }
   catch (const std::exception& e)
   {
     std::cerr << "svx: " << svx::printable(e.what()) << "\n";
-    return 1;
+    return svxtool::MpiSession::failed(1);
   }
   return 0;
 }
