@@ -231,13 +231,12 @@ void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo, int piece, int pie
   }
 }
 
-void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo, Run& runRef)
+void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo, Run& run)
 {
-  Run* run = &runRef;
-  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), run->wholeExtent);
-  const int* e = run->wholeExtent;
-  run->info.dims = svx::Dims(e[1] - e[0] + 1, e[3] - e[2] + 1, e[5] - e[4] + 1);
-  if (glm::any(glm::lessThan(run->info.dims, svx::Dims(1))))
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), run.wholeExtent);
+  const int* e = run.wholeExtent;
+  run.info.dims = svx::Dims(e[1] - e[0] + 1, e[3] - e[2] + 1, e[5] - e[4] + 1);
+  if (glm::any(glm::lessThan(run.info.dims, svx::Dims(1))))
   {
     throw std::invalid_argument("the input image is empty");
   }
@@ -251,29 +250,29 @@ void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo, Run& runRef)
   {
     inInfo->Get(vtkDataObject::ORIGIN(), origin);
   }
-  run->info.spacing = glm::dvec3(spacing[0], spacing[1], spacing[2]);
-  run->info.origin = glm::dvec3(origin[0], origin[1], origin[2]) + glm::dvec3(e[0], e[2], e[4]) * run->info.spacing;
-  run->info.fit.blockSize = this->BlockSize;
-  run->info.fit.overlap = this->Overlap;
-  run->info.fit.separationThreshold = this->SeparationThreshold;
-  run->info.fit.intensityThreshold = this->IntensityThreshold;
-  run->info.fit.maxIterations = this->MaxIterations;
-  run->info.fit.statistics = static_cast<svx::FitStatistics>(this->FitStatistics);
+  run.info.spacing = glm::dvec3(spacing[0], spacing[1], spacing[2]);
+  run.info.origin = glm::dvec3(origin[0], origin[1], origin[2]) + glm::dvec3(e[0], e[2], e[4]) * run.info.spacing;
+  run.info.fit.blockSize = this->BlockSize;
+  run.info.fit.overlap = this->Overlap;
+  run.info.fit.separationThreshold = this->SeparationThreshold;
+  run.info.fit.intensityThreshold = this->IntensityThreshold;
+  run.info.fit.maxIterations = this->MaxIterations;
+  run.info.fit.statistics = static_cast<svx::FitStatistics>(this->FitStatistics);
   if (svx::levelOfBlockSize(this->BlockSize) < 0)
   {
     throw std::invalid_argument(
       "the block size must be a power of two (1, 2, 4, ...), got " + std::to_string(this->BlockSize));
   }
-  run->kind = this->Kind == LABELS ? svx::VolumeKind::Labels : svx::VolumeKind::Intensity;
-  run->info.fit.coarseFit = static_cast<svx::CoarseFit>(this->CoarseFit);
-  run->info.fit.intensityValue = static_cast<svx::IntensityValue>(this->IntensityValue);
-  run->info.fit.planePlacement = static_cast<svx::PlanePlacement>(this->PlanePlacement);
-  run->info.fit = run->info.fit.forKind(run->kind);
+  run.kind = this->Kind == LABELS ? svx::VolumeKind::Labels : svx::VolumeKind::Intensity;
+  run.info.fit.coarseFit = static_cast<svx::CoarseFit>(this->CoarseFit);
+  run.info.fit.intensityValue = static_cast<svx::IntensityValue>(this->IntensityValue);
+  run.info.fit.planePlacement = static_cast<svx::PlanePlacement>(this->PlanePlacement);
+  run.info.fit = run.info.fit.forKind(run.kind);
   // VTK 9.2's vtkMetaImageReader writes past its output when asked for a sub-extent.
   vtkAlgorithm* upstream = this->GetInputAlgorithm();
-  run->streamInput = !(upstream && upstream->IsA("vtkMetaImageReader"));
-  run->slabThickness = this->BrickSize * this->BlockSize;
-  run->options.threads = this->NumberOfThreads;
+  run.streamInput = !(upstream && upstream->IsA("vtkMetaImageReader"));
+  run.slabThickness = this->BrickSize * this->BlockSize;
+  run.options.threads = this->NumberOfThreads;
 
   // The scalars' name and type, when the input's information tells them (readers do): the
   // chosen array's, else the active scalars'.
@@ -282,8 +281,8 @@ void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo, Run& runRef)
     vtkSplitVoxelScalarTypes::Dispatch(vtkType,
       [&](auto zero)
       {
-        run->info.scalarType = svx::scalarTypeOf<decltype(zero)>();
-        run->typeKnown = true;
+        run.info.scalarType = svx::scalarTypeOf<decltype(zero)>();
+        run.typeKnown = true;
       });
   };
   vtkInformation* chosen = this->GetInputArrayInformation(0);
@@ -298,11 +297,11 @@ void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo, Run& runRef)
         inInfo, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
   if (chosenName)
   {
-    run->info.scalarsName = chosenName;
+    run.info.scalarsName = chosenName;
   }
   else if (field && field->Has(vtkDataObject::FIELD_NAME()))
   {
-    run->info.scalarsName = field->Get(vtkDataObject::FIELD_NAME());
+    run.info.scalarsName = field->Get(vtkDataObject::FIELD_NAME());
   }
   if (field && field->Has(vtkDataObject::FIELD_ARRAY_TYPE()))
   {
@@ -315,57 +314,57 @@ void vtkSplitVoxelConverter::StartRun(vtkInformation* inInfo, Run& runRef)
     vtkDataArray* scalars = data->GetPointData()->GetScalars();
     if (!chosenName && scalars && scalars->GetName())
     {
-      run->info.scalarsName = scalars->GetName();
+      run.info.scalarsName = scalars->GetName();
     }
     if (vtkDataArray* named = chosenName ? data->GetPointData()->GetArray(chosenName) : nullptr)
     {
       setType(named->GetDataType());
     }
   }
-  run->scanEnd = run->scanSlabs();
-  if (run->ranks)
+  run.scanEnd = run.scanSlabs();
+  if (run.ranks)
   {
     // Each rank scans its own slabs; the ranks then agree on the codec (FinishScan).
-    run->slab = svx::pieceSlabs(run->scanSlabs(), run->piece, run->pieces).first;
-    run->scanEnd = svx::pieceSlabs(run->scanSlabs(), run->piece, run->pieces).second;
+    run.slab = svx::pieceSlabs(run.scanSlabs(), run.piece, run.pieces).first;
+    run.scanEnd = svx::pieceSlabs(run.scanSlabs(), run.piece, run.pieces).second;
   }
   if (this->FileName.empty())
   {
     return;
   }
-  if (run->inPieces() &&
-    svx::isStoreUpToDate(this->FileName, run->info, run->kind, this->BrickSize, this->Baselines,
+  if (run.inPieces() &&
+    svx::isStoreUpToDate(this->FileName, run.info, run.kind, this->BrickSize, this->Baselines,
       this->InputDescription))
   {
-    run->phase = Run::Phase::Done;
-    run->outcome = "up to date";
-    run->storeComplete = true;
+    run.phase = Run::Phase::Done;
+    run.outcome = "up to date";
+    run.storeComplete = true;
     return;
   }
-  const std::string path = run->inPieces() ? svx::storePiecePath(this->FileName, run->piece, run->pieces)
+  const std::string path = run.inPieces() ? svx::storePiecePath(this->FileName, run.piece, run.pieces)
                                            : this->FileName;
   const std::string input =
-    run->inPieces() ? svx::pieceInput(this->InputDescription, run->piece, run->pieces) : this->InputDescription;
-  run->store = std::make_unique<svx::StoreWriter>(
-    path, run->info, run->kind, this->BrickSize, this->Baselines, input, run->options);
-  if (run->store->state() == svx::StoreWriter::State::UpToDate)
+    run.inPieces() ? svx::pieceInput(this->InputDescription, run.piece, run.pieces) : this->InputDescription;
+  run.store = std::make_unique<svx::StoreWriter>(
+    path, run.info, run.kind, this->BrickSize, this->Baselines, input, run.options);
+  if (run.store->state() == svx::StoreWriter::State::UpToDate)
   {
-    run->phase = Run::Phase::Done;
-    run->outcome = "up to date";
+    run.phase = Run::Phase::Done;
+    run.outcome = "up to date";
   }
-  else if (run->store->state() == svx::StoreWriter::State::Resumable)
+  else if (run.store->state() == svx::StoreWriter::State::Resumable)
   {
-    run->info = run->store->resumedInfo();
-    run->typeKnown = true;
-    run->outcome = "resumed";
-    if (run->ranks)
+    run.info = run.store->resumedInfo();
+    run.typeKnown = true;
+    run.outcome = "resumed";
+    if (run.ranks)
     {
       // The ranks agree on the codec together, whether their pieces are new or resumed.
-      run->resumedCodec = run->info.codec;
+      run.resumedCodec = run.info.codec;
     }
     else
     {
-      run->phase = Run::Phase::Build;
+      run.phase = Run::Phase::Build;
     }
   }
 }
@@ -412,17 +411,11 @@ int vtkSplitVoxelConverter::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
   try
   {
     if (!this->Current)
     {
-      const int piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
-        ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
-        : 0;
-      const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
-        ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
-        : 1;
+      const auto [piece, pieces] = vtkSplitVoxelPipeline::RequestedPiece(outputVector->GetInformationObject(0));
       this->StartRun(inInfo, piece, pieces);
     }
   }

@@ -72,7 +72,8 @@ public:
   /// the piece's part of the volume. SetVolumeSource makes it the whole volume again.
   void SetPiece(const int lo[3], const int hi[3]);
   /// Piece `piece` of `pieces` of the volume (a rank's of a parallel server): boxes of whole
-  /// bricks of its finest split level, balanced by the bricks' stored bytes (svx::splitIntoPieces).
+  /// bricks of its finest split level, balanced by what each brick costs a rank: a cache slot
+  /// unless it holds only zeros, plus its stored bytes (svx::splitIntoPieces).
   /// Nothing changes for one piece, or a piece number out of range.
   void SetPieceOfVolume(int piece, int pieces);
   void GetPiece(int lo[3], int hi[3]) const;

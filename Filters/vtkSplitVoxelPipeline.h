@@ -14,6 +14,8 @@
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include <utility>
+
 namespace vtkSplitVoxelPipeline
 {
 
@@ -23,6 +25,14 @@ inline void RequestWholeExtent(vtkInformation* inInfo)
   int extent[6];
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+}
+
+/// The piece an output is asked for, and of how many: 0 of 1 unless the request says.
+inline std::pair<int, int> RequestedPiece(vtkInformation* outInfo)
+{
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  return { outInfo->Has(SDDP::UPDATE_PIECE_NUMBER()) ? outInfo->Get(SDDP::UPDATE_PIECE_NUMBER()) : 0,
+    outInfo->Has(SDDP::UPDATE_NUMBER_OF_PIECES()) ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES()) : 1 };
 }
 
 /// The output grid of `rate` samples per input voxel edge, indexed from 0: sample j lies at

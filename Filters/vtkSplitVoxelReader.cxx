@@ -1,6 +1,7 @@
 #include "vtkSplitVoxelReader.h"
 
 #include "vtkSplitVoxelImageData.h"
+#include "vtkSplitVoxelPipeline.h"
 
 #include "svx/store/Store.h"
 #include "svx/store/StoreReader.h"
@@ -97,13 +98,7 @@ int vtkSplitVoxelReader::RequestData(vtkInformation*, vtkInformationVector**, vt
   {
     std::shared_ptr<const svx::VolumeSource> source = svx::storeSource(this->FileName,
       this->ReadIncomplete ? svx::StoreReader::Incomplete::ReadWhatIsThere : svx::StoreReader::Incomplete::Refuse);
-    vtkInformation* outInfo = outputVector->GetInformationObject(0);
-    const int piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
-      ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
-      : 0;
-    const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
-      ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
-      : 1;
+    const auto [piece, pieces] = vtkSplitVoxelPipeline::RequestedPiece(outputVector->GetInformationObject(0));
     output->SetVolumeSource(std::move(source));
     output->SetPieceOfVolume(piece, pieces);
     return 1;

@@ -11,8 +11,9 @@
  * re-execution (Modified(), ParaView's Reload Files) shows what has arrived since.
  *
  * Asked for piece i of n (the ranks of a parallel server, or UpdatePiece), it gives piece i of
- * the store split into n boxes of whole bricks, balanced by the bricks' stored bytes
- * (vtkSplitVoxelImageData::GetPiece): each rank opens the store, reads and draws its own box.
+ * the store split into n boxes of whole bricks, balanced by what the bricks cost a rank
+ * (vtkSplitVoxelImageData::SetPieceOfVolume): each rank opens the store, reads and draws its
+ * own box.
  */
 #ifndef vtkSplitVoxelReader_h
 #define vtkSplitVoxelReader_h

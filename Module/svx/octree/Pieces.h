@@ -27,7 +27,7 @@ struct VoxelBox
 
 /// `pieces` boxes of whole bricks (brickSize voxels on a side) of a volume of `volumeDims`
 /// voxels, balanced by `weights`: one per brick of the grid, x fastest (what drawing the brick
-/// costs, its stored bytes say). Box i is piece i's; where there are more pieces than bricks,
+/// costs a rank). Box i is piece i's; where there are more pieces than bricks,
 /// the pieces beyond them are empty. Throws std::invalid_argument on a weight count that does not
 /// match the grid or fewer than one piece.
 std::vector<VoxelBox> splitIntoPieces(const Dims& volumeDims, int brickSize, const std::vector<double>& weights, int pieces);
