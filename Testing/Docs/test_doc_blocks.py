@@ -93,6 +93,27 @@ def run(command, folder, environment, block, stdin=None):
                         f"--- output\n{done.stdout[-4000:]}\n{done.stderr[-4000:]}")
 
 
+def pictures(folder):
+    return {p: p.stat().st_mtime_ns for p in folder.rglob("*.png") if not p.is_symlink()
+            and not any(part in LINKED + ["build"] for part in p.relative_to(folder).parts)}
+
+
+def check_pictures_show_something(before, folder, block):
+    """A picture a block wrote shows something: over 1 % of it differs from its corner."""
+    from PIL import Image
+    import numpy
+    for path, stamp in pictures(folder).items():
+        if before.get(path) == stamp:
+            continue
+        image = Image.open(path)
+        pixels = numpy.asarray(image).astype(float)
+        pixels = pixels.reshape(pixels.shape[0], pixels.shape[1], -1)[:, :, :3]
+        # 16-bit id maps hold label values + 1: any difference counts there.
+        threshold = 0 if image.mode.startswith("I") else 10
+        differs = numpy.abs(pixels - pixels[0, 0]).sum(axis=2) > threshold
+        assert differs.mean() > 0.01, f"{block.where()}: {path.name} shows nothing"
+
+
 def all_blocks():
     return [block for page in PAGES for block in doc_blocks.blocks(page)]
 
@@ -192,6 +213,7 @@ def test_page_blocks_run(page, tmp_path, fixtures, environment):
             continue
         if block.language not in doc_blocks.RUNNABLE or block.marker in ("not run", "synopsis"):
             continue
+        before = pictures(folder)
         if block.language == "sh":
             run(["bash", "-euo", "pipefail", "-c", block.text], folder, environment, block)
         else:
@@ -201,6 +223,7 @@ def test_page_blocks_run(page, tmp_path, fixtures, environment):
             path.write_text(script)
             interpreter = ["pvbatch"] if block.value == "pvbatch" else ["/usr/bin/python3"]
             run(interpreter + [str(path)], folder, environment, block)
+        check_pictures_show_something(before, folder, block)
         ran += 1
     assert ran > 0
 
