@@ -8,6 +8,8 @@
 #   ./setup.sh bench  install, build, run the benchmarks (docs/benchmarks/)
 #   ./setup.sh fuzz [SECONDS]  install, build the sanitizer build only, run every fuzz target for
 #                     SECONDS each (default 600) on its corpus in that build's fuzz-corpus/
+#   ./setup.sh docs   install Doxygen only and make the class reference (docs/Doxyfile) in
+#                     build/docs/html/ (index.html); no build, optional, not run by CI
 # Idempotent: packages already installed are not fetched again, and the build is incremental.
 # SVX_BUILD_DIR chooses the build folder (default: build, beside this script); the sanitizer build
 # is beside it, with -sanitize appended.
@@ -47,15 +49,24 @@ as_root() {
   fi
 }
 
+# Installs the packages named, or without any, the packages above.
 install_packages() {
+  local wanted=("$@")
+  if [ ${#wanted[@]} -eq 0 ]; then
+    wanted=("${packages[@]}")
+  fi
   local missing=()
-  for p in "${packages[@]}"; do
+  for p in "${wanted[@]}"; do
     if ! dpkg-query -W -f='${Status}' "$p" 2> /dev/null | grep -q "install ok installed"; then
       missing+=("$p")
     fi
   done
   if [ ${#missing[@]} -eq 0 ]; then
-    echo "setup.sh: all ${#packages[@]} Debian packages are installed"
+    if [ ${#wanted[@]} -eq 1 ]; then
+      echo "setup.sh: ${wanted[0]} is installed"
+    else
+      echo "setup.sh: all ${#wanted[@]} Debian packages are installed"
+    fi
     return
   fi
   echo "setup.sh: installing ${missing[*]}"
@@ -131,8 +142,16 @@ case "${action}" in
     make_sanitizer_reports_fatal
     "${here}/Testing/Fuzz/run_fuzzers.sh" "${sanitize_build}" "${2:-600}" "${sanitize_build}/fuzz-corpus"
     ;;
+  docs)
+    # Doxygen alone (no build): the HTML goes to ${build}/docs/html; warnings go to stderr.
+    install_packages doxygen
+    mkdir -p "${build}/docs"
+    docs_output="$(cd "${build}/docs" && pwd)"
+    (cd "${here}" && SVX_DOCS_OUTPUT="${docs_output}" doxygen docs/Doxyfile)
+    echo "setup.sh: the class reference is ${docs_output}/html/index.html"
+    ;;
   *)
-    echo "usage: ./setup.sh [demo|test|build|package|bench|fuzz [SECONDS]]" >&2
+    echo "usage: ./setup.sh [demo|test|build|package|bench|fuzz [SECONDS]|docs]" >&2
     exit 2
     ;;
 esac

@@ -41,10 +41,14 @@ class SurfacePlanes;
 class VTKSPLITVOXELFILTERS_EXPORT vtkSplitVoxelConverter : public vtkImageAlgorithm
 {
 public:
+  /// Creates a converter with the fit's defaults (svx::FitParameters), bricks of 32 cells.
   static vtkSplitVoxelConverter* New();
+  /// VTK's type information (Superclass, IsA, SafeDownCast).
   vtkTypeMacro(vtkSplitVoxelConverter, vtkImageAlgorithm);
+  /// Prints every setting below (the fit's, the brick size, the store, the threads).
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// What the input's values are (SetKind).
   enum KindType
   {
     LABELS = 0,
@@ -61,16 +65,19 @@ public:
 
   ///@{
   /// N: input voxels per split-voxel edge at the finest level, a power of two. Default 2.
+  /// Clamped to 1 to 64; a value that is not a power of two fails the next update with an
+  /// error.
   vtkSetClampMacro(BlockSize, int, 1, 64);
   vtkGetMacro(BlockSize, int);
   ///@}
 
   ///@{
-  /// M: layers of neighbouring cells added around each block for the fit. Default 2.
+  /// M: layers of neighbouring cells added around each block for the fit, 0 to 8. Default 1.
   vtkSetClampMacro(Overlap, int, 0, 8);
   vtkGetMacro(Overlap, int);
   ///@}
 
+  /// Which voxels a split voxel's fit takes its statistics from (SetFitStatistics).
   enum FitStatisticsTypes
   {
     WINDOW = 0,
@@ -88,6 +95,7 @@ public:
   void SetFitStatisticsToBlock() { this->SetFitStatistics(BLOCK); }
   ///@}
 
+  /// What the coarser levels of labels are fitted to (SetCoarseFit).
   enum CoarseFitTypes
   {
     HIERARCHY = 0,
@@ -104,6 +112,7 @@ public:
   void SetCoarseFitToDirect() { this->SetCoarseFit(DIRECT); }
   ///@}
 
+  /// The value an intensity cluster keeps of its voxels (SetIntensityValue).
   enum IntensityValueTypes
   {
     MEDIAN = 0,
@@ -120,6 +129,7 @@ public:
   void SetIntensityValueToMean() { this->SetIntensityValue(MEAN); }
   ///@}
 
+  /// Where a split voxel's plane crosses its cell (SetPlanePlacement).
   enum PlanePlacementTypes
   {
     BARYCENTRES = 0,
@@ -202,6 +212,9 @@ public:
   /// or "up to date" (a complete store of the same settings and input was already there).
   const char* GetLastOutcome() const { return this->LastOutcome.c_str(); }
 
+  /// The output: the split-voxel volume of the last update; empty (no split voxels) before
+  /// the first, after a conversion that failed or was aborted, and for a piece converted alone,
+  /// which shows nothing until the pieces are merged.
   vtkSplitVoxelImageData* GetOutput();
 
 #if !defined(__VTK_WRAP__)
@@ -220,6 +233,8 @@ public:
   const std::vector<double>& GetLabelValues() const { return this->LabelValues; }
   ///@}
 
+  /// Makes the output a vtkSplitVoxelImageData (REQUEST_DATA_OBJECT, which the executive
+  /// could not do by name); every other request goes to vtkImageAlgorithm.
   vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 protected:

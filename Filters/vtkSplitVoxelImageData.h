@@ -35,8 +35,12 @@ struct SplitVoxelVolume;
 class VTKSPLITVOXELFILTERS_EXPORT vtkSplitVoxelImageData : public vtkImageData
 {
 public:
+  /// Creates an empty image with no split-voxel volume attached.
   static vtkSplitVoxelImageData* New();
+  /// VTK's type information (Superclass, IsA, SafeDownCast).
   vtkTypeMacro(vtkSplitVoxelImageData, vtkImageData);
+  /// Prints the image, then the kind, the store, the scalars' name and, per split level, its
+  /// cells per axis, split fraction and bytes.
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// True when a split-voxel volume is attached.
@@ -47,6 +51,7 @@ public:
   std::string GetKind() const;
   /// The number of split-voxel levels, and the level number of each, finest first.
   int GetNumberOfLevels() const;
+  /// The level number of split level `index` (0: the finest), -1 for an index out of range.
   int GetLevelNumber(int index) const;
   /// True when the nearest and trilinear pyramids were built too.
   bool HasBaselines() const;
@@ -62,7 +67,8 @@ public:
   vtkIdType GetLevelBytes(int level) const;
   ///@}
 
-  /// Name given to the scalars resampled from this volume (the converted input's array name).
+  /// Name given to the scalars resampled from this volume (the converted input's array name;
+  /// "Scalars" when nothing is attached).
   const char* GetScalarsName() const;
 
   ///@{
@@ -76,6 +82,8 @@ public:
   /// unless it holds only zeros, plus its stored bytes (svx::splitIntoPieces).
   /// Nothing changes for one piece, or a piece number out of range.
   void SetPieceOfVolume(int piece, int pieces);
+  /// The piece, voxels [lo, hi): the whole volume unless SetPiece or SetPieceOfVolume chose
+  /// one; all zeros when nothing is attached.
   void GetPiece(int lo[3], int hi[3]) const;
   /// True when the piece is less than the whole volume.
   bool IsPiece() const;
@@ -87,23 +95,36 @@ public:
   void GetPieceBounds(double bounds[6]) const;
   ///@}
 
+  /// Copies the image as vtkImageData does, and shares the source's levels and piece; a
+  /// source that is not a vtkSplitVoxelImageData leaves none attached.
   void ShallowCopy(vtkDataObject* source) override;
+  /// Copies the image as vtkImageData does; the levels are shared all the same (they never
+  /// change once built), with the piece.
   void DeepCopy(vtkDataObject* source) override;
+  /// Empties the image as vtkImageData does, and detaches the levels and the piece.
   void Initialize() override;
+  /// KiB the image takes, plus the levels held in memory; a store's levels, read when used,
+  /// are not counted.
   unsigned long GetActualMemorySize() override;
 
 #if !defined(__VTK_WRAP__)
   /// Attaches levels; the geometry is set from the volume's.
   void SetVolumeSource(std::shared_ptr<const svx::VolumeSource> source);
+  /// Attaches an octree held in memory, as SetVolumeSource does; null detaches the levels.
   void SetSplitVoxelVolume(std::shared_ptr<const svx::SplitVoxelVolume> volume);
+  /// The attached levels, or null.
   const std::shared_ptr<const svx::VolumeSource>& GetVolumeSource() const
   {
     return this->Source;
   }
 #endif
 
+  ///@{
+  /// The vtkSplitVoxelImageData of a pipeline information object (its DATA_OBJECT), or of
+  /// information object `i` of a vector; null when there is none or it is another class.
   static vtkSplitVoxelImageData* GetData(vtkInformation* info);
   static vtkSplitVoxelImageData* GetData(vtkInformationVector* v, int i = 0);
+  ///@}
 
 protected:
   vtkSplitVoxelImageData();

@@ -1,6 +1,7 @@
 /**
  * @file vtkSplitVoxelPipeline.h
- * @brief Pipeline-information steps that the split-voxel algorithms share.
+ * @brief Private helpers of the Filters module, not installed: pipeline-information steps that
+ * the split-voxel algorithms share.
  */
 #ifndef vtkSplitVoxelPipeline_h
 #define vtkSplitVoxelPipeline_h

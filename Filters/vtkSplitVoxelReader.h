@@ -28,12 +28,15 @@ class vtkSplitVoxelImageData;
 class VTKSPLITVOXELFILTERS_EXPORT vtkSplitVoxelReader : public vtkImageAlgorithm
 {
 public:
+  /// Creates a reader with no file name that refuses incomplete stores.
   static vtkSplitVoxelReader* New();
+  /// VTK's type information (Superclass, IsA, SafeDownCast).
   vtkTypeMacro(vtkSplitVoxelReader, vtkImageAlgorithm);
+  /// Prints FileName, ReadIncomplete and StoreComplete.
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The store to read.
+  /// The store to read. Empty (the default) is an error at the next update.
   vtkSetStdStringFromCharMacro(FileName);
   vtkGetCharFromStdStringMacro(FileName);
   ///@}
@@ -49,10 +52,15 @@ public:
   vtkGetMacro(StoreComplete, bool);
 
   /// True when the file is an SQLite file with the store's format tag (ParaView asks this).
+  /// 0 for a null name, a missing, foreign or unreadable file; it never reports an error.
   int CanReadFile(const char* fileName);
 
+  /// The output: after an update, the store's levels (only its metadata is read then), or the
+  /// piece asked for; empty (no split voxels) before the first update.
   vtkSplitVoxelImageData* GetOutput();
 
+  /// Makes the output a vtkSplitVoxelImageData (REQUEST_DATA_OBJECT, which the executive
+  /// could not do by name); every other request goes to vtkImageAlgorithm.
   vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 protected:

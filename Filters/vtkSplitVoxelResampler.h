@@ -7,9 +7,9 @@
  * nearest pyramid (each cell's value) and the trilinear pyramid (interpolated between cell
  * centres). The output grid has SamplingRate samples per input voxel along each axis: rate 1
  * gives the input grid itself, whatever the level, so the result can be compared voxel for
- * voxel with the input and sliced like it; higher rates show the planes inside split voxels. Scalars have the input
- * volume's type and array name. Only the requested update extent is sampled, so a downstream vtkExtractVOI makes a
- * close-up at a high rate cheap.
+ * voxel with the input and sliced like it; higher rates show the planes inside split voxels.
+ * Scalars have the input volume's type and array name. Only the requested update extent is
+ * sampled, so a downstream vtkExtractVOI makes a close-up at a high rate cheap.
  *
  * @sa vtkSplitVoxelConverter
  */
@@ -22,8 +22,11 @@
 class VTKSPLITVOXELFILTERS_EXPORT vtkSplitVoxelResampler : public vtkImageAlgorithm
 {
 public:
+  /// Creates a resampler of the finest split level at rate 1.
   static vtkSplitVoxelResampler* New();
+  /// VTK's type information (Superclass, IsA, SafeDownCast).
   vtkTypeMacro(vtkSplitVoxelResampler, vtkImageAlgorithm);
+  /// Prints SamplingRate, Level, Representation and NumberOfThreads.
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -34,11 +37,13 @@ public:
 
   ///@{
   /// Which level to sample: L has cells of 2^L input voxels. -1 (the default) is the finest
-  /// level of the chosen representation.
+  /// level of the chosen representation. A level the volume does not have is an error at the
+  /// next update, which names the levels there are.
   vtkSetClampMacro(Level, int, -1, 30);
   vtkGetMacro(Level, int);
   ///@}
 
+  /// Which of the octree's representations to sample (SetRepresentation).
   enum RepresentationType
   {
     SPLIT = 0,
@@ -47,7 +52,8 @@ public:
   };
 
   ///@{
-  /// Split voxels (the default), or the nearest or trilinear pyramid.
+  /// Split voxels (the default), or the nearest or trilinear pyramid (built only when the
+  /// converter had Baselines on; otherwise the update fails with an error saying so).
   vtkSetClampMacro(Representation, int, SPLIT, LINEAR);
   vtkGetMacro(Representation, int);
   void SetRepresentationToSplit() { this->SetRepresentation(SPLIT); }

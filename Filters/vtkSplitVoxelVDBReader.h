@@ -23,12 +23,16 @@
 class VTKSPLITVOXELFILTERS_EXPORT vtkSplitVoxelVDBReader : public vtkImageAlgorithm
 {
 public:
+  /// Creates a reader with no file name, of the first float grid.
   static vtkSplitVoxelVDBReader* New();
+  /// VTK's type information (Superclass, IsA, SafeDownCast).
   vtkTypeMacro(vtkSplitVoxelVDBReader, vtkImageAlgorithm);
+  /// Prints FileName and GridName.
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The .vdb file to read.
+  /// The .vdb file to read; the grid is loaded again when the name, the grid's name or the
+  /// file's modification time changes. Empty (the default) is an error at the next update.
   vtkSetStdStringFromCharMacro(FileName);
   vtkGetCharFromStdStringMacro(FileName);
   ///@}
@@ -39,11 +43,15 @@ public:
   vtkGetCharFromStdStringMacro(GridName);
   ///@}
 
-  /// After an update: the grid's class ("fog volume", "level set", ...) and background.
+  ///@{
+  /// After an update (or UpdateInformation): the grid's class ("fog volume", "level set", ...)
+  /// and background value; "" and 0 before.
   const char* GetGridClass() const { return this->GridClass.c_str(); }
   vtkGetMacro(Background, double);
+  ///@}
 
-  /// True when the file opens as OpenVDB (ParaView asks this).
+  /// True when the file opens as OpenVDB and holds a grid (ParaView asks this); 0 for a null
+  /// name or any other file, without an error.
   int CanReadFile(const char* fileName);
 
 protected:

@@ -4,8 +4,8 @@
  *
  * Each connection of the input port is a vtkPolyData (its polygons triangulated) and gets the
  * label of its place: the first connection 1, the next 2, and so on, unless SetInputLabel gives
- * another; voxels outside every mesh are 0, and where meshes overlap the later connection wins. SetInputTransform moves
- * a mesh (placing statues in a scene) before it is voxelized.
+ * another; voxels outside every mesh are 0, and where meshes overlap the later connection wins.
+ * SetInputTransform moves a mesh (placing statues in a scene) before it is voxelized.
  *
  * The grid covers the meshes' bounds and Padding voxels around: VoxelSize world units per
  * voxel, or, when VoxelSize is 0 (the default), Resolution voxels along the longest side of the
@@ -40,12 +40,17 @@ class SurfacePlanes;
 class VTKSPLITVOXELFILTERS_EXPORT vtkSplitVoxelVoxelizer : public vtkImageAlgorithm
 {
 public:
+  /// Creates a voxelizer of 256 voxels along the longest side, 2 voxels of padding.
   static vtkSplitVoxelVoxelizer* New();
+  /// VTK's type information (Superclass, IsA, SafeDownCast).
   vtkTypeMacro(vtkSplitVoxelVoxelizer, vtkImageAlgorithm);
+  /// Prints VoxelSize, Resolution, Padding and ClosingRadius.
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// World units per voxel; 0 (the default): the bounds' longest side over Resolution.
+  /// World units per voxel; 0 (the default): the bounds' longest side over Resolution. Meshes
+  /// whose bounds are a point need one (the update fails otherwise), and so does a grid that
+  /// would pass 2^30 voxels along an axis.
   vtkSetClampMacro(VoxelSize, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(VoxelSize, double);
   ///@}
@@ -68,26 +73,32 @@ public:
   vtkGetMacro(ClosingRadius, int);
   ///@}
 
-  /// Moves the mesh of input connection `connection` (nullptr: as it is).
+  ///@{
+  /// Moves the mesh of input connection `connection` (nullptr: as it is, the default). The
+  /// transform's changes count as the voxelizer's (GetMTime). A negative connection is an
+  /// error and changes nothing.
   void SetInputTransform(int connection, vtkAbstractTransform* transform);
   vtkAbstractTransform* GetInputTransform(int connection);
+  ///@}
 
   ///@{
   /// The label of input connection `connection`, 1 to 65535 (0: connection + 1, the default).
   /// Connections may share a label: a mesh too large for one level set (OpenVDB's costs memory
-  /// by the surface's area) voxelizes in pieces, each alone.
+  /// by the surface's area) voxelizes in pieces, each alone. A negative connection or a label
+  /// out of range is an error and changes nothing.
   void SetInputLabel(int connection, int label);
   int GetInputLabel(int connection);
   ///@}
 
   ///@{
-  /// After an update: per mesh (input connection), whether it was closed, sealed, or could only keep
-  /// its surface, and how many voxels it holds before overlaps.
+  /// After an update: per mesh (input connection), whether it was closed, sealed, or could only
+  /// keep its surface, and how many voxels it holds before overlaps; false and 0 before, or for
+  /// a mesh that does not exist.
   bool GetMeshClosed(int mesh);
   bool GetMeshSealed(int mesh);
   bool GetMeshSurfaceOnly(int mesh);
   vtkIdType GetMeshVoxels(int mesh);
-  /// Bytes the meshes' masks take.
+  /// Bytes the meshes' masks take (0 before an update).
   vtkIdType GetMaskMemory();
   ///@}
 
@@ -102,6 +113,7 @@ public:
   std::shared_ptr<const svx::SurfacePlanes> MakeSurfacePlanes();
 #endif
 
+  /// The latest of the voxelizer's own modification time and its input transforms'.
   vtkMTimeType GetMTime() override;
 
 protected:

@@ -17,12 +17,16 @@
 class VTKSPLITVOXELFILTERS_EXPORT vtkSplitVoxelWriter : public vtkWriter
 {
 public:
+  /// Creates a writer with no file name.
   static vtkSplitVoxelWriter* New();
+  /// VTK's type information (Superclass, IsA, SafeDownCast).
   vtkTypeMacro(vtkSplitVoxelWriter, vtkWriter);
+  /// Prints FileName.
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The store to write.
+  /// The store to write (Write() writes it). An empty name, or an input that holds no split
+  /// voxels, is an error and writes nothing.
   vtkSetStdStringFromCharMacro(FileName);
   vtkGetCharFromStdStringMacro(FileName);
   ///@}

@@ -1,6 +1,7 @@
 /**
  * @file vtkSplitVoxelCamera.h
- * @brief A vtkCamera as the core renderer's plain camera.
+ * @brief Private helper of the Rendering module, not installed: a vtkCamera as the core
+ * renderer's plain camera.
  */
 #ifndef vtkSplitVoxelCamera_h
 #define vtkSplitVoxelCamera_h

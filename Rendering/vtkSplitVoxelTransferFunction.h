@@ -31,8 +31,11 @@ struct Shading;
 class VTKSPLITVOXELRENDERING_EXPORT vtkSplitVoxelTransferFunction : public vtkObject
 {
 public:
+  /// Creates an empty table (no codes) until Sample.
   static vtkSplitVoxelTransferFunction* New();
+  /// VTK's type information (Superclass, IsA, SafeDownCast).
   vtkTypeMacro(vtkSplitVoxelTransferFunction, vtkObject);
+  /// Prints the number of codes sampled.
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// Samples the property (component 0) for the codes of the volume. Returns false with an
@@ -40,7 +43,8 @@ public:
   bool Sample(vtkVolumeProperty* property, vtkSplitVoxelImageData* volume);
 
   ///@{
-  /// The sampled table: number of codes, and per code its data value, colour and extinction.
+  /// The sampled table: number of codes, and per code its data value, colour and extinction
+  /// (0, black and 0 for a code out of range).
   int GetNumberOfCodes() const;
   double GetValue(int code) const;
   void GetColor(int code, double rgb[3]) const;
@@ -48,8 +52,10 @@ public:
   ///@}
 
 #if !defined(__VTK_WRAP__)
-  /// The same for the codes of a codec (a volume not in a pipeline).
+  /// The same for the codes of a codec (a volume not in a pipeline); also samples the
+  /// property's gradient opacity for intensities. False, with an error, without a property.
   bool Sample(vtkVolumeProperty* property, const svx::ValueCodec& codec);
+  /// The sampled table as the core renderer takes it.
   const svx::TransferFunctionTable& GetTable() const
   {
     return *this->Table;

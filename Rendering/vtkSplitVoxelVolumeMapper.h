@@ -52,12 +52,17 @@ struct RenderedImage;
 class VTKSPLITVOXELRENDERING_EXPORT vtkSplitVoxelVolumeMapper : public vtkVolumeMapper
 {
 public:
+  /// Creates a mapper with the defaults below (a memory budget of a quarter of the machine's
+  /// memory, at most 4096 MiB).
   static vtkSplitVoxelVolumeMapper* New();
+  /// VTK's type information (Superclass, IsA, SafeDownCast).
   vtkTypeMacro(vtkSplitVoxelVolumeMapper, vtkVolumeMapper);
+  /// Prints vtkVolumeMapper's settings, then each setting below.
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Refine the octree while a cell projects larger than this many pixels. Default 1.
+  /// Refine the octree while a cell projects larger than this many pixels, 1e-3 to 1e6.
+  /// Default 1.
   vtkSetClampMacro(PixelTolerance, double, 1e-3, 1e6);
   vtkGetMacro(PixelTolerance, double);
   ///@}
@@ -72,6 +77,7 @@ public:
   vtkBooleanMacro(InputLevel, bool);
   ///@}
 
+  /// What is drawn: the split voxels or a pyramid (SetReconstructionMode).
   enum ReconstructionModes
   {
     SPLIT = 0,
@@ -80,7 +86,8 @@ public:
   };
 
   ///@{
-  /// Split voxels (the default), or the nearest or trilinear pyramid for comparison.
+  /// Split voxels (the default), or the nearest or trilinear pyramid for comparison (a store
+  /// needs Baselines for them; a plain vtkImageData input is converted again with them).
   vtkSetClampMacro(ReconstructionMode, int, SPLIT, LINEAR);
   vtkGetMacro(ReconstructionMode, int);
   void SetReconstructionModeToSplit() { this->SetReconstructionMode(SPLIT); }
@@ -88,6 +95,7 @@ public:
   void SetReconstructionModeToLinear() { this->SetReconstructionMode(LINEAR); }
   ///@}
 
+  /// How values vary inside split-voxel cells (SetSplitReconstruction).
   enum SplitReconstructions
   {
     CONSTANT = 0,
@@ -104,6 +112,7 @@ public:
   void SetSplitReconstructionToSmooth() { this->SetSplitReconstruction(SMOOTH); }
   ///@}
 
+  /// How split-voxel cells are shaded (SetSplitShading).
   enum SplitShadings
   {
     PAPER_SHADING = 0,
@@ -149,10 +158,12 @@ public:
 
   ///@{
   /// Render this level everywhere instead of choosing by tolerance; -1 (the default) chooses.
+  /// A level the volume does not have is an error at the next render, which draws nothing.
   vtkSetClampMacro(Level, int, -1, 30);
   vtkGetMacro(Level, int);
   ///@}
 
+  /// What a plain vtkImageData input holds (SetInputKind).
   enum InputKinds
   {
     LABELS = 0,
@@ -181,7 +192,8 @@ public:
   ///@}
 
   ///@{
-  /// Interaction: above this desired update rate the tolerance is multiplied by the factor.
+  /// Interaction: above this desired update rate of the render window (frames per second,
+  /// default 1) the tolerance is multiplied by the factor (1 to 1e6, default 4).
   vtkSetClampMacro(InteractiveUpdateRate, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(InteractiveUpdateRate, double);
   vtkSetClampMacro(InteractiveToleranceFactor, double, 1.0, 1e6);
@@ -274,20 +286,30 @@ public:
   vtkGetMacro(LastPixelTolerance, double);
   ///@}
 
+  /// Draws the volume into `ren`'s viewport (vtkVolumeMapper's entry point, which the
+  /// renderer calls): converts a plain input if needed, casts the rays of the cut for the
+  /// camera, stopping at the depth of the geometry already drawn, and draws the image at the
+  /// volume's nearest depth. Errors (no input, an unsupported blend mode) draw nothing.
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
-  /// The input's bounds; for a store's piece under a parallel server, what the mapper draws of it
-  /// (vtkSplitVoxelImageData::GetPieceBounds), so that the compositing keeps all of it.
+  ///@{
+  /// The input's bounds; for a store's piece under a parallel server, what the mapper draws of
+  /// it (vtkSplitVoxelImageData::GetPieceBounds), so that the compositing keeps all of it.
   double* GetBounds() override;
   using vtkVolumeMapper::GetBounds;
+  ///@}
 
   /// Renders the volume as `ren`'s active camera sees it into `output` (width x height pixels,
   /// point arrays "RGBA": float, premultiplied, and "HitValue": the data value where each ray's
   /// opacity reached 0.5, NaN where it never did), without OpenGL. Returns false on error.
   bool RenderToImage(vtkRenderer* ren, vtkVolume* vol, int width, int height, vtkImageData* output);
 
+  /// Releases the OpenGL texture of the image display helper for `window`; the brick cache and
+  /// the CUDA device's pool stay.
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
-  /// The split-voxel volume being rendered (the input, or its conversion).
+  /// The split-voxel volume being rendered (the input, or its conversion, made now if the
+  /// input changed); updates the input first. Null without an input, or when its conversion
+  /// failed (the error says why).
   vtkSplitVoxelImageData* GetSplitVoxelInput();
 
 protected:
@@ -344,9 +366,9 @@ private:
   struct Frame;
   /// The camera, settings and transfer function of a frame of width x height pixels.
   bool PrepareFrame(vtkRenderer* ren, vtkVolume* vol, int width, int height, double tolerance, Frame& frame);
-  /// Copies the counters and timings of the frame just rendered.
   /// Casts the frame's rays; false, with a VTK error, when the renderer throws.
   bool CastRays(const Frame& frame, const float* rayLimits, svx::RenderedImage& image);
+  /// Copies the counters and timings of the frame just rendered.
   void RecordFrame(const svx::RenderedImage& image, double tolerance);
   /// While bricks load: another frame from the interactor, once they may have arrived.
   void RequestNextFrame(vtkRenderer* ren);

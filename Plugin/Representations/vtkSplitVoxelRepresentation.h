@@ -29,10 +29,17 @@ class vtkSplitVoxelVolumeMapper;
 class VTKSPLITVOXELREPRESENTATIONS_EXPORT vtkSplitVoxelRepresentation : public vtkVolumeRepresentation
 {
 public:
+  /// Creates the representation: unshaded, and on pvbatch and the servers without progressive
+  /// frames (each frame whole, as a screenshot needs).
   static vtkSplitVoxelRepresentation* New();
+  /// VTK's type information (Superclass, IsA, SafeDownCast).
   vtkTypeMacro(vtkSplitVoxelRepresentation, vtkVolumeRepresentation);
+  /// Prints vtkVolumeRepresentation's state and the mapper.
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// The render view's requests: on update, keeps the volume on the ranks that hold it and
+  /// sends the outline of its bounds everywhere, with ordered compositing by those bounds; on
+  /// render, gives the mapper this rank's data (the levels included) and the coloured array.
   int ProcessViewRequest(
     vtkInformationRequestKey* requestType, vtkInformation* inInfo, vtkInformation* outInfo) override;
 
@@ -50,7 +57,9 @@ public:
   void SetPixelTolerance(double pixels);
   void SetReconstructionMode(int mode);
   void SetInputKind(int kind);
-  void SetMemoryBudget(int mebibytes); ///< MiB; 0: the mapper's default
+  /// The mapper's MemoryBudget, in MiB; 0 or less: the mapper's default (a quarter of the
+  /// machine's memory, at most 4096).
+  void SetMemoryBudget(int mebibytes);
   /// vtkVolumeMapper's blend mode (composite, maximum, minimum or average intensity, additive,
   /// isosurface).
   void SetMapperBlendMode(int mode);

@@ -6,6 +6,8 @@ A fenced block's language says what it is, and an HTML comment on the line just 
 * ```sh``` and ```python```: a command or a script, run from the page's folder;
   ``<!-- with: pvbatch -->`` runs a Python block with pvbatch instead of python3,
   ``<!-- continues -->`` runs it after the page's Python block above it (a pipeline told in parts);
+* ``<!-- needs data -->``: a command or script that reads ../shared/data (SVX_DATA_DIR), run
+  where it is present;
 * ``<!-- not run: REASON -->``: not run, for the reason given (installs packages, takes an hour);
 * ``<!-- file: NAME -->``: the block is a file (a transfer function, say) written as NAME into
   the page's folder, for the blocks below it;
@@ -23,7 +25,7 @@ import pathlib
 import re
 
 RUNNABLE = {"sh", "python"}
-MARKERS = ("not run", "file", "excerpt", "synopsis", "with", "continues")
+MARKERS = ("not run", "file", "excerpt", "synopsis", "with", "continues", "needs data")
 
 
 @dataclasses.dataclass
@@ -39,7 +41,7 @@ class Block:
         return f"{self.page.name}:{self.line}"
 
 
-MARKER = re.compile(r"^<!--\s*(not run|file|excerpt|synopsis|with|continues)\s*(?::\s*(.*?))?\s*-->$")
+MARKER = re.compile(r"^<!--\s*(not run|file|excerpt|synopsis|with|continues|needs data)\s*(?::\s*(.*?))?\s*-->$")
 FENCE = re.compile(r"^(\s*)```\s*([A-Za-z0-9_+-]*)\s*$")
 
 
@@ -83,6 +85,8 @@ def problem(block):
     if block.language == "text":
         return None if not block.marker else f"{block.where()}: a text block is never run"
     if block.language in RUNNABLE:
+        if block.marker == "needs data" and block.language != "sh":
+            return f"{block.where()}: only sh blocks are marked 'needs data'"
         if block.marker == "with" and (block.language != "python" or block.value != "pvbatch"):
             return f"{block.where()}: only Python blocks run 'with: pvbatch'"
         return None

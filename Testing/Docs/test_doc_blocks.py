@@ -213,6 +213,8 @@ def test_page_blocks_run(page, tmp_path, fixtures, environment):
             continue
         if block.language not in doc_blocks.RUNNABLE or block.marker in ("not run", "synopsis"):
             continue
+        if block.marker == "needs data" and not pathlib.Path(environment.get("SVX_DATA_DIR", "")).is_dir():
+            continue  # ../shared/data is absent: skipped, as the tests on real data are
         before = pictures(folder)
         if block.language == "sh":
             run(["bash", "-euo", "pipefail", "-c", block.text], folder, environment, block)
