@@ -55,7 +55,10 @@ int vtkSplitVoxelVDBReader::RequestInformation(
   const std::string key = this->FileName + '\n' + this->GridName + '\n' + std::to_string(modified);
   if (!in.Grid || in.Key != key)
   {
+    // Nothing of a grid read before stays once another is asked for (a failed read reports none).
     in.Grid.reset();
+    this->GridClass.clear();
+    this->Background = 0.0;
     try
     {
       if (this->FileName.empty())

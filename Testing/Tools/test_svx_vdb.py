@@ -106,12 +106,18 @@ def test_bad_vdb_input_is_a_clear_error(tmp_path):
     assert "not an OpenVDB file" in fails("convert", fake, tmp_path / "out.svx", "--kind", "labels")
     assert "no such file" in fails("convert", tmp_path / "missing.vdb", tmp_path / "out.svx", "--kind", "labels")
 
-    reader = vdb_reader(fake)
+    reader = vdb_reader(labels, "labels")
+    reader.Update()
+    known_class = reader.GetGridClass()
+    assert known_class != ""  # "fog volume", "level set", "staggered" or "unknown"
     assert reader.CanReadFile(str(fake)) == 0 and reader.CanReadFile(str(labels)) == 1
     errors = vtk.vtkStringOutputWindow()
     vtk.vtkOutputWindow.SetInstance(errors)
+    reader.SetFileName(str(fake))
     reader.Update()
     assert "not an OpenVDB file" in errors.GetOutput()
+    # A failed read leaves nothing of the grid read before it.
+    assert reader.GetGridClass() == "" and reader.GetBackground() == 0.0, known_class
 
     # An export into a folder that does not exist fails and leaves nothing behind.
     r = svx("export", store, tmp_path / "nowhere" / "out.vdb", "--level", "0", "--mode", "nearest", check=False)
