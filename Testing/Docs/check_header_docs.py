@@ -4,7 +4,7 @@
     check_header_docs.py [SOURCE_ROOT [HEADER ...]]
 
 SOURCE_ROOT defaults to two folders above this script; HEADERs (paths under SOURCE_ROOT) default
-to the HEADERS below. A class header must open with a ``/** @class vtkX @brief ... */`` block
+to every vtk*.h of the MODULE_FOLDERS below. A class header must open with a ``/** @class vtkX @brief ... */`` block
 naming its exported class (a header of functions in a namespace, with ``@file`` and ``@brief``),
 and every declaration of the class's ``public:`` sections (of the namespace, for the latter) must
 be documented, as VTK 9.2's own headers are:
@@ -25,25 +25,11 @@ import pathlib
 import re
 import sys
 
-# The headers of the VTK modules (Filters, Rendering, the ParaView representation), with what
-# their top block must name: "class" (an exported vtkX class) or "file" (functions in a namespace).
-HEADERS = [
-    ("Filters/vtkSplitVoxelConverter.h", "class"),
-    ("Filters/vtkSplitVoxelImageData.h", "class"),
-    ("Filters/vtkSplitVoxelImageStackReader.h", "class"),
-    ("Filters/vtkSplitVoxelReader.h", "class"),
-    ("Filters/vtkSplitVoxelResampler.h", "class"),
-    ("Filters/vtkSplitVoxelVDBReader.h", "class"),
-    ("Filters/vtkSplitVoxelVoxelizer.h", "class"),
-    ("Filters/vtkSplitVoxelWriter.h", "class"),
-    ("Filters/vtkSplitVoxelScalarTypes.h", "file"),
-    ("Filters/vtkSplitVoxelPipeline.h", "file"),  # private helpers
-    ("Filters/vtkSplitVoxelRanks.h", "file"),  # private helpers
-    ("Rendering/vtkSplitVoxelVolumeMapper.h", "class"),
-    ("Rendering/vtkSplitVoxelTransferFunction.h", "class"),
-    ("Rendering/vtkSplitVoxelCamera.h", "file"),
-    ("Plugin/Representations/vtkSplitVoxelRepresentation.h", "class"),
-]
+# The folders of the VTK modules (Filters, Rendering, the ParaView representation): every vtk*.h
+# there is checked. A header with an exported class must document it ("class"); one without
+# (functions in a namespace, private helpers) opens with @file and @brief ("file").
+MODULE_FOLDERS = ["Filters", "Rendering", "Plugin/Representations"]
+
 
 GROUP_OPEN = re.compile(r"^\s*(///|//!|/\*\*|/\*!)\s*[@\\]\{\s*(\*/)?\s*$")
 GROUP_CLOSE = re.compile(r"^\s*(///|//!|/\*\*|/\*!)\s*[@\\]\}\s*(\*/)?\s*$")
@@ -240,7 +226,7 @@ def check_scope(lines, first, last, starts_public, problems, path):
     return checked
 
 
-def check_header(root, relative, kind, problems):
+def check_header(root, relative, problems):
     """Checks one header; returns how many public declarations it holds."""
     path = root / relative
     try:
@@ -249,11 +235,8 @@ def check_header(root, relative, kind, problems):
         problems.append(f"{relative}:1: cannot be read ({error.strerror})")
         return 0
     block = top_block(lines)
-    if kind == "class":
-        match = next((EXPORTED_CLASS.match(line.code) for line in lines if EXPORTED_CLASS.match(line.code)), None)
-        if not match:
-            problems.append(f"{relative}:1: no exported class (class VTK..._EXPORT vtkX) found")
-            return 0
+    match = next((EXPORTED_CLASS.match(line.code) for line in lines if EXPORTED_CLASS.match(line.code)), None)
+    if match:
         name = match.group(1)
         if not re.search(r"[@\\]class\s+" + re.escape(name) + r"\b", block) or not re.search(r"[@\\]brief\s+\S", block):
             problems.append(f"{relative}:1: the header does not open with a /** @class {name} @brief ... */ block")
@@ -276,14 +259,16 @@ def check_header(root, relative, kind, problems):
 
 def main(argv):
     root = pathlib.Path(argv[1]) if len(argv) > 1 else pathlib.Path(__file__).resolve().parents[2]
-    kinds = dict(HEADERS)
-    chosen = argv[2:] or [relative for relative, _ in HEADERS]
+    chosen = argv[2:] or sorted(str(path.relative_to(root)) for folder in MODULE_FOLDERS
+                                for path in (root / folder).glob("vtk*.h"))
+    if not chosen:
+        print(f"check_header_docs: no vtk*.h under {root}", file=sys.stderr)
+        return 1
     problems = []
     checked = 0
     for relative in chosen:
-        kind = kinds.get(relative, "class")
         try:
-            checked += check_header(root, relative, kind, problems)
+            checked += check_header(root, relative, problems)
         except ValueError as error:
             problems.append(f"{relative}:{error}")
     for problem in problems:

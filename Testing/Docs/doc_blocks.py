@@ -41,7 +41,7 @@ class Block:
         return f"{self.page.name}:{self.line}"
 
 
-MARKER = re.compile(r"^<!--\s*(not run|file|excerpt|synopsis|with|continues|needs data)\s*(?::\s*(.*?))?\s*-->$")
+MARKER = re.compile(r"^<!--\s*(" + "|".join(MARKERS) + r")\s*(?::\s*(.*?))?\s*-->$")
 FENCE = re.compile(r"^(\s*)```\s*([A-Za-z0-9_+-]*)\s*$")
 
 

@@ -10,6 +10,7 @@ With --count, prints how many blocks each page has of each kind instead.
 
 import os
 import pathlib
+import re
 import shutil
 import subprocess
 import sys
@@ -74,10 +75,10 @@ def page_folder(tmp_path, fixtures):
     return tmp_path
 
 
-def run(command, folder, environment, block, stdin=None):
+def run(command, folder, environment, block):
     for attempt in range(X_RETRIES):
         try:
-            done = subprocess.run(command, cwd=folder, env=environment, input=stdin, text=True,
+            done = subprocess.run(command, cwd=folder, env=environment, text=True,
                                   capture_output=True, timeout=BLOCK_TIMEOUT)
         except subprocess.TimeoutExpired:
             pytest.fail(f"{block.where()}: still running after {BLOCK_TIMEOUT} s:\n{block.text}")
@@ -138,7 +139,7 @@ def test_every_page_is_linked_from_the_readme_or_a_page():
     for page in PAGES:
         for _, target in doc_blocks.links(page):
             path = target.partition("#")[0]
-            if path and not doc_blocks.re.match(r"^[a-z]+:", path):
+            if path and not re.match(r"^[a-z]+:", path):
                 linked.add((page.parent / path).resolve())
     orphans = [page_id(p) for p in PAGES[1:] if p.resolve() not in linked]
     assert not orphans, "pages no other page links to: " + ", ".join(orphans)
@@ -164,8 +165,8 @@ def test_excerpts_are_in_their_files():
             remaining = remaining[remaining.index(line) + 1:]
 
 
-HELP_OPTION = doc_blocks.re.compile(r"^\s+(?:-\w,)?(--[a-z][a-z0-9-]*)", doc_blocks.re.M)
-COMMAND = doc_blocks.re.compile(r"^  ([a-z-]+(?:, [a-z-]+)*)\s{2,}\S", doc_blocks.re.M)
+HELP_OPTION = re.compile(r"^\s+(?:-\w,)?(--[a-z][a-z0-9-]*)", re.M)
+COMMAND = re.compile(r"^  ([a-z-]+(?:, [a-z-]+)*)\s{2,}\S", re.M)
 
 
 def svx_help(environment, *command):

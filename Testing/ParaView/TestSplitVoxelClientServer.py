@@ -10,7 +10,6 @@ Arguments: the server's port, the plugin library, then the svx tool.
 """
 
 import os
-import sqlite3
 import subprocess
 import sys
 import tempfile
@@ -18,6 +17,7 @@ import tempfile
 import numpy as np
 from paraview.simple import (ColorBy, Connect, GetActiveCamera, GetColorTransferFunction, LoadPlugin, OpenDataFile, Show,
                               Wavelet, XMLImageDataReader)
+from stores import bricks_of
 from views import matches_baseline, screenshot, view_of
 
 port, plugin, svx = int(sys.argv[1]), sys.argv[2], sys.argv[3]
@@ -60,11 +60,6 @@ lit = (np.abs(labels - BACKGROUND * 255).sum(axis=2) > 12).mean()
 print("a store on the server: %.3f of the pixels drawn" % lit)
 assert lit > 0.05, lit
 assert matches_baseline(svx, tmp, "store_on_a_server"), "the store's picture differs from the single server's"
-
-
-def bricks_of(path):
-    with sqlite3.connect(path) as db:
-        return db.execute("SELECT * FROM bricks ORDER BY representation, level, bx, by, bz").fetchall()
 
 
 converted = os.path.join(tmp, "converted_on_the_server.svx")

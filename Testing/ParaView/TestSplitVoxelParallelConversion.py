@@ -5,13 +5,13 @@ Arguments: the plugin library, then the svx tool.
 """
 
 import os
-import sqlite3
 import subprocess
 import sys
 import tempfile
 
 from paraview.simple import LoadPlugin, XMLImageDataReader
 from paraview import servermanager
+from stores import bricks_of
 
 plugin, svx = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -23,11 +23,6 @@ serial = os.path.join(tmp, "serial.svx")
 alone = {k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_", "PMI_"))}
 subprocess.run([svx, "generate", "phantom", volume, "--size", "150"], check=True, stdout=subprocess.DEVNULL, env=alone)
 subprocess.run([svx, "convert", volume, serial, "--kind", "intensity"], check=True, stdout=subprocess.DEVNULL, env=alone)
-
-
-def bricks_of(path):
-    with sqlite3.connect(path) as db:
-        return db.execute("SELECT * FROM bricks ORDER BY representation, level, bx, by, bz").fetchall()
 
 
 store = os.path.join(tmp, "ranks.svx")

@@ -6,6 +6,7 @@ target_link_libraries(svxexpatfix PRIVATE ${CMAKE_DL_LIBS})
 
 add_executable(svx
   main.cpp
+  CommonOptions.cpp
   ConvertVolume.cpp
   MergeCommand.cpp
   MpiSession.cpp

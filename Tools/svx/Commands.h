@@ -24,6 +24,10 @@ void addRenderCommand(CLI::App& app);
 void addStatuesCommand(CLI::App& app);
 void addCompareCommand(CLI::App& app);
 
+/// --threads T (0, the default, every core; at most 4096), shared by the commands that work in
+/// parallel.
+void addThreadsOption(CLI::App& command, int& threads);
+
 /// Failure of a command that is the user's input (bad file, bad option value): exit code 1
 /// with the message, never a crash.
 struct CommandError

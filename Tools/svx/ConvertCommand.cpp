@@ -202,9 +202,7 @@ void addConvertCommand(CLI::App& app)
     ->check(CLI::Range(2, svx::MaxBrickSize));
   cmd->add_flag("--baselines", s.baselines,
     "Also build the nearest (median / most frequent) and trilinear (mean) pyramids, level 0 being the input");
-  cmd->add_option("--threads", s.threads, "Worker threads (0: every core)")
-    ->capture_default_str()
-    ->check(CLI::Range(0, 4096));
+  addThreadsOption(*cmd, s.threads);
   cmd->add_option("--array", s.arrayName, "Point array to convert (default: the active scalars)");
   cmd->add_flag("--verify", s.verify,
     "Sample the finest level at every input voxel and report how many values came back equal (reads the whole input)");

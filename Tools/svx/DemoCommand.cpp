@@ -95,9 +95,7 @@ void addDemoCommand(CLI::App& app)
     ->capture_default_str()
     ->check(CLI::Range(8, 1024));
   cmd->add_option("--output-dir", args->outputDir, "Where to write the stores")->capture_default_str();
-  cmd->add_option("--threads", args->threads, "Worker threads (0: every core)")
-    ->capture_default_str()
-    ->check(CLI::Range(0, 4096));
+  addThreadsOption(*cmd, args->threads);
   cmd->add_flag("--json", args->json, "Print the results as a JSON list of reports");
   cmd->callback([args] { runDemo(*args); });
 }

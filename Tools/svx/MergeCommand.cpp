@@ -58,9 +58,7 @@ void addMergeCommand(CLI::App& app)
   cmd->add_option("--pieces", args->pieces, "N: how many pieces the conversion was split in")
     ->required()
     ->check(CLI::Range(1, 4096));
-  cmd->add_option("--threads", args->threads, "Worker threads (0: every core)")
-    ->capture_default_str()
-    ->check(CLI::Range(0, 4096));
+  addThreadsOption(*cmd, args->threads);
   cmd->add_flag("--json", args->json, "Print the result as JSON (the keys of 'svx info --json' plus 'merge')");
   cmd->callback([args] { runMerge(*args); });
 }

@@ -147,9 +147,7 @@ void addRenderCommand(CLI::App& app)
       "warm-up frame (the image is the warm-up's)")
     ->capture_default_str()
     ->check(CLI::Range(0, 100000));
-  cmd->add_option("--threads", args->request.threads, "Worker threads (0: every core)")
-    ->capture_default_str()
-    ->check(CLI::Range(0, 4096));
+  addThreadsOption(*cmd, args->request.threads);
   cmd->add_option("--kind", args->request.kind, "For a volume input: labels or intensity")
     ->capture_default_str()
     ->check(CLI::IsMember({ "labels", "intensity" }));

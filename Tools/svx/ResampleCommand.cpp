@@ -157,9 +157,7 @@ void addResampleCommand(CLI::App& app)
       "split (sharp split-voxel values), nearest or linear (the pyramids of a store built with --baselines)")
     ->capture_default_str()
     ->check(CLI::IsMember({ "split", "nearest", "linear" }));
-  cmd->add_option("--threads", args->threads, "Worker threads (0: every core)")
-    ->capture_default_str()
-    ->check(CLI::Range(0, 4096));
+  addThreadsOption(*cmd, args->threads);
   cmd->callback([args] { runResample(*args); });
 }
 

@@ -149,9 +149,7 @@ void addStatuesCommand(CLI::App& app)
       "K: also measure, at K split voxels of each level, the angle between the plane and the nearest mesh "
       "triangle (JSON: plane_normal_error)")
     ->check(CLI::Range(size_t(1), size_t(100000000)));
-  cmd->add_option("--threads", args->threads, "Worker threads (0: every core)")
-    ->capture_default_str()
-    ->check(CLI::Range(0, 4096));
+  addThreadsOption(*cmd, args->threads);
   cmd->add_flag("--json", args->json,
     "Print the result as JSON (svx info's keys, 'conversion', 'statues', 'seconds', 'peak_rss_bytes', "
     "'vdb_bytes', 'plane_normal_error')");
